@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.18)
+project(cdprbound VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# Interval proofs need IEEE arithmetic: never -ffast-math (or -Ofast), and no contraction of a*b+c
+# into FMA behind the code's back.
+add_compile_options(-Wall -Wextra -fno-fast-math -ffp-contract=off)
+
+option(CDPR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CDPR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# The physics: Irvine cable, robot, the square systems and their derivatives. No solver library.
+add_library(cdpr_model
+  model/Closure.cpp
+  model/InverseKinematicsSystem.cpp
+  model/IrvineCableInverse.cpp
+  model/Robot.cpp
+  model/SquareSystem.cpp)
+target_include_directories(cdpr_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cdpr_model PUBLIC Eigen3::Eigen)
+
+# Newton, the Kantorovich test, IK, DK and continuation.
+add_library(cdpr_kinematics
+  kinematics/Continuation.cpp
+  kinematics/DampedNewton.cpp
+  kinematics/DirectKinematics.cpp
+  kinematics/InverseKinematics.cpp
+  kinematics/Kantorovich.cpp)
+target_link_libraries(cdpr_kinematics PUBLIC cdpr_model)
+
+# The question: uncertainty box and extrema problem; the backends that answer it.
+add_library(cdpr_solvers
+  problem/UncertaintyBox.cpp
+  solvers/BackendRegistry.cpp
+  solvers/vertex/VertexEnumeration.cpp)
+target_link_libraries(cdpr_solvers PUBLIC cdpr_kinematics)
+
+# Files: robots and cases in, JSON out.
+add_library(cdpr_io
+  io/CaseFile.cpp
+  io/JsonNode.cpp
+  io/RobotFile.cpp
+  io/ResultJson.cpp)
+target_link_libraries(cdpr_io PUBLIC cdpr_solvers nlohmann_json::nlohmann_json)
+
+add_executable(cdprbound
+  cli/main.cpp
+  cli/Commands.cpp
+  cli/Tables.cpp)
+target_link_libraries(cdprbound PRIVATE cdpr_io CLI11::CLI11)
+
+if(CDPR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CDPR_BUILD_BENCHMARKS)
+  add_subdirectory(benches)
+endif()

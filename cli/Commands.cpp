@@ -1,0 +1,180 @@
+#include "cli/Commands.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "cli/Tables.hpp"
+#include "io/CaseFile.hpp"
+#include "io/InputError.hpp"
+#include "io/ResultJson.hpp"
+#include "kinematics/Continuation.hpp"
+#include "model/IrvineCable.hpp"
+#include "model/IrvineCableInverse.hpp"
+#include "solvers/BackendRegistry.hpp"
+
+namespace cdpr {
+
+namespace {
+
+// A computation that could not be completed: said once, in the chosen format.
+int reportFailure(bool json, const std::string& command, const std::string& message) {
+  if (json)
+    std::cout << nlohmann::json{{"command", command}, {"status", "failed"}, {"message", message}}
+                     .dump(2)
+              << "\n";
+  else
+    std::cout << command << " failed: " << message << "\n";
+  return 1;
+}
+
+// --at KIND=v1,v2,...: one value per cable, applied over the nominal parameters.
+void applyAt(const std::string& spec, int cables, CableParameters& p) {
+  const auto eq = spec.find('=');
+  const std::string kind = spec.substr(0, eq);
+  if (eq == std::string::npos || (kind != "E" && kind != "L0"))
+    throw InputError("--at", kind, "expected E=v1,...,vn or L0=v1,...,vn, found \"" + spec + "\"");
+  std::vector<double> values;
+  std::stringstream in(spec.substr(eq + 1));
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || !std::isfinite(v) || !(v > 0))
+      throw InputError("--at", kind, "\"" + item + "\" is not a positive number");
+    values.push_back(v);
+  }
+  if (static_cast<int>(values.size()) != cables)
+    throw InputError("--at", kind,
+                     "needs " + std::to_string(cables) + " values (one per cable), found " +
+                         std::to_string(values.size()));
+  (kind == "E" ? p.E : p.L0) = values;
+}
+
+}  // namespace
+
+int runInverseKinematics(const std::string& caseFile, bool json) {
+  const CaseDefinition c = loadCase(caseFile);
+  ExtremaProblem problem;
+  try {
+    problem = buildProblem(c);
+  } catch (const ModelError& e) {
+    return reportFailure(json, "ik", e.what());
+  }
+  const auto& nominal = problem.nominal;
+  if (json) {
+    auto doc = configurationJson(c.robot, nominal.configuration, nominal.parameters,
+                                 nominal.report.residual);
+    doc["case"] = c.name;
+    std::cout << doc.dump(2) << "\n";
+  } else {
+    printConfiguration("case " + c.name + ": inverse kinematics", c.robot, nominal.configuration,
+                       nominal.parameters, nominal.report.residual);
+  }
+  return 0;
+}
+
+int runDirectKinematics(const std::string& caseFile, const std::vector<std::string>& at,
+                        bool json) {
+  const CaseDefinition c = loadCase(caseFile);
+  ExtremaProblem problem;
+  try {
+    problem = buildProblem(c);
+  } catch (const ModelError& e) {
+    return reportFailure(json, "dk", e.what());
+  }
+  const auto& nominal = problem.nominal;
+  CableParameters target = nominal.parameters;
+  for (const auto& spec : at) applyAt(spec, c.robot.cableCount(), target);
+
+  const SquareSystem system(problem.robot, nominal.scaling);
+  Eigen::VectorXd u;
+  try {
+    u = continueBranch(system, system.toScaled(nominal.configuration), nominal.parameters, target);
+  } catch (const ModelError& e) {
+    return reportFailure(json, "dk", e.what());
+  }
+  Eigen::VectorXd H;
+  system.residual(u, target, H);
+  const Configuration conf = system.fromScaled(u);
+  const double residual = H.lpNorm<Eigen::Infinity>();
+  if (json) {
+    auto doc = configurationJson(c.robot, conf, target, residual);
+    doc["case"] = c.name;
+    doc["pose_error"] = poseJson(c.robot.kind, conf.pose - nominal.configuration.pose);
+    std::cout << doc.dump(2) << "\n";
+  } else {
+    printConfiguration("case " + c.name + ": direct kinematics on the robot's branch", c.robot,
+                       conf, target, residual);
+  }
+  return 0;
+}
+
+int runExtrema(const std::string& caseFile, const std::string& backendName,
+               std::optional<double> alpha, bool json) {
+  const Backend* backend = findBackend(backendName);
+  if (!backend) {
+    std::string names;
+    for (const auto& b : backendRegistry()) names += (names.empty() ? "" : ", ") + b.name;
+    throw InputError("--backend", "", "unknown backend \"" + backendName + "\" (this build has: " +
+                                          names + ")");
+  }
+  if (alpha && !(*alpha > 0 && std::isfinite(*alpha)))
+    throw InputError("--alpha", "", "must be a positive number");
+  const CaseDefinition c = loadCase(caseFile);
+  ExtremaProblem problem;
+  try {
+    problem = buildProblem(c);
+  } catch (const ModelError& e) {
+    return reportFailure(json, "extrema", e.what());
+  }
+  if (alpha) problem.alpha = *alpha;
+  const ExtremaResult result = backend->solve(problem);
+  if (json)
+    std::cout << extremaJson(c.name, problem, result).dump(2) << "\n";
+  else
+    printExtrema(c.name, problem, result);
+  return result.ok ? 0 : 1;
+}
+
+int runCable(double x, double z, double L0, double EA, double w, bool json) {
+  auto check = [](const char* option, double v, bool positive) {
+    if (std::isnan(v) || (positive ? !(v > 0) : !(v >= 0)))
+      throw InputError(option, "", std::string("must be ") +
+                                       (positive ? "positive" : "non-negative"));
+  };
+  check("--x", x, true);
+  check("--L0", L0, true);
+  check("--EA", EA, true);
+  check("--w", w, false);
+  if (!std::isfinite(z)) throw InputError("--z", "", "must be a finite number");
+  CableForces f;
+  try {
+    f = solveCableForces(x, z, L0, EA, w);
+  } catch (const ModelError& e) {
+    return reportFailure(json, "cable", e.what());
+  }
+  const double tA = tensionAtWinch(f.Fx, f.Fz, L0, w), tB = tensionAtPlatform(f.Fx, f.Fz);
+  if (json) {
+    std::cout << nlohmann::json{{"Fx", f.Fx}, {"Fz", f.Fz}, {"tension_A", tA}, {"tension_B", tB}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::printf("Fx = %.10g N, Fz = %.10g N (force at B)\ntension at A = %.10g N, at B = %.10g N\n",
+                f.Fx, f.Fz, tA, tB);
+  }
+  return 0;
+}
+
+int runBackends() {
+  for (const auto& b : backendRegistry()) std::cout << b.name << "\n";
+  return 0;
+}
+
+}  // namespace cdpr

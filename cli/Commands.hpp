@@ -1,0 +1,19 @@
+// The sub-commands of cdprbound. Each returns the exit status: 0 success, 1 the computation
+// failed (said on stdout, as JSON if asked). Bad input is thrown as InputError (status 2).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cdpr {
+
+int runInverseKinematics(const std::string& caseFile, bool json);
+int runDirectKinematics(const std::string& caseFile, const std::vector<std::string>& at,
+                        bool json);
+int runExtrema(const std::string& caseFile, const std::string& backend,
+               std::optional<double> alpha, bool json);
+int runCable(double x, double z, double L0, double EA, double w, bool json);
+int runBackends();
+
+}  // namespace cdpr

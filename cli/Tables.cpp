@@ -1,0 +1,74 @@
+#include "cli/Tables.hpp"
+
+#include <cstdio>
+
+#include "model/IrvineCable.hpp"
+
+namespace cdpr {
+
+namespace {
+
+std::string describePose(RobotKind kind, const Eigen::VectorXd& pose) {
+  std::string s;
+  const auto& names = poseCoordinateNames(kind);
+  char buf[64];
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    std::snprintf(buf, sizeof buf, "%s%s = %.9g", k ? ", " : "", names[k].c_str(),
+                  pose[static_cast<int>(k)]);
+    s += buf;
+  }
+  return s;
+}
+
+std::string signs(const std::vector<int>& v) {
+  if (v.empty()) return "(interior)";
+  std::string s = "(";
+  for (std::size_t j = 0; j < v.size(); ++j) s += (j ? "," : "") + std::string(v[j] > 0 ? "+1" : "-1");
+  return s + ")";
+}
+
+const char* unit(const std::string& coordinate, RobotKind kind) {
+  const int positions = kind == RobotKind::Planar ? 2 : 3;
+  const auto& names = poseCoordinateNames(kind);
+  for (int k = 0; k < positions; ++k)
+    if (names[k] == coordinate) return "m";
+  return "rad";
+}
+
+}  // namespace
+
+void printConfiguration(const std::string& title, const Robot& robot, const Configuration& c,
+                        const CableParameters& p, double residual) {
+  std::printf("%s\npose: %s\n", title.c_str(), describePose(robot.kind, c.pose).c_str());
+  std::printf("%-6s %14s %12s %14s %14s %14s %14s\n", "cable", "L0 [m]", "E [Pa]", "Fx [N]",
+              "Fz [N]", "T_A [N]", "T_B [N]");
+  for (int i = 0; i < robot.cableCount(); ++i) {
+    const double Fx = c.forces(i, 0), Fz = c.forces(i, 1);
+    std::printf("%-6d %14.9f %12.4g %14.8f %14.8f %14.8f %14.8f\n", i + 1, p.L0[i], p.E[i], Fx,
+                Fz, tensionAtWinch(Fx, Fz, p.L0[i], robot.weightPerLength(i)),
+                tensionAtPlatform(Fx, Fz));
+  }
+  std::printf("largest scaled residual: %.3g\n", residual);
+}
+
+void printExtrema(const std::string& caseName, const ExtremaProblem& problem,
+                  const ExtremaResult& result) {
+  std::printf("case %s, backend %s: %d uncertain parameters, %ld evaluations, %.3f ms\n",
+              caseName.c_str(), result.backend.c_str(), problem.box.size(), result.evaluations,
+              result.seconds * 1e3);
+  if (!result.ok) {
+    std::printf("FAILED: %s\n", result.message.c_str());
+    return;
+  }
+  std::printf("%-8s %15s  %-22s %15s  %-22s\n", "error", "min", "reached at", "max",
+              "reached at");
+  const auto& names = poseCoordinateNames(problem.robot.kind);
+  for (std::size_t k = 0; k < result.extrema.size(); ++k) {
+    const auto& e = result.extrema[k];
+    std::printf("d%-7s %+15.6e  %-22s %+15.6e  %-22s  [%s]\n", names[k].c_str(), e.min.value,
+                signs(e.min.vertex).c_str(), e.max.value, signs(e.max.vertex).c_str(),
+                unit(names[k], problem.robot.kind));
+  }
+}
+
+}  // namespace cdpr

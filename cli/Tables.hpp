@@ -1,0 +1,18 @@
+// Human-readable tables of the command line (what --json replaces).
+#pragma once
+
+#include <string>
+
+#include "model/Robot.hpp"
+#include "model/SquareSystem.hpp"
+#include "problem/ExtremaProblem.hpp"
+#include "solvers/ExtremaResult.hpp"
+
+namespace cdpr {
+
+void printConfiguration(const std::string& title, const Robot& robot, const Configuration& c,
+                        const CableParameters& p, double residual);
+void printExtrema(const std::string& caseName, const ExtremaProblem& problem,
+                  const ExtremaResult& result);
+
+}  // namespace cdpr

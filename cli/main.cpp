@@ -1,0 +1,67 @@
+// cdprbound: extremal positioning errors of cable-driven parallel robots with sagging cables.
+// Exit status: 0 success, 1 a computation failed, 2 bad input (one line on stderr).
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <limits>
+
+#include "cli/Commands.hpp"
+#include "io/InputError.hpp"
+#include "model/ModelError.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"cdprbound: worst-case positioning errors of cable robots with sagging cables"};
+  app.require_subcommand(1);
+  bool json = false;
+  std::string caseFile, backend = "vertex";
+  std::vector<std::string> at;
+  std::optional<double> alpha;
+  double x = 0, z = 0, L0 = 0, EA = 0, w = 0;
+
+  auto addCase = [&](CLI::App* cmd) {
+    cmd->add_option("--case", caseFile, "case file (data/cases/*.json)")->required();
+    cmd->add_flag("--json", json, "print one JSON document on stdout");
+  };
+  auto* ik = app.add_subcommand("ik", "nominal lengths and forces at the case's pose");
+  addCase(ik);
+  auto* dk = app.add_subcommand("dk", "pose and forces on the robot's branch");
+  addCase(dk);
+  dk->add_option("--at", at, "parameters KIND=v1,...,vn (KIND E or L0), one value per cable");
+  auto* extrema = app.add_subcommand("extrema", "min and max of every pose coordinate's error");
+  addCase(extrema);
+  extrema->add_option("--backend", backend, "backend name (see: cdprbound backends)");
+  extrema->add_option("--alpha", alpha, "accuracy asked of the extrema [m, rad]");
+  auto* cable = app.add_subcommand("cable", "one Irvine cable: the forces at B for an end point");
+  cable->add_option("--x", x, "horizontal distance from A to B [m]")->required();
+  cable->add_option("--z", z, "height of B above A [m]")->required();
+  cable->add_option("--L0", L0, "unstretched length [m]")->required();
+  cable->add_option("--EA", EA, "axial stiffness [N]")->required();
+  cable->add_option("--w", w, "weight per metre [N/m]")->required();
+  cable->add_flag("--json", json, "print one JSON document on stdout");
+  auto* backends = app.add_subcommand("backends", "the backend names this build has");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "cdprbound: error: " << e.what() << " (see cdprbound --help)\n";
+    return 2;
+  }
+
+  try {
+    if (*ik) return cdpr::runInverseKinematics(caseFile, json);
+    if (*dk) return cdpr::runDirectKinematics(caseFile, at, json);
+    if (*extrema) return cdpr::runExtrema(caseFile, backend, alpha, json);
+    if (*cable) return cdpr::runCable(x, z, L0, EA, w, json);
+    if (*backends) return cdpr::runBackends();
+  } catch (const cdpr::InputError& e) {
+    std::cerr << "cdprbound: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "cdprbound: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 2;
+}

@@ -1,0 +1,197 @@
+#include "io/CaseFile.hpp"
+
+#include <filesystem>
+
+#include "io/InputError.hpp"
+#include "io/JsonNode.hpp"
+#include "io/RobotFile.hpp"
+#include "kinematics/InverseKinematics.hpp"
+
+namespace cdpr {
+
+namespace {
+
+Eigen::VectorXd readPose(const JsonNode& node, RobotKind kind) {
+  const auto& names = poseCoordinateNames(kind);
+  node.requireObject();
+  for (const auto& item : node.raw().items()) {
+    bool known = false;
+    for (const auto& n : names) known = known || item.key() == n;
+    if (!known) node[item.key()].fail("unknown pose coordinate for this robot");
+  }
+  const int positions = kind == RobotKind::Planar ? 2 : 3;
+  Eigen::VectorXd pose(names.size());
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    const auto child = node.find(names[j]);
+    if (static_cast<int>(j) < positions && !child) node[names[j]];  // throws "missing"
+    pose[j] = child ? child->number() : 0.0;
+  }
+  return pose;
+}
+
+std::vector<ClosureCondition> readClosure(const JsonNode& node, int cables) {
+  std::vector<ClosureCondition> closure;
+  const std::size_t count = node.size();
+  for (std::size_t c = 0; c < count; ++c) {
+    const JsonNode entry = node[c];
+    entry.requireObject();
+    ClosureCondition cond;
+    cond.cable = entry["cable"].integer(1, cables) - 1;
+    int kinds = 0;
+    for (const auto& item : entry.raw().items()) {
+      if (item.key() == "cable") continue;
+      if (!parseClosureKey(item.key(), cond.kind))
+        entry[item.key()].fail("unknown closure quantity (expected L0, Fx, Fz, tension_A or "
+                               "tension_B)");
+      const JsonNode value = entry[item.key()];
+      cond.value = cond.kind == ClosureKind::Fz ? value.number() : value.positive();
+      ++kinds;
+    }
+    if (kinds != 1) entry.fail("a closure entry fixes exactly one quantity of one cable");
+    closure.push_back(cond);
+  }
+  return closure;
+}
+
+// One uncertainty object: {"relative": [lo, hi]} or {"range": [lo, hi]} for E;
+// {"plus_minus": d} or {"offset": [lo, hi]} for L0.
+ParameterUncertainty readOne(const JsonNode& node, ParameterKind kind, int cable) {
+  using Form = ParameterUncertainty::Form;
+  ParameterUncertainty u;
+  u.kind = kind;
+  u.cable = cable;
+  u.field = node.path();
+  if (kind == ParameterKind::E) {
+    node.allowOnly({"relative", "range"});
+    if (node.has("relative") == node.has("range"))
+      node.fail("give exactly one of \"relative\" and \"range\"");
+    const bool relative = node.has("relative");
+    const JsonNode r = node[relative ? "relative" : "range"];
+    std::tie(u.a, u.b) = r.range();
+    u.form = relative ? Form::Relative : Form::Range;
+    if (relative && !(1.0 + u.a > 0)) r.fail("a relative lower bound must be above -1");
+    if (!relative && !(u.a > 0)) r.fail("E bounds must be positive");
+  } else {
+    node.allowOnly({"plus_minus", "offset"});
+    if (node.has("plus_minus") == node.has("offset"))
+      node.fail("give exactly one of \"plus_minus\" and \"offset\"");
+    if (node.has("plus_minus")) {
+      u.form = Form::PlusMinus;
+      u.a = node["plus_minus"].nonNegative();
+    } else {
+      u.form = Form::Offset;
+      std::tie(u.a, u.b) = node["offset"].range();
+    }
+  }
+  return u;
+}
+
+void readUncertainty(const JsonNode& node, int cables, std::vector<ParameterUncertainty>& out) {
+  node.allowOnly({"E", "L0"});
+  for (ParameterKind kind : {ParameterKind::E, ParameterKind::L0}) {
+    const auto child = node.find(parameterKey(kind));
+    if (!child) continue;
+    if (child->isArray()) {
+      child->size(cables, cables);
+      for (int i = 0; i < cables; ++i) {
+        const JsonNode one = (*child)[static_cast<std::size_t>(i)];
+        if (one.raw().is_null()) continue;  // no uncertainty on this cable
+        out.push_back(readOne(one, kind, i));
+      }
+    } else {
+      for (int i = 0; i < cables; ++i) out.push_back(readOne(*child, kind, i));
+    }
+  }
+}
+
+}  // namespace
+
+CaseDefinition loadCase(const std::string& file) {
+  const nlohmann::json doc = JsonNode::parseFile(file);
+  const JsonNode root(doc, file);
+  root.allowOnly({"name", "description", "robot", "cables", "platform_mass", "pose",
+                  "ik_closure", "L0", "uncertainty", "alpha"});
+  CaseDefinition c;
+  c.file = file;
+  c.name = root.has("name") ? root["name"].string()
+                            : std::filesystem::path(file).stem().string();
+  const JsonNode robotField = root["robot"];
+  const std::filesystem::path robotPath =
+      std::filesystem::path(file).parent_path() / robotField.string();
+  if (!std::filesystem::exists(robotPath))
+    robotField.fail("no robot file at " + robotPath.string());
+  c.robot = loadRobot(robotPath.string());
+  const int n = c.robot.cableCount();
+  if (auto cables = root.find("cables")) readCableData(*cables, c.robot, false);
+  if (auto m = root.find("platform_mass")) c.robot.mass = m->nonNegative();
+  c.pose = readPose(root["pose"], c.robot.kind);
+
+  if (auto lengths = root.find("L0")) {
+    if (root.has("ik_closure")) root["ik_closure"].fail("give either \"L0\" or \"ik_closure\"");
+    lengths->size(n, n);
+    std::vector<double> L0;
+    for (int i = 0; i < n; ++i) L0.push_back((*lengths)[static_cast<std::size_t>(i)].positive());
+    c.L0 = L0;
+  } else {
+    const int r = c.robot.redundancy();
+    if (r > 0 || root.has("ik_closure")) {
+      const JsonNode closure = root["ik_closure"];
+      c.closure = readClosure(closure, n);
+      if (static_cast<int>(c.closure.size()) != r)
+        closure.fail("the robot has " + std::to_string(n) + " cables and " +
+                     std::to_string(c.robot.dof()) + " degrees of freedom, so the closure needs " +
+                     std::to_string(r) + " entries, found " + std::to_string(c.closure.size()));
+    }
+  }
+  if (auto u = root.find("uncertainty")) readUncertainty(*u, n, c.uncertainty);
+  if (auto a = root.find("alpha")) c.alpha = a->positive();
+  return c;
+}
+
+UncertaintyBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
+  using Form = ParameterUncertainty::Form;
+  std::vector<UncertainParameter> params;
+  for (const auto& u : c.uncertainty) {
+    UncertainParameter q;
+    q.kind = u.kind;
+    q.cable = u.cable;
+    q.nominal = (u.kind == ParameterKind::E ? nominal.E : nominal.L0)[u.cable];
+    switch (u.form) {
+      case Form::Relative:
+        q.lower = (1.0 + u.a) * q.nominal;
+        q.upper = (1.0 + u.b) * q.nominal;
+        break;
+      case Form::Range:
+        q.lower = u.a;
+        q.upper = u.b;
+        break;
+      case Form::PlusMinus:
+        q.lower = q.nominal - u.a;
+        q.upper = q.nominal + u.a;
+        break;
+      case Form::Offset:
+        q.lower = q.nominal + u.a;
+        q.upper = q.nominal + u.b;
+        break;
+    }
+    if (!(q.lower > 0))
+      throw InputError(c.file, u.field,
+                       "the lower bound of " + std::string(parameterKey(u.kind)) + " of cable " +
+                           std::to_string(u.cable + 1) + " is not positive (" +
+                           std::to_string(q.lower) + ")");
+    if (q.lower < q.upper) params.push_back(q);  // a degenerate range is no uncertainty
+  }
+  return UncertaintyBox(params);
+}
+
+ExtremaProblem buildProblem(const CaseDefinition& c) {
+  ExtremaProblem p;
+  p.robot = c.robot;
+  p.nominal = c.L0 ? solveWithGivenLengths(c.robot, c.pose, *c.L0)
+                   : solveInverseKinematics(c.robot, c.pose, c.closure);
+  p.box = buildBox(c, p.nominal.parameters);
+  p.alpha = c.alpha;
+  return p;
+}
+
+}  // namespace cdpr

@@ -1,0 +1,79 @@
+#include "io/ResultJson.hpp"
+
+#include "model/IrvineCable.hpp"
+
+namespace cdpr {
+
+nlohmann::json poseJson(RobotKind kind, const Eigen::VectorXd& pose) {
+  nlohmann::json j = nlohmann::json::object();
+  const auto& names = poseCoordinateNames(kind);
+  for (std::size_t k = 0; k < names.size(); ++k) j[names[k]] = pose[static_cast<int>(k)];
+  return j;
+}
+
+nlohmann::json configurationJson(const Robot& robot, const Configuration& c,
+                                 const CableParameters& p, double residual) {
+  nlohmann::json forces = nlohmann::json::array(), tA = nlohmann::json::array(),
+                 tB = nlohmann::json::array();
+  for (int i = 0; i < robot.cableCount(); ++i) {
+    const double Fx = c.forces(i, 0), Fz = c.forces(i, 1);
+    forces.push_back({Fx, Fz});
+    tA.push_back(tensionAtWinch(Fx, Fz, p.L0[i], robot.weightPerLength(i)));
+    tB.push_back(tensionAtPlatform(Fx, Fz));
+  }
+  return {{"pose", poseJson(robot.kind, c.pose)},
+          {"L0", p.L0},
+          {"E", p.E},
+          {"forces", forces},
+          {"tension_A", tA},
+          {"tension_B", tB},
+          {"residual", residual}};
+}
+
+nlohmann::json boxPointJson(const ExtremaProblem& problem, const Eigen::VectorXd& point) {
+  const CableParameters p = problem.box.at(problem.nominal.parameters, point);
+  nlohmann::json j = nlohmann::json::object();
+  for (ParameterKind kind : problem.box.kinds())
+    j[parameterKey(kind)] = kind == ParameterKind::E ? p.E : p.L0;
+  return j;
+}
+
+nlohmann::json extremaJson(const std::string& caseName, const ExtremaProblem& problem,
+                           const ExtremaResult& result) {
+  const auto& nominal = problem.nominal;
+  nlohmann::json forces = nlohmann::json::array();
+  for (int i = 0; i < nominal.configuration.forces.rows(); ++i)
+    forces.push_back({nominal.configuration.forces(i, 0), nominal.configuration.forces(i, 1)});
+  nlohmann::json doc{
+      {"case", caseName},
+      {"backend", result.backend},
+      {"nominal",
+       {{"pose", poseJson(problem.robot.kind, nominal.configuration.pose)},
+        {"L0", nominal.parameters.L0},
+        {"forces", forces}}},
+      {"alpha", problem.alpha},
+      {"parameters", problem.box.size()},
+  };
+  if (!result.ok) {
+    doc["status"] = "failed";
+    doc["message"] = result.message;
+    return doc;
+  }
+  auto point = [&](const ExtremumPoint& e) {
+    nlohmann::json j{{"value", e.value}, {"params", boxPointJson(problem, e.point)}};
+    if (!e.vertex.empty()) j["vertex"] = e.vertex;
+    return j;
+  };
+  nlohmann::json extrema = nlohmann::json::object();
+  const auto& names = poseCoordinateNames(problem.robot.kind);
+  for (std::size_t k = 0; k < result.extrema.size(); ++k)
+    extrema[names[k]] = {{"min", point(result.extrema[k].min)},
+                         {"max", point(result.extrema[k].max)}};
+  doc["extrema"] = extrema;
+  doc["evaluations"] = result.evaluations;
+  doc["status"] = "ok";
+  doc["time_s"] = result.seconds;
+  return doc;
+}
+
+}  // namespace cdpr

@@ -1,0 +1,28 @@
+// JSON documents of the command line (../shared/spec/interfaces.md).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "model/Robot.hpp"
+#include "model/SquareSystem.hpp"
+#include "problem/ExtremaProblem.hpp"
+#include "solvers/ExtremaResult.hpp"
+
+namespace cdpr {
+
+// {"x": .., "z": .., "theta": ..} (or the spatial names).
+nlohmann::json poseJson(RobotKind kind, const Eigen::VectorXd& pose);
+
+// The ik / dk document: pose, L0, forces, tension_A, tension_B, residual.
+nlohmann::json configurationJson(const Robot& robot, const Configuration& c,
+                                 const CableParameters& p, double residual);
+
+// {"E": [...], "L0": [...]}: every cable's value of each uncertain kind at a point of the box.
+nlohmann::json boxPointJson(const ExtremaProblem& problem, const Eigen::VectorXd& point);
+
+// The extrema document of one backend.
+nlohmann::json extremaJson(const std::string& caseName, const ExtremaProblem& problem,
+                           const ExtremaResult& result);
+
+}  // namespace cdpr

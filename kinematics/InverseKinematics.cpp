@@ -1,0 +1,207 @@
+#include "kinematics/InverseKinematics.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "kinematics/DirectKinematics.hpp"
+#include "model/CableTerms.hpp"
+#include "model/InverseKinematicsSystem.hpp"
+#include "model/ModelError.hpp"
+
+namespace cdpr {
+namespace {
+
+// A straight, massless, inextensible cable: its chord and what one newton of tension gives.
+struct StraightCable {
+  double length;      // chord |B - A| [m]
+  double horizontal;  // horizontal part of the chord [m]
+  double vertical;    // B_z - A_z [m]
+  Eigen::VectorXd unitWrench;  // wrench on the platform per newton of tension
+};
+
+template <int Dof>
+std::vector<StraightCable> straightCables(const Robot& robot, const Eigen::VectorXd& pose) {
+  std::vector<StraightCable> cables;
+  const Mat3<double> R = platformRotation<Dof>(pose.data());
+  const Vec3<double> P = platformPosition<Dof>(pose.data());
+  for (int i = 0; i < robot.cableCount(); ++i) {
+    const Vec3<double> rb = rotate(R, robot.attachments[i]);
+    const Eigen::Vector3d d =
+        Eigen::Vector3d(P[0] + rb[0], P[1] + rb[1], P[2] + rb[2]) - robot.winches[i];
+    StraightCable c;
+    c.length = d.norm();
+    c.horizontal = std::hypot(d.x(), d.y());
+    c.vertical = d.z();
+    // A unit tension along the chord: the cable terms are linear in (Fx, Fz) for the wrench.
+    const auto t = cableTerms<Dof, double>(robot, i, pose.data(), c.horizontal / c.length,
+                                           c.vertical / c.length, c.length,
+                                           std::numeric_limits<double>::infinity());
+    c.unitWrench = Eigen::Map<const Eigen::VectorXd>(t.wrench.data(), Dof);
+    cables.push_back(c);
+  }
+  return cables;
+}
+
+std::vector<StraightCable> straightCables(const Robot& robot, const Eigen::VectorXd& pose) {
+  return robot.dof() == 3 ? straightCables<3>(robot, pose) : straightCables<6>(robot, pose);
+}
+
+Eigen::VectorXd appliedWrenchVector(const Robot& robot) {
+  if (robot.dof() == 3) {
+    const auto w = appliedWrench<3>(robot);
+    return Eigen::Map<const Eigen::VectorXd>(w.data(), 3);
+  }
+  const auto w = appliedWrench<6>(robot);
+  return Eigen::Map<const Eigen::VectorXd>(w.data(), 6);
+}
+
+std::string cableName(int i) { return "cable " + std::to_string(i + 1); }
+
+// Tensions of the rigid model: equilibrium plus the closure, both linear in the tensions.
+Eigen::VectorXd rigidTensions(const Robot& robot, const std::vector<StraightCable>& cables,
+                              const std::vector<ClosureCondition>& closure) {
+  const int n = robot.cableCount(), dof = robot.dof();
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd rhs(n);
+  for (int i = 0; i < n; ++i) M.block(0, i, dof, 1) = cables[i].unitWrench;
+  rhs.head(dof) = -appliedWrenchVector(robot);
+  for (std::size_t c = 0; c < closure.size(); ++c) {
+    const auto& cond = closure[c];
+    const auto& cable = cables[cond.cable];
+    const int r = dof + static_cast<int>(c);
+    const double w = robot.weightPerLength(cond.cable);
+    switch (cond.kind) {
+      case ClosureKind::Fx:
+        M(r, cond.cable) = cable.horizontal / cable.length;
+        rhs[r] = cond.value;
+        break;
+      case ClosureKind::Fz:  // the cable's weight is shared equally by both ends
+        M(r, cond.cable) = cable.vertical / cable.length;
+        rhs[r] = cond.value - 0.5 * w * cable.length;
+        break;
+      case ClosureKind::TensionA:
+      case ClosureKind::TensionB:
+        M(r, cond.cable) = 1.0;
+        rhs[r] = cond.value;
+        break;
+      case ClosureKind::L0: {
+        const double EA = robot.cables[cond.cable].stiffness();
+        if (!std::isfinite(EA))
+          throw ModelError("an L0 closure on " + cableName(cond.cable) + " needs a finite E");
+        M(r, cond.cable) = 1.0;
+        rhs[r] = EA * (cable.length / cond.value - 1.0);
+        break;
+      }
+    }
+  }
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
+  if (!lu.isInvertible())
+    throw ModelError("the closure does not determine the cable tensions at this pose");
+  return lu.solve(rhs);
+}
+
+void requirePositive(const Eigen::VectorXd& t) {
+  for (int i = 0; i < t.size(); ++i)
+    if (!(t[i] > 0)) {
+      std::ostringstream s;
+      s << "at this pose the closure needs a non-positive tension in " << cableName(i)
+        << " (rigid model: " << t[i] << " N): cables only pull";
+      throw ModelError(s.str());
+    }
+}
+
+std::vector<double> moduli(const Robot& robot) {
+  std::vector<double> E;
+  for (const auto& c : robot.cables) E.push_back(c.youngModulus);
+  return E;
+}
+
+Scaling scalingFor(const Robot& robot, const Eigen::VectorXd& tensions) {
+  return {robot.characteristicLength(), tensions.mean()};
+}
+
+}  // namespace
+
+NominalSolution solveInverseKinematics(const Robot& robot, const Eigen::VectorXd& pose,
+                                       const std::vector<ClosureCondition>& closure) {
+  const int n = robot.cableCount();
+  if (static_cast<int>(closure.size()) != robot.redundancy())
+    throw ModelError("the closure has " + std::to_string(closure.size()) +
+                     " conditions; the robot's redundancy is " +
+                     std::to_string(robot.redundancy()));
+  const auto cables = straightCables(robot, pose);
+  const Eigen::VectorXd t = rigidTensions(robot, cables, closure);
+  requirePositive(t);
+
+  NominalSolution sol;
+  sol.scaling = scalingFor(robot, t);
+  const InverseKinematicsSystem ik(robot, pose, closure, moduli(robot), sol.scaling);
+  Eigen::VectorXd v(3 * n);
+  for (int i = 0; i < n; ++i) {
+    const auto& c = cables[i];
+    const double EA = robot.cables[i].stiffness();
+    const double L0 = c.length / (1.0 + t[i] / EA);  // elastic stretch of a straight cable
+    v[2 * i] = t[i] * c.horizontal / c.length / sol.scaling.force;
+    v[2 * i + 1] = (t[i] * c.vertical / c.length + 0.5 * robot.weightPerLength(i) * L0) /
+                   sol.scaling.force;
+    v[2 * n + i] = L0 / sol.scaling.length;
+  }
+  for (const auto& cond : closure)
+    if (cond.kind == ClosureKind::L0) v[2 * n + cond.cable] = cond.value / sol.scaling.length;
+
+  const NewtonSystem newton{[&](const Eigen::VectorXd& x, Eigen::VectorXd& H) { ik.residual(x, H); },
+                            [&](const Eigen::VectorXd& x, Eigen::VectorXd& H, Eigen::MatrixXd& J) {
+                              ik.linearize(x, H, J);
+                            },
+                            ik.positiveVariables()};
+  sol.report = dampedNewton(newton, v);
+  if (!sol.report.converged)
+    throw ModelError("inverse kinematics failed: " + sol.report.message);
+
+  sol.configuration.pose = pose;
+  sol.configuration.forces.resize(n, 2);
+  sol.parameters.E = moduli(robot);
+  sol.parameters.L0.resize(n);
+  for (int i = 0; i < n; ++i) {
+    sol.configuration.forces(i, 0) = v[2 * i] * sol.scaling.force;
+    sol.configuration.forces(i, 1) = v[2 * i + 1] * sol.scaling.force;
+    sol.parameters.L0[i] = v[2 * n + i] * sol.scaling.length;
+  }
+  return sol;
+}
+
+NominalSolution solveWithGivenLengths(const Robot& robot, const Eigen::VectorXd& pose,
+                                      const std::vector<double>& L0) {
+  const int n = robot.cableCount();
+  const auto cables = straightCables(robot, pose);
+  // Rigid start: the tension distribution of least norm that balances the applied wrench.
+  Eigen::MatrixXd W(robot.dof(), n);
+  for (int i = 0; i < n; ++i) W.col(i) = cables[i].unitWrench;
+  Eigen::VectorXd t = W.completeOrthogonalDecomposition().solve(-appliedWrenchVector(robot));
+  for (int i = 0; i < n; ++i) t[i] = std::max(t[i], 1e-3 * t.cwiseAbs().maxCoeff());
+
+  NominalSolution sol;
+  sol.scaling = scalingFor(robot, t);
+  sol.parameters.L0 = L0;
+  sol.parameters.E = moduli(robot);
+  Configuration start;
+  start.pose = pose;
+  start.forces.resize(n, 2);
+  for (int i = 0; i < n; ++i) {
+    start.forces(i, 0) = t[i] * cables[i].horizontal / cables[i].length;
+    start.forces(i, 1) =
+        t[i] * cables[i].vertical / cables[i].length + 0.5 * robot.weightPerLength(i) * L0[i];
+  }
+  const SquareSystem system(robot, sol.scaling);
+  Eigen::VectorXd u = system.toScaled(start);
+  sol.report = dampedNewton(newtonSystem(system, sol.parameters), u);
+  if (!sol.report.converged)
+    throw ModelError("direct kinematics at the given lengths failed: " + sol.report.message);
+  sol.configuration = system.fromScaled(u);
+  return sol;
+}
+
+}  // namespace cdpr

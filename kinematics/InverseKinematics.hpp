@@ -1,0 +1,34 @@
+// Inverse kinematics (model.md section 3): the unstretched lengths and forces that hold the
+// platform at a given pose, for a redundant robot completed by closure conditions.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "kinematics/DampedNewton.hpp"
+#include "model/Closure.hpp"
+#include "model/Robot.hpp"
+#include "model/SquareSystem.hpp"
+
+namespace cdpr {
+
+// The robot's solution at the nominal pose: every other configuration is reached from it.
+struct NominalSolution {
+  Configuration configuration;  // the pose asked for, and the forces at B [N]
+  CableParameters parameters;   // L0 from the IK [m], E of the robot's cables [Pa]
+  Scaling scaling;              // used by every system built around this solution
+  NewtonReport report;
+};
+
+// Starts from the rigid model (straight cables, the tension distribution that the closure fixes,
+// elastic stretch), then solves the full elastic sagging system with every Fx_i > 0 and L0_i > 0.
+// Throws ModelError when the closure is ill-posed, a tension would be negative or Newton fails.
+NominalSolution solveInverseKinematics(const Robot& robot, const Eigen::VectorXd& pose,
+                                       const std::vector<ClosureCondition>& closure);
+
+// The nominal solution when the lengths are given instead (no IK): the forces come from a
+// direct-kinematics solve started from the rigid model at the given pose.
+NominalSolution solveWithGivenLengths(const Robot& robot, const Eigen::VectorXd& pose,
+                                      const std::vector<double>& L0);
+
+}  // namespace cdpr

@@ -1,0 +1,97 @@
+// What one cable contributes to the square system: its two Irvine equations and the wrench it
+// applies to the platform. Every cable's terms depend only on the pose and on that cable's own
+// forces and parameters, which is what makes derivatives cheap (one small dual per cable).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "model/IrvineCable.hpp"
+#include "model/ModelError.hpp"
+#include "model/Pose.hpp"
+#include "model/Robot.hpp"
+
+namespace cdpr {
+
+// Wrench components of a robot with Dof degrees of freedom, world frame, moments about G:
+// planar (f_x, f_z, m_y), spatial (f_x, f_y, f_z, m_x, m_y, m_z).
+template <int Dof>
+constexpr int kForceComponents = Dof == 3 ? 2 : 3;
+
+template <int Dof, typename T>
+struct CableTerms {
+  T residualX;  // x_r(F) - horizontal distance A->B [m]
+  T residualZ;  // z_r(F) - (B_z - A_z) [m]
+  std::array<T, Dof> wrench;  // wrench of the cable on the platform [N], [N m]
+};
+
+// Cable i below the limit of this horizontal distance [m] is vertical: its plane is undefined.
+constexpr double kVerticalCableTolerance = 1e-12;
+
+template <int Dof, typename T>
+CableTerms<Dof, T> cableTerms(const Robot& robot, int i, const T* pose, const T& Fx, const T& Fz,
+                              const T& L0, const T& EA) {
+  using std::sqrt;
+  const Mat3<T> R = platformRotation<Dof>(pose);
+  const Vec3<T> P = platformPosition<Dof>(pose);
+  const Vec3<T> rb = rotate(R, robot.attachments[i]);
+  const Vec3<T> rg = rotate(R, robot.centerOfMass);
+  const Eigen::Vector3d& A = robot.winches[i];
+  const T dx = P[0] + rb[0] - A.x();
+  const T dy = P[1] + rb[1] - A.y();
+  const T dz = P[2] + rb[2] - A.z();
+
+  // Horizontal unit vector e from A towards B, and the horizontal distance.
+  T horizontal, ex, ey;
+  if constexpr (Dof == 3) {
+    ex = T(valueOf(dx) >= 0 ? 1.0 : -1.0);
+    ey = T(0.0);
+    horizontal = ex * dx;
+  } else {
+    horizontal = sqrt(dx * dx + dy * dy);
+  }
+  if (!(valueOf(horizontal) > kVerticalCableTolerance))
+    throw ModelError("cable " + std::to_string(i + 1) +
+                     " is vertical: its plane, and so its horizontal force, is undefined");
+  if constexpr (Dof == 6) {
+    ex = dx / horizontal;
+    ey = dy / horizontal;
+  }
+
+  const CableEndPoint<T> end = cableEndPoint(Fx, Fz, L0, EA, T(robot.weightPerLength(i)));
+  CableTerms<Dof, T> terms;
+  terms.residualX = end.x - horizontal;
+  terms.residualZ = end.z - dz;
+
+  // Force of the cable on the platform: f = -(Fx e, Fz); lever arm r = B - G = R (b - g_m).
+  const Vec3<T> f{-(Fx * ex), -(Fx * ey), -Fz};
+  const Vec3<T> r{rb[0] - rg[0], rb[1] - rg[1], rb[2] - rg[2]};
+  if constexpr (Dof == 3) {
+    terms.wrench = {f[0], f[2], r[2] * f[0] - r[0] * f[2]};
+  } else {
+    terms.wrench = {f[0],
+                    f[1],
+                    f[2],
+                    r[1] * f[2] - r[2] * f[1],
+                    r[2] * f[0] - r[0] * f[2],
+                    r[0] * f[1] - r[1] * f[0]};
+  }
+  return terms;
+}
+
+// The wrench that does not come from the cables: weight at G and the constant external wrench,
+// in the component order of CableTerms::wrench.
+template <int Dof>
+std::array<double, Dof> appliedWrench(const Robot& robot) {
+  const Eigen::Vector3d f =
+      robot.externalForce + Eigen::Vector3d(0, 0, -robot.mass * robot.gravity);
+  const Eigen::Vector3d& m = robot.externalMoment;
+  if constexpr (Dof == 3) {
+    return {f.x(), f.z(), m.y()};
+  } else {
+    return {f.x(), f.y(), f.z(), m.x(), m.y(), m.z()};
+  }
+}
+
+}  // namespace cdpr

@@ -1,0 +1,150 @@
+// Forward-mode automatic differentiation scalar with N directional derivatives.
+//
+// The model equations are templates on their scalar type; evaluating them with Dual<double, N>
+// gives exact first derivatives, and Dual<Dual<double, N>, N> gives second derivatives, from the
+// same source that is evaluated in double. Kept here (instead of using ceres::Jet) because model/
+// must not depend on a solver library; ceres::Jet still works with the templates from outside.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <type_traits>
+
+namespace cdpr {
+
+template <typename T, int N>
+struct Dual {
+  T v{};                  // value
+  std::array<T, N> d{};   // derivatives with respect to the N seeded variables
+
+  Dual() = default;
+  // Implicit from a constant: lets the templated model mix doubles and duals freely.
+  Dual(double c) : v(c) {}  // NOLINT(google-explicit-constructor)
+  template <typename U = T, typename = std::enable_if_t<!std::is_same_v<U, double>>>
+  Dual(const T& c) : v(c) {}  // NOLINT(google-explicit-constructor)
+
+  // The variable number k: value x, derivative 1 in direction k.
+  static Dual variable(const T& x, int k) {
+    Dual r(x);
+    r.d[k] = T(1.0);
+    return r;
+  }
+
+  Dual& operator+=(const Dual& b) { return *this = *this + b; }
+  Dual& operator-=(const Dual& b) { return *this = *this - b; }
+  Dual& operator*=(const Dual& b) { return *this = *this * b; }
+  Dual& operator/=(const Dual& b) { return *this = *this / b; }
+};
+
+// Plain value of any scalar, for branch decisions and error messages.
+inline double valueOf(double x) { return x; }
+template <typename T, int N>
+double valueOf(const Dual<T, N>& x) {
+  return valueOf(x.v);
+}
+
+// Applies the chain rule: the result has value fx and derivative dfx * x'.
+template <typename T, int N>
+Dual<T, N> chain(const Dual<T, N>& x, const T& fx, const T& dfx) {
+  Dual<T, N> r(fx);
+  for (int k = 0; k < N; ++k) r.d[k] = dfx * x.d[k];
+  return r;
+}
+
+template <typename T, int N>
+Dual<T, N> operator+(const Dual<T, N>& a, const Dual<T, N>& b) {
+  Dual<T, N> r(a.v + b.v);
+  for (int k = 0; k < N; ++k) r.d[k] = a.d[k] + b.d[k];
+  return r;
+}
+template <typename T, int N>
+Dual<T, N> operator-(const Dual<T, N>& a, const Dual<T, N>& b) {
+  Dual<T, N> r(a.v - b.v);
+  for (int k = 0; k < N; ++k) r.d[k] = a.d[k] - b.d[k];
+  return r;
+}
+template <typename T, int N>
+Dual<T, N> operator-(const Dual<T, N>& a) {
+  Dual<T, N> r(-a.v);
+  for (int k = 0; k < N; ++k) r.d[k] = -a.d[k];
+  return r;
+}
+template <typename T, int N>
+Dual<T, N> operator*(const Dual<T, N>& a, const Dual<T, N>& b) {
+  Dual<T, N> r(a.v * b.v);
+  for (int k = 0; k < N; ++k) r.d[k] = a.v * b.d[k] + a.d[k] * b.v;
+  return r;
+}
+template <typename T, int N>
+Dual<T, N> operator/(const Dual<T, N>& a, const Dual<T, N>& b) {
+  const T inv = T(1.0) / b.v;
+  const T q = a.v * inv;
+  Dual<T, N> r(q);
+  for (int k = 0; k < N; ++k) r.d[k] = (a.d[k] - q * b.d[k]) * inv;
+  return r;
+}
+
+// Mixed operations with a plain double avoid building a constant dual.
+template <typename T, int N>
+Dual<T, N> operator+(const Dual<T, N>& a, double b) {
+  Dual<T, N> r = a;
+  r.v = r.v + b;
+  return r;
+}
+template <typename T, int N>
+Dual<T, N> operator+(double a, const Dual<T, N>& b) {
+  return b + a;
+}
+template <typename T, int N>
+Dual<T, N> operator-(const Dual<T, N>& a, double b) {
+  return a + (-b);
+}
+template <typename T, int N>
+Dual<T, N> operator-(double a, const Dual<T, N>& b) {
+  return -b + a;
+}
+template <typename T, int N>
+Dual<T, N> operator*(const Dual<T, N>& a, double b) {
+  Dual<T, N> r(a.v * b);
+  for (int k = 0; k < N; ++k) r.d[k] = a.d[k] * b;
+  return r;
+}
+template <typename T, int N>
+Dual<T, N> operator*(double a, const Dual<T, N>& b) {
+  return b * a;
+}
+template <typename T, int N>
+Dual<T, N> operator/(const Dual<T, N>& a, double b) {
+  return a * (1.0 / b);
+}
+template <typename T, int N>
+Dual<T, N> operator/(double a, const Dual<T, N>& b) {
+  return Dual<T, N>(a) / b;
+}
+
+template <typename T, int N>
+Dual<T, N> sqrt(const Dual<T, N>& x) {
+  using std::sqrt;
+  const T s = sqrt(x.v);
+  return chain(x, s, T(0.5) / s);
+}
+template <typename T, int N>
+Dual<T, N> asinh(const Dual<T, N>& x) {
+  using std::asinh;
+  using std::sqrt;
+  return chain(x, asinh(x.v), T(1.0) / sqrt(T(1.0) + x.v * x.v));
+}
+template <typename T, int N>
+Dual<T, N> sin(const Dual<T, N>& x) {
+  using std::cos;
+  using std::sin;
+  return chain(x, sin(x.v), cos(x.v));
+}
+template <typename T, int N>
+Dual<T, N> cos(const Dual<T, N>& x) {
+  using std::cos;
+  using std::sin;
+  return chain(x, cos(x.v), -sin(x.v));
+}
+
+}  // namespace cdpr

@@ -1,0 +1,152 @@
+// The Irvine elastic sagging cable (model.md section 2), templated on the scalar type.
+//
+// Frame: the vertical plane of the cable, origin at the winch point A. x is horizontal, pointing
+// from A towards the platform point B; z is vertical, up positive. (Fx, Fz) [N] is the force that
+// the platform applies to the cable at B. L0 [m] is the unstretched length, EA [N] the axial
+// stiffness (may be +infinity: inextensible), w [N/m] the weight per metre (may be 0: massless).
+//
+// The printed equations contain differences that cancel catastrophically when w L0 is small
+// against the tension; they are rewritten here so that w = 0 and EA = infinity evaluate exactly:
+//   (Fx / w) [asinh(a) - asinh(b)] = L0 * (asinh(a) - asinh(b)) / (a - b),  a - b = w L0 / Fx
+//   (T_B - T_A) / w = L0 (2 Fz - w L0) / (T_A + T_B)
+#pragma once
+
+#include <cmath>
+
+#include "model/Dual.hpp"
+
+namespace cdpr {
+
+template <typename T>
+struct CableEndPoint {
+  T x;  // horizontal distance from A to B [m]
+  T z;  // height of B above A [m]
+};
+
+// asinh(s) / s, exact at s = 0. The series is used for small |s| because the chain rule applied
+// to asinh(s) / s cancels there, which would spoil the derivatives (not only the value).
+template <typename T>
+T asinhOverArgument(const T& s) {
+  using std::asinh;
+  if (std::abs(valueOf(s)) < 0.1) {
+    // Taylor coefficients (-1)^n (2n)! / (4^n (n!)^2 (2n+1)); truncation error below 1e-20.
+    static constexpr double c[] = {1.0,           -1.0 / 6.0,      3.0 / 40.0,
+                                   -5.0 / 112.0,  35.0 / 1152.0,   -63.0 / 2816.0,
+                                   231.0 / 13312.0, -143.0 / 10240.0, 6435.0 / 557056.0};
+    const T s2 = s * s;
+    T r = T(c[8]);
+    for (int k = 7; k >= 0; --k) r = r * s2 + c[k];
+    return r;
+  }
+  return asinh(s) / s;
+}
+
+// (asinh(a) - asinh(b)) / span, where span = a - b >= 0 is supplied exactly by the caller.
+// Uses asinh(a) - asinh(b) = asinh(a sqrt(1 + b^2) - b sqrt(1 + a^2)); when a and b share a sign
+// the argument is rewritten as (a - b)(a + b) / (a sqrt(1 + b^2) + b sqrt(1 + a^2)) so that nothing
+// cancels.
+template <typename T>
+T asinhDifferenceQuotient(const T& a, const T& b, const T& span) {
+  using std::sqrt;
+  const double va = valueOf(a), vb = valueOf(b);
+  const T ra = sqrt(1.0 + a * a), rb = sqrt(1.0 + b * b);
+  T s, q;  // s = asinh-difference argument, q = s / span
+  if ((va > 0 && vb > 0) || (va < 0 && vb < 0)) {
+    q = (a + b) / (a * rb + b * ra);
+    s = span * q;
+  } else {
+    if (valueOf(span) == 0.0) return T(1.0);  // a = b = 0: the limit is asinh'(0) = 1
+    s = a * rb - b * ra;                       // both terms have the same sign: no cancellation
+    q = s / span;
+  }
+  return q * asinhOverArgument(s);
+}
+
+// Position of B relative to A, in the cable plane, for the force (Fx, Fz) applied at B.
+// Requires Fx > 0 (cables only pull); the caller guarantees it.
+template <typename T>
+CableEndPoint<T> irvineEndPoint(const T& Fx, const T& Fz, const T& L0, const T& EA, const T& w) {
+  using std::sqrt;
+  const T wL0 = w * L0;
+  const T a = Fz / Fx;
+  const T b = (Fz - wL0) / Fx;
+  const T span = wL0 / Fx;
+  const T compliance = 1.0 / EA;  // 0 for an inextensible cable
+  const T tensionB = sqrt(Fx * Fx + Fz * Fz);
+  const T tensionA = sqrt(Fx * Fx + (Fz - wL0) * (Fz - wL0));
+  CableEndPoint<T> p;
+  p.x = L0 * (Fx * compliance + asinhDifferenceQuotient(a, b, span));
+  // z_r = Fz L0/EA - w L0^2/(2 EA) + (T_B - T_A)/w, factored: it vanishes exactly at Fz = w L0/2.
+  p.z = (Fz - 0.5 * wL0) * L0 * (compliance + 2.0 / (tensionA + tensionB));
+  return p;
+}
+
+// Tension at the platform end B [N].
+template <typename T>
+T tensionAtPlatform(const T& Fx, const T& Fz) {
+  using std::sqrt;
+  return sqrt(Fx * Fx + Fz * Fz);
+}
+
+// Tension at the winch end A [N]: the cable's weight w L0 is carried between the two ends.
+template <typename T>
+T tensionAtWinch(const T& Fx, const T& Fz, const T& L0, const T& w) {
+  using std::sqrt;
+  const T fzA = Fz - w * L0;
+  return sqrt(Fx * Fx + fzA * fzA);
+}
+
+}  // namespace cdpr
+
+namespace cdpr {
+
+// The Irvine end point as the robot equations use it. For second-order duals it is evaluated in
+// its own two variables (Fx, Fz) and composed by the chain rule: the Irvine functions are the
+// costly part of the model and depend on two of the robot's local variables only.
+template <typename T>
+CableEndPoint<T> cableEndPoint(const T& Fx, const T& Fz, const T& L0, const T& EA, const T& w) {
+  return irvineEndPoint(Fx, Fz, L0, EA, w);
+}
+
+template <int K>
+CableEndPoint<Dual<Dual<double, K>, K>> cableEndPoint(const Dual<Dual<double, K>, K>& Fx,
+                                                       const Dual<Dual<double, K>, K>& Fz,
+                                                       const Dual<Dual<double, K>, K>& L0,
+                                                       const Dual<Dual<double, K>, K>& EA,
+                                                       const Dual<Dual<double, K>, K>& w) {
+  using D = Dual<Dual<double, K>, K>;
+  using E = Dual<Dual<double, 2>, 2>;
+  auto constant = [](const D& x) {
+    for (int j = 0; j < K; ++j)
+      for (int k = 0; k < K; ++k)
+        if (x.d[j].d[k] != 0 || x.v.d[k] != 0 || x.d[j].v != 0) return false;
+    return true;
+  };
+  if (!constant(L0) || !constant(EA) || !constant(w)) return irvineEndPoint(Fx, Fz, L0, EA, w);
+  auto seed = [](double x, int k) {
+    E r(Dual<double, 2>::variable(x, k));
+    r.d[k] = Dual<double, 2>(1.0);
+    return r;
+  };
+  const auto f = irvineEndPoint(seed(Fx.v.v, 0), seed(Fz.v.v, 1), E(L0.v.v), E(EA.v.v), E(w.v.v));
+  // y = f(a(.), b(.)): first and second derivatives by the chain rule.
+  auto compose = [&](const E& y) {
+    const double fa = y.v.d[0], fb = y.v.d[1];
+    const double faa = y.d[0].d[0], fab = y.d[0].d[1], fbb = y.d[1].d[1];
+    const D& a = Fx;
+    const D& b = Fz;
+    D r(y.v.v);
+    for (int k = 0; k < K; ++k) r.v.d[k] = fa * a.v.d[k] + fb * b.v.d[k];
+    for (int j = 0; j < K; ++j) {
+      r.d[j].v = fa * a.d[j].v + fb * b.d[j].v;
+      for (int k = 0; k < K; ++k)
+        r.d[j].d[k] = fa * a.d[j].d[k] + fb * b.d[j].d[k] + faa * a.d[j].v * a.v.d[k] +
+                      fab * (a.d[j].v * b.v.d[k] + b.d[j].v * a.v.d[k]) +
+                      fbb * b.d[j].v * b.v.d[k];
+    }
+    return r;
+  };
+  return {compose(f.x), compose(f.z)};
+}
+
+}  // namespace cdpr

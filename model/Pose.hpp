@@ -1,0 +1,56 @@
+// Pose of the platform and the rotation it implies, templated on the scalar type.
+//
+// Planar pose (x, z, theta) [m, m, rad]: P = (x, 0, z); R rotates the (x, z) plane by theta,
+//   R b = (cos t bx - sin t bz, by, sin t bx + cos t bz)   (model.md section 1).
+// Spatial pose (x, y, z, roll, pitch, yaw) [m, rad]: P = (x, y, z);
+//   R = Rz(yaw) Ry(pitch) Rx(roll), i.e. roll about the world x axis first, then pitch about the
+//   world y axis, then yaw about the world z axis.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "model/Robot.hpp"
+
+namespace cdpr {
+
+template <typename T>
+using Vec3 = std::array<T, 3>;
+
+// Row-major 3x3 rotation.
+template <typename T>
+using Mat3 = std::array<T, 9>;
+
+template <int Dof, typename T>
+Mat3<T> platformRotation(const T* pose) {
+  using std::cos;
+  using std::sin;
+  if constexpr (Dof == 3) {
+    const T c = cos(pose[2]), s = sin(pose[2]);
+    return {c, T(0.0), -s, T(0.0), T(1.0), T(0.0), s, T(0.0), c};
+  } else {
+    const T cr = cos(pose[3]), sr = sin(pose[3]);
+    const T cp = cos(pose[4]), sp = sin(pose[4]);
+    const T cy = cos(pose[5]), sy = sin(pose[5]);
+    return {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+            sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+            -sp,     cp * sr,                cp * cr};
+  }
+}
+
+template <int Dof, typename T>
+Vec3<T> platformPosition(const T* pose) {
+  if constexpr (Dof == 3) {
+    return {pose[0], T(0.0), pose[1]};
+  } else {
+    return {pose[0], pose[1], pose[2]};
+  }
+}
+
+template <typename T>
+Vec3<T> rotate(const Mat3<T>& R, const Eigen::Vector3d& b) {
+  return {R[0] * b.x() + R[1] * b.y() + R[2] * b.z(), R[3] * b.x() + R[4] * b.y() + R[5] * b.z(),
+          R[6] * b.x() + R[7] * b.y() + R[8] * b.z()};
+}
+
+}  // namespace cdpr

@@ -1,0 +1,80 @@
+// The direct-kinematics square system H(u; p) = 0 of model.md section 3, and its derivatives.
+//
+// Unknowns u = (pose, Fx_1, Fz_1, ..., Fx_n, Fz_n); equations: the 2n Irvine equations (cable by
+// cable, x then z) followed by the dof equilibrium equations (CableTerms.hpp component order).
+// Both are scaled, so that Newton and the convergence tests behave alike for 1 N or 1e5 N forces:
+//   u_s = (positions / Ls, angles, forces / Fs),  H_s = (lengths / Ls, forces / Fs, moments / (Fs Ls)).
+// Every method takes and returns scaled u and H; parameters p stay in physical units.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "model/Robot.hpp"
+
+namespace cdpr {
+
+struct Scaling {
+  double length = 1.0;  // Ls [m]
+  double force = 1.0;   // Fs [N]
+};
+
+// The cable parameters that the uncertainty can vary, one entry per cable.
+struct CableParameters {
+  std::vector<double> L0;  // unstretched lengths [m]
+  std::vector<double> E;   // Young moduli [Pa]
+};
+
+// Pose and cable forces at B (model.md: Fx_i > 0 horizontal, Fz_i vertical), physical units.
+struct Configuration {
+  Eigen::VectorXd pose;
+  Eigen::Matrix<double, Eigen::Dynamic, 2> forces;
+};
+
+class SquareSystem {
+ public:
+  SquareSystem(const Robot& robot, Scaling scaling);
+
+  int size() const { return dof_ + 2 * cables_; }
+  int dof() const { return dof_; }
+  int cableCount() const { return cables_; }
+  const Robot& robot() const { return robot_; }
+  const Scaling& scaling() const { return scaling_; }
+
+  Eigen::VectorXd toScaled(const Configuration& c) const;
+  Configuration fromScaled(const Eigen::VectorXd& u) const;
+  // Indices of u that must stay positive: the Fx_i.
+  std::vector<int> positiveVariables() const;
+  int parameterCount() const { return 2 * cables_; }  // columns of H_p: L0_1..L0_n, E_1..E_n
+
+  void residual(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H) const;
+  // H, H_u and, if Hp is given, H_p with respect to (L0_1..L0_n [m], E_1..E_n [Pa]).
+  void linearize(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H,
+                 Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp = nullptr) const;
+  // omega = max_i sum_j sum_k |sum_r M_ir d^2 H_r / du_j du_k| at u, with M = H_u(u0)^-1: the
+  // Lipschitz constant of M H_u (infinity norm) in the limit of a small ball around u, which is
+  // what the affine-covariant Kantorovich test needs (see Kantorovich.hpp).
+  double newtonLipschitzEstimate(const Eigen::VectorXd& u, const CableParameters& p,
+                                 const Eigen::MatrixXd& M) const;
+
+  // Scale factors: physical = scaled * columnScale (u); scaled = physical / rowScale (H).
+  double columnScale(int j) const;
+  double rowScale(int i) const;
+
+ private:
+  template <int Dof>
+  void residualImpl(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H) const;
+  template <int Dof>
+  void linearizeImpl(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H,
+                     Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp) const;
+  template <int Dof>
+  double newtonLipschitzImpl(const Eigen::VectorXd& u, const CableParameters& p,
+                             const Eigen::MatrixXd& M) const;
+
+  const Robot& robot_;
+  Scaling scaling_;
+  int dof_;
+  int cables_;
+};
+
+}  // namespace cdpr

@@ -1,0 +1,18 @@
+// The question of model.md section 4 for one robot: the nominal solution, the uncertainty box,
+// and the accuracy alpha asked of the global extrema.
+#pragma once
+
+#include "kinematics/InverseKinematics.hpp"
+#include "model/Robot.hpp"
+#include "problem/UncertaintyBox.hpp"
+
+namespace cdpr {
+
+struct ExtremaProblem {
+  Robot robot;
+  NominalSolution nominal;
+  UncertaintyBox box;
+  double alpha = 1e-6;  // [m] or [rad]
+};
+
+}  // namespace cdpr

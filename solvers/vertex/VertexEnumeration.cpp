@@ -1,0 +1,82 @@
+#include "solvers/vertex/VertexEnumeration.hpp"
+
+#include <chrono>
+
+#include "model/SquareSystem.hpp"
+
+namespace cdpr {
+
+ExtremaResult enumerateVertices(const ExtremaProblem& problem,
+                                const VertexEnumerationOptions& options,
+                                ContinuationStats* stats) {
+  const auto started = std::chrono::steady_clock::now();
+  const UncertaintyBox& box = problem.box;
+  const int np = box.size();
+  if (np > kMaxVertexParameters)
+    throw ModelError("the box has " + std::to_string(np) + " parameters; vertex enumeration " +
+                     "stops at " + std::to_string(kMaxVertexParameters));
+  const SquareSystem system(problem.robot, problem.nominal.scaling);
+  const CableParameters& nominal = problem.nominal.parameters;
+  const Eigen::VectorXd& nominalPose = problem.nominal.configuration.pose;
+
+  Eigen::VectorXd u = system.toScaled(problem.nominal.configuration);
+  Eigen::VectorXd point = box.nominalPoint();
+  CableParameters params = nominal;
+  std::vector<int> signs(np);
+  ExtremaResult result;
+  result.backend = "vertex";
+
+  auto moveTo = [&](const Eigen::VectorXd& target) {
+    const CableParameters next = box.at(nominal, target);
+    u = continueBranch(system, u, params, next, options.continuation, stats);
+    params = next;
+    point = target;
+  };
+  auto record = [&] {
+    VertexSample sample{signs, point, system.fromScaled(u).pose - nominalPose};
+    ++result.evaluations;
+    if (result.extrema.empty()) {
+      result.extrema.resize(sample.poseError.size());
+      for (int k = 0; k < sample.poseError.size(); ++k)
+        result.extrema[k].min = result.extrema[k].max = {sample.poseError[k], point, signs};
+    }
+    for (int k = 0; k < sample.poseError.size(); ++k) {
+      auto& e = result.extrema[k];
+      if (sample.poseError[k] < e.min.value) e.min = {sample.poseError[k], point, signs};
+      if (sample.poseError[k] > e.max.value) e.max = {sample.poseError[k], point, signs};
+    }
+    if (options.onVertex) options.onVertex(sample);
+  };
+
+  // From the nominal point to the nearest vertex, one parameter at a time.
+  for (int j = 0; j < np; ++j) {
+    const auto& q = box[j];
+    if (point[j] == q.upper) {
+      signs[j] = 1;
+    } else if (point[j] == q.lower) {
+      signs[j] = -1;
+    } else {
+      signs[j] = point[j] - q.lower <= q.upper - point[j] ? -1 : 1;
+      Eigen::VectorXd target = point;
+      target[j] = signs[j] > 0 ? q.upper : q.lower;
+      moveTo(target);
+    }
+  }
+  record();
+  // Gray code: between codes k-1 and k, the bit that flips is the lowest set bit of k.
+  const unsigned long count = 1ul << np;
+  for (unsigned long k = 1; k < count; ++k) {
+    const int j = __builtin_ctzl(k);
+    signs[j] = -signs[j];
+    Eigen::VectorXd target = point;
+    target[j] = signs[j] > 0 ? box[j].upper : box[j].lower;
+    moveTo(target);
+    record();
+  }
+  result.ok = true;
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+}  // namespace cdpr

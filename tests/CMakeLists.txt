@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(cdpr_tests
+  IrvineCableTest.cpp
+  JacobianTest.cpp
+  KinematicsTest.cpp
+  VertexEnumerationTest.cpp
+  SpatialRobotTest.cpp)
+target_link_libraries(cdpr_tests PRIVATE cdpr_io GTest::gtest_main)
+target_compile_definitions(cdpr_tests PRIVATE CDPR_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(cdpr_tests DISCOVERY_TIMEOUT 60)
+
+# The command line as a user meets it: exit codes and one-line errors on bad input.
+add_test(NAME cli_bad_input
+  COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound>
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh ${PROJECT_SOURCE_DIR}/data)
+add_test(NAME cli_commands
+  COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound>
+          python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/commands.py ${PROJECT_SOURCE_DIR}/data)
