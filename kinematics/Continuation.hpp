@@ -1,6 +1,8 @@
 // Continuation along the robot's branch of direct-kinematics solutions (model.md section 4a).
 //
-// The parameters move on the segment p(t) = from + t (to - from), t in [0, 1]. Each step predicts
+// The parameters move from `from` to `to` as t goes from 0 to 1: L0 linearly, E linearly in the
+// compliance 1/E (the robot's response is nearly linear in it, so the predictor is better; the
+// path stays inside any box that holds both ends). Each step predicts
 // with the tangent du/dt = -H_u^-1 H_p dp/dt and is accepted only when the Kantorovich test at the
 // prediction passes (Newton then provably converges to the solution that is unique near it);
 // otherwise the step is halved. The Lipschitz constants are estimated from the second derivatives at the prediction,
@@ -9,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "kinematics/DampedNewton.hpp"
 #include "model/ModelError.hpp"
@@ -27,6 +30,10 @@ struct ContinuationOptions {
   double initialStep = 1.0;          // in t
   double minimumStep = 1.0 / (1 << 24);
   double lipschitzSafety = 2.0;      // Lipschitz estimate = safety * second derivatives at u0
+  // The Kantorovich test is made in each of these norms (Continuation.cpp, normFrame: the
+  // smallest weight relative to the largest) and the best is kept: soft cables prefer a high
+  // floor, stiff ones a low one.
+  std::vector<double> frameFloors{1e-1, 1e-3};
   NewtonOptions newton;
 };
 
@@ -35,6 +42,7 @@ struct ContinuationStats {
   long rejectedSteps = 0;
   long newtonIterations = 0;
   double largestH = 0;  // largest accepted Kantorovich h
+  double lastStep = 1;  // the step length the last continuation would have tried next
   void add(const ContinuationStats& o);
 };
 
@@ -45,7 +53,7 @@ Eigen::VectorXd continueBranch(const SquareSystem& system, const Eigen::VectorXd
                                const ContinuationOptions& options = {},
                                ContinuationStats* stats = nullptr);
 
-// from + t (to - from), entry by entry.
+// The point at t of the path from `from` to `to` (see above).
 CableParameters interpolate(const CableParameters& from, const CableParameters& to, double t);
 
 }  // namespace cdpr

@@ -36,7 +36,8 @@ std::vector<StraightCable> straightCables(const Robot& robot, const Eigen::Vecto
     c.horizontal = std::hypot(d.x(), d.y());
     c.vertical = d.z();
     // A unit tension along the chord: the cable terms are linear in (Fx, Fz) for the wrench.
-    const auto t = cableTerms<Dof, double>(robot, i, pose.data(), c.horizontal / c.length,
+    const auto t = cableTerms<Dof, double>(robot, i, placePlatform<Dof>(robot, pose.data()),
+                                           c.horizontal / c.length,
                                            c.vertical / c.length, c.length,
                                            std::numeric_limits<double>::infinity());
     c.unitWrench = Eigen::Map<const Eigen::VectorXd>(t.wrench.data(), Dof);

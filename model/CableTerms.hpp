@@ -29,14 +29,30 @@ struct CableTerms {
 // Cable i below the limit of this horizontal distance [m] is vertical: its plane is undefined.
 constexpr double kVerticalCableTolerance = 1e-12;
 
+// What every cable needs of the pose, computed once for all cables.
+template <typename T>
+struct PlatformPlacement {
+  Mat3<T> R;   // platform rotation
+  Vec3<T> P;   // platform origin, world frame [m]
+  Vec3<T> rg;  // R g_m: the centre of mass relative to P, world frame [m]
+};
+
 template <int Dof, typename T>
-CableTerms<Dof, T> cableTerms(const Robot& robot, int i, const T* pose, const T& Fx, const T& Fz,
-                              const T& L0, const T& EA) {
+PlatformPlacement<T> placePlatform(const Robot& robot, const T* pose) {
+  PlatformPlacement<T> x;
+  x.R = platformRotation<Dof>(pose);
+  x.P = platformPosition<Dof>(pose);
+  x.rg = rotate(x.R, robot.centerOfMass);
+  return x;
+}
+
+template <int Dof, typename T>
+CableTerms<Dof, T> cableTerms(const Robot& robot, int i, const PlatformPlacement<T>& placement,
+                              const T& Fx, const T& Fz, const T& L0, const T& EA) {
   using std::sqrt;
-  const Mat3<T> R = platformRotation<Dof>(pose);
-  const Vec3<T> P = platformPosition<Dof>(pose);
-  const Vec3<T> rb = rotate(R, robot.attachments[i]);
-  const Vec3<T> rg = rotate(R, robot.centerOfMass);
+  const Vec3<T>& P = placement.P;
+  const Vec3<T>& rg = placement.rg;
+  const Vec3<T> rb = rotate(placement.R, robot.attachments[i]);
   const Eigen::Vector3d& A = robot.winches[i];
   const T dx = P[0] + rb[0] - A.x();
   const T dy = P[1] + rb[1] - A.y();

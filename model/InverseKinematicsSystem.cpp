@@ -49,6 +49,7 @@ void InverseKinematicsSystem::evaluate(const Eigen::VectorXd& v, Eigen::VectorXd
   if (J) J->setZero(size(), size());
   D pose[Dof];
   for (int j = 0; j < Dof; ++j) pose[j] = D(pose_[j]);
+  const auto placement = placePlatform<Dof>(robot_, pose);
   const auto applied = appliedWrench<Dof>(robot_);
   for (int k = 0; k < Dof; ++k) H[2 * n + k] = applied[k] / (k < forceRows ? Fs : Fs * Ls);
 
@@ -57,7 +58,8 @@ void InverseKinematicsSystem::evaluate(const Eigen::VectorXd& v, Eigen::VectorXd
     local[i] = {D::variable(v[2 * i] * Fs, 0), D::variable(v[2 * i + 1] * Fs, 1),
                 D::variable(v[2 * n + i] * Ls, 2)};
     const auto& [Fx, Fz, L0] = local[i];
-    const auto t = cableTerms<Dof, D>(robot_, i, pose, Fx, Fz, L0, D(E_[i] * robot_.cables[i].area()));
+    const auto t =
+        cableTerms<Dof, D>(robot_, i, placement, Fx, Fz, L0, D(E_[i] * robot_.cables[i].area()));
     auto scatter = [&](int r, const D& y, double rs, bool accumulate) {
       H[r] = (accumulate ? H[r] : 0.0) + y.v / rs;
       if (!J) return;

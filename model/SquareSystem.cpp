@@ -67,9 +67,9 @@ void SquareSystem::linearize(const Eigen::VectorXd& u, const CableParameters& p,
     linearizeImpl<6>(u, p, H, Hu, Hp);
 }
 
-double SquareSystem::newtonLipschitzEstimate(const Eigen::VectorXd& u, const CableParameters& p,
-                                             const Eigen::MatrixXd& M) const {
-  return dof_ == 3 ? newtonLipschitzImpl<3>(u, p, M) : newtonLipschitzImpl<6>(u, p, M);
+CableHessians SquareSystem::cableHessians(const Eigen::VectorXd& u,
+                                          const CableParameters& p) const {
+  return dof_ == 3 ? cableHessiansImpl<3>(u, p) : cableHessiansImpl<6>(u, p);
 }
 
 template <int Dof>
@@ -79,10 +79,11 @@ void SquareSystem::residualImpl(const Eigen::VectorXd& u, const CableParameters&
   H.resize(size());
   double pose[Dof];
   for (int j = 0; j < Dof; ++j) pose[j] = u[j] * columnScale(j);
+  const auto placement = placePlatform<Dof>(robot_, pose);
   std::array<double, Dof> wrench = appliedWrench<Dof>(robot_);
   for (int i = 0; i < n; ++i) {
     const double Fx = u[Dof + 2 * i] * scaling_.force, Fz = u[Dof + 2 * i + 1] * scaling_.force;
-    const auto t = cableTerms<Dof, double>(robot_, i, pose, Fx, Fz, p.L0[i],
+    const auto t = cableTerms<Dof, double>(robot_, i, placement, Fx, Fz, p.L0[i],
                                            p.E[i] * robot_.cables[i].area());
     H[2 * i] = t.residualX / scaling_.length;
     H[2 * i + 1] = t.residualZ / scaling_.length;
@@ -104,6 +105,7 @@ void SquareSystem::linearizeImpl(const Eigen::VectorXd& u, const CableParameters
   if (Hp) Hp->setZero(size(), 2 * n);
   D pose[Dof];
   for (int j = 0; j < Dof; ++j) pose[j] = D::variable(u[j] * columnScale(j), j);
+  const auto placement = placePlatform<Dof>(robot_, pose);
   std::array<double, Dof> wrench = appliedWrench<Dof>(robot_);
   for (int i = 0; i < n; ++i) {
     const int cx = Dof + 2 * i, cz = cx + 1;
@@ -111,7 +113,8 @@ void SquareSystem::linearizeImpl(const Eigen::VectorXd& u, const CableParameters
     const D Fz = D::variable(u[cz] * scaling_.force, Dof + 1);
     const D L0 = D::variable(p.L0[i], Dof + 2);
     const D E = D::variable(p.E[i], Dof + 3);
-    const auto t = cableTerms<Dof, D>(robot_, i, pose, Fx, Fz, L0, E * robot_.cables[i].area());
+    const auto t =
+        cableTerms<Dof, D>(robot_, i, placement, Fx, Fz, L0, E * robot_.cables[i].area());
 
     // Row r of H gets the derivatives of y, local variables mapped to u columns and scaled.
     auto scatter = [&](int r, const D& y, bool accumulate) {
@@ -137,11 +140,9 @@ void SquareSystem::linearizeImpl(const Eigen::VectorXd& u, const CableParameters
 }
 
 template <int Dof>
-double SquareSystem::newtonLipschitzImpl(const Eigen::VectorXd& u, const CableParameters& p,
-                                         const Eigen::MatrixXd& M) const {
-  // Second derivatives with respect to one cable's local unknowns (pose, Fx, Fz).
+CableHessians SquareSystem::cableHessiansImpl(const Eigen::VectorXd& u,
+                                              const CableParameters& p) const {
   constexpr int K = Dof + 2;
-  constexpr int Outputs = Dof + 2;  // residualX, residualZ, then the wrench components
   using D1 = Dual<double, K>;
   using D2 = Dual<D1, K>;
   auto seed = [](double x, int k) {
@@ -150,56 +151,36 @@ double SquareSystem::newtonLipschitzImpl(const Eigen::VectorXd& u, const CablePa
     return r;
   };
   const int n = cables_;
+  CableHessians h;
+  h.dof = Dof;
+  h.cables = n;
+  h.outputs = Dof + 2;
+  h.hessian.resize(static_cast<std::size_t>(n * h.outputs * K * K));
+  h.row.resize(n * h.outputs);
   double scale[K];
   for (int j = 0; j < Dof; ++j) scale[j] = columnScale(j);
   scale[Dof] = scale[Dof + 1] = scaling_.force;
 
-  // hessians[c][o][j][k]: scaled second derivative of output o of cable c.
-  std::vector<std::array<std::array<std::array<double, K>, K>, Outputs>> hessians(n);
-  std::vector<std::array<int, Outputs>> rows(n);
   D2 pose[Dof];
   for (int j = 0; j < Dof; ++j) pose[j] = seed(u[j] * scale[j], j);
+  const auto placement = placePlatform<Dof>(robot_, pose);
   for (int c = 0; c < n; ++c) {
-    const D2 Fx = seed(u[Dof + 2 * c] * scaling_.force, Dof);
-    const D2 Fz = seed(u[Dof + 2 * c + 1] * scaling_.force, Dof + 1);
-    const auto t = cableTerms<Dof, D2>(robot_, c, pose, Fx, Fz, D2(p.L0[c]),
+    const int cx = Dof + 2 * c;
+    const D2 Fx = seed(u[cx] * scaling_.force, Dof);
+    const D2 Fz = seed(u[cx + 1] * scaling_.force, Dof + 1);
+    const auto t = cableTerms<Dof, D2>(robot_, c, placement, Fx, Fz, D2(p.L0[c]),
                                        D2(p.E[c] * robot_.cables[c].area()));
-    for (int o = 0; o < Outputs; ++o) {
+    for (int o = 0; o < h.outputs; ++o) {
       const D2& y = o == 0 ? t.residualX : o == 1 ? t.residualZ : t.wrench[o - 2];
-      rows[c][o] = o < 2 ? 2 * c + o : 2 * n + o - 2;
-      const double rs = rowScale(rows[c][o]);
+      const int e = c * h.outputs + o;
+      h.row[e] = o < 2 ? 2 * c + o : 2 * n + o - 2;
+      const double rs = rowScale(h.row[e]);
+      double* block = &h.hessian[static_cast<std::size_t>(e * K * K)];
       for (int j = 0; j < K; ++j)
-        for (int k = 0; k < K; ++k) hessians[c][o][j][k] = y.d[j].d[k] * scale[j] * scale[k] / rs;
+        for (int k = 0; k < K; ++k) block[j * K + k] = y.d[j].d[k] * scale[j] * scale[k] / rs;
     }
   }
-
-  // Pose-pose entries add up over the cables before the absolute value is taken; entries that
-  // involve one cable's forces belong to that cable alone.
-  double omega = 0;
-  for (int i = 0; i < size(); ++i) {
-    double posePose[Dof][Dof] = {};
-    double sum = 0;
-    for (int c = 0; c < n; ++c) {
-      double g[K][K] = {};
-      for (int o = 0; o < Outputs; ++o) {
-        const double m = M(i, rows[c][o]);
-        if (m == 0) continue;
-        for (int j = 0; j < K; ++j)
-          for (int k = 0; k < K; ++k) g[j][k] += m * hessians[c][o][j][k];
-      }
-      for (int j = 0; j < K; ++j)
-        for (int k = 0; k < K; ++k) {
-          if (j < Dof && k < Dof)
-            posePose[j][k] += g[j][k];
-          else
-            sum += std::abs(g[j][k]);
-        }
-    }
-    for (int j = 0; j < Dof; ++j)
-      for (int k = 0; k < Dof; ++k) sum += std::abs(posePose[j][k]);
-    omega = std::max(omega, sum);
-  }
-  return omega;
+  return h;
 }
 
 }  // namespace cdpr

@@ -31,6 +31,18 @@ struct Configuration {
   Eigen::Matrix<double, Eigen::Dynamic, 2> forces;
 };
 
+// Second derivatives of the square system, cable by cable: entry (c, o) is the Hessian of output o
+// of cable c (o = 0, 1: its Irvine residuals; then its wrench components) with respect to that
+// cable's local unknowns (pose, then Fx_c, Fz_c), in scaled variables, divided by the row scale.
+// Every other second derivative of H is zero.
+struct CableHessians {
+  int dof = 0;
+  int cables = 0;
+  int outputs = 0;              // dof + 2 outputs per cable; also dof + 2 local unknowns
+  std::vector<double> hessian;  // block e = c * outputs + o: outputs^2 entries, row-major
+  std::vector<int> row;         // the row of H of each block
+};
+
 class SquareSystem {
  public:
   SquareSystem(const Robot& robot, Scaling scaling);
@@ -51,11 +63,9 @@ class SquareSystem {
   // H, H_u and, if Hp is given, H_p with respect to (L0_1..L0_n [m], E_1..E_n [Pa]).
   void linearize(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H,
                  Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp = nullptr) const;
-  // omega = max_i sum_j sum_k |sum_r M_ir d^2 H_r / du_j du_k| at u, with M = H_u(u0)^-1: the
-  // Lipschitz constant of M H_u (infinity norm) in the limit of a small ball around u, which is
-  // what the affine-covariant Kantorovich test needs (see Kantorovich.hpp).
-  double newtonLipschitzEstimate(const Eigen::VectorXd& u, const CableParameters& p,
-                                 const Eigen::MatrixXd& M) const;
+  // Second derivatives of every cable's terms with respect to its local unknowns, in scaled
+  // variables and scaled rows (see CableHessians).
+  CableHessians cableHessians(const Eigen::VectorXd& u, const CableParameters& p) const;
 
   // Scale factors: physical = scaled * columnScale (u); scaled = physical / rowScale (H).
   double columnScale(int j) const;
@@ -68,8 +78,7 @@ class SquareSystem {
   void linearizeImpl(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H,
                      Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp) const;
   template <int Dof>
-  double newtonLipschitzImpl(const Eigen::VectorXd& u, const CableParameters& p,
-                             const Eigen::MatrixXd& M) const;
+  CableHessians cableHessiansImpl(const Eigen::VectorXd& u, const CableParameters& p) const;
 
   const Robot& robot_;
   Scaling scaling_;

@@ -26,9 +26,13 @@ ExtremaResult enumerateVertices(const ExtremaProblem& problem,
   ExtremaResult result;
   result.backend = "vertex";
 
+  // Moves along the Gray code are alike: each starts with the step length the previous ended on.
+  ContinuationOptions continuation = options.continuation;
+  ContinuationStats moveStats;
   auto moveTo = [&](const Eigen::VectorXd& target) {
     const CableParameters next = box.at(nominal, target);
-    u = continueBranch(system, u, params, next, options.continuation, stats);
+    u = continueBranch(system, u, params, next, continuation, &moveStats);
+    continuation.initialStep = std::min(1.0, moveStats.lastStep);
     params = next;
     point = target;
   };
@@ -73,6 +77,7 @@ ExtremaResult enumerateVertices(const ExtremaProblem& problem,
     moveTo(target);
     record();
   }
+  if (stats) stats->add(moveStats);
   result.ok = true;
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
