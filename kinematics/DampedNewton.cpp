@@ -35,14 +35,19 @@ NewtonReport dampedNewton(const NewtonSystem& system, Eigen::VectorXd& u,
     for (int i : system.positive)
       if (step[i] < 0) alpha = std::min(alpha, options.boundaryFraction * u[i] / -step[i]);
 
+    // Natural monotonicity test (Deuflhard): the simplified Newton correction at the trial
+    // point, lu.solve(H(trial)), must be smaller than the step. Unlike the residual norm it
+    // does not depend on how the equations are scaled, which stiff cables make uneven.
+    const double size = step.lpNorm<Eigen::Infinity>();
     bool accepted = false;
     double rTrial = r;
     for (; alpha >= options.minimumDamping; alpha *= 0.5) {
       trial = u + alpha * step;
       system.residual(trial, Htrial);
       rTrial = Htrial.lpNorm<Eigen::Infinity>();
-      if (std::isfinite(rTrial) &&
-          (rTrial <= (1.0 - 1e-4 * alpha) * r || rTrial <= options.residualTolerance)) {
+      if (!std::isfinite(rTrial)) continue;
+      if (rTrial <= options.residualTolerance ||
+          lu.solve(Htrial).lpNorm<Eigen::Infinity>() <= (1.0 - 0.25 * alpha) * size) {
         accepted = true;
         break;
       }

@@ -31,11 +31,22 @@ std::string describe(double x, double z, double L0, double EA, double w) {
 
 std::vector<Guess> startingGuesses(double x, double z, double L0, double EA, double w) {
   std::vector<Guess> guesses;
-  const double chord = std::hypot(x, z);
-  // Straight elastic cable: chord = L0 (1 + T / EA), the weight shared equally by both ends.
-  if (std::isfinite(EA) && chord > L0) {
-    const double t = EA * (chord / L0 - 1.0);
-    guesses.push_back({t * x / chord, t * z / chord + 0.5 * w * L0});
+  const double chord = std::hypot(x, z), c = x / chord, s = z / chord;
+  // Taut cable: stretched elastically and sagging like a parabola, its chord is
+  //   L0 (1 + T / EA) - L0 (w L0 c)^2 / (24 T^2),
+  // increasing in the tension T; solved by bisection on log T. Exact for w = 0.
+  auto chordAt = [&](double T) {
+    const double sag = w * L0 * c / T;
+    return L0 * (1.0 + T / EA) - L0 * sag * sag / 24.0;
+  };
+  double lo = -40.0, hi = 40.0;  // log T [N]
+  if (chordAt(std::exp(lo)) < chord && chordAt(std::exp(hi)) > chord) {
+    for (int k = 0; k < 100; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (chordAt(std::exp(mid)) < chord ? lo : hi) = mid;
+    }
+    const double T = std::exp(0.5 * (lo + hi));
+    guesses.push_back({T * c, T * s + 0.5 * w * L0});
   }
   // Inextensible catenary estimate (Peyrot and Goulois), good when the cable sags.
   if (w > 0) {
@@ -67,44 +78,62 @@ CableForces solveCableForces(double x, double z, double L0, double EA, double w)
   for (const auto& g : guesses)
     if (residualNorm(g, x, z, L0, EA, w) < residualNorm(best, x, z, L0, EA, w)) best = g;
 
-  // Newton in (s, Fz) with s = log Fx; backtracking on the residual norm.
+  // Newton in polar coordinates of the force at B: tau = log |F|, phi its angle above the
+  // horizontal. Fx > 0 is |phi| < pi/2, kept by a fraction-to-the-boundary rule; and a stiff
+  // cable's two behaviours separate: the end point moves little with |F| (stretch) and much with
+  // phi (rotation), which in (Fx, Fz) would be mixed and mislead the iteration. A step is
+  // accepted by the natural monotonicity test: the simplified Newton correction at the trial
+  // point must shrink (the residual is a poor guide for the same reason).
   using D = Dual<double, 2>;
-  double s = std::log(best.Fx), fz = best.Fz;
+  double tau = std::log(std::hypot(best.Fx, best.Fz)), phi = std::atan2(best.Fz, best.Fx);
+  auto forces = [](double t, double f) { return Guess{std::exp(t) * std::cos(f), std::exp(t) * std::sin(f)}; };
   double norm = residualNorm(best, x, z, L0, EA, w);
   constexpr int kMaxIterations = 100;
   for (int it = 0; it < kMaxIterations; ++it) {
-    if (norm < 1e-14) return {std::exp(s), fz, it};
-    D fxs(std::exp(s));
-    fxs.d[0] = fxs.v;  // d Fx / d s = Fx
-    const D fzd = D::variable(fz, 1);
-    const auto p = irvineEndPoint(fxs, fzd, D(L0), D(EA), D(w));
-    const double r0 = p.x.v - x, r1 = p.z.v - z;
+    const Guess g = forces(tau, phi);
+    if (norm < 1e-14) return {g.Fx, g.Fz, it};
+    const D t = D::variable(tau, 0), f = D::variable(phi, 1);
+    const D magnitude = chain(t, std::exp(tau), std::exp(tau));
+    const D Fx = magnitude * chain(f, std::cos(phi), -std::sin(phi));
+    const D Fz = magnitude * chain(f, std::sin(phi), std::cos(phi));
+    const auto p = irvineEndPoint(Fx, Fz, D(L0), D(EA), D(w));
     const double j00 = p.x.d[0], j01 = p.x.d[1], j10 = p.z.d[0], j11 = p.z.d[1];
     const double det = j00 * j11 - j01 * j10;
     if (!(std::abs(det) > 0) || !std::isfinite(det)) break;
-    const double ds = -(j11 * r0 - j01 * r1) / det;
-    const double dfz = -(-j10 * r0 + j00 * r1) / det;
+    auto correction = [&](double r0, double r1, double& dt, double& df) {
+      dt = -(j11 * r0 - j01 * r1) / det;
+      df = -(-j10 * r0 + j00 * r1) / det;
+      return std::max(std::abs(dt), std::abs(df));
+    };
+    double dt, df;
+    const double size = correction(p.x.v - x, p.z.v - z, dt, df);
+    // Stay inside |phi| < pi/2, and keep exp(tau) finite.
     double step = 1.0;
-    bool improved = false;
-    for (int k = 0; k < 40; ++k, step *= 0.5) {
-      // Limit the change of log Fx so that exp() stays finite and the step stays local.
-      const double sNew = s + step * std::max(-5.0, std::min(5.0, ds));
-      const Guess trial{std::exp(sNew), fz + step * dfz};
-      const double n = residualNorm(trial, x, z, L0, EA, w);
-      if (std::isfinite(n) && n < norm) {
-        s = sNew;
-        fz = trial.Fz;
-        norm = n;
-        improved = true;
+    const double room = 0.5 * M_PI - std::abs(phi);
+    if (std::abs(df) > 0.9 * room && df * phi > 0) step = 0.9 * room / std::abs(df);
+    if (std::abs(dt) > 5.0) step = std::min(step, 5.0 / std::abs(dt));
+    bool accepted = false;
+    for (; step > 1e-10; step *= 0.5) {
+      const Guess trial = forces(tau + step * dt, phi + step * df);
+      const auto q = irvineEndPoint(trial.Fx, trial.Fz, L0, EA, w);
+      double dt2, df2;
+      const double simplified = correction(q.x - x, q.z - z, dt2, df2);
+      if (std::isfinite(simplified) && simplified <= (1.0 - 0.25 * step) * size) {
+        tau += step * dt;
+        phi += step * df;
+        norm = residualNorm(trial, x, z, L0, EA, w);
+        accepted = true;
         break;
       }
     }
-    if (!improved) {
-      if (norm < 1e-12) return {std::exp(s), fz, it};
-      break;
+    if (!accepted) break;
+    if (size < 1e-15) {
+      const Guess r = forces(tau, phi);
+      return {r.Fx, r.Fz, it + 1};
     }
   }
-  if (norm < 1e-12) return {std::exp(s), fz, kMaxIterations};
+  const Guess g = forces(tau, phi);
+  if (norm < 1e-12) return {g.Fx, g.Fz, kMaxIterations};
   throw ModelError("no cable force with Fx > 0 found (residual " + std::to_string(norm) +
                    " of the length) for the " + describe(x, z, L0, EA, w));
 }

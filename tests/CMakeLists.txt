@@ -14,7 +14,7 @@ gtest_discover_tests(cdpr_tests DISCOVERY_TIMEOUT 60)
 # The command line as a user meets it: exit codes and one-line errors on bad input.
 add_test(NAME cli_bad_input
   COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound>
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh ${PROJECT_SOURCE_DIR}/data)
+          python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.py ${PROJECT_SOURCE_DIR}/data)
 add_test(NAME cli_commands
   COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound>
           python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/commands.py ${PROJECT_SOURCE_DIR}/data)

@@ -101,29 +101,37 @@ TEST(IrvineCable, TensionsDifferByTheCableWeight) {
   EXPECT_DOUBLE_EQ(tensionAtWinch(Fx, Fz, L0, w), std::hypot(3.0, 7.0));
 }
 
-// Forward then inverse over a grid of geometries, tensions and stiffnesses.
+// Forward then inverse over a grid of cable lengths, weights, stiffnesses, tensions and force
+// directions at B (from 80 degrees below to 75 degrees above the horizontal: nearer the vertical
+// the inverse problem loses its conditioning, and at it Fx > 0 fails). An inextensible cable
+// much tighter than its weight is left out: its chord differs from L0 by (w L0 / T)^2 / 24,
+// below what a double resolves, so its force is not determined by its end point.
 TEST(IrvineCableInverse, RoundTripsOverAGrid) {
   int cases = 0;
   for (double L0 : {0.4, 2.0, 15.0})
     for (double w : {0.0, 0.05, 2.177})
       for (double EA : {1e2, 1e4, 1e7, kInf})
-        for (double Fx : {0.2, 5.0, 300.0, 1e5})
-          for (double Fz : {-2e3, -15.0, 0.0, 4.0, 60.0}) {
-            if (w == 0 && !std::isfinite(EA)) continue;  // chord = L0: no unique force
+        for (double T : {0.2, 5.0, 300.0, 1e5})
+          for (double degrees : {-80.0, -30.0, 0.0, 20.0, 75.0}) {
+            if (!std::isfinite(EA) && T > 1e3 * w * L0) continue;
+            const double Fx = T * std::cos(degrees * M_PI / 180);
+            const double Fz = T * std::sin(degrees * M_PI / 180);
             const auto p = irvineEndPoint(Fx, Fz, L0, EA, w);
             const CableForces f = solveCableForces(p.x, p.z, L0, EA, w);
             const auto q = irvineEndPoint(f.Fx, f.Fz, L0, EA, w);
-            EXPECT_NEAR(q.x, p.x, 1e-11 * L0);
-            EXPECT_NEAR(q.z, p.z, 1e-11 * L0);
-            // Forces are recovered up to the conditioning of the stiff inverse problem.
-            const double scale = std::hypot(Fx, Fz) + w * L0;
-            const double tol = 1e-7 * scale * (std::isfinite(EA) ? 1.0 + EA / scale : 1e6);
-            EXPECT_NEAR(f.Fx, Fx, tol) << L0 << " " << w << " " << EA << " " << Fx << " " << Fz;
-            EXPECT_NEAR(f.Fz, Fz, tol) << L0 << " " << w << " " << EA << " " << Fx << " " << Fz;
+            EXPECT_NEAR(q.x, p.x, 1e-12 * L0);
+            EXPECT_NEAR(q.z, p.z, 1e-12 * L0);
+            // Forces are recovered up to the conditioning of the inverse problem, which grows
+            // with the stiffness against the tension.
+            const double scale = T + w * L0;
+            const double conditioning = std::isfinite(EA) ? 1.0 + EA / scale : 1e6;
+            const double tol = 1e-9 * scale * conditioning;
+            EXPECT_NEAR(f.Fx, Fx, tol) << L0 << " " << w << " " << EA << " " << T << " " << degrees;
+            EXPECT_NEAR(f.Fz, Fz, tol) << L0 << " " << w << " " << EA << " " << T << " " << degrees;
             EXPECT_GT(f.Fx, 0);
             ++cases;
           }
-  EXPECT_EQ(cases, 3 * 3 * 4 * 4 * 5 - 3 * 4 * 5);
+  EXPECT_EQ(cases, 620);  // 720 combinations, less 100 inextensible ones too tight to resolve
 }
 
 TEST(IrvineCableInverse, SaggingCableLongerThanItsChord) {

@@ -67,27 +67,57 @@ TEST_P(SquareSystemDerivatives, JacobiansMatchFiniteDifferences) {
               }, u, 1e-6),
               1e-7);
 
+  // L0 columns against finite differences.
   const int n = system.cableCount();
-  Eigen::VectorXd q(2 * n);
-  for (int i = 0; i < n; ++i) {
-    q[i] = p.L0[i];
-    q[n + i] = p.E[i];
-  }
-  const Eigen::MatrixXd HpFd = finiteDifferences(
+  const Eigen::VectorXd L0 = Eigen::Map<const Eigen::VectorXd>(p.L0.data(), n);
+  const Eigen::MatrixXd HpL0 = finiteDifferences(
       [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
         CableParameters pp = p;
-        for (int i = 0; i < n; ++i) {
-          pp.L0[i] = x[i];
-          pp.E[i] = x[n + i];
-        }
+        pp.L0.assign(x.data(), x.data() + n);
         system.residual(u, pp, r);
       },
-      q, 1e-6);
-  // Columns in physical units: compare each column relative to its own size.
-  for (int j = 0; j < 2 * n; ++j) {
-    const double scale = std::max(Hp.col(j).cwiseAbs().maxCoeff(), 1e-300);
-    EXPECT_LT((Hp.col(j) - HpFd.col(j)).cwiseAbs().maxCoeff(), 1e-6 * scale) << "column " << j;
+      L0, 1e-6);
+  for (int j = 0; j < n; ++j) {
+    const double scale = Hp.col(j).cwiseAbs().maxCoeff();
+    EXPECT_LT((Hp.col(j) - HpL0.col(j)).cwiseAbs().maxCoeff(), 1e-7 * scale) << "L0 column " << j;
   }
+  // E columns exactly: x_r and z_r are linear in the compliance c = 1/EA, with slopes L0 Fx and
+  // (Fz - w L0 / 2) L0, and dc/dE = -1 / (E^2 A0). Only cable i's two rows depend on E_i.
+  const Configuration conf = system.fromScaled(u);
+  for (int i = 0; i < n; ++i) {
+    const double A0 = problem.robot.cables[i].area(), E = p.E[i], w = problem.robot.weightPerLength(i);
+    const double dc = -1.0 / (E * E * A0) / problem.nominal.scaling.length;
+    Eigen::VectorXd expected = Eigen::VectorXd::Zero(system.size());
+    expected[2 * i] = p.L0[i] * conf.forces(i, 0) * dc;
+    expected[2 * i + 1] = (conf.forces(i, 1) - 0.5 * w * p.L0[i]) * p.L0[i] * dc;
+    EXPECT_LT((Hp.col(n + i) - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff())
+        << "E column " << i;
+  }
+}
+
+// A frame of the Kantorovich norm: identity, or rotated force blocks with unequal weights.
+NormFrame frameOf(const SquareSystem& system, bool rotated) {
+  NormFrame T;
+  T.poseWeights = Eigen::VectorXd::Ones(system.dof());
+  for (int c = 0; c < system.cableCount(); ++c) {
+    Eigen::Matrix2d B = Eigen::Matrix2d::Identity();
+    if (rotated) {
+      const double a = 0.3 + c, w1 = 0.5, w2 = 0.01;
+      B << std::cos(a) * w1, -std::sin(a) * w2, std::sin(a) * w1, std::cos(a) * w2;
+    }
+    T.forceBlocks.push_back(B);
+  }
+  if (rotated) T.poseWeights *= 0.02;
+  return T;
+}
+
+Eigen::MatrixXd denseFrame(const NormFrame& T) {
+  const int dof = static_cast<int>(T.poseWeights.size());
+  const int n = static_cast<int>(T.forceBlocks.size());
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(dof + 2 * n, dof + 2 * n);
+  D.topLeftCorner(dof, dof) = T.poseWeights.asDiagonal();
+  for (int c = 0; c < n; ++c) D.block<2, 2>(dof + 2 * c, dof + 2 * c) = T.forceBlocks[c];
+  return D;
 }
 
 TEST_P(SquareSystemDerivatives, LipschitzEstimateBoundsTheChangeOfTheNewtonMatrix) {
@@ -99,24 +129,30 @@ TEST_P(SquareSystemDerivatives, LipschitzEstimateBoundsTheChangeOfTheNewtonMatri
   Eigen::MatrixXd J0, J1;
   system.linearize(u, p, H, J0);
   const Eigen::MatrixXd M = J0.inverse();
-  const double omega = system.newtonLipschitzEstimate(u, p, M);
+  const ContractedHessians hessians = contractHessians(system.cableHessians(u, p), M);
 
-  // |M (J(u + e d) - J(u))| / e for sign vectors d (|d| = 1): never above omega, and the
-  // largest of them not far below it (the bound is not vacuous).
-  std::mt19937 rng(7);
-  std::bernoulli_distribution coin;
-  double largest = 0;
-  const double e = 1e-6;
-  for (int trial = 0; trial < 200; ++trial) {
-    Eigen::VectorXd d(u.size());
-    for (int j = 0; j < d.size(); ++j) d[j] = coin(rng) ? 1.0 : -1.0;
-    system.linearize(u + e * d, p, H, J1);
-    const double change =
-        (M * (J1 - J0)).cwiseAbs().rowwise().sum().maxCoeff() / e;
-    EXPECT_LE(change, omega * (1 + 1e-4));
-    largest = std::max(largest, change);
+  for (bool rotated : {false, true}) {
+    const NormFrame T = frameOf(system, rotated);
+    const Eigen::MatrixXd Td = denseFrame(T);
+    const Eigen::MatrixXd Mw = T.toFrame(M);
+    EXPECT_LT((Mw - Td.inverse() * M).cwiseAbs().maxCoeff(), 1e-9 * Mw.cwiseAbs().maxCoeff());
+    const double omega = newtonLipschitzEstimate(hessians, T);
+    // In w = T^-1 du: |Mw (J(u + e T d) - J(u)) T| / e for sign vectors d (|d| = 1) is never
+    // above omega, and the largest of them is not far below it (the bound is not vacuous).
+    std::mt19937 rng(7);
+    std::bernoulli_distribution coin;
+    double largest = 0;
+    const double e = 1e-6;
+    for (int trial = 0; trial < 200; ++trial) {
+      Eigen::VectorXd d(u.size());
+      for (int j = 0; j < d.size(); ++j) d[j] = coin(rng) ? 1.0 : -1.0;
+      system.linearize(u + e * Td * d, p, H, J1);
+      const double change = (Mw * (J1 - J0) * Td).cwiseAbs().rowwise().sum().maxCoeff() / e;
+      EXPECT_LE(change, omega * (1 + 1e-4)) << (rotated ? "rotated" : "identity");
+      largest = std::max(largest, change);
+    }
+    EXPECT_GT(largest, omega / 30) << "omega " << omega << (rotated ? " rotated" : " identity");
   }
-  EXPECT_GT(largest, omega / 30) << "omega " << omega;
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, SquareSystemDerivatives,
@@ -155,7 +191,7 @@ TEST(Kantorovich, IsSharpForAQuadratic) {
   inverse << 1.0 / 3.0;
   Eigen::VectorXd H(1);
   H << 0.25;
-  const KantorovichTest t = kantorovichTest(inverse, H, 2.0 / 3.0);
+  const KantorovichTest t = kantorovichTest(inverse, H, 2.0 / 3.0);  // T = 1: Mw = H'^-1
   EXPECT_TRUE(t.passed());
   EXPECT_NEAR(t.h, 0.25 / 3.0 * 2.0 / 3.0, 1e-15);
   EXPECT_NEAR(t.existenceRadius(), 1.5 - std::sqrt(2.0), 1e-14);

@@ -1,0 +1,88 @@
+// Speed of the model and of the vertex enumeration (issue: nitrile 16 vertices < 1 ms, CoGiRo
+// 256 vertices < 50 ms on the 2-core machine). Run: build/benches/cdpr_benchmarks
+#include <benchmark/benchmark.h>
+
+#include "io/CaseFile.hpp"
+#include "kinematics/Continuation.hpp"
+#include "kinematics/DirectKinematics.hpp"
+#include "model/IrvineCable.hpp"
+#include "solvers/vertex/VertexEnumeration.hpp"
+
+namespace cdpr {
+namespace {
+
+ExtremaProblem problemOf(const std::string& name) {
+  return buildProblem(loadCase(std::string(CDPR_DATA_DIR) + "/cases/" + name + ".json"));
+}
+
+void IrvineEndPoint(benchmark::State& state) {
+  double Fx = 11.1, Fz = -20.0;
+  for (auto _ : state) {
+    const auto p = irvineEndPoint(Fx, Fz, 1.39, 141.4, 2.177);
+    benchmark::DoNotOptimize(p);
+    Fx += 1e-12;
+  }
+}
+BENCHMARK(IrvineEndPoint);
+
+void SquareSystemLinearize(benchmark::State& state, const char* name) {
+  const ExtremaProblem p = problemOf(name);
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const Eigen::VectorXd u = system.toScaled(p.nominal.configuration);
+  Eigen::VectorXd H;
+  Eigen::MatrixXd Hu, Hp;
+  for (auto _ : state) {
+    system.linearize(u, p.nominal.parameters, H, Hu, &Hp);
+    benchmark::DoNotOptimize(Hu.data());
+  }
+}
+BENCHMARK_CAPTURE(SquareSystemLinearize, planar, "paper-nitrile-1kg");
+BENCHMARK_CAPTURE(SquareSystemLinearize, spatial, "cogiro8-dyneema-E");
+
+// One DK solve: damped Newton from the nominal solution to E = 0.8 E on every cable.
+void DirectKinematicsSolve(benchmark::State& state, const char* name) {
+  const ExtremaProblem p = problemOf(name);
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
+  CableParameters soft = p.nominal.parameters;
+  for (auto& E : soft.E) E *= 0.8;
+  for (auto _ : state) {
+    Eigen::VectorXd u = u0;
+    const NewtonReport r = solveDirectKinematics(system, soft, u);
+    if (!r.converged) state.SkipWithError(r.message.c_str());
+    benchmark::DoNotOptimize(u.data());
+  }
+}
+BENCHMARK_CAPTURE(DirectKinematicsSolve, planar, "paper-nitrile-1kg")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(DirectKinematicsSolve, spatial, "cogiro8-dyneema-E")->Unit(benchmark::kMicrosecond);
+
+// One certified-step continuation over the same change.
+void ContinuationMove(benchmark::State& state, const char* name) {
+  const ExtremaProblem p = problemOf(name);
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
+  CableParameters soft = p.nominal.parameters;
+  soft.E[0] *= 0.8;
+  for (auto _ : state) {
+    const Eigen::VectorXd u = continueBranch(system, u0, p.nominal.parameters, soft);
+    benchmark::DoNotOptimize(u.data());
+  }
+}
+BENCHMARK_CAPTURE(ContinuationMove, planar, "paper-nitrile-1kg")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(ContinuationMove, spatial, "cogiro8-dyneema-E")->Unit(benchmark::kMicrosecond);
+
+void VertexEnumeration(benchmark::State& state, const char* name) {
+  const ExtremaProblem p = problemOf(name);
+  for (auto _ : state) {
+    const ExtremaResult r = enumerateVertices(p);
+    benchmark::DoNotOptimize(r.extrema.data());
+  }
+  state.counters["vertices"] = static_cast<double>(1 << p.box.size());
+}
+BENCHMARK_CAPTURE(VertexEnumeration, nitrile16, "paper-nitrile-1kg")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VertexEnumeration, nylon16, "paper-nylon-1kg")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VertexEnumeration, aramid16, "paper-aramid-1kg")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VertexEnumeration, cogiro256, "cogiro8-dyneema-E")->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace cdpr

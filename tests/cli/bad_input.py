@@ -1,0 +1,94 @@
+"""Every kind of bad input is refused with exit status 2, one line on stderr naming the file
+(or option) and the field, and nothing on stdout."""
+import copy
+import os
+
+from common import check, finish, load, run, temporary_directory, write_case
+
+nitrile = load("cases/paper-nitrile-1kg.json")
+robot = load("robots/planar4.json")
+
+
+def variant(change):
+    case = copy.deepcopy(nitrile)
+    change(case)
+    return case
+
+
+def without(key):
+    return variant(lambda c: c.pop(key))
+
+
+def expect_refused(what, args, *fragments):
+    code, out, err = run(*args)
+    lines = err.strip().splitlines()
+    ok = code == 2 and out == "" and len(lines) == 1 and all(f in err for f in fragments)
+    check(ok, f"{what}: exit {code}, stderr {err.strip()!r}")
+
+
+with temporary_directory() as tmp:
+    cases = {
+        "missing field": (without("pose"), ['"pose"', "missing"]),
+        "wrong type": (variant(lambda c: c.update(platform_mass="heavy")),
+                       ['"platform_mass"', "expected a number"]),
+        "unknown key": (variant(lambda c: c.update(colour="red")), ['"colour"', "unknown key"]),
+        "negative length": (variant(lambda c: (c.pop("ik_closure"), c.update(L0=[1.4, -1.4, 1.15, 1.15]))),
+                            ['"L0[1]"', "positive"]),
+        "negative diameter": (variant(lambda c: c["cables"].update(diameter=-0.006)),
+                              ['"cables.diameter"', "positive"]),
+        "inverted range": (variant(lambda c: c.update(uncertainty={"E": {"relative": [0.0, -0.2]}})),
+                           ['"uncertainty.E.relative"', "inverted"]),
+        "closure count": (variant(lambda c: c.update(ik_closure=[{"cable": 1, "Fz": -20}, {"cable": 2, "Fz": -20}])),
+                          ['"ik_closure"', "needs 1 entries, found 2"]),
+        "closure cable out of range": (variant(lambda c: c.update(ik_closure=[{"cable": 5, "Fz": -20}])),
+                                       ['"ik_closure[0].cable"', "between 1 and 4"]),
+        "unknown closure quantity": (variant(lambda c: c.update(ik_closure=[{"cable": 1, "Fy": -20}])),
+                                     ['"ik_closure[0].Fy"', "unknown closure quantity"]),
+        "per-cable list of wrong length": (variant(lambda c: c["cables"].update(E=[5e6, 5e6])),
+                                           ['"cables.E"', "expected 4 entries"]),
+        "unknown pose coordinate": (variant(lambda c: c["pose"].update(y=0.0)),
+                                    ['"pose.y"', "unknown pose coordinate"]),
+        "L0 bound not positive": (variant(lambda c: c.update(uncertainty={"L0": {"plus_minus": 2.0}})),
+                                  ['"uncertainty.L0"', "not positive"]),
+    }
+    for name, (case, fragments) in cases.items():
+        path = write_case(tmp, name.replace(" ", "-"), case)
+        for command in ("ik", "extrema"):
+            expect_refused(f"{command}, {name}", [command, "--case", path],
+                           os.path.basename(path), *fragments)
+
+    # NaN is not JSON: the parser refuses it, naming the file and where.
+    nan_path = os.path.join(tmp, "nan.json")
+    with open(nan_path, "w") as f:
+        f.write(open(write_case(tmp, "nan-source", nitrile)).read().replace('"alpha": 1e-05', '"alpha": NaN'))
+    expect_refused("NaN", ["ik", "--case", nan_path], "nan.json", "invalid JSON")
+
+    # Errors in the robot file name the robot file.
+    bad_robot = copy.deepcopy(robot)
+    bad_robot["cables"]["linear_density"] = -1
+    path = write_case(tmp, "bad-robot", nitrile, robot=bad_robot)
+    expect_refused("robot: negative density", ["ik", "--case", path], "bad-robot-robot.json",
+                   '"cables.linear_density"', "must not be negative")
+    bad_robot = copy.deepcopy(robot)
+    bad_robot["platform"]["attachments"].pop()
+    path = write_case(tmp, "short-robot", nitrile, robot=bad_robot)
+    expect_refused("robot: attachment count", ["ik", "--case", path], "short-robot-robot.json",
+                   '"platform.attachments"', "expected 4 entries")
+    bad_robot = copy.deepcopy(robot)
+    bad_robot["kind"] = "flat"
+    path = write_case(tmp, "kind-robot", nitrile, robot=bad_robot)
+    expect_refused("robot: kind", ["ik", "--case", path], '"kind"', "planar")
+
+    missing = os.path.join(tmp, "does-not-exist.json")
+    expect_refused("missing case file", ["ik", "--case", missing], "does-not-exist.json", "cannot open")
+    case_path = os.path.join(os.path.dirname(__file__), "..", "..", "data", "cases", "paper-nitrile-1kg.json")
+    expect_refused("--at count", ["dk", "--case", case_path, "--at", "E=4e6,5e6"], "--at", "needs 4 values")
+    expect_refused("--at value", ["dk", "--case", case_path, "--at", "E=4e6,x,5e6,5e6"], "--at", "not a positive number")
+    expect_refused("--at kind", ["dk", "--case", case_path, "--at", "G=1,2,3,4"], "--at", "expected E=")
+    expect_refused("unknown backend", ["extrema", "--case", case_path, "--backend", "nope"], "--backend", "nope")
+    expect_refused("cable: negative x", ["cable", "--x", "-1", "--z", "0", "--L0", "1", "--EA", "1e3", "--w", "1"], "--x", "positive")
+    expect_refused("cable: not a number", ["cable", "--x", "one", "--z", "0", "--L0", "1", "--EA", "1e3", "--w", "1"], "--x")
+    expect_refused("unknown option", ["ik", "--case", case_path, "--colour"], "--colour")
+    expect_refused("no command", [], "subcommand")
+
+finish()

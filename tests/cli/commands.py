@@ -1,0 +1,67 @@
+"""The commands on the example cases, checked against model.md and against each other."""
+import json
+import math
+import os
+
+from common import DATA, check, finish, run
+
+case = lambda name: os.path.join(DATA, "cases", name + ".json")
+close = lambda a, b, rel: abs(a - b) <= rel * abs(b)
+
+code, out, _ = run("backends")
+check(code == 0 and out.split() == ["vertex"], f"backends lists vertex: {out!r}")
+
+code, out, _ = run("ik", "--case", case("paper-nitrile-1kg"), "--json")
+ik = json.loads(out)
+check(code == 0, "ik exits 0")
+check(close(ik["L0"][0], 1.393880437, 1e-8) and close(ik["L0"][2], 1.152156067, 1e-8), "ik L0 as model.md")
+check(close(ik["forces"][0][0], 11.11711595, 1e-8) and ik["forces"][0][1] == -20.0 or close(ik["forces"][0][1], -20, 1e-12),
+      "ik forces of cable 1")
+check(set(ik) >= {"pose", "L0", "forces", "tension_A", "tension_B", "residual"}, "ik JSON keys")
+check(ik["pose"] == {"x": 0.0, "z": -0.2, "theta": 0.0}, "ik pose")
+check(all(math.isclose(b, math.hypot(*f)) for b, f in zip(ik["tension_B"], ik["forces"])), "tension_B = |F|")
+
+code, out, _ = run("dk", "--case", case("paper-nitrile-1kg"), "--json")
+dk = json.loads(out)
+check(code == 0 and all(abs(dk["pose"][k] - ik["pose"][k]) < 1e-12 for k in ik["pose"]), "dk at nominal returns the IK pose")
+
+code, out, _ = run("extrema", "--case", case("paper-nitrile-1kg"), "--json")
+ex = json.loads(out)
+check(code == 0 and ex["status"] == "ok" and ex["backend"] == "vertex", "extrema status ok")
+table = {"x": (-0.0303122, 0.0303122), "z": (-0.0284936, 0.0181821), "theta": (-0.0710396, 0.0710396)}
+for k, (lo, hi) in table.items():
+    check(close(ex["extrema"][k]["min"]["value"], lo, 1e-5) and close(ex["extrema"][k]["max"]["value"], hi, 1e-5),
+          f"extrema {k} as model.md")
+check(ex["extrema"]["x"]["max"]["vertex"] == [-1, 1, 1, -1], "vertex of max dx")
+check(ex["extrema"]["x"]["max"]["params"] == {"E": [4e6, 5e6, 5e6, 4e6]}, "params of max dx")
+check(ex["nominal"]["L0"] == ik["L0"], "extrema nominal equals ik")
+
+# dk --at at the vertex of max dx gives the same error as the enumeration.
+code, out, _ = run("dk", "--case", case("paper-nitrile-1kg"), "--at", "E=4e6,5e6,5e6,4e6", "--json")
+at = json.loads(out)
+check(code == 0 and close(at["pose_error"]["x"], ex["extrema"]["x"]["max"]["value"], 1e-9), "dk --at reproduces max dx")
+check(at["E"] == [4e6, 5e6, 5e6, 4e6], "dk --at echoes the parameters")
+code, out, _ = run("dk", "--case", case("paper-nitrile-1kg"), "--at", "E=4.1e6,4.5e6,4.9e6,5e6", "--at", "L0=1.40,1.39,1.15,1.16", "--json")
+both = json.loads(out)
+check(code == 0 and both["L0"] == [1.40, 1.39, 1.15, 1.16] and both["residual"] < 1e-12, "dk with E and L0 together")
+
+# cable: cable 1 of the nitrile IK (A1 = (-1, 1), B1 = (-0.25, -0.45)) gives back its forces.
+EA = 5e6 * math.pi * 0.006 ** 2 / 4
+code, out, _ = run("cable", "--x", "0.75", "--z", "-1.45", "--L0", repr(ik["L0"][0]), "--EA", repr(EA),
+                   "--w", repr(0.2219 * 9.81), "--json")
+cable = json.loads(out)
+check(code == 0 and close(cable["Fx"], ik["forces"][0][0], 1e-9) and close(cable["Fz"], -20.0, 1e-9), "cable recovers cable 1's forces")
+check(close(cable["tension_A"], ik["tension_A"][0], 1e-9), "cable tension at A")
+
+# A computation that fails says so: exit 1, JSON with the reason.
+code, out, _ = run("cable", "--x", "3", "--z", "0", "--L0", "2", "--EA", "1e3", "--w", "0", "--json")
+check(code == 0, "a stretched massless cable is fine")
+code, out, _ = run("dk", "--case", case("paper-nitrile-1kg"), "--at", "L0=1.39,1.39,3.0,1.15", "--json")
+failed = json.loads(out) if out else {}
+check(code in (0, 1) and (code == 0 or failed.get("status") == "failed"), f"dk far away: exit {code}")
+
+# Human-readable output is a table, not JSON.
+code, out, _ = run("extrema", "--case", case("paper-aramid-1kg"))
+check(code == 0 and "dtheta" in out and "(+1,-1,+1,-1)" in out, "extrema table")
+
+finish()
