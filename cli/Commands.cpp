@@ -21,7 +21,7 @@ namespace {
 // A computation that could not be completed: said once, in the chosen format.
 int reportFailure(bool json, const std::string& command, const std::string& message) {
   if (json)
-    std::cout << nlohmann::json{{"command", command}, {"status", "failed"}, {"message", message}}
+    std::cout << nlohmann::ordered_json{{"command", command}, {"status", "failed"}, {"message", message}}
                      .dump(2)
               << "\n";
   else
@@ -162,7 +162,7 @@ int runCable(double x, double z, double L0, double EA, double w, bool json) {
   }
   const double tA = tensionAtWinch(f.Fx, f.Fz, L0, w), tB = tensionAtPlatform(f.Fx, f.Fz);
   if (json) {
-    std::cout << nlohmann::json{{"Fx", f.Fx}, {"Fz", f.Fz}, {"tension_A", tA}, {"tension_B", tB}}
+    std::cout << nlohmann::ordered_json{{"Fx", f.Fx}, {"Fz", f.Fz}, {"tension_A", tA}, {"tension_B", tB}}
                      .dump(2)
               << "\n";
   } else {

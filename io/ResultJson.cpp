@@ -4,17 +4,17 @@
 
 namespace cdpr {
 
-nlohmann::json poseJson(RobotKind kind, const Eigen::VectorXd& pose) {
-  nlohmann::json j = nlohmann::json::object();
+nlohmann::ordered_json poseJson(RobotKind kind, const Eigen::VectorXd& pose) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
   const auto& names = poseCoordinateNames(kind);
   for (std::size_t k = 0; k < names.size(); ++k) j[names[k]] = pose[static_cast<int>(k)];
   return j;
 }
 
-nlohmann::json configurationJson(const Robot& robot, const Configuration& c,
+nlohmann::ordered_json configurationJson(const Robot& robot, const Configuration& c,
                                  const CableParameters& p, double residual) {
-  nlohmann::json forces = nlohmann::json::array(), tA = nlohmann::json::array(),
-                 tB = nlohmann::json::array();
+  nlohmann::ordered_json forces = nlohmann::ordered_json::array(), tA = nlohmann::ordered_json::array(),
+                 tB = nlohmann::ordered_json::array();
   for (int i = 0; i < robot.cableCount(); ++i) {
     const double Fx = c.forces(i, 0), Fz = c.forces(i, 1);
     forces.push_back({Fx, Fz});
@@ -30,49 +30,50 @@ nlohmann::json configurationJson(const Robot& robot, const Configuration& c,
           {"residual", residual}};
 }
 
-nlohmann::json boxPointJson(const ExtremaProblem& problem, const Eigen::VectorXd& point) {
+nlohmann::ordered_json boxPointJson(const ExtremaProblem& problem, const Eigen::VectorXd& point) {
   const CableParameters p = problem.box.at(problem.nominal.parameters, point);
-  nlohmann::json j = nlohmann::json::object();
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (ParameterKind kind : problem.box.kinds())
     j[parameterKey(kind)] = kind == ParameterKind::E ? p.E : p.L0;
   return j;
 }
 
-nlohmann::json extremaJson(const std::string& caseName, const ExtremaProblem& problem,
+nlohmann::ordered_json extremaJson(const std::string& caseName, const ExtremaProblem& problem,
                            const ExtremaResult& result) {
   const auto& nominal = problem.nominal;
-  nlohmann::json forces = nlohmann::json::array();
+  nlohmann::ordered_json forces = nlohmann::ordered_json::array();
   for (int i = 0; i < nominal.configuration.forces.rows(); ++i)
     forces.push_back({nominal.configuration.forces(i, 0), nominal.configuration.forces(i, 1)});
-  nlohmann::json doc{
+  nlohmann::ordered_json doc{
       {"case", caseName},
       {"backend", result.backend},
       {"nominal",
        {{"pose", poseJson(problem.robot.kind, nominal.configuration.pose)},
         {"L0", nominal.parameters.L0},
         {"forces", forces}}},
-      {"alpha", problem.alpha},
-      {"parameters", problem.box.size()},
   };
   if (!result.ok) {
     doc["status"] = "failed";
     doc["message"] = result.message;
+    doc["time_s"] = result.seconds;
     return doc;
   }
   auto point = [&](const ExtremumPoint& e) {
-    nlohmann::json j{{"value", e.value}, {"params", boxPointJson(problem, e.point)}};
+    nlohmann::ordered_json j{{"value", e.value}, {"params", boxPointJson(problem, e.point)}};
     if (!e.vertex.empty()) j["vertex"] = e.vertex;
     return j;
   };
-  nlohmann::json extrema = nlohmann::json::object();
+  nlohmann::ordered_json extrema = nlohmann::ordered_json::object();
   const auto& names = poseCoordinateNames(problem.robot.kind);
   for (std::size_t k = 0; k < result.extrema.size(); ++k)
     extrema[names[k]] = {{"min", point(result.extrema[k].min)},
                          {"max", point(result.extrema[k].max)}};
   doc["extrema"] = extrema;
-  doc["evaluations"] = result.evaluations;
   doc["status"] = "ok";
   doc["time_s"] = result.seconds;
+  doc["alpha"] = problem.alpha;
+  doc["parameters"] = problem.box.size();
+  doc["evaluations"] = result.evaluations;
   return doc;
 }
 
