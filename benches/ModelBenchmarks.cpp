@@ -53,8 +53,10 @@ void DirectKinematicsSolve(benchmark::State& state, const char* name) {
     benchmark::DoNotOptimize(u.data());
   }
 }
-BENCHMARK_CAPTURE(DirectKinematicsSolve, planar, "paper-nitrile-1kg")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(DirectKinematicsSolve, spatial, "cogiro8-dyneema-E")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(DirectKinematicsSolve, planar, "paper-nitrile-1kg")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(DirectKinematicsSolve, spatial, "cogiro8-dyneema-E")
+    ->Unit(benchmark::kMicrosecond);
 
 // One certified-step continuation over the same change.
 void ContinuationMove(benchmark::State& state, const char* name) {

@@ -18,17 +18,6 @@ namespace cdpr {
 
 namespace {
 
-// A computation that could not be completed: said once, in the chosen format.
-int reportFailure(bool json, const std::string& command, const std::string& message) {
-  if (json)
-    std::cout << nlohmann::ordered_json{{"command", command}, {"status", "failed"}, {"message", message}}
-                     .dump(2)
-              << "\n";
-  else
-    std::cout << command << " failed: " << message << "\n";
-  return 1;
-}
-
 // --at KIND=v1,v2,...: one value per cable, applied over the nominal parameters.
 void applyAt(const std::string& spec, int cables, CableParameters& p) {
   const auto eq = spec.find('=');
@@ -59,14 +48,21 @@ void applyAt(const std::string& spec, int cables, CableParameters& p) {
 
 }  // namespace
 
+int reportFailure(bool json, const std::string& command, const std::string& message) {
+  if (json)
+    std::cout << nlohmann::ordered_json{{"command", command},
+                                        {"status", "failed"},
+                                        {"message", message}}
+                     .dump(2)
+              << "\n";
+  else
+    std::cout << command << " failed: " << message << "\n";
+  return 1;
+}
+
 int runInverseKinematics(const std::string& caseFile, bool json) {
   const CaseDefinition c = loadCase(caseFile);
-  ExtremaProblem problem;
-  try {
-    problem = buildProblem(c);
-  } catch (const ModelError& e) {
-    return reportFailure(json, "ik", e.what());
-  }
+  const ExtremaProblem problem = buildProblem(c);
   const auto& nominal = problem.nominal;
   if (json) {
     auto doc = configurationJson(c.robot, nominal.configuration, nominal.parameters,
@@ -83,23 +79,14 @@ int runInverseKinematics(const std::string& caseFile, bool json) {
 int runDirectKinematics(const std::string& caseFile, const std::vector<std::string>& at,
                         bool json) {
   const CaseDefinition c = loadCase(caseFile);
-  ExtremaProblem problem;
-  try {
-    problem = buildProblem(c);
-  } catch (const ModelError& e) {
-    return reportFailure(json, "dk", e.what());
-  }
+  const ExtremaProblem problem = buildProblem(c);
   const auto& nominal = problem.nominal;
   CableParameters target = nominal.parameters;
   for (const auto& spec : at) applyAt(spec, c.robot.cableCount(), target);
 
   const SquareSystem system(problem.robot, nominal.scaling);
-  Eigen::VectorXd u;
-  try {
-    u = continueBranch(system, system.toScaled(nominal.configuration), nominal.parameters, target);
-  } catch (const ModelError& e) {
-    return reportFailure(json, "dk", e.what());
-  }
+  const Eigen::VectorXd u =
+      continueBranch(system, system.toScaled(nominal.configuration), nominal.parameters, target);
   Eigen::VectorXd H;
   system.residual(u, target, H);
   const Configuration conf = system.fromScaled(u);
@@ -122,18 +109,13 @@ int runExtrema(const std::string& caseFile, const std::string& backendName,
   if (!backend) {
     std::string names;
     for (const auto& b : backendRegistry()) names += (names.empty() ? "" : ", ") + b.name;
-    throw InputError("--backend", "", "unknown backend \"" + backendName + "\" (this build has: " +
-                                          names + ")");
+    throw InputError("--backend", "",
+                     "unknown backend \"" + backendName + "\" (this build has: " + names + ")");
   }
   if (alpha && !(*alpha > 0 && std::isfinite(*alpha)))
     throw InputError("--alpha", "", "must be a positive number");
   const CaseDefinition c = loadCase(caseFile);
-  ExtremaProblem problem;
-  try {
-    problem = buildProblem(c);
-  } catch (const ModelError& e) {
-    return reportFailure(json, "extrema", e.what());
-  }
+  ExtremaProblem problem = buildProblem(c);
   if (alpha) problem.alpha = *alpha;
   const ExtremaResult result = backend->solve(problem);
   if (json)
@@ -146,23 +128,21 @@ int runExtrema(const std::string& caseFile, const std::string& backendName,
 int runCable(double x, double z, double L0, double EA, double w, bool json) {
   auto check = [](const char* option, double v, bool positive) {
     if (std::isnan(v) || (positive ? !(v > 0) : !(v >= 0)))
-      throw InputError(option, "", std::string("must be ") +
-                                       (positive ? "positive" : "non-negative"));
+      throw InputError(option, "",
+                       std::string("must be ") + (positive ? "positive" : "non-negative"));
   };
   check("--x", x, true);
   check("--L0", L0, true);
   check("--EA", EA, true);
   check("--w", w, false);
   if (!std::isfinite(z)) throw InputError("--z", "", "must be a finite number");
-  CableForces f;
-  try {
-    f = solveCableForces(x, z, L0, EA, w);
-  } catch (const ModelError& e) {
-    return reportFailure(json, "cable", e.what());
-  }
+  const CableForces f = solveCableForces(x, z, L0, EA, w);
   const double tA = tensionAtWinch(f.Fx, f.Fz, L0, w), tB = tensionAtPlatform(f.Fx, f.Fz);
   if (json) {
-    std::cout << nlohmann::ordered_json{{"Fx", f.Fx}, {"Fz", f.Fz}, {"tension_A", tA}, {"tension_B", tB}}
+    std::cout << nlohmann::ordered_json{{"Fx", f.Fx},
+                                        {"Fz", f.Fz},
+                                        {"tension_A", tA},
+                                        {"tension_B", tB}}
                      .dump(2)
               << "\n";
   } else {

@@ -1,5 +1,6 @@
-// The sub-commands of cdprbound. Each returns the exit status: 0 success, 1 the computation
-// failed (said on stdout, as JSON if asked). Bad input is thrown as InputError (status 2).
+// The sub-commands of cdprbound. Each returns the exit status (0 success, 1 a backend failed).
+// Bad input is thrown as InputError (status 2); a computation that cannot be completed, as
+// ModelError, which main reports with reportFailure (status 1).
 #pragma once
 
 #include <optional>
@@ -9,11 +10,13 @@
 namespace cdpr {
 
 int runInverseKinematics(const std::string& caseFile, bool json);
-int runDirectKinematics(const std::string& caseFile, const std::vector<std::string>& at,
-                        bool json);
-int runExtrema(const std::string& caseFile, const std::string& backend,
-               std::optional<double> alpha, bool json);
+int runDirectKinematics(const std::string& caseFile, const std::vector<std::string>& at, bool json);
+int runExtrema(const std::string& caseFile, const std::string& backend, std::optional<double> alpha,
+               bool json);
 int runCable(double x, double z, double L0, double EA, double w, bool json);
 int runBackends();
+
+// Says that a computation failed, on stdout, as JSON if asked; returns the exit status 1.
+int reportFailure(bool json, const std::string& command, const std::string& message);
 
 }  // namespace cdpr

@@ -23,7 +23,8 @@ std::string describePose(RobotKind kind, const Eigen::VectorXd& pose) {
 std::string signs(const std::vector<int>& v) {
   if (v.empty()) return "(interior)";
   std::string s = "(";
-  for (std::size_t j = 0; j < v.size(); ++j) s += (j ? "," : "") + std::string(v[j] > 0 ? "+1" : "-1");
+  for (std::size_t j = 0; j < v.size(); ++j)
+    s += (j ? "," : "") + std::string(v[j] > 0 ? "+1" : "-1");
   return s + ")";
 }
 
@@ -44,8 +45,8 @@ void printConfiguration(const std::string& title, const Robot& robot, const Conf
               "Fz [N]", "T_A [N]", "T_B [N]");
   for (int i = 0; i < robot.cableCount(); ++i) {
     const double Fx = c.forces(i, 0), Fz = c.forces(i, 1);
-    std::printf("%-6d %14.9f %12.4g %14.8f %14.8f %14.8f %14.8f\n", i + 1, p.L0[i], p.E[i], Fx,
-                Fz, tensionAtWinch(Fx, Fz, p.L0[i], robot.weightPerLength(i)),
+    std::printf("%-6d %14.9f %12.4g %14.8f %14.8f %14.8f %14.8f\n", i + 1, p.L0[i], p.E[i], Fx, Fz,
+                tensionAtWinch(Fx, Fz, p.L0[i], robot.weightPerLength(i)),
                 tensionAtPlatform(Fx, Fz));
   }
   std::printf("largest scaled residual: %.3g\n", residual);
@@ -60,8 +61,7 @@ void printExtrema(const std::string& caseName, const ExtremaProblem& problem,
     std::printf("FAILED: %s\n", result.message.c_str());
     return;
   }
-  std::printf("%-8s %15s  %-22s %15s  %-22s\n", "error", "min", "reached at", "max",
-              "reached at");
+  std::printf("%-8s %15s  %-22s %15s  %-22s\n", "error", "min", "reached at", "max", "reached at");
   const auto& names = poseCoordinateNames(problem.robot.kind);
   for (std::size_t k = 0; k < result.extrema.size(); ++k) {
     const auto& e = result.extrema[k];

@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
   } catch (const cdpr::InputError& e) {
     std::cerr << "cdprbound: error: " << e.what() << "\n";
     return 2;
+  } catch (const cdpr::ModelError& e) {
+    return cdpr::reportFailure(json, app.get_subcommands().front()->get_name(), e.what());
   } catch (const std::exception& e) {
     std::cerr << "cdprbound: internal error: " << e.what() << "\n";
     return 1;

@@ -41,8 +41,9 @@ std::vector<ClosureCondition> readClosure(const JsonNode& node, int cables) {
     for (const auto& item : entry.raw().items()) {
       if (item.key() == "cable") continue;
       if (!parseClosureKey(item.key(), cond.kind))
-        entry[item.key()].fail("unknown closure quantity (expected L0, Fx, Fz, tension_A or "
-                               "tension_B)");
+        entry[item.key()].fail(
+            "unknown closure quantity (expected L0, Fx, Fz, tension_A or "
+            "tension_B)");
       const JsonNode value = entry[item.key()];
       cond.value = cond.kind == ClosureKind::Fz ? value.number() : value.positive();
       ++kinds;
@@ -109,12 +110,11 @@ void readUncertainty(const JsonNode& node, int cables, std::vector<ParameterUnce
 CaseDefinition loadCase(const std::string& file) {
   const nlohmann::json doc = JsonNode::parseFile(file);
   const JsonNode root(doc, file);
-  root.allowOnly({"name", "description", "robot", "cables", "platform_mass", "pose",
-                  "ik_closure", "L0", "uncertainty", "alpha"});
+  root.allowOnly({"name", "description", "robot", "cables", "platform_mass", "pose", "ik_closure",
+                  "L0", "uncertainty", "alpha"});
   CaseDefinition c;
   c.file = file;
-  c.name = root.has("name") ? root["name"].string()
-                            : std::filesystem::path(file).stem().string();
+  c.name = root.has("name") ? root["name"].string() : std::filesystem::path(file).stem().string();
   const JsonNode robotField = root["robot"];
   const std::filesystem::path robotPath =
       std::filesystem::path(file).parent_path() / robotField.string();

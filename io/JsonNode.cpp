@@ -19,15 +19,13 @@ nlohmann::json JsonNode::parseFile(const std::string& file) {
   } catch (const nlohmann::json::parse_error& e) {
     std::string what = e.what();
     const auto colon = what.find("parse error");
-    throw InputError(file, "", "invalid JSON (" +
-                                   (colon == std::string::npos ? what : what.substr(colon)) +
-                                   "); NaN and infinity are not numbers in JSON");
+    throw InputError(file, "",
+                     "invalid JSON (" + (colon == std::string::npos ? what : what.substr(colon)) +
+                         "); NaN and infinity are not numbers in JSON");
   }
 }
 
-void JsonNode::fail(const std::string& problem) const {
-  throw InputError(file_, path_, problem);
-}
+void JsonNode::fail(const std::string& problem) const { throw InputError(file_, path_, problem); }
 
 namespace {
 std::string typeName(const nlohmann::json& v) { return v.type_name(); }
@@ -132,8 +130,7 @@ Eigen::Vector3d JsonNode::point(int dimension) const {
 std::pair<double, double> JsonNode::range() const {
   size(2, 2);
   const double lo = (*this)[std::size_t{0}].number(), hi = (*this)[std::size_t{1}].number();
-  if (lo > hi)
-    fail("the range is inverted (" + value_[0].dump() + " > " + value_[1].dump() + ")");
+  if (lo > hi) fail("the range is inverted (" + value_[0].dump() + " > " + value_[1].dump() + ")");
   return {lo, hi};
 }
 

@@ -12,9 +12,9 @@ nlohmann::ordered_json poseJson(RobotKind kind, const Eigen::VectorXd& pose) {
 }
 
 nlohmann::ordered_json configurationJson(const Robot& robot, const Configuration& c,
-                                 const CableParameters& p, double residual) {
-  nlohmann::ordered_json forces = nlohmann::ordered_json::array(), tA = nlohmann::ordered_json::array(),
-                 tB = nlohmann::ordered_json::array();
+                                         const CableParameters& p, double residual) {
+  nlohmann::ordered_json forces = nlohmann::ordered_json::array(),
+                         tA = nlohmann::ordered_json::array(), tB = nlohmann::ordered_json::array();
   for (int i = 0; i < robot.cableCount(); ++i) {
     const double Fx = c.forces(i, 0), Fz = c.forces(i, 1);
     forces.push_back({Fx, Fz});
@@ -39,7 +39,7 @@ nlohmann::ordered_json boxPointJson(const ExtremaProblem& problem, const Eigen::
 }
 
 nlohmann::ordered_json extremaJson(const std::string& caseName, const ExtremaProblem& problem,
-                           const ExtremaResult& result) {
+                                   const ExtremaResult& result) {
   const auto& nominal = problem.nominal;
   nlohmann::ordered_json forces = nlohmann::ordered_json::array();
   for (int i = 0; i < nominal.configuration.forces.rows(); ++i)

@@ -16,13 +16,13 @@ nlohmann::ordered_json poseJson(RobotKind kind, const Eigen::VectorXd& pose);
 
 // The ik / dk document: pose, L0, forces, tension_A, tension_B, residual.
 nlohmann::ordered_json configurationJson(const Robot& robot, const Configuration& c,
-                                 const CableParameters& p, double residual);
+                                         const CableParameters& p, double residual);
 
 // {"E": [...], "L0": [...]}: every cable's value of each uncertain kind at a point of the box.
 nlohmann::ordered_json boxPointJson(const ExtremaProblem& problem, const Eigen::VectorXd& point);
 
 // The extrema document of one backend.
 nlohmann::ordered_json extremaJson(const std::string& caseName, const ExtremaProblem& problem,
-                           const ExtremaResult& result);
+                                   const ExtremaResult& result);
 
 }  // namespace cdpr

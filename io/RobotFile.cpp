@@ -31,22 +31,23 @@ void readCableData(const JsonNode& node, Robot& robot, bool requireAll) {
     double CableProperties::*member;
     double (JsonNode::*read)() const;
   };
-  const Field fields[] = {{"diameter", &CableProperties::diameter, &JsonNode::positive},
-                          {"linear_density", &CableProperties::linearDensity,
-                           &JsonNode::nonNegative},
-                          {"E", &CableProperties::youngModulus, &JsonNode::positive}};
+  const Field fields[] = {
+      {"diameter", &CableProperties::diameter, &JsonNode::positive},
+      {"linear_density", &CableProperties::linearDensity, &JsonNode::nonNegative},
+      {"E", &CableProperties::youngModulus, &JsonNode::positive}};
   for (const auto& f : fields) {
     const auto child = requireAll ? std::optional<JsonNode>(node[f.key]) : node.find(f.key);
     if (!child) continue;
-    readPerCable(*child, n, [&](int i, double x) { robot.cables[i].*(f.member) = x; }, f.read);
+    readPerCable(
+        *child, n, [&](int i, double x) { robot.cables[i].*(f.member) = x; }, f.read);
   }
 }
 
 Robot loadRobot(const std::string& file) {
   const nlohmann::json doc = JsonNode::parseFile(file);
   const JsonNode root(doc, file);
-  root.allowOnly({"name", "description", "kind", "winches", "platform", "cables", "gravity",
-                  "assumptions"});
+  root.allowOnly(
+      {"name", "description", "kind", "winches", "platform", "cables", "gravity", "assumptions"});
   Robot robot;
   const JsonNode kind = root["kind"];
   const std::string k = kind.string();

@@ -139,8 +139,8 @@ Eigen::VectorXd continueBranch(const SquareSystem& system, const Eigen::VectorXd
     if (dt < options.minimumStep) {
       const auto [cable, fx] = slackest(system, u);
       std::ostringstream s;
-      s << "the continuation step fell below " << options.minimumStep << " at t = " << t
-        << " (" << lastRejection << "; smallest Fx: cable " << cable + 1 << ", "
+      s << "the continuation step fell below " << options.minimumStep << " at t = " << t << " ("
+        << lastRejection << "; smallest Fx: cable " << cable + 1 << ", "
         << fx * system.scaling().force << " N)";
       throw BranchLost(s.str());
     }
@@ -165,17 +165,15 @@ Eigen::VectorXd continueBranch(const SquareSystem& system, const Eigen::VectorXd
     // Any norm gives a valid test: try the frames, the one that last passed first, and keep
     // the first that passes (or the best).
     const Eigen::MatrixXd inverse = lu.inverse();
-    const ContractedHessians hessians =
-        contractHessians(system.cableHessians(u0, p), inverse);
+    const ContractedHessians hessians = contractHessians(system.cableHessians(u0, p), inverse);
     KantorovichTest test;
     test.h = std::numeric_limits<double>::infinity();
     const int frames = static_cast<int>(options.frameFloors.size());
     for (int f = 0; f < frames && !test.passed(); ++f) {
       const int which = (preferredFrame + f) % frames;
       NormFrame T = normFrame(system, u0, (tNew - t) * tangent, options.frameFloors[which]);
-      const KantorovichTest trial =
-          kantorovichTest(T.toFrame(inverse), H0,
-                          options.lipschitzSafety * newtonLipschitzEstimate(hessians, T));
+      const KantorovichTest trial = kantorovichTest(
+          T.toFrame(inverse), H0, options.lipschitzSafety * newtonLipschitzEstimate(hessians, T));
       if (trial.h < test.h) {
         test = trial;
         frame = std::move(T);
@@ -206,9 +204,9 @@ Eigen::VectorXd continueBranch(const SquareSystem& system, const Eigen::VectorXd
     }
     if (slackest(system, candidate).second <= 0) {
       const auto [cable, fx] = slackest(system, candidate);
-      throw BranchLost("cable " + std::to_string(cable + 1) + " goes slack at t = " +
-                       std::to_string(tNew) + " (Fx = " +
-                       std::to_string(fx * system.scaling().force) + " N)");
+      throw BranchLost("cable " + std::to_string(cable + 1) +
+                       " goes slack at t = " + std::to_string(tNew) +
+                       " (Fx = " + std::to_string(fx * system.scaling().force) + " N)");
     }
     u = candidate;
     t = tNew;

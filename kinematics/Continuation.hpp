@@ -5,8 +5,9 @@
 // path stays inside any box that holds both ends). Each step predicts
 // with the tangent du/dt = -H_u^-1 H_p dp/dt and is accepted only when the Kantorovich test at the
 // prediction passes (Newton then provably converges to the solution that is unique near it);
-// otherwise the step is halved. The Lipschitz constants are estimated from the second derivatives at the prediction,
-// times a safety factor: an estimate, not yet a proof (certify/ makes it rigorous).
+// otherwise the step is halved. The Lipschitz constants are estimated from the second derivatives
+// at the prediction, times a safety factor: an estimate, not yet a proof (certify/ makes it
+// rigorous).
 #pragma once
 
 #include <Eigen/Core>
@@ -27,9 +28,9 @@ class BranchLost : public ModelError {
 };
 
 struct ContinuationOptions {
-  double initialStep = 1.0;          // in t
+  double initialStep = 1.0;  // in t
   double minimumStep = 1.0 / (1 << 24);
-  double lipschitzSafety = 2.0;      // Lipschitz estimate = safety * second derivatives at u0
+  double lipschitzSafety = 2.0;  // Lipschitz estimate = safety * second derivatives at u0
   // The Kantorovich test is made in each of these norms (Continuation.cpp, normFrame: the
   // smallest weight relative to the largest) and the best is kept: soft cables prefer a high
   // floor, stiff ones a low one.

@@ -15,8 +15,8 @@ struct NewtonOptions {
   // A positive variable may lose at most this fraction of its value in one step
   // (fraction-to-the-boundary rule): it can approach zero but never cross it.
   double boundaryFraction = 0.9;
-  double minimumDamping = 1e-8;      // give up when the line search needs a smaller step
-  double singularRcond = 1e-15;      // reciprocal condition number below which H_u is singular
+  double minimumDamping = 1e-8;  // give up when the line search needs a smaller step
+  double singularRcond = 1e-15;  // reciprocal condition number below which H_u is singular
 };
 
 struct NewtonReport {

@@ -16,9 +16,9 @@ namespace {
 
 // A straight, massless, inextensible cable: its chord and what one newton of tension gives.
 struct StraightCable {
-  double length;      // chord |B - A| [m]
-  double horizontal;  // horizontal part of the chord [m]
-  double vertical;    // B_z - A_z [m]
+  double length;               // chord |B - A| [m]
+  double horizontal;           // horizontal part of the chord [m]
+  double vertical;             // B_z - A_z [m]
   Eigen::VectorXd unitWrench;  // wrench on the platform per newton of tension
 };
 
@@ -37,8 +37,7 @@ std::vector<StraightCable> straightCables(const Robot& robot, const Eigen::Vecto
     c.vertical = d.z();
     // A unit tension along the chord: the cable terms are linear in (Fx, Fz) for the wrench.
     const auto t = cableTerms<Dof, double>(robot, i, placePlatform<Dof>(robot, pose.data()),
-                                           c.horizontal / c.length,
-                                           c.vertical / c.length, c.length,
+                                           c.horizontal / c.length, c.vertical / c.length, c.length,
                                            std::numeric_limits<double>::infinity());
     c.unitWrench = Eigen::Map<const Eigen::VectorXd>(t.wrench.data(), Dof);
     cables.push_back(c);
@@ -146,21 +145,21 @@ NominalSolution solveInverseKinematics(const Robot& robot, const Eigen::VectorXd
     const double EA = robot.cables[i].stiffness();
     const double L0 = c.length / (1.0 + t[i] / EA);  // elastic stretch of a straight cable
     v[2 * i] = t[i] * c.horizontal / c.length / sol.scaling.force;
-    v[2 * i + 1] = (t[i] * c.vertical / c.length + 0.5 * robot.weightPerLength(i) * L0) /
-                   sol.scaling.force;
+    v[2 * i + 1] =
+        (t[i] * c.vertical / c.length + 0.5 * robot.weightPerLength(i) * L0) / sol.scaling.force;
     v[2 * n + i] = L0 / sol.scaling.length;
   }
   for (const auto& cond : closure)
     if (cond.kind == ClosureKind::L0) v[2 * n + cond.cable] = cond.value / sol.scaling.length;
 
-  const NewtonSystem newton{[&](const Eigen::VectorXd& x, Eigen::VectorXd& H) { ik.residual(x, H); },
-                            [&](const Eigen::VectorXd& x, Eigen::VectorXd& H, Eigen::MatrixXd& J) {
-                              ik.linearize(x, H, J);
-                            },
-                            ik.positiveVariables()};
+  const NewtonSystem newton{
+      [&](const Eigen::VectorXd& x, Eigen::VectorXd& H) { ik.residual(x, H); },
+      [&](const Eigen::VectorXd& x, Eigen::VectorXd& H, Eigen::MatrixXd& J) {
+        ik.linearize(x, H, J);
+      },
+      ik.positiveVariables()};
   sol.report = dampedNewton(newton, v);
-  if (!sol.report.converged)
-    throw ModelError("inverse kinematics failed: " + sol.report.message);
+  if (!sol.report.converged) throw ModelError("inverse kinematics failed: " + sol.report.message);
 
   sol.configuration.pose = pose;
   sol.configuration.forces.resize(n, 2);

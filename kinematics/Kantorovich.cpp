@@ -115,8 +115,7 @@ double newtonLipschitzEstimate(const ContractedHessians& g, const NormFrame& T) 
   return g.dof == 3 ? lipschitzEstimate<3>(g, T) : lipschitzEstimate<6>(g, T);
 }
 
-KantorovichTest kantorovichTest(const Eigen::MatrixXd& Mw, const Eigen::VectorXd& H,
-                                double omega) {
+KantorovichTest kantorovichTest(const Eigen::MatrixXd& Mw, const Eigen::VectorXd& H, double omega) {
   KantorovichTest t;
   // Infinity norm of a matrix: the largest absolute row sum.
   t.beta = Mw.cwiseAbs().rowwise().sum().maxCoeff();

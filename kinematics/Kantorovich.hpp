@@ -53,7 +53,6 @@ double newtonLipschitzEstimate(const ContractedHessians& g, const NormFrame& T);
 
 // Mw = T^-1 H_u(u0)^-1, H = H(u0), omega in the same norm (newtonLipschitzEstimate, times a
 // safety factor while it is an estimate).
-KantorovichTest kantorovichTest(const Eigen::MatrixXd& Mw, const Eigen::VectorXd& H,
-                                double omega);
+KantorovichTest kantorovichTest(const Eigen::MatrixXd& Mw, const Eigen::VectorXd& H, double omega);
 
 }  // namespace cdpr

@@ -21,8 +21,8 @@ constexpr int kForceComponents = Dof == 3 ? 2 : 3;
 
 template <int Dof, typename T>
 struct CableTerms {
-  T residualX;  // x_r(F) - horizontal distance A->B [m]
-  T residualZ;  // z_r(F) - (B_z - A_z) [m]
+  T residualX;                // x_r(F) - horizontal distance A->B [m]
+  T residualZ;                // z_r(F) - (B_z - A_z) [m]
   std::array<T, Dof> wrench;  // wrench of the cable on the platform [N], [N m]
 };
 

@@ -14,8 +14,8 @@ namespace cdpr {
 
 template <typename T, int N>
 struct Dual {
-  T v{};                  // value
-  std::array<T, N> d{};   // derivatives with respect to the N seeded variables
+  T v{};                 // value
+  std::array<T, N> d{};  // derivatives with respect to the N seeded variables
 
   Dual() = default;
   // Implicit from a constant: lets the templated model mix doubles and duals freely.

@@ -69,7 +69,8 @@ void InverseKinematicsSystem::evaluate(const Eigen::VectorXd& v, Eigen::VectorXd
     };
     scatter(2 * i, t.residualX, Ls, false);
     scatter(2 * i + 1, t.residualZ, Ls, false);
-    for (int k = 0; k < Dof; ++k) scatter(2 * n + k, t.wrench[k], k < forceRows ? Fs : Fs * Ls, true);
+    for (int k = 0; k < Dof; ++k)
+      scatter(2 * n + k, t.wrench[k], k < forceRows ? Fs : Fs * Ls, true);
   }
   for (std::size_t c = 0; c < closure_.size(); ++c) {
     const auto& cond = closure_[c];

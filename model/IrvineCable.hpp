@@ -30,9 +30,15 @@ T asinhOverArgument(const T& s) {
   using std::asinh;
   if (std::abs(valueOf(s)) < 0.1) {
     // Taylor coefficients (-1)^n (2n)! / (4^n (n!)^2 (2n+1)); truncation error below 1e-20.
-    static constexpr double c[] = {1.0,           -1.0 / 6.0,      3.0 / 40.0,
-                                   -5.0 / 112.0,  35.0 / 1152.0,   -63.0 / 2816.0,
-                                   231.0 / 13312.0, -143.0 / 10240.0, 6435.0 / 557056.0};
+    static constexpr double c[] = {1.0,
+                                   -1.0 / 6.0,
+                                   3.0 / 40.0,
+                                   -5.0 / 112.0,
+                                   35.0 / 1152.0,
+                                   -63.0 / 2816.0,
+                                   231.0 / 13312.0,
+                                   -143.0 / 10240.0,
+                                   6435.0 / 557056.0};
     const T s2 = s * s;
     T r = T(c[8]);
     for (int k = 7; k >= 0; --k) r = r * s2 + c[k];
@@ -56,7 +62,7 @@ T asinhDifferenceQuotient(const T& a, const T& b, const T& span) {
     s = span * q;
   } else {
     if (valueOf(span) == 0.0) return T(1.0);  // a = b = 0: the limit is asinh'(0) = 1
-    s = a * rb - b * ra;                       // both terms have the same sign: no cancellation
+    s = a * rb - b * ra;                      // both terms have the same sign: no cancellation
     q = s / span;
   }
   return q * asinhOverArgument(s);
@@ -110,10 +116,10 @@ CableEndPoint<T> cableEndPoint(const T& Fx, const T& Fz, const T& L0, const T& E
 
 template <int K>
 CableEndPoint<Dual<Dual<double, K>, K>> cableEndPoint(const Dual<Dual<double, K>, K>& Fx,
-                                                       const Dual<Dual<double, K>, K>& Fz,
-                                                       const Dual<Dual<double, K>, K>& L0,
-                                                       const Dual<Dual<double, K>, K>& EA,
-                                                       const Dual<Dual<double, K>, K>& w) {
+                                                      const Dual<Dual<double, K>, K>& Fz,
+                                                      const Dual<Dual<double, K>, K>& L0,
+                                                      const Dual<Dual<double, K>, K>& EA,
+                                                      const Dual<Dual<double, K>, K>& w) {
   using D = Dual<Dual<double, K>, K>;
   using E = Dual<Dual<double, 2>, 2>;
   auto constant = [](const D& x) {
@@ -141,8 +147,7 @@ CableEndPoint<Dual<Dual<double, K>, K>> cableEndPoint(const Dual<Dual<double, K>
       r.d[j].v = fa * a.d[j].v + fb * b.d[j].v;
       for (int k = 0; k < K; ++k)
         r.d[j].d[k] = fa * a.d[j].d[k] + fb * b.d[j].d[k] + faa * a.d[j].v * a.v.d[k] +
-                      fab * (a.d[j].v * b.v.d[k] + b.d[j].v * a.v.d[k]) +
-                      fbb * b.d[j].v * b.v.d[k];
+                      fab * (a.d[j].v * b.v.d[k] + b.d[j].v * a.v.d[k]) + fbb * b.d[j].v * b.v.d[k];
     }
     return r;
   };

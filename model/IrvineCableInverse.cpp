@@ -86,7 +86,9 @@ CableForces solveCableForces(double x, double z, double L0, double EA, double w)
   // point must shrink (the residual is a poor guide for the same reason).
   using D = Dual<double, 2>;
   double tau = std::log(std::hypot(best.Fx, best.Fz)), phi = std::atan2(best.Fz, best.Fx);
-  auto forces = [](double t, double f) { return Guess{std::exp(t) * std::cos(f), std::exp(t) * std::sin(f)}; };
+  auto forces = [](double t, double f) {
+    return Guess{std::exp(t) * std::cos(f), std::exp(t) * std::sin(f)};
+  };
   double norm = residualNorm(best, x, z, L0, EA, w);
   constexpr int kMaxIterations = 100;
   for (int it = 0; it < kMaxIterations; ++it) {

@@ -32,9 +32,15 @@ Mat3<T> platformRotation(const T* pose) {
     const T cr = cos(pose[3]), sr = sin(pose[3]);
     const T cp = cos(pose[4]), sp = sin(pose[4]);
     const T cy = cos(pose[5]), sy = sin(pose[5]);
-    return {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
-            sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
-            -sp,     cp * sr,                cp * cr};
+    return {cy * cp,
+            cy * sp * sr - sy * cr,
+            cy * sp * cr + sy * sr,
+            sy * cp,
+            sy * sp * sr + cy * cr,
+            sy * sp * cr - cy * sr,
+            -sp,
+            cp * sr,
+            cp * cr};
   }
 }
 

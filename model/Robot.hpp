@@ -18,18 +18,18 @@ struct CableProperties {
   double linearDensity = 0;  // mu [kg/m]
   double youngModulus = 0;   // E [Pa]
 
-  double area() const;                             // A0 = pi d^2 / 4 [m^2]
+  double area() const;                                        // A0 = pi d^2 / 4 [m^2]
   double stiffness() const { return youngModulus * area(); }  // EA [N]
 };
 
 struct Robot {
   RobotKind kind = RobotKind::Planar;
-  std::vector<Eigen::Vector3d> winches;      // A_i, world frame [m]
-  std::vector<Eigen::Vector3d> attachments;  // b_i, platform frame [m]
+  std::vector<Eigen::Vector3d> winches;                    // A_i, world frame [m]
+  std::vector<Eigen::Vector3d> attachments;                // b_i, platform frame [m]
   Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero();  // g_m, platform frame [m]
-  double mass = 0;                                          // [kg]
-  double gravity = 9.81;                                    // [m/s^2]
-  std::vector<CableProperties> cables;                      // one per cable
+  double mass = 0;                                         // [kg]
+  double gravity = 9.81;                                   // [m/s^2]
+  std::vector<CableProperties> cables;                     // one per cable
   // Constant external wrench applied at the centre of mass, world frame [N], [N m].
   Eigen::Vector3d externalForce = Eigen::Vector3d::Zero();
   Eigen::Vector3d externalMoment = Eigen::Vector3d::Zero();

@@ -59,8 +59,8 @@ void SquareSystem::residual(const Eigen::VectorXd& u, const CableParameters& p,
     residualImpl<6>(u, p, H);
 }
 
-void SquareSystem::linearize(const Eigen::VectorXd& u, const CableParameters& p,
-                             Eigen::VectorXd& H, Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp) const {
+void SquareSystem::linearize(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H,
+                             Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp) const {
   if (dof_ == 3)
     linearizeImpl<3>(u, p, H, Hu, Hp);
   else

@@ -3,7 +3,8 @@
 // Unknowns u = (pose, Fx_1, Fz_1, ..., Fx_n, Fz_n); equations: the 2n Irvine equations (cable by
 // cable, x then z) followed by the dof equilibrium equations (CableTerms.hpp component order).
 // Both are scaled, so that Newton and the convergence tests behave alike for 1 N or 1e5 N forces:
-//   u_s = (positions / Ls, angles, forces / Fs),  H_s = (lengths / Ls, forces / Fs, moments / (Fs Ls)).
+//   u_s = (positions / Ls, angles, forces / Fs),  H_s = (lengths / Ls, forces / Fs, moments / (Fs
+//   Ls)).
 // Every method takes and returns scaled u and H; parameters p stay in physical units.
 #pragma once
 

@@ -16,8 +16,8 @@ const char* parameterKey(ParameterKind kind);  // "E" or "L0", as in case files 
 
 struct UncertainParameter {
   ParameterKind kind = ParameterKind::E;
-  int cable = 0;       // 0-based
-  double lower = 0;    // [Pa] or [m]
+  int cable = 0;     // 0-based
+  double lower = 0;  // [Pa] or [m]
   double upper = 0;
   double nominal = 0;  // the value of the nominal solution
 };

@@ -21,10 +21,10 @@ struct CoordinateExtrema {
 struct ExtremaResult {
   std::string backend;
   bool ok = false;
-  std::string message;                       // why, when not ok
-  std::vector<CoordinateExtrema> extrema;    // one per pose coordinate, in pose order
-  double seconds = 0;                        // wall time
-  long evaluations = 0;                      // points of the box at which the branch was solved
+  std::string message;                     // why, when not ok
+  std::vector<CoordinateExtrema> extrema;  // one per pose coordinate, in pose order
+  double seconds = 0;                      // wall time
+  long evaluations = 0;                    // points of the box at which the branch was solved
 };
 
 }  // namespace cdpr

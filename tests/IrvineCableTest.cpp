@@ -18,9 +18,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // they do not cancel (w L0 comparable to the tension).
 CableEndPoint<long double> naive(long double Fx, long double Fz, long double L0, long double EA,
                                  long double w) {
-  const long double x = Fx * L0 / EA + Fx / w * (std::asinh(Fz / Fx) - std::asinh((Fz - w * L0) / Fx));
-  const long double z = Fz * L0 / EA - w * L0 * L0 / (2 * EA) +
-                        (std::sqrt(Fx * Fx + Fz * Fz) - std::sqrt(Fx * Fx + (Fz - w * L0) * (Fz - w * L0))) / w;
+  const long double x =
+      Fx * L0 / EA + Fx / w * (std::asinh(Fz / Fx) - std::asinh((Fz - w * L0) / Fx));
+  const long double z =
+      Fz * L0 / EA - w * L0 * L0 / (2 * EA) +
+      (std::sqrt(Fx * Fx + Fz * Fz) - std::sqrt(Fx * Fx + (Fz - w * L0) * (Fz - w * L0))) / w;
   return {x, z};
 }
 
@@ -78,7 +80,8 @@ TEST(IrvineCable, EndPointIsIncreasingInEachForce) {
   for (double Fx : {0.01, 1.0, 100.0, 1e5})
     for (double Fz : {-1e4, -30.0, 0.0, 1.0, 5.0, 1e3})
       for (double EA : {1e2, 1e5, kInf}) {
-        const auto p = irvineEndPoint(D::variable(Fx, 0), D::variable(Fz, 1), D(3.0), D(EA), D(2.2));
+        const auto p =
+            irvineEndPoint(D::variable(Fx, 0), D::variable(Fz, 1), D(3.0), D(EA), D(2.2));
         EXPECT_GT(p.x.d[0], 0) << Fx << " " << Fz << " " << EA;
         EXPECT_GT(p.z.d[1], 0) << Fx << " " << Fz << " " << EA;
       }
@@ -144,10 +147,10 @@ TEST(IrvineCableInverse, SaggingCableLongerThanItsChord) {
 }
 
 TEST(IrvineCableInverse, RefusesWhenNoSolutionWithPositiveFxExists) {
-  EXPECT_THROW(solveCableForces(0.0, 1.0, 2.0, 1e3, 1.0), ModelError);        // vertical
-  EXPECT_THROW(solveCableForces(3.0, 0.0, 2.0, kInf, 1.0), ModelError);       // too short
-  EXPECT_THROW(solveCableForces(1.0, 0.0, 2.0, 1e3, 0.0), ModelError);        // slack, massless
-  EXPECT_THROW(solveCableForces(1.0, 0.0, -2.0, 1e3, 1.0), ModelError);       // bad data
+  EXPECT_THROW(solveCableForces(0.0, 1.0, 2.0, 1e3, 1.0), ModelError);   // vertical
+  EXPECT_THROW(solveCableForces(3.0, 0.0, 2.0, kInf, 1.0), ModelError);  // too short
+  EXPECT_THROW(solveCableForces(1.0, 0.0, 2.0, 1e3, 0.0), ModelError);   // slack, massless
+  EXPECT_THROW(solveCableForces(1.0, 0.0, -2.0, 1e3, 1.0), ModelError);  // bad data
   try {
     solveCableForces(3.0, 0.0, 2.0, kInf, 1.0);
   } catch (const ModelError& e) {

@@ -5,10 +5,10 @@
 #include <Eigen/LU>
 #include <random>
 
+#include "TestData.hpp"
 #include "kinematics/Kantorovich.hpp"
 #include "model/InverseKinematicsSystem.hpp"
 #include "model/SquareSystem.hpp"
-#include "TestData.hpp"
 
 namespace cdpr {
 namespace {
@@ -36,7 +36,9 @@ void expectClose(const Eigen::MatrixXd& exact, const Eigen::MatrixXd& approx, do
   ASSERT_EQ(exact.cols(), approx.cols());
   const double scale = std::max(1.0, exact.cwiseAbs().maxCoeff());
   EXPECT_LT((exact - approx).cwiseAbs().maxCoeff(), rel * scale)
-      << "exact\n" << exact << "\nfinite differences\n" << approx;
+      << "exact\n"
+      << exact << "\nfinite differences\n"
+      << approx;
 }
 
 // A configuration off the solution, so that every term of the Jacobian matters.
@@ -61,11 +63,11 @@ TEST_P(SquareSystemDerivatives, JacobiansMatchFiniteDifferences) {
   system.residual(u, p, H2);
   EXPECT_LT((H - H2).cwiseAbs().maxCoeff(), 1e-15 * std::max(1.0, H.cwiseAbs().maxCoeff()));
 
-  expectClose(Hu,
-              finiteDifferences([&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
-                system.residual(x, p, r);
-              }, u, 1e-6),
-              1e-7);
+  expectClose(
+      Hu,
+      finiteDifferences(
+          [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) { system.residual(x, p, r); }, u, 1e-6),
+      1e-7);
 
   // L0 columns against finite differences.
   const int n = system.cableCount();
@@ -85,12 +87,14 @@ TEST_P(SquareSystemDerivatives, JacobiansMatchFiniteDifferences) {
   // (Fz - w L0 / 2) L0, and dc/dE = -1 / (E^2 A0). Only cable i's two rows depend on E_i.
   const Configuration conf = system.fromScaled(u);
   for (int i = 0; i < n; ++i) {
-    const double A0 = problem.robot.cables[i].area(), E = p.E[i], w = problem.robot.weightPerLength(i);
+    const double A0 = problem.robot.cables[i].area(), E = p.E[i],
+                 w = problem.robot.weightPerLength(i);
     const double dc = -1.0 / (E * E * A0) / problem.nominal.scaling.length;
     Eigen::VectorXd expected = Eigen::VectorXd::Zero(system.size());
     expected[2 * i] = p.L0[i] * conf.forces(i, 0) * dc;
     expected[2 * i + 1] = (conf.forces(i, 1) - 0.5 * w * p.L0[i]) * p.L0[i] * dc;
-    EXPECT_LT((Hp.col(n + i) - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff())
+    EXPECT_LT((Hp.col(n + i) - expected).cwiseAbs().maxCoeff(),
+              1e-12 * expected.cwiseAbs().maxCoeff())
         << "E column " << i;
   }
 }
@@ -176,11 +180,11 @@ TEST(InverseKinematicsSystem, JacobianMatchesFiniteDifferences) {
     Eigen::VectorXd H;
     Eigen::MatrixXd J;
     ik.linearize(v, H, J);
-    expectClose(J,
-                finiteDifferences([&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
-                  ik.residual(x, r);
-                }, v, 1e-6),
-                1e-7);
+    expectClose(
+        J,
+        finiteDifferences([&](const Eigen::VectorXd& x, Eigen::VectorXd& r) { ik.residual(x, r); },
+                          v, 1e-6),
+        1e-7);
   }
 }
 

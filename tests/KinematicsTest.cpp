@@ -3,11 +3,11 @@
 
 #include <cmath>
 
+#include "TestData.hpp"
 #include "kinematics/Continuation.hpp"
 #include "kinematics/DirectKinematics.hpp"
 #include "kinematics/InverseKinematics.hpp"
 #include "model/IrvineCable.hpp"
-#include "TestData.hpp"
 
 namespace cdpr {
 namespace {
@@ -29,8 +29,7 @@ class InverseKinematicsTable : public ::testing::TestWithParam<IkRow> {};
 
 TEST_P(InverseKinematicsTable, MatchesTheSpecification) {
   const IkRow& row = GetParam();
-  const NominalSolution s =
-      test::problemOf(std::string("paper-") + row.material + "-1kg").nominal;
+  const NominalSolution s = test::problemOf(std::string("paper-") + row.material + "-1kg").nominal;
   const auto& F = s.configuration.forces;
   const auto& L0 = s.parameters.L0;
   EXPECT_NEAR(L0[0], row.L0_1, 2e-9);

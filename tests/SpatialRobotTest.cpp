@@ -1,11 +1,11 @@
 // The 8-cable spatial robot (CoGiRo geometry): IK then DK returns the pose.
 #include <gtest/gtest.h>
 
+#include "TestData.hpp"
 #include "kinematics/Continuation.hpp"
 #include "kinematics/DirectKinematics.hpp"
 #include "kinematics/InverseKinematics.hpp"
 #include "model/IrvineCable.hpp"
-#include "TestData.hpp"
 
 namespace cdpr {
 namespace {
@@ -36,11 +36,11 @@ TEST_P(SpatialPoses, InverseThenDirectKinematicsReturnsThePose) {
   EXPECT_LT((back.forces - s.configuration.forces).cwiseAbs().maxCoeff(), 1e-5);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Poses, SpatialPoses,
-    ::testing::Values(std::array<double, 6>{0, 0, 2, 0, 0, 0},
-                      std::array<double, 6>{0.8, -0.5, 2.4, 0.03, -0.02, 0.05},
-                      std::array<double, 6>{-1.5, 1.0, 1.5, -0.04, 0.05, -0.1}));
+INSTANTIATE_TEST_SUITE_P(Poses, SpatialPoses,
+                         ::testing::Values(std::array<double, 6>{0, 0, 2, 0, 0, 0},
+                                           std::array<double, 6>{0.8, -0.5, 2.4, 0.03, -0.02, 0.05},
+                                           std::array<double, 6>{-1.5, 1.0, 1.5, -0.04, 0.05,
+                                                                 -0.1}));
 
 TEST(SpatialRobot, WeakerCablesLowerThePlatform) {
   // Softer cables stretch more: with every E at 0.8 E the platform hangs lower.
@@ -48,8 +48,8 @@ TEST(SpatialRobot, WeakerCablesLowerThePlatform) {
   const SquareSystem system(p.robot, p.nominal.scaling);
   CableParameters soft = p.nominal.parameters;
   for (auto& E : soft.E) E *= 0.8;
-  const Eigen::VectorXd u = continueBranch(system, system.toScaled(p.nominal.configuration),
-                                           p.nominal.parameters, soft);
+  const Eigen::VectorXd u =
+      continueBranch(system, system.toScaled(p.nominal.configuration), p.nominal.parameters, soft);
   const Configuration c = system.fromScaled(u);
   EXPECT_LT(c.pose[2], p.nominal.configuration.pose[2] - 1e-4);
   // An independent estimate of the size: each cable stretches by 0.25 T L0 / EA more (its

@@ -4,9 +4,9 @@
 #include <random>
 #include <set>
 
+#include "TestData.hpp"
 #include "kinematics/Continuation.hpp"
 #include "solvers/vertex/VertexEnumeration.hpp"
-#include "TestData.hpp"
 
 namespace cdpr {
 namespace {

@@ -7,8 +7,7 @@
 namespace cdpr {
 
 ExtremaResult enumerateVertices(const ExtremaProblem& problem,
-                                const VertexEnumerationOptions& options,
-                                ContinuationStats* stats) {
+                                const VertexEnumerationOptions& options, ContinuationStats* stats) {
   const auto started = std::chrono::steady_clock::now();
   const UncertaintyBox& box = problem.box;
   const int np = box.size();
