@@ -11,6 +11,12 @@ NewtonReport dampedNewton(const NewtonSystem& system, Eigen::VectorXd& u,
   Eigen::VectorXd H, Htrial, step, trial;
   Eigen::MatrixXd J;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  for (int i : system.positive)
+    if (!(u[i] > 0)) {
+      report.message = "the start has a non-positive value where one must stay positive (index " +
+                       std::to_string(i) + "): a cable would push";
+      return report;
+    }
   for (int it = 0; it < options.maxIterations; ++it) {
     report.iterations = it;
     system.linearize(u, H, J);

@@ -33,7 +33,7 @@ struct NewtonSystem {
   std::vector<int> positive;  // indices that must stay > 0
 };
 
-// Iterates from u (which must satisfy the positivity), in place.
+// Iterates from u, in place. A start that violates the positivity is refused (not converged).
 NewtonReport dampedNewton(const NewtonSystem& system, Eigen::VectorXd& u,
                           const NewtonOptions& options = {});
 

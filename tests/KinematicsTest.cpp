@@ -125,6 +125,60 @@ TEST(DirectKinematics, ReturnsToTheNominalPoseFromAPerturbedStart) {
   EXPECT_LT((c.forces - p.nominal.configuration.forces).cwiseAbs().maxCoeff(), 1e-7);
 }
 
+TEST(DirectKinematics, RefusesAStartWithPushingCables) {
+  // model.md's first trap: from lower-cable tensions of the wrong sign, Newton would converge
+  // to a spurious solution with Fx_3 = Fx_4 = -10.45 N. Such a start is refused.
+  const ExtremaProblem p = test::problemOf("paper-nylon-1kg");
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  Configuration start = p.nominal.configuration;
+  start.forces(2, 0) = start.forces(3, 0) = -10.45;
+  Eigen::VectorXd u = system.toScaled(start);
+  const NewtonReport r = solveDirectKinematics(system, p.nominal.parameters, u);
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.message.find("push"), std::string::npos) << r.message;
+}
+
+TEST(Kinematics, BehaveFromGramsToTonnes) {
+  // Forces from about 1 N to 1e5 N (platform of 0.05 kg to 5 t; closure and cable weight scaled
+  // with the mass, else light platforms have no solution: their cables outweigh them) and
+  // stiffnesses EA from 1e2 N to 1e7 N: IK converges, and one certified continuation
+  // (E_1 to 0.8 E_1) keeps the residual at rounding level.
+  for (double mass : {0.05, 1.0, 100.0, 5000.0})
+    for (double EA : {1e2, 1e4, 1e7}) {
+      CaseDefinition c = loadCase(test::dataPath("cases/paper-nylon-1kg.json"));
+      c.robot.mass = mass;
+      for (auto& cable : c.robot.cables) {
+        cable.youngModulus = EA / cable.area();
+        cable.linearDensity *= mass;
+      }
+      c.closure = {{0, ClosureKind::Fz, -20.0 * mass}};
+      const NominalSolution s = solveInverseKinematics(c.robot, c.pose, c.closure);
+      EXPECT_LT(s.report.residual, 1e-13) << mass << " kg, EA " << EA;
+      const SquareSystem system(c.robot, s.scaling);
+      CableParameters soft = s.parameters;
+      soft.E[0] *= 0.8;
+      const Eigen::VectorXd u =
+          continueBranch(system, system.toScaled(s.configuration), s.parameters, soft);
+      Eigen::VectorXd H;
+      system.residual(u, soft, H);
+      EXPECT_LT(H.cwiseAbs().maxCoeff(), 1e-12) << mass << " kg, EA " << EA;
+    }
+}
+
+TEST(InverseKinematics, ExternalWrenchActsLikeTheWeight) {
+  // A massless platform loaded by (0, -m g) at its centre of mass hangs as a platform of mass m.
+  CaseDefinition c = loadCase(test::dataPath("cases/paper-nitrile-1kg.json"));
+  const NominalSolution ref = solveInverseKinematics(c.robot, c.pose, c.closure);
+  c.robot.externalForce = {0, 0, -c.robot.mass * c.robot.gravity};
+  c.robot.mass = 0;
+  const NominalSolution s = solveInverseKinematics(c.robot, c.pose, c.closure);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(s.parameters.L0[i], ref.parameters.L0[i], 1e-12);
+  // An external moment about y turns the balance: the cable forces change.
+  c.robot.externalMoment = {0, 0.5, 0};
+  const NominalSolution m = solveInverseKinematics(c.robot, c.pose, c.closure);
+  EXPECT_GT(std::abs(m.parameters.L0[0] - m.parameters.L0[1]), 1e-3);
+}
+
 TEST(Continuation, ThereAndBackIsTheIdentityAndMatchesADirectSolve) {
   const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
   const SquareSystem system(p.robot, p.nominal.scaling);
