@@ -17,6 +17,8 @@ option(CDPR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 
 # The physics: Irvine cable, robot, the square systems and their derivatives. No solver library.
 add_library(cdpr_model
@@ -43,6 +45,12 @@ add_library(cdpr_solvers
   solvers/BackendRegistry.cpp
   solvers/vertex/VertexEnumeration.cpp)
 target_link_libraries(cdpr_solvers PUBLIC cdpr_kinematics)
+
+# Interval arithmetic that is a proof, and the certification built on it.
+add_library(cdpr_certify
+  certify/Interval.cpp
+  certify/IntervalSystem.cpp)
+target_link_libraries(cdpr_certify PUBLIC cdpr_model PkgConfig::MPFR)
 
 # Files: robots and cases in, JSON out.
 add_library(cdpr_io

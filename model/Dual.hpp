@@ -36,11 +36,43 @@ struct Dual {
   Dual& operator/=(const Dual& b) { return *this = *this / b; }
 };
 
-// Plain value of any scalar, for branch decisions and error messages.
+// Plain value of any scalar, for error messages.
 inline double valueOf(double x) { return x; }
 template <typename T, int N>
 double valueOf(const Dual<T, N>& x) {
   return valueOf(x.v);
+}
+
+// What the templated model asks of a scalar to choose between formulas that are equal in exact
+// arithmetic. A dual decides by its value; an interval (certify/Interval.hpp) only when the
+// property holds for all its points, so that the formula chosen is valid on all of it.
+inline bool certainlyPositive(double x) { return x > 0; }
+inline bool certainlyNegative(double x) { return x < 0; }
+inline bool exactlyZero(double x) { return x == 0; }
+inline double magnitudeBound(double x) { return std::abs(x); }
+template <typename T, int N>
+bool certainlyPositive(const Dual<T, N>& x) {
+  return certainlyPositive(x.v);
+}
+template <typename T, int N>
+bool certainlyNegative(const Dual<T, N>& x) {
+  return certainlyNegative(x.v);
+}
+template <typename T, int N>
+bool exactlyZero(const Dual<T, N>& x) {
+  return exactlyZero(x.v);
+}
+template <typename T, int N>
+double magnitudeBound(const Dual<T, N>& x) {
+  return magnitudeBound(x.v);
+}
+
+// A truncated series r(s) with |error| <= E and |error'| <= Ep: nothing to add in floating point,
+// where the caller keeps the error below rounding; intervals add it (certify/Interval.hpp).
+inline double withTruncationError(double r, double, double, double) { return r; }
+template <typename T, int N>
+Dual<T, N> withTruncationError(const Dual<T, N>& r, const Dual<T, N>&, double, double) {
+  return r;
 }
 
 // Applies the chain rule: the result has value fx and derivative dfx * x'.

@@ -24,12 +24,18 @@ struct CableEndPoint {
 };
 
 // asinh(s) / s, exact at s = 0. The series is used for small |s| because the chain rule applied
-// to asinh(s) / s cancels there, which would spoil the derivatives (not only the value).
+// to asinh(s) / s cancels there, which would spoil the derivatives (not only the value). Where s
+// may be zero and reaches beyond the series' usual range (intervals only), the series is used
+// up to |s| < 0.5 with its truncation error added.
 template <typename T>
 T asinhOverArgument(const T& s) {
   using std::asinh;
-  if (std::abs(valueOf(s)) < 0.1) {
-    // Taylor coefficients (-1)^n (2n)! / (4^n (n!)^2 (2n+1)); truncation error below 1e-20.
+  const double m = magnitudeBound(s);
+  const bool nonzero = certainlyPositive(s) || certainlyNegative(s);
+  if (m < 0.1 || (!nonzero && m < 0.5)) {
+    // Taylor coefficients (-1)^n (2n)! / (4^n (n!)^2 (2n+1)), alternating and decreasing for
+    // |s| < 1: the error is below the first term left out, c_9 s^18 (and 18 c_9 s^17 for the
+    // derivative), plus the rounding of the coefficients (below 3e-16 in all).
     static constexpr double c[] = {1.0,
                                    -1.0 / 6.0,
                                    3.0 / 40.0,
@@ -39,10 +45,12 @@ T asinhOverArgument(const T& s) {
                                    231.0 / 13312.0,
                                    -143.0 / 10240.0,
                                    6435.0 / 557056.0};
+    constexpr double c9 = 12155.0 / 1245184.0;
     const T s2 = s * s;
     T r = T(c[8]);
     for (int k = 7; k >= 0; --k) r = r * s2 + c[k];
-    return r;
+    const double m17 = std::pow(m, 17);
+    return withTruncationError(r, s, c9 * m17 * m + 3e-16, 18 * c9 * m17 + 3e-16);
   }
   return asinh(s) / s;
 }
@@ -54,15 +62,15 @@ T asinhOverArgument(const T& s) {
 template <typename T>
 T asinhDifferenceQuotient(const T& a, const T& b, const T& span) {
   using std::sqrt;
-  const double va = valueOf(a), vb = valueOf(b);
   const T ra = sqrt(1.0 + a * a), rb = sqrt(1.0 + b * b);
   T s, q;  // s = asinh-difference argument, q = s / span
-  if ((va > 0 && vb > 0) || (va < 0 && vb < 0)) {
+  if ((certainlyPositive(a) && certainlyPositive(b)) ||
+      (certainlyNegative(a) && certainlyNegative(b))) {
     q = (a + b) / (a * rb + b * ra);
     s = span * q;
   } else {
-    if (valueOf(span) == 0.0) return T(1.0);  // a = b = 0: the limit is asinh'(0) = 1
-    s = a * rb - b * ra;                      // both terms have the same sign: no cancellation
+    if (exactlyZero(span)) return T(1.0);  // a = b = 0: the limit is asinh'(0) = 1
+    s = a * rb - b * ra;                   // no cancellation where a >= 0 >= b
     q = s / span;
   }
   return q * asinhOverArgument(s);

@@ -4,6 +4,7 @@
 
 #include "model/CableTerms.hpp"
 #include "model/Dual.hpp"
+#include "model/SquareSystemAssembly.hpp"
 
 namespace cdpr {
 
@@ -75,68 +76,19 @@ CableHessians SquareSystem::cableHessians(const Eigen::VectorXd& u,
 template <int Dof>
 void SquareSystem::residualImpl(const Eigen::VectorXd& u, const CableParameters& p,
                                 Eigen::VectorXd& H) const {
-  const int n = cables_;
   H.resize(size());
-  double pose[Dof];
-  for (int j = 0; j < Dof; ++j) pose[j] = u[j] * columnScale(j);
-  const auto placement = placePlatform<Dof>(robot_, pose);
-  std::array<double, Dof> wrench = appliedWrench<Dof>(robot_);
-  for (int i = 0; i < n; ++i) {
-    const double Fx = u[Dof + 2 * i] * scaling_.force, Fz = u[Dof + 2 * i + 1] * scaling_.force;
-    const auto t = cableTerms<Dof, double>(robot_, i, placement, Fx, Fz, p.L0[i],
-                                           p.E[i] * robot_.cables[i].area());
-    H[2 * i] = t.residualX / scaling_.length;
-    H[2 * i + 1] = t.residualZ / scaling_.length;
-    for (int k = 0; k < Dof; ++k) wrench[k] += t.wrench[k];
-  }
-  for (int k = 0; k < Dof; ++k) H[2 * n + k] = wrench[k] / rowScale(2 * n + k);
+  assembleResidual<Dof, double>(*this, u.data(), p.L0.data(), p.E.data(), H.data());
 }
 
 template <int Dof>
 void SquareSystem::linearizeImpl(const Eigen::VectorXd& u, const CableParameters& p,
                                  Eigen::VectorXd& H, Eigen::MatrixXd& Hu,
                                  Eigen::MatrixXd* Hp) const {
-  // Local variables of one cable: pose, Fx, Fz, L0, E.
-  constexpr int K = Dof + 4;
-  using D = Dual<double, K>;
-  const int n = cables_;
   H.resize(size());
   Hu.setZero(size(), size());
-  if (Hp) Hp->setZero(size(), 2 * n);
-  D pose[Dof];
-  for (int j = 0; j < Dof; ++j) pose[j] = D::variable(u[j] * columnScale(j), j);
-  const auto placement = placePlatform<Dof>(robot_, pose);
-  std::array<double, Dof> wrench = appliedWrench<Dof>(robot_);
-  for (int i = 0; i < n; ++i) {
-    const int cx = Dof + 2 * i, cz = cx + 1;
-    const D Fx = D::variable(u[cx] * scaling_.force, Dof);
-    const D Fz = D::variable(u[cz] * scaling_.force, Dof + 1);
-    const D L0 = D::variable(p.L0[i], Dof + 2);
-    const D E = D::variable(p.E[i], Dof + 3);
-    const auto t =
-        cableTerms<Dof, D>(robot_, i, placement, Fx, Fz, L0, E * robot_.cables[i].area());
-
-    // Row r of H gets the derivatives of y, local variables mapped to u columns and scaled.
-    auto scatter = [&](int r, const D& y, bool accumulate) {
-      const double rs = rowScale(r);
-      if (accumulate)
-        H[r] += y.v / rs;
-      else
-        H[r] = y.v / rs;
-      for (int j = 0; j < Dof; ++j) Hu(r, j) += y.d[j] * columnScale(j) / rs;
-      Hu(r, cx) += y.d[Dof] * scaling_.force / rs;
-      Hu(r, cz) += y.d[Dof + 1] * scaling_.force / rs;
-      if (Hp) {
-        (*Hp)(r, i) += y.d[Dof + 2] / rs;
-        (*Hp)(r, n + i) += y.d[Dof + 3] / rs;
-      }
-    };
-    scatter(2 * i, t.residualX, false);
-    scatter(2 * i + 1, t.residualZ, false);
-    if (i == 0)
-      for (int k = 0; k < Dof; ++k) H[2 * n + k] = wrench[k] / rowScale(2 * n + k);
-    for (int k = 0; k < Dof; ++k) scatter(2 * n + k, t.wrench[k], true);
-  }
+  if (Hp) Hp->setZero(size(), parameterCount());
+  assembleLinearization<Dof, double>(*this, u.data(), p.L0.data(), p.E.data(), H.data(), Hu.data(),
+                                     Hp ? Hp->data() : nullptr);
 }
 
 template <int Dof>

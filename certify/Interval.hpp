@@ -1,0 +1,115 @@
+// Interval arithmetic that is a proof: every operation returns an interval that contains the
+// exact result for every point of its operands.
+//
+// + - * / and sqrt: IEEE round-to-nearest results widened outward by one nextafter (a correctly
+// rounded result is within half an ulp of the exact one). asinh, sin and cos: MPFR with
+// directed rounding (Interval.cpp); glibc's functions carry no such guarantee. Requires IEEE
+// arithmetic in round-to-nearest: never build with -ffast-math.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <ostream>
+
+#include "model/Dual.hpp"
+
+namespace cdpr {
+
+struct Interval {
+  double lo = 0, hi = 0;
+
+  Interval() = default;
+  Interval(double x) : lo(x), hi(x) {}  // NOLINT(google-explicit-constructor): a point
+  Interval(double l, double h) : lo(l), hi(h) {}
+
+  static Interval entire() {
+    return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  }
+  double mid() const { return lo == hi ? lo : 0.5 * lo + 0.5 * hi; }
+  double width() const { return hi - lo; }
+  double magnitude() const { return std::max(std::abs(lo), std::abs(hi)); }
+  bool contains(double x) const { return lo <= x && x <= hi; }
+  bool contains(const Interval& x) const { return lo <= x.lo && x.hi <= hi; }
+  // x lies in the interior: what Krawczyk's test asks of its enclosure.
+  bool containsInInterior(const Interval& x) const { return lo < x.lo && x.hi < hi; }
+  bool isPoint() const { return lo == hi; }
+  bool isFinite() const { return std::isfinite(lo) && std::isfinite(hi); }
+
+  Interval& operator+=(const Interval& b);
+  Interval& operator-=(const Interval& b);
+  Interval& operator*=(const Interval& b);
+  Interval& operator/=(const Interval& b);
+};
+
+inline double roundDown(double x) {
+  return std::nextafter(x, -std::numeric_limits<double>::infinity());
+}
+inline double roundUp(double x) {
+  return std::nextafter(x, std::numeric_limits<double>::infinity());
+}
+
+inline Interval operator+(const Interval& a, const Interval& b) {
+  return {roundDown(a.lo + b.lo), roundUp(a.hi + b.hi)};
+}
+inline Interval operator-(const Interval& a, const Interval& b) {
+  return {roundDown(a.lo - b.hi), roundUp(a.hi - b.lo)};
+}
+inline Interval operator-(const Interval& a) { return {-a.hi, -a.lo}; }
+Interval operator*(const Interval& a, const Interval& b);
+Interval operator/(const Interval& a, const Interval& b);
+
+inline Interval operator+(const Interval& a, double b) { return a + Interval(b); }
+inline Interval operator+(double a, const Interval& b) { return Interval(a) + b; }
+inline Interval operator-(const Interval& a, double b) { return a - Interval(b); }
+inline Interval operator-(double a, const Interval& b) { return Interval(a) - b; }
+inline Interval operator*(const Interval& a, double b) { return a * Interval(b); }
+inline Interval operator*(double a, const Interval& b) { return Interval(a) * b; }
+inline Interval operator/(const Interval& a, double b) { return a / Interval(b); }
+inline Interval operator/(double a, const Interval& b) { return Interval(a) / b; }
+
+inline Interval& Interval::operator+=(const Interval& b) { return *this = *this + b; }
+inline Interval& Interval::operator-=(const Interval& b) { return *this = *this - b; }
+inline Interval& Interval::operator*=(const Interval& b) { return *this = *this * b; }
+inline Interval& Interval::operator/=(const Interval& b) { return *this = *this / b; }
+
+Interval sqrt(const Interval& x);  // of the part of x that is >= 0
+Interval sqr(const Interval& x);   // x^2, tighter than x * x when x contains 0
+Interval abs(const Interval& x);
+Interval asinh(const Interval& x);
+Interval sin(const Interval& x);
+Interval cos(const Interval& x);
+
+// The smallest interval containing both.
+inline Interval hull(const Interval& a, const Interval& b) {
+  return {std::min(a.lo, b.lo), std::max(a.hi, b.hi)};
+}
+// The common part; empty (lo > hi) when they do not meet.
+inline Interval intersect(const Interval& a, const Interval& b) {
+  return {std::max(a.lo, b.lo), std::min(a.hi, b.hi)};
+}
+
+std::ostream& operator<<(std::ostream& o, const Interval& x);
+
+// What the templated model asks of its scalars to choose a formula (see Scalar predicates in
+// model/Dual.hpp): for an interval, a property holds only if it holds for every point.
+inline double valueOf(const Interval& x) { return x.mid(); }
+inline bool certainlyPositive(const Interval& x) { return x.lo > 0; }
+inline bool certainlyNegative(const Interval& x) { return x.hi < 0; }
+inline bool exactlyZero(const Interval& x) { return x.lo == 0 && x.hi == 0; }
+inline double magnitudeBound(const Interval& x) { return x.magnitude(); }
+
+// A truncation error |e(s)| <= E, |e'(s)| <= Ep added to a series evaluated in intervals.
+inline Interval withTruncationError(const Interval& r, const Interval&, double E, double) {
+  return r + Interval(-E, E);
+}
+template <int N>
+Dual<Interval, N> withTruncationError(const Dual<Interval, N>& r, const Dual<Interval, N>& s,
+                                      double E, double Ep) {
+  Dual<Interval, N> out = r;
+  out.v = r.v + Interval(-E, E);
+  for (int k = 0; k < N; ++k) out.d[k] = r.d[k] + Interval(-Ep, Ep) * s.d[k];
+  return out;
+}
+
+}  // namespace cdpr

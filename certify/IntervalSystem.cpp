@@ -1,0 +1,57 @@
+#include "certify/IntervalSystem.hpp"
+
+#include "model/SquareSystemAssembly.hpp"
+
+namespace cdpr {
+
+ParameterBox ParameterBox::point(const CableParameters& p) {
+  ParameterBox b;
+  b.L0.assign(p.L0.begin(), p.L0.end());
+  b.E.assign(p.E.begin(), p.E.end());
+  return b;
+}
+
+CableParameters ParameterBox::mid() const {
+  CableParameters p;
+  for (const auto& x : L0) p.L0.push_back(x.mid());
+  for (const auto& x : E) p.E.push_back(x.mid());
+  return p;
+}
+
+IntervalVector pointBox(const Eigen::VectorXd& u) {
+  return IntervalVector(u.data(), u.data() + u.size());
+}
+
+Eigen::VectorXd midpoint(const IntervalVector& U) {
+  Eigen::VectorXd m(static_cast<int>(U.size()));
+  for (std::size_t j = 0; j < U.size(); ++j) m[static_cast<int>(j)] = U[j].mid();
+  return m;
+}
+
+IntervalVector residualEnclosure(const SquareSystem& system, const IntervalVector& U,
+                                 const ParameterBox& P) {
+  IntervalVector H(system.size());
+  if (system.dof() == 3)
+    assembleResidual<3, Interval>(system, U.data(), P.L0.data(), P.E.data(), H.data());
+  else
+    assembleResidual<6, Interval>(system, U.data(), P.L0.data(), P.E.data(), H.data());
+  return H;
+}
+
+IntervalMatrix jacobianEnclosure(const SquareSystem& system, const IntervalVector& U,
+                                 const ParameterBox& P, IntervalMatrix* Hp) {
+  const int N = system.size();
+  IntervalMatrix Hu(N, N);
+  IntervalVector H(N);
+  if (Hp) *Hp = IntervalMatrix(N, system.parameterCount());
+  Interval* hp = Hp ? Hp->a.data() : nullptr;
+  if (system.dof() == 3)
+    assembleLinearization<3, Interval>(system, U.data(), P.L0.data(), P.E.data(), H.data(),
+                                       Hu.a.data(), hp);
+  else
+    assembleLinearization<6, Interval>(system, U.data(), P.L0.data(), P.E.data(), H.data(),
+                                       Hu.a.data(), hp);
+  return Hu;
+}
+
+}  // namespace cdpr

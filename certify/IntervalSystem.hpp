@@ -1,0 +1,43 @@
+// The square system H(u; p) evaluated in intervals: enclosures of H and of its Jacobians over a
+// box of unknowns U (scaled, as SquareSystem) and a box of cable parameters P.
+#pragma once
+
+#include <vector>
+
+#include "certify/Interval.hpp"
+#include "model/SquareSystem.hpp"
+
+namespace cdpr {
+
+using IntervalVector = std::vector<Interval>;
+
+// Column-major interval matrix.
+struct IntervalMatrix {
+  int rows = 0, cols = 0;
+  std::vector<Interval> a;
+  IntervalMatrix() = default;
+  IntervalMatrix(int r, int c) : rows(r), cols(c), a(static_cast<std::size_t>(r) * c) {}
+  Interval& operator()(int r, int c) { return a[r + static_cast<std::size_t>(c) * rows]; }
+  const Interval& operator()(int r, int c) const {
+    return a[r + static_cast<std::size_t>(c) * rows];
+  }
+};
+
+// One interval per cable parameter: L0 [m], E [Pa].
+struct ParameterBox {
+  std::vector<Interval> L0, E;
+  static ParameterBox point(const CableParameters& p);
+  CableParameters mid() const;
+};
+
+IntervalVector pointBox(const Eigen::VectorXd& u);
+Eigen::VectorXd midpoint(const IntervalVector& U);
+
+// Encloses H(u; p) for all u in U, p in P.
+IntervalVector residualEnclosure(const SquareSystem& system, const IntervalVector& U,
+                                 const ParameterBox& P);
+// Encloses H_u (and, if Hp is given, H_p) over U x P.
+IntervalMatrix jacobianEnclosure(const SquareSystem& system, const IntervalVector& U,
+                                 const ParameterBox& P, IntervalMatrix* Hp = nullptr);
+
+}  // namespace cdpr
