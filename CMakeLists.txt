@@ -49,7 +49,9 @@ target_link_libraries(cdpr_solvers PUBLIC cdpr_kinematics)
 # Interval arithmetic that is a proof, and the certification built on it.
 add_library(cdpr_certify
   certify/Interval.cpp
-  certify/IntervalSystem.cpp)
+  certify/IntervalSystem.cpp
+  certify/Krawczyk.cpp
+  certify/CenteredJacobian.cpp)
 target_link_libraries(cdpr_certify PUBLIC cdpr_model PkgConfig::MPFR)
 
 # Files: robots and cases in, JSON out.

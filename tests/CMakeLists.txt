@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(cdpr_tests
   IntervalTest.cpp
   IntervalModelTest.cpp
+  KrawczykTest.cpp
   IrvineCableTest.cpp
   JacobianTest.cpp
   KinematicsTest.cpp

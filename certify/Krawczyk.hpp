@@ -1,0 +1,30 @@
+// The parametric Krawczyk operator of model.md section 4b:
+//   K(U, P) = u~ - C H(u~, P) + (I - C H_u(U, P)) (U - u~),  u~ = mid U, C ~ H_u(u~, mid P)^-1.
+// K inside the interior of U proves that for every p in P the system has exactly one solution
+// in U, and that it lies in K. K not meeting U proves that U holds no solution for any p in P.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "certify/IntervalSystem.hpp"
+
+namespace cdpr {
+
+struct KrawczykResult {
+  enum class Outcome { Proven, NoSolution, Inconclusive };
+  Outcome outcome = Outcome::Inconclusive;
+  IntervalVector enclosure;  // K(U) ∩ U: every solution in U for p in P lies here
+  bool proven() const { return outcome == Outcome::Proven; }
+};
+
+KrawczykResult krawczykTest(const SquareSystem& system, const IntervalVector& U,
+                            const ParameterBox& P);
+
+// A box around uStar (a solution at mid P, scaled) that Krawczyk proves for all of P, found by
+// epsilon-inflation from a first radius predicted by the sensitivity du/dp, then tightened by
+// applying Krawczyk to its own enclosure; nullopt when none of the boxes tried is proven.
+std::optional<KrawczykResult> encloseSolutions(const SquareSystem& system,
+                                               const Eigen::VectorXd& uStar, const ParameterBox& P);
+
+}  // namespace cdpr
