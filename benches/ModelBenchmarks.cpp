@@ -2,6 +2,7 @@
 // 256 vertices < 50 ms on the 2-core machine). Run: build/benches/cdpr_benchmarks
 #include <benchmark/benchmark.h>
 
+#include "certify/Krawczyk.hpp"
 #include "io/CaseFile.hpp"
 #include "kinematics/Continuation.hpp"
 #include "kinematics/DirectKinematics.hpp"
@@ -85,6 +86,21 @@ BENCHMARK_CAPTURE(VertexEnumeration, nitrile16, "paper-nitrile-1kg")->Unit(bench
 BENCHMARK_CAPTURE(VertexEnumeration, nylon16, "paper-nylon-1kg")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, aramid16, "paper-aramid-1kg")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, cogiro256, "cogiro8-dyneema-E")->Unit(benchmark::kMillisecond);
+
+// One Krawczyk proof (with its tightening) of the nominal solution at the nominal parameters.
+void KrawczykProof(benchmark::State& state, const char* name) {
+  const ExtremaProblem p = problemOf(name);
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const Eigen::VectorXd u = system.toScaled(p.nominal.configuration);
+  const ParameterBox P = ParameterBox::point(p.nominal.parameters);
+  for (auto _ : state) {
+    const auto r = encloseSolutions(system, u, P);
+    if (!r) state.SkipWithError("not proven");
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK_CAPTURE(KrawczykProof, planar, "paper-nitrile-1kg")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(KrawczykProof, spatial, "cogiro8-dyneema-E")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace cdpr

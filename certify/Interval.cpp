@@ -23,15 +23,6 @@ double directed(MpfrFunction f, double value, mpfr_rnd_t direction) {
   return mpfr_get_d(out.x, direction);
 }
 
-double productDown(double a, double b) {
-  const double p = a * b;
-  return std::isnan(p) ? -std::numeric_limits<double>::infinity() : roundDown(p);
-}
-double productUp(double a, double b) {
-  const double p = a * b;
-  return std::isnan(p) ? std::numeric_limits<double>::infinity() : roundUp(p);
-}
-
 // Whether [lo, hi] may contain a point c + 2 k pi for some integer k. Errs towards yes, which
 // only widens the result.
 bool mayContainPeriodic(double lo, double hi, double c) {
@@ -42,15 +33,6 @@ bool mayContainPeriodic(double lo, double hi, double c) {
 }
 
 }  // namespace
-
-Interval operator*(const Interval& a, const Interval& b) {
-  if (a.isPoint() && b.isPoint()) return {productDown(a.lo, b.lo), productUp(a.lo, b.lo)};
-  const double lo = std::min({productDown(a.lo, b.lo), productDown(a.lo, b.hi),
-                              productDown(a.hi, b.lo), productDown(a.hi, b.hi)});
-  const double hi = std::max(
-      {productUp(a.lo, b.lo), productUp(a.lo, b.hi), productUp(a.hi, b.lo), productUp(a.hi, b.hi)});
-  return {lo, hi};
-}
 
 Interval operator/(const Interval& a, const Interval& b) {
   if (b.contains(0.0)) return Interval::entire();

@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <ostream>
 
@@ -50,13 +52,45 @@ inline double roundUp(double x) {
 }
 
 inline Interval operator+(const Interval& a, const Interval& b) {
+  if (b.lo == 0 && b.hi == 0) return a;  // exact
+  if (a.lo == 0 && a.hi == 0) return b;
   return {roundDown(a.lo + b.lo), roundUp(a.hi + b.hi)};
 }
 inline Interval operator-(const Interval& a, const Interval& b) {
   return {roundDown(a.lo - b.hi), roundUp(a.hi - b.lo)};
 }
 inline Interval operator-(const Interval& a) { return {-a.hi, -a.lo}; }
-Interval operator*(const Interval& a, const Interval& b);
+
+// A product rounded outward; 0 * infinity (an endpoint of an unbounded interval) counts as
+// unbounded, which only widens.
+inline double productDown(double a, double b) {
+  const double p = a * b;
+  return std::isnan(p) ? -std::numeric_limits<double>::infinity() : roundDown(p);
+}
+inline double productUp(double a, double b) {
+  const double p = a * b;
+  return std::isnan(p) ? std::numeric_limits<double>::infinity() : roundUp(p);
+}
+
+// By the signs of the operands, so that two products suffice but where both straddle zero.
+// Zero operands are common in duals (derivatives that vanish) and are answered at once.
+inline Interval operator*(const Interval& a, const Interval& b) {
+  if ((a.lo == 0 && a.hi == 0) || (b.lo == 0 && b.hi == 0)) return Interval(0.0);
+  if (a.lo >= 0) {
+    if (b.lo >= 0) return {productDown(a.lo, b.lo), productUp(a.hi, b.hi)};
+    if (b.hi <= 0) return {productDown(a.hi, b.lo), productUp(a.lo, b.hi)};
+    return {productDown(a.hi, b.lo), productUp(a.hi, b.hi)};
+  }
+  if (a.hi <= 0) {
+    if (b.lo >= 0) return {productDown(a.lo, b.hi), productUp(a.hi, b.lo)};
+    if (b.hi <= 0) return {productDown(a.hi, b.hi), productUp(a.lo, b.lo)};
+    return {productDown(a.lo, b.hi), productUp(a.lo, b.lo)};
+  }
+  if (b.lo >= 0) return {productDown(a.lo, b.hi), productUp(a.hi, b.hi)};
+  if (b.hi <= 0) return {productDown(a.hi, b.lo), productUp(a.lo, b.lo)};
+  return {std::min(productDown(a.lo, b.hi), productDown(a.hi, b.lo)),
+          std::max(productUp(a.lo, b.lo), productUp(a.hi, b.hi))};
+}
 Interval operator/(const Interval& a, const Interval& b);
 
 inline Interval operator+(const Interval& a, double b) { return a + Interval(b); }

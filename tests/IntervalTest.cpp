@@ -159,6 +159,17 @@ TEST(Interval, PointResultsAreTight) {
   EXPECT_EQ(cos(Interval(3.0, 3.2)).lo, -1.0);  // contains pi
 }
 
+TEST(Interval, OutwardRoundingStepsOneUlpLikeNextafter) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  for (double x : {0.0, -0.0, 1.0, -1.0, std::numeric_limits<double>::denorm_min(),
+                   -std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::min(),
+                   -std::numeric_limits<double>::min(), std::numeric_limits<double>::max(),
+                   -std::numeric_limits<double>::max(), inf, -inf, 3.5e-310, -7.25e200}) {
+    EXPECT_EQ(roundUp(x), std::nextafter(x, inf)) << x;
+    EXPECT_EQ(roundDown(x), std::nextafter(x, -inf)) << x;
+  }
+}
+
 TEST(Interval, DivisionByAnIntervalWithZeroIsTheWholeLine) {
   const Interval r = Interval(1.0) / Interval(-1.0, 1.0);
   EXPECT_EQ(r.lo, -std::numeric_limits<double>::infinity());
