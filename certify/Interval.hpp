@@ -133,16 +133,35 @@ inline bool certainlyNegative(const Interval& x) { return x.hi < 0; }
 inline bool exactlyZero(const Interval& x) { return x.lo == 0 && x.hi == 0; }
 inline double magnitudeBound(const Interval& x) { return x.magnitude(); }
 
-// A truncation error |e(s)| <= E, |e'(s)| <= Ep added to a series evaluated in intervals.
-inline Interval withTruncationError(const Interval& r, const Interval&, double E, double) {
+inline double asinhSeriesRadius(const Interval&) { return 0.5; }
+inline bool enclosesErrors(const Interval&) { return true; }
+
+// The truncation error e of a series r(s), |e| <= E, |e'| <= Ep, |e''| <= Epp, added to r and
+// to its first and second derivatives by the chain rule (e(s)' = e'(s) s', e(s)'' =
+// e''(s) s'^2 + e'(s) s'').
+inline Interval withTruncationError(const Interval& r, const Interval&, double E, double, double) {
   return r + Interval(-E, E);
 }
 template <int N>
 Dual<Interval, N> withTruncationError(const Dual<Interval, N>& r, const Dual<Interval, N>& s,
-                                      double E, double Ep) {
+                                      double E, double Ep, double) {
   Dual<Interval, N> out = r;
   out.v = r.v + Interval(-E, E);
   for (int k = 0; k < N; ++k) out.d[k] = r.d[k] + Interval(-Ep, Ep) * s.d[k];
+  return out;
+}
+template <int N>
+Dual<Dual<Interval, N>, N> withTruncationError(const Dual<Dual<Interval, N>, N>& r,
+                                               const Dual<Dual<Interval, N>, N>& s, double E,
+                                               double Ep, double Epp) {
+  Dual<Dual<Interval, N>, N> out = r;
+  out.v = withTruncationError(r.v, s.v, E, Ep, Epp);
+  for (int j = 0; j < N; ++j) {
+    out.d[j].v = r.d[j].v + Interval(-Ep, Ep) * s.d[j].v;
+    for (int k = 0; k < N; ++k)
+      out.d[j].d[k] =
+          r.d[j].d[k] + Interval(-Epp, Epp) * s.d[j].v * s.v.d[k] + Interval(-Ep, Ep) * s.d[j].d[k];
+  }
   return out;
 }
 

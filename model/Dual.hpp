@@ -67,11 +67,26 @@ double magnitudeBound(const Dual<T, N>& x) {
   return magnitudeBound(x.v);
 }
 
-// A truncated series r(s) with |error| <= E and |error'| <= Ep: nothing to add in floating point,
-// where the caller keeps the error below rounding; intervals add it (certify/Interval.hpp).
-inline double withTruncationError(double r, double, double, double) { return r; }
+// Where the model switches to a series for asinh(s) / s (IrvineCable.hpp).
+inline double asinhSeriesRadius(double) { return 0.1; }
 template <typename T, int N>
-Dual<T, N> withTruncationError(const Dual<T, N>& r, const Dual<T, N>&, double, double) {
+double asinhSeriesRadius(const Dual<T, N>& x) {
+  return asinhSeriesRadius(x.v);
+}
+
+// Whether the scalar encloses errors (intervals, certify/Interval.hpp) rather than rounds them.
+inline bool enclosesErrors(double) { return false; }
+template <typename T, int N>
+bool enclosesErrors(const Dual<T, N>& x) {
+  return enclosesErrors(x.v);
+}
+
+// A truncated series r(s) with |error| <= E, |error'| <= Ep, |error''| <= Epp: nothing to add in
+// floating point, where the caller keeps the error below rounding; intervals add it
+// (certify/Interval.hpp).
+inline double withTruncationError(double r, double, double, double, double) { return r; }
+template <typename T, int N>
+Dual<T, N> withTruncationError(const Dual<T, N>& r, const Dual<T, N>&, double, double, double) {
   return r;
 }
 

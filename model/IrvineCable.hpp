@@ -23,20 +23,20 @@ struct CableEndPoint {
   T z;  // height of B above A [m]
 };
 
-// asinh(s) / s, exact at s = 0. The series is used for small |s| because the chain rule applied
-// to asinh(s) / s cancels there, which would spoil the derivatives (not only the value). Where s
-// may be zero and reaches beyond the series' usual range (intervals only), the series is used
-// up to |s| < 0.5 with its truncation error added.
+// asinh(s) / s, exact at s = 0, by its Taylor series where |s| is below asinhSeriesRadius(s)
+// (0.1 in floating point; 0.5 for intervals, whose direct evaluation would cancel in the
+// derivatives and lose the enclosure's tightness), else as asinh(s) / s. The series also keeps
+// floating-point derivatives accurate near 0, where the chain rule applied to asinh(s) / s cancels.
 template <typename T>
 T asinhOverArgument(const T& s) {
   using std::asinh;
   const double m = magnitudeBound(s);
-  const bool nonzero = certainlyPositive(s) || certainlyNegative(s);
-  if (m < 0.1 || (!nonzero && m < 0.5)) {
-    // Taylor coefficients (-1)^n (2n)! / (4^n (n!)^2 (2n+1)), alternating and decreasing for
-    // |s| < 1: the error is below the first term left out, c_9 s^18 (and 18 c_9 s^17 for the
-    // derivative), plus the rounding of the coefficients (below 3e-16 in all).
-    static constexpr double c[] = {1.0,
+  if (m < asinhSeriesRadius(s)) {
+    // Coefficients (-1)^n (2n)! / (4^n (n!)^2 (2n+1)), n = 0..20; 9 terms below |s| = 0.1, 21
+    // up to 0.5. For |s| < 1 the series and its first two derivatives alternate with decreasing
+    // terms: each error is below the first term left out, plus the rounding of the coefficients
+    // (bounded generously).
+    static constexpr double c[] = {1.0 / 1.0,
                                    -1.0 / 6.0,
                                    3.0 / 40.0,
                                    -5.0 / 112.0,
@@ -44,13 +44,30 @@ T asinhOverArgument(const T& s) {
                                    -63.0 / 2816.0,
                                    231.0 / 13312.0,
                                    -143.0 / 10240.0,
-                                   6435.0 / 557056.0};
-    constexpr double c9 = 12155.0 / 1245184.0;
+                                   6435.0 / 557056.0,
+                                   -12155.0 / 1245184.0,
+                                   46189.0 / 5505024.0,
+                                   -88179.0 / 12058624.0,
+                                   676039.0 / 104857600.0,
+                                   -1300075.0 / 226492416.0,
+                                   5014575.0 / 973078528.0,
+                                   -9694845.0 / 2080374784.0,
+                                   100180065.0 / 23622320128.0,
+                                   -116680311.0 / 30064771072.0,
+                                   2268783825.0 / 635655159808.0,
+                                   -1472719325.0 / 446676598784.0,
+                                   34461632205.0 / 11269994184704.0};
+    const int terms = m < 0.1 ? 9 : 21;
+    // |c_9| = 0.0097616095291..., |c_21| = 0.0028461784011089..., rounded up.
+    const double next = terms == 9 ? 0.0097616095292 : 0.00284617840111;
     const T s2 = s * s;
-    T r = T(c[8]);
-    for (int k = 7; k >= 0; --k) r = r * s2 + c[k];
-    const double m17 = std::pow(m, 17);
-    return withTruncationError(r, s, c9 * m17 * m + 3e-16, 18 * c9 * m17 + 3e-16);
+    T r = T(c[terms - 1]);
+    for (int k = terms - 2; k >= 0; --k) r = r * s2 + c[k];
+    if (!enclosesErrors(s)) return r;  // in floating point the error is below rounding
+    const int p = 2 * terms;           // the power of s in the first term left out
+    const double mp2 = std::pow(m, p - 2);
+    return withTruncationError(r, s, next * mp2 * m * m + 1e-15, p * next * mp2 * m + 1e-14,
+                               p * (p - 1) * next * mp2 + 1e-13);
   }
   return asinh(s) / s;
 }

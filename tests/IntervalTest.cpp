@@ -7,6 +7,7 @@
 #include <random>
 
 #include "certify/Interval.hpp"
+#include "model/IrvineCable.hpp"
 
 namespace cdpr {
 namespace {
@@ -148,6 +149,27 @@ TEST(Interval, SquareEnclosesAndIsTighterThanAProduct) {
   const Interval x(-1.0, 2.0);
   EXPECT_EQ(sqr(x).lo, 0.0);
   EXPECT_LT((x * x).lo, 0.0);
+}
+
+TEST(Interval, AsinhQuotientSeriesEnclosesTheExactValueWithItsTruncationError) {
+  // asinh(s) / s by its series (intervals use it up to |s| < 0.5, zero included), against MPFR.
+  DoubleSource src(13);
+  Mpfr x, z, q;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Interval a = src.interval([&] { return src.moderate(trial % 2 ? 0.49 : 0.12); });
+    const Interval r = asinhOverArgument(a);
+    for (int k = 0; k < 4; ++k) {
+      const double p = src.pointOf(a);
+      if (p == 0) {
+        EXPECT_TRUE(r.contains(1.0));
+        continue;
+      }
+      mpfr_set_d(x.get(), p, MPFR_RNDN);
+      mpfr_asinh(z.get(), x.get(), MPFR_RNDN);
+      mpfr_div(q.get(), z.get(), x.get(), MPFR_RNDN);
+      ASSERT_TRUE(encloses(r, q.get())) << "at " << p << " of " << a;
+    }
+  }
 }
 
 TEST(Interval, PointResultsAreTight) {
