@@ -125,9 +125,10 @@ inline Interval intersect(const Interval& a, const Interval& b) {
 
 std::ostream& operator<<(std::ostream& o, const Interval& x);
 
-// What the templated model asks of its scalars to choose a formula (see Scalar predicates in
-// model/Dual.hpp): for an interval, a property holds only if it holds for every point.
+// What the templated model asks of its scalars to choose a formula (model/Dual.hpp): for an
+// interval, a property holds only if it holds for every point.
 inline double valueOf(const Interval& x) { return x.mid(); }
+inline Interval baseScalar(const Interval& x) { return x; }
 inline bool certainlyPositive(const Interval& x) { return x.lo > 0; }
 inline bool certainlyNegative(const Interval& x) { return x.hi < 0; }
 inline bool exactlyZero(const Interval& x) { return x.lo == 0 && x.hi == 0; }

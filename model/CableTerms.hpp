@@ -61,13 +61,13 @@ CableTerms<Dof, T> cableTerms(const Robot& robot, int i, const PlatformPlacement
   // Horizontal unit vector e from A towards B, and the horizontal distance.
   T horizontal, ex, ey;
   if constexpr (Dof == 3) {
-    ex = T(certainlyNegative(dx) ? -1.0 : 1.0);
+    ex = T(certainlyNegative(baseScalar(dx)) ? -1.0 : 1.0);
     ey = T(0.0);
     horizontal = ex * dx;
   } else {
     horizontal = sqrt(dx * dx + dy * dy);
   }
-  if (!certainlyPositive(horizontal - kVerticalCableTolerance))
+  if (!certainlyPositive(baseScalar(horizontal - kVerticalCableTolerance)))
     throw ModelError("cable " + std::to_string(i + 1) +
                      " is vertical: its plane, and so its horizontal force, is undefined");
   if constexpr (Dof == 6) {

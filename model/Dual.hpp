@@ -43,43 +43,25 @@ double valueOf(const Dual<T, N>& x) {
   return valueOf(x.v);
 }
 
-// What the templated model asks of a scalar to choose between formulas that are equal in exact
-// arithmetic. A dual decides by its value; an interval (certify/Interval.hpp) only when the
-// property holds for all its points, so that the formula chosen is valid on all of it.
+// The innermost value of a scalar: a double, or the interval of an interval dual.
+inline double baseScalar(double x) { return x; }
+template <typename T, int N>
+auto baseScalar(const Dual<T, N>& x) {
+  return baseScalar(x.v);
+}
+
+// What the templated model asks of a base scalar (see baseScalar) to choose between formulas
+// that are equal in exact arithmetic. A double decides by its value; an interval
+// (certify/Interval.hpp) only when the property holds for all its points, so that the formula
+// chosen is valid on all of it.
 inline bool certainlyPositive(double x) { return x > 0; }
 inline bool certainlyNegative(double x) { return x < 0; }
 inline bool exactlyZero(double x) { return x == 0; }
 inline double magnitudeBound(double x) { return std::abs(x); }
-template <typename T, int N>
-bool certainlyPositive(const Dual<T, N>& x) {
-  return certainlyPositive(x.v);
-}
-template <typename T, int N>
-bool certainlyNegative(const Dual<T, N>& x) {
-  return certainlyNegative(x.v);
-}
-template <typename T, int N>
-bool exactlyZero(const Dual<T, N>& x) {
-  return exactlyZero(x.v);
-}
-template <typename T, int N>
-double magnitudeBound(const Dual<T, N>& x) {
-  return magnitudeBound(x.v);
-}
-
 // Where the model switches to a series for asinh(s) / s (IrvineCable.hpp).
 inline double asinhSeriesRadius(double) { return 0.1; }
-template <typename T, int N>
-double asinhSeriesRadius(const Dual<T, N>& x) {
-  return asinhSeriesRadius(x.v);
-}
-
-// Whether the scalar encloses errors (intervals, certify/Interval.hpp) rather than rounds them.
+// Whether the scalar encloses errors (intervals) rather than rounds them.
 inline bool enclosesErrors(double) { return false; }
-template <typename T, int N>
-bool enclosesErrors(const Dual<T, N>& x) {
-  return enclosesErrors(x.v);
-}
 
 // A truncated series r(s) with |error| <= E, |error'| <= Ep, |error''| <= Epp: nothing to add in
 // floating point, where the caller keeps the error below rounding; intervals add it

@@ -30,8 +30,9 @@ struct CableEndPoint {
 template <typename T>
 T asinhOverArgument(const T& s) {
   using std::asinh;
-  const double m = magnitudeBound(s);
-  if (m < asinhSeriesRadius(s)) {
+  const auto base = baseScalar(s);
+  const double m = magnitudeBound(base);
+  if (m < asinhSeriesRadius(base)) {
     // Coefficients (-1)^n (2n)! / (4^n (n!)^2 (2n+1)), n = 0..20; 9 terms below |s| = 0.1, 21
     // up to 0.5. For |s| < 1 the series and its first two derivatives alternate with decreasing
     // terms: each error is below the first term left out, plus the rounding of the coefficients
@@ -63,8 +64,8 @@ T asinhOverArgument(const T& s) {
     const T s2 = s * s;
     T r = T(c[terms - 1]);
     for (int k = terms - 2; k >= 0; --k) r = r * s2 + c[k];
-    if (!enclosesErrors(s)) return r;  // in floating point the error is below rounding
-    const int p = 2 * terms;           // the power of s in the first term left out
+    if (!enclosesErrors(base)) return r;  // in floating point the error is below rounding
+    const int p = 2 * terms;              // the power of s in the first term left out
     const double mp2 = std::pow(m, p - 2);
     return withTruncationError(r, s, next * mp2 * m * m + 1e-15, p * next * mp2 * m + 1e-14,
                                p * (p - 1) * next * mp2 + 1e-13);
@@ -81,13 +82,14 @@ T asinhDifferenceQuotient(const T& a, const T& b, const T& span) {
   using std::sqrt;
   const T ra = sqrt(1.0 + a * a), rb = sqrt(1.0 + b * b);
   T s, q;  // s = asinh-difference argument, q = s / span
-  if ((certainlyPositive(a) && certainlyPositive(b)) ||
-      (certainlyNegative(a) && certainlyNegative(b))) {
+  const auto ab = baseScalar(a), bb = baseScalar(b);
+  if ((certainlyPositive(ab) && certainlyPositive(bb)) ||
+      (certainlyNegative(ab) && certainlyNegative(bb))) {
     q = (a + b) / (a * rb + b * ra);
     s = span * q;
   } else {
-    if (exactlyZero(span)) return T(1.0);  // a = b = 0: the limit is asinh'(0) = 1
-    s = a * rb - b * ra;                   // no cancellation where a >= 0 >= b
+    if (exactlyZero(baseScalar(span))) return T(1.0);  // a = b = 0: the limit is asinh'(0) = 1
+    s = a * rb - b * ra;                               // no cancellation where a >= 0 >= b
     q = s / span;
   }
   return q * asinhOverArgument(s);
