@@ -134,9 +134,10 @@ Eigen::VectorXd continueBranch(const SquareSystem& system, const Eigen::VectorXd
   };
   computeTangent(from);
 
+  // dt is the step planned; the last one is cut to what remains of the path.
   while (t < 1.0) {
-    dt = std::min(dt, 1.0 - t);
-    if (dt < options.minimumStep) {
+    const double step = std::min(dt, 1.0 - t);
+    if (step < options.minimumStep) {
       const auto [cable, fx] = slackest(system, u);
       std::ostringstream s;
       s << "the continuation step fell below " << options.minimumStep << " at t = " << t << " ("
@@ -144,13 +145,13 @@ Eigen::VectorXd continueBranch(const SquareSystem& system, const Eigen::VectorXd
         << fx * system.scaling().force << " N)";
       throw BranchLost(s.str());
     }
-    const double tNew = t + dt >= 1.0 ? 1.0 : t + dt;
+    const double tNew = t + step >= 1.0 ? 1.0 : t + step;
     const CableParameters p = interpolate(from, to, tNew);
     u0 = u + (tNew - t) * tangent;
     auto reject = [&](const std::string& why) {
       lastRejection = why;
       ++stats.rejectedSteps;
-      dt *= 0.5;
+      dt = 0.5 * step;
     };
     if (slackest(system, u0).second <= 0) {
       reject("the prediction makes a cable slack");
@@ -212,7 +213,7 @@ Eigen::VectorXd continueBranch(const SquareSystem& system, const Eigen::VectorXd
     t = tNew;
     ++stats.acceptedSteps;
     stats.largestH = std::max(stats.largestH, test.h);
-    dt *= 2.0;
+    if (step == dt) dt *= 2.0;
     if (t < 1.0) computeTangent(p);
   }
   stats.lastStep = dt;

@@ -43,7 +43,7 @@ struct ContinuationStats {
   long rejectedSteps = 0;
   long newtonIterations = 0;
   double largestH = 0;  // largest accepted Kantorovich h
-  double lastStep = 1;  // the step length the last continuation would have tried next
+  double lastStep = 1;  // the step length the last continuation planned next
   void add(const ContinuationStats& o);
 };
 
