@@ -3,7 +3,6 @@
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 #include "kinematics/DirectKinematics.hpp"
@@ -14,32 +13,37 @@
 namespace cdpr {
 namespace {
 
-// A straight, massless, inextensible cable: its chord and what one newton of tension gives.
+// A straight, inextensible cable: its chord, what one newton of tension along it gives, and the
+// half of its weight that the platform carries.
 struct StraightCable {
   double length;               // chord |B - A| [m]
   double horizontal;           // horizontal part of the chord [m]
   double vertical;             // B_z - A_z [m]
   Eigen::VectorXd unitWrench;  // wrench on the platform per newton of tension
+  Eigen::VectorXd halfWeight;  // wrench on the platform of w L / 2 hanging at B
 };
 
 template <int Dof>
 std::vector<StraightCable> straightCables(const Robot& robot, const Eigen::VectorXd& pose) {
   std::vector<StraightCable> cables;
-  const Mat3<double> R = platformRotation<Dof>(pose.data());
-  const Vec3<double> P = platformPosition<Dof>(pose.data());
+  const auto placement = placePlatform<Dof>(robot, pose.data());
+  const Vec3<double>& P = placement.P;
   for (int i = 0; i < robot.cableCount(); ++i) {
-    const Vec3<double> rb = rotate(R, robot.attachments[i]);
+    const Vec3<double> rb = rotate(placement.R, robot.attachments[i]);
     const Eigen::Vector3d d =
         Eigen::Vector3d(P[0] + rb[0], P[1] + rb[1], P[2] + rb[2]) - robot.winches[i];
     StraightCable c;
     c.length = d.norm();
     c.horizontal = std::hypot(d.x(), d.y());
     c.vertical = d.z();
-    // A unit tension along the chord: the cable terms are linear in (Fx, Fz) for the wrench.
-    const auto t = cableTerms<Dof, double>(robot, i, placePlatform<Dof>(robot, pose.data()),
-                                           c.horizontal / c.length, c.vertical / c.length, c.length,
-                                           std::numeric_limits<double>::infinity());
-    c.unitWrench = Eigen::Map<const Eigen::VectorXd>(t.wrench.data(), Dof);
+    if (!(c.horizontal > kVerticalCableTolerance)) throwVerticalCable(i);
+    // A unit tension pulls B towards A.
+    const Eigen::Vector3d u = -d / c.length;
+    const auto unit = wrenchAtAttachment<Dof>(placement, rb, Vec3<double>{u.x(), u.y(), u.z()});
+    const auto half = wrenchAtAttachment<Dof>(
+        placement, rb, Vec3<double>{0, 0, -0.5 * robot.weightPerLength(i) * c.length});
+    c.unitWrench = Eigen::Map<const Eigen::VectorXd>(unit.data(), Dof);
+    c.halfWeight = Eigen::Map<const Eigen::VectorXd>(half.data(), Dof);
     cables.push_back(c);
   }
   return cables;
@@ -60,14 +64,18 @@ Eigen::VectorXd appliedWrenchVector(const Robot& robot) {
 
 std::string cableName(int i) { return "cable " + std::to_string(i + 1); }
 
-// Tensions of the rigid model: equilibrium plus the closure, both linear in the tensions.
+// Tensions of the rigid model: equilibrium plus the closure, both linear in the tensions. Each
+// cable's weight hangs half on the platform, as in the sagging model.
 Eigen::VectorXd rigidTensions(const Robot& robot, const std::vector<StraightCable>& cables,
                               const std::vector<ClosureCondition>& closure) {
   const int n = robot.cableCount(), dof = robot.dof();
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
   Eigen::VectorXd rhs(n);
-  for (int i = 0; i < n; ++i) M.block(0, i, dof, 1) = cables[i].unitWrench;
   rhs.head(dof) = -appliedWrenchVector(robot);
+  for (int i = 0; i < n; ++i) {
+    M.block(0, i, dof, 1) = cables[i].unitWrench;
+    rhs.head(dof) -= cables[i].halfWeight;
+  }
   for (std::size_t c = 0; c < closure.size(); ++c) {
     const auto& cond = closure[c];
     const auto& cable = cables[cond.cable];
@@ -179,8 +187,12 @@ NominalSolution solveWithGivenLengths(const Robot& robot, const Eigen::VectorXd&
   const auto cables = straightCables(robot, pose);
   // Rigid start: the tension distribution of least norm that balances the applied wrench.
   Eigen::MatrixXd W(robot.dof(), n);
-  for (int i = 0; i < n; ++i) W.col(i) = cables[i].unitWrench;
-  Eigen::VectorXd t = W.completeOrthogonalDecomposition().solve(-appliedWrenchVector(robot));
+  Eigen::VectorXd load = -appliedWrenchVector(robot);
+  for (int i = 0; i < n; ++i) {
+    W.col(i) = cables[i].unitWrench;
+    load -= cables[i].halfWeight;
+  }
+  Eigen::VectorXd t = W.completeOrthogonalDecomposition().solve(load);
   for (int i = 0; i < n; ++i) t[i] = std::max(t[i], 1e-3 * t.cwiseAbs().maxCoeff());
 
   NominalSolution sol;

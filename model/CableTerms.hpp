@@ -29,6 +29,11 @@ struct CableTerms {
 // Cable i below the limit of this horizontal distance [m] is vertical: its plane is undefined.
 constexpr double kVerticalCableTolerance = 1e-12;
 
+[[noreturn]] inline void throwVerticalCable(int i) {
+  throw ModelError("cable " + std::to_string(i + 1) +
+                   " is vertical: its plane, and so its horizontal force, is undefined");
+}
+
 // What every cable needs of the pose, computed once for all cables.
 template <typename T>
 struct PlatformPlacement {
@@ -46,12 +51,30 @@ PlatformPlacement<T> placePlatform(const Robot& robot, const T* pose) {
   return x;
 }
 
+// The wrench about G of a force f [N] applied at the attachment point whose offset from P is
+// rb = R b_i (world frame), in the component order of CableTerms::wrench.
+template <int Dof, typename T>
+std::array<T, Dof> wrenchAtAttachment(const PlatformPlacement<T>& placement, const Vec3<T>& rb,
+                                      const Vec3<T>& f) {
+  const Vec3<T>& rg = placement.rg;
+  const Vec3<T> r{rb[0] - rg[0], rb[1] - rg[1], rb[2] - rg[2]};  // B - G
+  if constexpr (Dof == 3) {
+    return {f[0], f[2], r[2] * f[0] - r[0] * f[2]};
+  } else {
+    return {f[0],
+            f[1],
+            f[2],
+            r[1] * f[2] - r[2] * f[1],
+            r[2] * f[0] - r[0] * f[2],
+            r[0] * f[1] - r[1] * f[0]};
+  }
+}
+
 template <int Dof, typename T>
 CableTerms<Dof, T> cableTerms(const Robot& robot, int i, const PlatformPlacement<T>& placement,
                               const T& Fx, const T& Fz, const T& L0, const T& EA) {
   using std::sqrt;
   const Vec3<T>& P = placement.P;
-  const Vec3<T>& rg = placement.rg;
   const Vec3<T> rb = rotate(placement.R, robot.attachments[i]);
   const Eigen::Vector3d& A = robot.winches[i];
   const T dx = P[0] + rb[0] - A.x();
@@ -67,9 +90,7 @@ CableTerms<Dof, T> cableTerms(const Robot& robot, int i, const PlatformPlacement
   } else {
     horizontal = sqrt(dx * dx + dy * dy);
   }
-  if (!certainlyPositive(baseScalar(horizontal - kVerticalCableTolerance)))
-    throw ModelError("cable " + std::to_string(i + 1) +
-                     " is vertical: its plane, and so its horizontal force, is undefined");
+  if (!certainlyPositive(baseScalar(horizontal - kVerticalCableTolerance))) throwVerticalCable(i);
   if constexpr (Dof == 6) {
     ex = dx / horizontal;
     ey = dy / horizontal;
@@ -80,19 +101,8 @@ CableTerms<Dof, T> cableTerms(const Robot& robot, int i, const PlatformPlacement
   terms.residualX = end.x - horizontal;
   terms.residualZ = end.z - dz;
 
-  // Force of the cable on the platform: f = -(Fx e, Fz); lever arm r = B - G = R (b - g_m).
-  const Vec3<T> f{-(Fx * ex), -(Fx * ey), -Fz};
-  const Vec3<T> r{rb[0] - rg[0], rb[1] - rg[1], rb[2] - rg[2]};
-  if constexpr (Dof == 3) {
-    terms.wrench = {f[0], f[2], r[2] * f[0] - r[0] * f[2]};
-  } else {
-    terms.wrench = {f[0],
-                    f[1],
-                    f[2],
-                    r[1] * f[2] - r[2] * f[1],
-                    r[2] * f[0] - r[0] * f[2],
-                    r[0] * f[1] - r[1] * f[0]};
-  }
+  // Force of the cable on the platform: f = -(Fx e, Fz), at B_i.
+  terms.wrench = wrenchAtAttachment<Dof>(placement, rb, Vec3<T>{-(Fx * ex), -(Fx * ey), -Fz});
   return terms;
 }
 

@@ -99,6 +99,21 @@ TEST(InverseKinematics, RefusesIllPosedClosures) {
   }
 }
 
+TEST(InverseKinematics, RefusesAPlatformItsCablesOutweigh) {
+  // 50 g on the example's heavy cables (3.5 N each), closure Fz_1 = -1 N: a lower cable would
+  // need to push. The rigid start, which hangs half of each cable's weight on the platform as the
+  // sagging model does, says so before Newton is tried.
+  CaseDefinition c = loadCase(test::dataPath("cases/paper-nylon-1kg.json"));
+  c.robot.mass = 0.05;
+  try {
+    solveInverseKinematics(c.robot, c.pose, {{0, ClosureKind::Fz, -1.0}});
+    FAIL() << "expected a ModelError";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("non-positive tension in cable 3"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(InverseKinematics, VerticalCableIsAnErrorNotANaN) {
   const CaseDefinition c = loadCase(test::dataPath("cases/paper-nitrile-1kg.json"));
   Eigen::VectorXd pose(3);
