@@ -51,8 +51,9 @@ add_library(cdpr_certify
   certify/Interval.cpp
   certify/IntervalSystem.cpp
   certify/Krawczyk.cpp
-  certify/CenteredJacobian.cpp)
-target_link_libraries(cdpr_certify PUBLIC cdpr_model PkgConfig::MPFR)
+  certify/CenteredJacobian.cpp
+  certify/CertifiedContinuation.cpp)
+target_link_libraries(cdpr_certify PUBLIC cdpr_kinematics PkgConfig::MPFR)
 
 # Files: robots and cases in, JSON out.
 add_library(cdpr_io

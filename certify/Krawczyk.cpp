@@ -10,6 +10,7 @@ KrawczykResult krawczykTest(const SquareSystem& system, const IntervalVector& U,
                             const ParameterBox& P) {
   const int N = system.size();
   KrawczykResult result;
+  result.box = U;
   const Eigen::VectorXd center = midpoint(U);
   Eigen::VectorXd h;
   Eigen::MatrixXd J;

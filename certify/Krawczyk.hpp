@@ -14,6 +14,7 @@ namespace cdpr {
 struct KrawczykResult {
   enum class Outcome { Proven, NoSolution, Inconclusive };
   Outcome outcome = Outcome::Inconclusive;
+  IntervalVector box;        // U: when proven, each p in P has exactly one solution in it
   IntervalVector enclosure;  // K(U) ∩ U: every solution in U for p in P lies here
   bool proven() const { return outcome == Outcome::Proven; }
 };

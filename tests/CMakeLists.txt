@@ -5,6 +5,7 @@ add_executable(cdpr_tests
   IntervalTest.cpp
   IntervalModelTest.cpp
   KrawczykTest.cpp
+  CertifiedContinuationTest.cpp
   IrvineCableTest.cpp
   JacobianTest.cpp
   KinematicsTest.cpp
