@@ -50,9 +50,18 @@ void InverseKinematicsSystem::evaluate(const Eigen::VectorXd& v, Eigen::VectorXd
   D pose[Dof];
   for (int j = 0; j < Dof; ++j) pose[j] = D(pose_[j]);
   const auto placement = placePlatform<Dof>(robot_, pose);
+  auto wrenchScale = [&](int k) { return k < forceRows ? Fs : Fs * Ls; };
   const auto applied = appliedWrench<Dof>(robot_);
-  for (int k = 0; k < Dof; ++k) H[2 * n + k] = applied[k] / (k < forceRows ? Fs : Fs * Ls);
+  for (int k = 0; k < Dof; ++k) H[2 * n + k] = applied[k] / wrenchScale(k);
 
+  // Row r gets y, a function of cable i's (Fx, Fz, L0), divided by the row scale rs.
+  auto scatter = [&](int r, int i, const D& y, double rs, bool accumulate) {
+    H[r] = (accumulate ? H[r] : 0.0) + y.v / rs;
+    if (!J) return;
+    (*J)(r, 2 * i) += y.d[0] * Fs / rs;
+    (*J)(r, 2 * i + 1) += y.d[1] * Fs / rs;
+    (*J)(r, 2 * n + i) += y.d[2] * Ls / rs;
+  };
   std::vector<std::array<D, 3>> local(n);
   for (int i = 0; i < n; ++i) {
     local[i] = {D::variable(v[2 * i] * Fs, 0), D::variable(v[2 * i + 1] * Fs, 1),
@@ -60,30 +69,16 @@ void InverseKinematicsSystem::evaluate(const Eigen::VectorXd& v, Eigen::VectorXd
     const auto& [Fx, Fz, L0] = local[i];
     const auto t =
         cableTerms<Dof, D>(robot_, i, placement, Fx, Fz, L0, D(E_[i] * robot_.cables[i].area()));
-    auto scatter = [&](int r, const D& y, double rs, bool accumulate) {
-      H[r] = (accumulate ? H[r] : 0.0) + y.v / rs;
-      if (!J) return;
-      (*J)(r, 2 * i) += y.d[0] * Fs / rs;
-      (*J)(r, 2 * i + 1) += y.d[1] * Fs / rs;
-      (*J)(r, 2 * n + i) += y.d[2] * Ls / rs;
-    };
-    scatter(2 * i, t.residualX, Ls, false);
-    scatter(2 * i + 1, t.residualZ, Ls, false);
-    for (int k = 0; k < Dof; ++k)
-      scatter(2 * n + k, t.wrench[k], k < forceRows ? Fs : Fs * Ls, true);
+    scatter(2 * i, i, t.residualX, Ls, false);
+    scatter(2 * i + 1, i, t.residualZ, Ls, false);
+    for (int k = 0; k < Dof; ++k) scatter(2 * n + k, i, t.wrench[k], wrenchScale(k), true);
   }
   for (std::size_t c = 0; c < closure_.size(); ++c) {
     const auto& cond = closure_[c];
     const int i = cond.cable;
-    const int r = 2 * n + Dof + static_cast<int>(c);
     const auto& [Fx, Fz, L0] = local[i];
     const D q = closedQuantity(cond.kind, Fx, Fz, L0, D(robot_.weightPerLength(i))) - cond.value;
-    const double rs = cond.kind == ClosureKind::L0 ? Ls : Fs;
-    H[r] = q.v / rs;
-    if (!J) continue;
-    (*J)(r, 2 * i) += q.d[0] * Fs / rs;
-    (*J)(r, 2 * i + 1) += q.d[1] * Fs / rs;
-    (*J)(r, 2 * n + i) += q.d[2] * Ls / rs;
+    scatter(2 * n + Dof + static_cast<int>(c), i, q, cond.kind == ClosureKind::L0 ? Ls : Fs, false);
   }
 }
 
