@@ -28,14 +28,6 @@ std::string signs(const std::vector<int>& v) {
   return s + ")";
 }
 
-const char* unit(const std::string& coordinate, RobotKind kind) {
-  const int positions = kind == RobotKind::Planar ? 2 : 3;
-  const auto& names = poseCoordinateNames(kind);
-  for (int k = 0; k < positions; ++k)
-    if (names[k] == coordinate) return "m";
-  return "rad";
-}
-
 }  // namespace
 
 void printConfiguration(const std::string& title, const Robot& robot, const Configuration& c,
@@ -67,7 +59,7 @@ void printExtrema(const std::string& caseName, const ExtremaProblem& problem,
     const auto& e = result.extrema[k];
     std::printf("d%-7s %+15.6e  %-22s %+15.6e  %-22s  [%s]\n", names[k].c_str(), e.min.value,
                 signs(e.min.vertex).c_str(), e.max.value, signs(e.max.vertex).c_str(),
-                unit(names[k], problem.robot.kind));
+                static_cast<int>(k) < problem.robot.positionCount() ? "m" : "rad");
   }
 }
 

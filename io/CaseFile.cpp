@@ -11,15 +11,15 @@ namespace cdpr {
 
 namespace {
 
-Eigen::VectorXd readPose(const JsonNode& node, RobotKind kind) {
-  const auto& names = poseCoordinateNames(kind);
+Eigen::VectorXd readPose(const JsonNode& node, const Robot& robot) {
+  const auto& names = poseCoordinateNames(robot.kind);
   node.requireObject();
   for (const auto& item : node.raw().items()) {
     bool known = false;
     for (const auto& n : names) known = known || item.key() == n;
     if (!known) node[item.key()].fail("unknown pose coordinate for this robot");
   }
-  const int positions = kind == RobotKind::Planar ? 2 : 3;
+  const int positions = robot.positionCount();
   Eigen::VectorXd pose(names.size());
   for (std::size_t j = 0; j < names.size(); ++j) {
     const auto child = node.find(names[j]);
@@ -124,7 +124,7 @@ CaseDefinition loadCase(const std::string& file) {
   const int n = c.robot.cableCount();
   if (auto cables = root.find("cables")) readCableData(*cables, c.robot, false);
   if (auto m = root.find("platform_mass")) c.robot.mass = m->nonNegative();
-  c.pose = readPose(root["pose"], c.robot.kind);
+  c.pose = readPose(root["pose"], c.robot);
 
   if (auto lengths = root.find("L0")) {
     if (root.has("ik_closure")) root["ik_closure"].fail("give either \"L0\" or \"ik_closure\"");

@@ -57,7 +57,7 @@ Robot loadRobot(const std::string& file) {
     robot.kind = RobotKind::Spatial;
   else
     kind.fail("must be \"planar\" or \"spatial\", found \"" + k + "\"");
-  const int dim = robot.kind == RobotKind::Planar ? 2 : 3;
+  const int dim = robot.positionCount();
 
   const JsonNode winches = root["winches"];
   const std::size_t n = winches.size(static_cast<std::size_t>(robot.dof()), 64);

@@ -203,8 +203,7 @@ Eigen::VectorXd continueBranch(const SquareSystem& system, const Eigen::VectorXd
       reject("Newton left the Kantorovich ball");
       continue;
     }
-    if (slackest(system, candidate).second <= 0) {
-      const auto [cable, fx] = slackest(system, candidate);
+    if (const auto [cable, fx] = slackest(system, candidate); fx <= 0) {
       throw BranchLost("cable " + std::to_string(cable + 1) +
                        " goes slack at t = " + std::to_string(tNew) +
                        " (Fx = " + std::to_string(fx * system.scaling().force) + " N)");

@@ -36,6 +36,9 @@ struct Robot {
 
   int cableCount() const { return static_cast<int>(winches.size()); }
   int dof() const { return kind == RobotKind::Planar ? 3 : 6; }
+  // Position coordinates of the pose (the rest are angles); also the coordinates of a point and
+  // the force components of a wrench: planar (x, z), spatial (x, y, z).
+  int positionCount() const { return kind == RobotKind::Planar ? 2 : 3; }
   int redundancy() const { return cableCount() - dof(); }
   // Weight per metre w = mu g of cable i [N/m].
   double weightPerLength(int i) const { return cables[i].linearDensity * gravity; }

@@ -12,16 +12,15 @@ SquareSystem::SquareSystem(const Robot& robot, Scaling scaling)
     : robot_(robot), scaling_(scaling), dof_(robot.dof()), cables_(robot.cableCount()) {}
 
 double SquareSystem::columnScale(int j) const {
-  const int positions = dof_ == 3 ? 2 : 3;
-  if (j < positions) return scaling_.length;
+  if (j < robot_.positionCount()) return scaling_.length;
   if (j < dof_) return 1.0;
   return scaling_.force;
 }
 
 double SquareSystem::rowScale(int i) const {
   if (i < 2 * cables_) return scaling_.length;
-  const int forces = dof_ == 3 ? 2 : 3;
-  return i - 2 * cables_ < forces ? scaling_.force : scaling_.force * scaling_.length;
+  return i - 2 * cables_ < robot_.positionCount() ? scaling_.force
+                                                  : scaling_.force * scaling_.length;
 }
 
 Eigen::VectorXd SquareSystem::toScaled(const Configuration& c) const {
@@ -54,41 +53,24 @@ std::vector<int> SquareSystem::positiveVariables() const {
 
 void SquareSystem::residual(const Eigen::VectorXd& u, const CableParameters& p,
                             Eigen::VectorXd& H) const {
-  if (dof_ == 3)
-    residualImpl<3>(u, p, H);
-  else
-    residualImpl<6>(u, p, H);
+  H.resize(size());
+  auto assemble = dof_ == 3 ? assembleResidual<3, double> : assembleResidual<6, double>;
+  assemble(*this, u.data(), p.L0.data(), p.E.data(), H.data());
 }
 
 void SquareSystem::linearize(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H,
                              Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp) const {
-  if (dof_ == 3)
-    linearizeImpl<3>(u, p, H, Hu, Hp);
-  else
-    linearizeImpl<6>(u, p, H, Hu, Hp);
+  H.resize(size());
+  Hu.setZero(size(), size());
+  if (Hp) Hp->setZero(size(), parameterCount());
+  auto assemble = dof_ == 3 ? assembleLinearization<3, double> : assembleLinearization<6, double>;
+  assemble(*this, u.data(), p.L0.data(), p.E.data(), H.data(), Hu.data(),
+           Hp ? Hp->data() : nullptr);
 }
 
 CableHessians SquareSystem::cableHessians(const Eigen::VectorXd& u,
                                           const CableParameters& p) const {
   return dof_ == 3 ? cableHessiansImpl<3>(u, p) : cableHessiansImpl<6>(u, p);
-}
-
-template <int Dof>
-void SquareSystem::residualImpl(const Eigen::VectorXd& u, const CableParameters& p,
-                                Eigen::VectorXd& H) const {
-  H.resize(size());
-  assembleResidual<Dof, double>(*this, u.data(), p.L0.data(), p.E.data(), H.data());
-}
-
-template <int Dof>
-void SquareSystem::linearizeImpl(const Eigen::VectorXd& u, const CableParameters& p,
-                                 Eigen::VectorXd& H, Eigen::MatrixXd& Hu,
-                                 Eigen::MatrixXd* Hp) const {
-  H.resize(size());
-  Hu.setZero(size(), size());
-  if (Hp) Hp->setZero(size(), parameterCount());
-  assembleLinearization<Dof, double>(*this, u.data(), p.L0.data(), p.E.data(), H.data(), Hu.data(),
-                                     Hp ? Hp->data() : nullptr);
 }
 
 template <int Dof>

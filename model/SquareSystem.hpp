@@ -74,11 +74,6 @@ class SquareSystem {
 
  private:
   template <int Dof>
-  void residualImpl(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H) const;
-  template <int Dof>
-  void linearizeImpl(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H,
-                     Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp) const;
-  template <int Dof>
   CableHessians cableHessiansImpl(const Eigen::VectorXd& u, const CableParameters& p) const;
 
   const Robot& robot_;
