@@ -49,10 +49,12 @@ target_link_libraries(cdpr_solvers PUBLIC cdpr_kinematics)
 # Interval arithmetic that is a proof, and the certification built on it.
 add_library(cdpr_certify
   certify/Interval.cpp
+  certify/IrvineEnclosure.cpp
   certify/IntervalSystem.cpp
   certify/Krawczyk.cpp
-  certify/CenteredJacobian.cpp
-  certify/CertifiedContinuation.cpp)
+  certify/PreconditionedJacobian.cpp
+  certify/CertifiedContinuation.cpp
+  certify/BranchTube.cpp)
 target_link_libraries(cdpr_certify PUBLIC cdpr_kinematics PkgConfig::MPFR)
 
 # Files: robots and cases in, JSON out.

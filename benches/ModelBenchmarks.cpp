@@ -2,6 +2,7 @@
 // 256 vertices < 50 ms on the 2-core machine). Run: build/benches/cdpr_benchmarks
 #include <benchmark/benchmark.h>
 
+#include "certify/BranchTube.hpp"
 #include "certify/Krawczyk.hpp"
 #include "io/CaseFile.hpp"
 #include "kinematics/Continuation.hpp"
@@ -101,6 +102,28 @@ void KrawczykProof(benchmark::State& state, const char* name) {
 }
 BENCHMARK_CAPTURE(KrawczykProof, planar, "paper-nitrile-1kg")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(KrawczykProof, spatial, "cogiro8-dyneema-E")->Unit(benchmark::kMillisecond);
+
+// One tube proof of the branch over a box of E (every cable in [(1 - r) E, E]), around the
+// solution at the box's centre, and the enclosure of du/dp on it.
+void BranchTubeProof(benchmark::State& state, const char* name, double r) {
+  const ExtremaProblem p = problemOf(name);
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
+  ParameterBox P = ParameterBox::point(p.nominal.parameters);
+  for (auto& E : P.E) E = Interval((1 - r) * E.lo, E.lo);
+  const Eigen::VectorXd uMid = continueBranch(system, u0, p.nominal.parameters, P.mid());
+  for (auto _ : state) {
+    const auto tube = proveTube(system, P, uMid);
+    if (!tube) state.SkipWithError("not proven");
+    const auto Y = sensitivityEnclosure(*tube, P);
+    if (!Y) state.SkipWithError("sensitivity not proven");
+    benchmark::DoNotOptimize(Y);
+  }
+}
+BENCHMARK_CAPTURE(BranchTubeProof, nitrile2pct, "paper-nitrile-1kg", 0.02)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BranchTubeProof, aramid5pct, "paper-aramid-1kg", 0.05)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace cdpr

@@ -2,7 +2,7 @@
 
 #include <Eigen/LU>
 
-#include "certify/CenteredJacobian.hpp"
+#include "certify/PreconditionedJacobian.hpp"
 
 namespace cdpr {
 
@@ -19,22 +19,16 @@ KrawczykResult krawczykTest(const SquareSystem& system, const IntervalVector& U,
   if (!(lu.rcond() > 1e-15)) return result;
   const Eigen::MatrixXd C = lu.inverse();
 
-  const IntervalVector Hc = residualEnclosure(system, pointBox(center), P);
-  const IntervalMatrix Hu = centeredJacobianEnclosure(system, U, P);
+  const IntervalVector CH = preconditionedResidual(system, center, P, C);
+  const IntervalMatrix M = contractionEnclosure(system, U, P, C);  // I - C H_u(U, P)
   IntervalVector offset(N);
   for (int j = 0; j < N; ++j) offset[j] = U[j] - center[j];
 
   result.enclosure.resize(N);
   bool inside = true;
   for (int i = 0; i < N; ++i) {
-    Interval k = Interval(center[i]);
-    for (int j = 0; j < N; ++j) k -= C(i, j) * Hc[j];
-    for (int j = 0; j < N; ++j) {
-      // (I - C H_u)_ij
-      Interval m = Interval(i == j ? 1.0 : 0.0);
-      for (int l = 0; l < N; ++l) m -= C(i, l) * Hu(l, j);
-      k += m * offset[j];
-    }
+    Interval k = Interval(center[i]) - CH[i];
+    for (int j = 0; j < N; ++j) k += M(i, j) * offset[j];
     if (!(k.lo <= k.hi) || !U[i].containsInInterior(k)) inside = false;
     const Interval both = intersect(k, U[i]);
     if (both.lo > both.hi) {

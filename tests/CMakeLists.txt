@@ -4,6 +4,8 @@ include(GoogleTest)
 add_executable(cdpr_tests
   IntervalTest.cpp
   IntervalModelTest.cpp
+  IrvineEnclosureTest.cpp
+  BranchTubeTest.cpp
   KrawczykTest.cpp
   CertifiedContinuationTest.cpp
   IrvineCableTest.cpp

@@ -51,8 +51,8 @@ TEST(Krawczyk, RefusesABoxWithoutASolution) {
 
 TEST(Krawczyk, EnclosesTheBranchOverAParameterBox) {
   // Nitrile, every E in [4.975e6, 5e6]: one proven box holds the robot's solution for all of
-  // them. (Wider parameter boxes need subdivision: at 0.8 % the interval second derivatives are
-  // already too pessimistic for the test to close.)
+  // them. (A box hull of the branch closes up to about 1.5 % here; BranchTube, which follows the
+  // branch's tangent, goes further.)
   const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
   const SquareSystem system(p.robot, p.nominal.scaling);
   ParameterBox P = ParameterBox::point(p.nominal.parameters);

@@ -1,0 +1,203 @@
+#include "certify/BranchTube.hpp"
+
+#include <Eigen/LU>
+
+namespace cdpr {
+
+std::vector<Interval> parameterVector(const ParameterBox& P) {
+  std::vector<Interval> p(P.L0.begin(), P.L0.end());
+  p.insert(p.end(), P.E.begin(), P.E.end());
+  return p;
+}
+
+ParameterBox parameterBoxOf(const std::vector<Interval>& p, int cables) {
+  ParameterBox P;
+  P.L0.assign(p.begin(), p.begin() + cables);
+  P.E.assign(p.begin() + cables, p.end());
+  return P;
+}
+
+std::vector<Interval> BranchTube::offsets(const ParameterBox& Q) const {
+  std::vector<Interval> d = parameterVector(Q);
+  for (std::size_t k = 0; k < d.size(); ++k) d[k] = d[k] - center[k];
+  return d;
+}
+
+IntervalVector BranchTube::enclosure(const ParameterBox& Q) const {
+  const std::vector<Interval> d = offsets(Q);
+  IntervalVector U(W.size());
+  for (int j = 0; j < static_cast<int>(U.size()); ++j) {
+    Interval u = Interval(uTilde[j]) + W[j];
+    for (int k = 0; k < S.cols(); ++k) u += S(j, k) * d[k];
+    U[j] = u;
+  }
+  return U;
+}
+
+namespace {
+
+// A + B c for interval matrices and an interval c, accumulated into A.
+void addScaled(IntervalMatrix& A, const IntervalMatrix& B, const Interval& c) {
+  if (c.lo == 0 && c.hi == 0) return;
+  for (std::size_t e = 0; e < A.a.size(); ++e)
+    if (!(B.a[e].lo == 0 && B.a[e].hi == 0)) A.a[e] += B.a[e] * c;
+}
+
+// The matrix of the Krawczyk operator on the tube over the offsets d: I - C H_u.
+IntervalMatrix contraction(const BranchTube& t, const std::vector<Interval>& d) {
+  IntervalMatrix M = t.identityMinusCJ;
+  for (std::size_t k = 0; k < d.size(); ++k) addScaled(M, t.CDu[k], -d[k]);
+  for (std::size_t j = 0; j < t.W.size(); ++j) addScaled(M, t.CdHu[j], -t.W[j]);
+  return M;
+}
+
+}  // namespace
+
+std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterBox& P,
+                                    const Eigen::VectorXd& uTilde) {
+  const int N = system.size(), np = system.parameterCount();
+  BranchTube t;
+  t.box = P;
+  t.uTilde = uTilde;
+  const ParameterBox Pc = ParameterBox::point(P.mid());
+  for (const Interval& x : parameterVector(Pc)) t.center.push_back(x.lo);
+
+  Eigen::VectorXd h;
+  Eigen::MatrixXd J, Jp;
+  system.linearize(uTilde, Pc.mid(), h, J, &Jp);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(J);
+  if (!(lu.rcond() > 1e-15)) return std::nullopt;
+  t.C = lu.inverse();
+  t.S = -t.C * Jp;
+
+  // Rigorous point quantities at (u~, p~).
+  const IntervalVector Ut = pointBox(uTilde);
+  IntervalMatrix Jc, Jpc;
+  Jc = jacobianEnclosure(system, Ut, Pc, &Jpc);
+  t.identityMinusCJ = times(t.C, Jc);
+  for (int r = 0; r < N; ++r)
+    for (int c = 0; c < N; ++c)
+      t.identityMinusCJ(r, c) = Interval(r == c ? 1.0 : 0.0) - t.identityMinusCJ(r, c);
+  t.CJp = times(t.C, Jpc);
+  const IntervalVector H0 = residualEnclosure(system, Ut, Pc);
+  IntervalMatrix tangentResidual = Jpc;  // H_u S + H_p: zero but for rounding
+  for (int k = 0; k < np; ++k)
+    for (int r = 0; r < N; ++r)
+      for (int c = 0; c < N; ++c) tangentResidual(r, k) += Jc(r, c) * t.S(c, k);
+  const IntervalMatrix firstOrder = times(t.C, tangentResidual);
+  IntervalVector CH0(N);
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) CH0[i] += t.C(i, j) * H0[j];
+
+  const std::vector<Interval> d = t.offsets(P);
+  const std::vector<int> positive = system.positiveVariables();
+  // The first remainder: a small fraction of the tangent's reach, which the iteration corrects.
+  t.W.assign(N, Interval(0.0));
+  for (int j = 0; j < N; ++j) {
+    double reach = 0;
+    for (int k = 0; k < np; ++k) reach += std::abs(t.S(j, k)) * d[k].magnitude();
+    const double r = 1e-3 * reach + 1e-13 * (1.0 + std::abs(uTilde[j]));
+    t.W[j] = Interval(-r, r);
+  }
+
+  constexpr int kInflations = 8;
+  for (int attempt = 0; attempt < kInflations; ++attempt) {
+    const IntervalVector hull = t.enclosure(P);
+    for (int j : positive)
+      if (!(hull[j].lo > 0)) return std::nullopt;  // a cable may go slack: no claim
+    const SecondDerivatives sd = secondDerivatives(system, hull, P);
+    t.CDu.assign(np, IntervalMatrix());
+    t.CDp.assign(np, IntervalMatrix());
+    for (int k = 0; k < np; ++k) {
+      IntervalMatrix Du = sd.dHu[N + k], Dp = sd.dHp[N + k];
+      for (int j = 0; j < N; ++j) {
+        addScaled(Du, sd.dHu[j], Interval(t.S(j, k)));
+        addScaled(Dp, sd.dHp[j], Interval(t.S(j, k)));
+      }
+      t.CDu[k] = times(t.C, Du);
+      t.CDp[k] = times(t.C, Dp);
+    }
+    t.CdHu.resize(N);
+    t.CdHp.resize(N);
+    for (int j = 0; j < N; ++j) {
+      t.CdHu[j] = times(t.C, sd.dHu[j]);
+      t.CdHp[j] = times(t.C, sd.dHp[j]);
+    }
+    const IntervalMatrix M = contraction(t, d);
+
+    bool inside = true;
+    IntervalVector K(N);
+    for (int i = 0; i < N; ++i) {
+      // C G(0, P) = C H(u~ + S d, p~ + d): value, first order (rounding only), second order.
+      Interval cg = CH0[i];
+      for (int k = 0; k < np; ++k) cg += firstOrder(i, k) * d[k];
+      for (int k = 0; k < np; ++k) {
+        if (d[k].lo == 0 && d[k].hi == 0) continue;
+        for (int m = 0; m < np; ++m) {
+          if (d[m].lo == 0 && d[m].hi == 0) continue;
+          Interval g = t.CDp[m](i, k);
+          for (int c = 0; c < N; ++c) g += t.CDu[m](i, c) * t.S(c, k);
+          cg += 0.5 * g * (k == m ? sqr(d[k]) : d[k] * d[m]);
+        }
+      }
+      Interval k = -cg;
+      for (int j = 0; j < N; ++j) k += M(i, j) * t.W[j];
+      K[i] = k;
+      if (!t.W[i].containsInInterior(k)) inside = false;
+    }
+    if (inside) {
+      t.W = K;
+      return t;
+    }
+    for (int i = 0; i < N; ++i) {
+      const double r = std::max(1.5 * K[i].magnitude(), 2.0 * t.W[i].magnitude());
+      t.W[i] = Interval(-r, r);
+    }
+  }
+  return std::nullopt;
+}
+
+bool followsBranch(const BranchTube& inner, const BranchTube& outer) {
+  const ParameterBox at = ParameterBox::point(inner.box.mid());
+  const IntervalVector slice = outer.enclosure(at);
+  for (std::size_t j = 0; j < slice.size(); ++j)
+    if (!slice[j].contains(Interval(inner.uTilde[j]) + inner.W[j])) return false;
+  return true;
+}
+
+std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& t, const ParameterBox& Q) {
+  const int N = static_cast<int>(t.W.size()), np = static_cast<int>(t.S.cols());
+  const std::vector<Interval> d = t.offsets(Q);
+  const IntervalMatrix M = contraction(t, d);
+  IntervalMatrix CHp = t.CJp;
+  for (int k = 0; k < np; ++k) addScaled(CHp, t.CDp[k], d[k]);
+  for (int j = 0; j < N; ++j) addScaled(CHp, t.CdHp[j], t.W[j]);
+
+  IntervalMatrix Y(N, np);
+  for (int j = 0; j < N; ++j)
+    for (int k = 0; k < np; ++k) {
+      const double r = 0.1 * std::abs(t.S(j, k)) + 1e-300;
+      Y(j, k) = Interval(t.S(j, k) - r, t.S(j, k) + r);
+    }
+  constexpr int kIterations = 30;
+  for (int it = 0; it < kIterations; ++it) {
+    IntervalMatrix next(N, np);
+    bool inside = true;
+    for (int k = 0; k < np; ++k)
+      for (int i = 0; i < N; ++i) {
+        Interval y = -CHp(i, k);
+        for (int j = 0; j < N; ++j) y += M(i, j) * Y(j, k);
+        next(i, k) = y;
+        if (!Y(i, k).containsInInterior(y)) inside = false;
+      }
+    if (inside) return next;
+    for (std::size_t e = 0; e < Y.a.size(); ++e) {
+      const Interval h = hull(Y.a[e], next.a[e]);
+      const double m = h.mid(), r = 0.55 * h.width() + 1e-300;
+      Y.a[e] = Interval(m - r, m + r);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace cdpr

@@ -1,0 +1,62 @@
+// The robot's branch over a box of parameters, enclosed as a tube around its tangent:
+//   u(p) in u~ + S (p - p~) + W  for every p in P,
+// u~ a solution at p~ = mid P, S ~ du/dp there (any point matrix), W a small remainder box.
+//
+// Proof: the parametric Krawczyk operator applied to the remainder w of u = u~ + S (p - p~) + w.
+// A box hull of the branch over P is fat in the 2n + dof unknowns while the branch itself is a
+// 2n-parameter sheet: on the hull, H_u varies in directions the branch never takes, and the
+// Krawczyk contraction fails on parameter boxes a few percent wide. Along the tangent the
+// variation of H_u is that of the branch alone (its directional second derivatives), and the
+// first-order change of H cancels in G(0, p) = H(u~ + S (p - p~), p), which leaves a second-order
+// remainder. K inside the interior of W proves, for every p in P, exactly one solution in the
+// slice u~ + S (p - p~) + W, and encloses it.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "certify/PreconditionedJacobian.hpp"
+
+namespace cdpr {
+
+// Parameters as one vector, in H_p's column order: L0_1..L0_n [m], then E_1..E_n [Pa].
+std::vector<Interval> parameterVector(const ParameterBox& P);
+ParameterBox parameterBoxOf(const std::vector<Interval>& p, int cables);
+
+struct BranchTube {
+  ParameterBox box;            // P
+  std::vector<double> center;  // p~, parameter-vector order
+  Eigen::VectorXd uTilde;      // solution at p~ (scaled unknowns)
+  Eigen::MatrixXd S;           // tangent: N x 2n
+  IntervalVector W;            // proven remainder
+  // What sensitivities over sub-boxes reuse: C, C (I - ...) terms along each direction.
+  Eigen::MatrixXd C;                 // ~ H_u(u~, p~)^-1
+  IntervalMatrix identityMinusCJ;    // I - C H_u(u~, p~)
+  IntervalMatrix CJp;                // C H_p(u~, p~)
+  std::vector<IntervalMatrix> CDu;   // C d(H_u)/d(direction k of the tangent), k < 2n
+  std::vector<IntervalMatrix> CDp;   // C d(H_p)/d(direction k)
+  std::vector<IntervalMatrix> CdHu;  // C d(H_u)/du_j, j < N
+  std::vector<IntervalMatrix> CdHp;  // C d(H_p)/du_j
+
+  // The offsets Q - p~ of a sub-box, parameter-vector order.
+  std::vector<Interval> offsets(const ParameterBox& Q) const;
+  // Encloses u(p) for every p in the sub-box Q of P.
+  IntervalVector enclosure(const ParameterBox& Q) const;
+};
+
+// Proves the tube over P around uTilde (a solution at mid P); nullopt when no remainder box tried
+// is proven (box too wide, a cable that may go slack: Fx not certainly positive, singular H_u).
+std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterBox& P,
+                                    const Eigen::VectorXd& uTilde);
+
+// Whether the tube `inner` (over a sub-box of outer's) follows the same branch as `outer`: its
+// proven slice at its centre lies in outer's slice there, whose solution is unique.
+bool followsBranch(const BranchTube& inner, const BranchTube& outer);
+
+// Encloses du/dp (N x 2n, scaled unknowns per parameter unit) over the sub-box Q of the tube's
+// box: the linear Krawczyk iteration Y = -C H_p + (I - C H_u) Y on the tube; nullopt if it
+// does not contract.
+std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& tube, const ParameterBox& Q);
+
+}  // namespace cdpr

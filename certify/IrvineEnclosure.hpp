@@ -1,0 +1,142 @@
+// Tight interval enclosures of the Irvine cable over a box of its arguments (issue 3, item 2).
+//
+// Evaluated term by term, the Irvine functions lose most of their interval's tightness to the
+// dependency problem: they are differences of nearly equal terms in which Fx, Fz and L0 appear
+// several times. Two rewritings avoid it:
+// - the end point is monotone in each argument whose partial derivative has a proven sign (that of
+//   Fz always, once the Fz range lies on one side of w L0 / 2; of L0 once it lies on one side of
+//   w L0): it is bounded by the exact formula at two corners of the box;
+// - every first derivative of the inextensible part is the mean, over the slope s from
+//   b = (Fz - w L0) / Fx to a = Fz / Fx, of an elementary function of s, times L0 / Fx:
+//     dx/dFx = L0/EA + (L0/Fx) M[s^2 (1+s^2)^-3/2],   dx/dFz = dz/dFx = -(L0/Fx) M[s (1+s^2)^-3/2],
+//     dz/dFz = L0/EA + (L0/Fx) M[(1+s^2)^-3/2],
+//   and the mean over [c - h/2, c + h/2] (c the mid slope, h = w L0 / Fx) is
+//     M[g] = g(c) + g''(c) h^2/24 + R,  R in g''''(S) h^4/1920, S the slopes' hull,
+//   with g(c) enclosed by g's monotonicity: no argument appears twice where it matters.
+// Units and frame as IrvineCable.hpp.
+#pragma once
+
+#include <array>
+
+#include "certify/Interval.hpp"
+#include "model/IrvineCable.hpp"
+
+namespace cdpr {
+
+// One output of the cable and its derivatives with respect to (Fx, Fz, L0, EA).
+struct IrvineJet {
+  Interval value;
+  std::array<Interval, 4> gradient;
+};
+
+struct IrvineBoxEnclosure {
+  IrvineJet x, z;
+};
+
+// Encloses x, z and their first derivatives for every (Fx, Fz, L0, EA) in the box, w [N/m] a
+// point. Fx must be certainly positive; otherwise everything is the whole real line (no claim).
+IrvineBoxEnclosure encloseIrvineOverBox(const Interval& Fx, const Interval& Fz, const Interval& L0,
+                                        const Interval& EA, double w);
+
+// ... and their second derivatives, hessian[m][n] = d2/(dm dn), same argument order.
+struct IrvineSecondOrder {
+  IrvineBoxEnclosure first;
+  std::array<std::array<Interval, 4>, 4> hessianX, hessianZ;
+};
+IrvineSecondOrder encloseIrvineSecondOrder(const Interval& Fx, const Interval& Fz,
+                                           const Interval& L0, const Interval& EA, double w);
+
+// The largest width of the box's arguments relative to their magnitude: it chooses the form.
+double relativeWidth(const Interval& Fx, const Interval& Fz, const Interval& L0,
+                     const Interval& EA);
+
+// Below this relative width the exact formula alone is tightest (its overestimation shrinks with
+// the box, the mean form's remainder h^4/1920 g''''(S) does not); above kBothForms only the mean
+// form is worth its cost; in between both are evaluated and intersected (each is an enclosure).
+constexpr double kExactFormOnly = 1e-7;
+constexpr double kBothForms = 1e-3;
+
+// The robot equations' hooks (IrvineCable.hpp's cableEndPoint), chosen by overload resolution
+// for interval scalars.
+CableEndPoint<Interval> cableEndPoint(const Interval& Fx, const Interval& Fz, const Interval& L0,
+                                      const Interval& EA, const Interval& w);
+
+template <int K>
+Dual<Interval, K> intersect(const Dual<Interval, K>& a, const Dual<Interval, K>& b) {
+  Dual<Interval, K> r(intersect(a.v, b.v));
+  for (int k = 0; k < K; ++k) r.d[k] = intersect(a.d[k], b.d[k]);
+  return r;
+}
+
+template <int K>
+CableEndPoint<Dual<Interval, K>> cableEndPoint(const Dual<Interval, K>& Fx,
+                                               const Dual<Interval, K>& Fz,
+                                               const Dual<Interval, K>& L0,
+                                               const Dual<Interval, K>& EA,
+                                               const Dual<Interval, K>& w) {
+  using D = Dual<Interval, K>;
+  bool constantWeight = w.v.isPoint();
+  for (int k = 0; k < K; ++k) constantWeight = constantWeight && exactlyZero(w.d[k]);
+  const double width = relativeWidth(Fx.v, Fz.v, L0.v, EA.v);
+  if (width < kExactFormOnly || !constantWeight) return irvineEndPoint(Fx, Fz, L0, EA, w);
+  const IrvineBoxEnclosure e = encloseIrvineOverBox(Fx.v, Fz.v, L0.v, EA.v, w.v.lo);
+  auto compose = [&](const IrvineJet& j) {
+    D r(j.value);
+    for (int k = 0; k < K; ++k)
+      r.d[k] = j.gradient[0] * Fx.d[k] + j.gradient[1] * Fz.d[k] + j.gradient[2] * L0.d[k] +
+               j.gradient[3] * EA.d[k];
+    return r;
+  };
+  CableEndPoint<D> r{compose(e.x), compose(e.z)};
+  if (width < kBothForms) {
+    const CableEndPoint<D> exact = irvineEndPoint(Fx, Fz, L0, EA, w);
+    r.x = intersect(r.x, exact.x);
+    r.z = intersect(r.z, exact.z);
+  }
+  return r;
+}
+
+// Second-order duals (the Hessians of the certifier): value, gradient and Hessian of the cable in
+// its four arguments, composed with the arguments' own derivatives by the chain rule.
+template <int K>
+CableEndPoint<Dual<Dual<Interval, K>, K>> cableEndPoint(const Dual<Dual<Interval, K>, K>& Fx,
+                                                        const Dual<Dual<Interval, K>, K>& Fz,
+                                                        const Dual<Dual<Interval, K>, K>& L0,
+                                                        const Dual<Dual<Interval, K>, K>& EA,
+                                                        const Dual<Dual<Interval, K>, K>& w) {
+  using D1 = Dual<Interval, K>;
+  using D2 = Dual<D1, K>;
+  bool constantWeight = w.v.v.isPoint();
+  for (int k = 0; k < K; ++k)
+    constantWeight = constantWeight && exactlyZero(w.v.d[k]) && exactlyZero(w.d[k].v);
+  const double width = relativeWidth(Fx.v.v, Fz.v.v, L0.v.v, EA.v.v);
+  if (width < kExactFormOnly || !constantWeight) return irvineEndPoint(Fx, Fz, L0, EA, w);
+  const IrvineSecondOrder e = encloseIrvineSecondOrder(Fx.v.v, Fz.v.v, L0.v.v, EA.v.v, w.v.v.lo);
+  const D2* a[4] = {&Fx, &Fz, &L0, &EA};
+  auto compose = [&](const IrvineJet& f, const std::array<std::array<Interval, 4>, 4>& hess) {
+    D2 r(D1(f.value));
+    for (int k = 0; k < K; ++k) {
+      Interval inner(0.0);
+      for (int m = 0; m < 4; ++m) inner += f.gradient[m] * a[m]->v.d[k];
+      r.v.d[k] = inner;
+    }
+    for (int j = 0; j < K; ++j) {
+      Interval outer(0.0);
+      for (int m = 0; m < 4; ++m) outer += f.gradient[m] * a[m]->d[j].v;
+      r.d[j].v = outer;
+      for (int k = 0; k < K; ++k) {
+        Interval s(0.0);
+        for (int m = 0; m < 4; ++m) {
+          s += f.gradient[m] * a[m]->d[j].d[k];
+          if (exactlyZero(a[m]->d[j].v)) continue;
+          for (int n = 0; n < 4; ++n) s += hess[m][n] * a[m]->d[j].v * a[n]->v.d[k];
+        }
+        r.d[j].d[k] = s;
+      }
+    }
+    return r;
+  };
+  return {compose(e.first.x, e.hessianX), compose(e.first.z, e.hessianZ)};
+}
+
+}  // namespace cdpr

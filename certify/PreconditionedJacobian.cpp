@@ -1,0 +1,142 @@
+#include "certify/PreconditionedJacobian.hpp"
+
+#include "model/CableTerms.hpp"
+#include "model/Dual.hpp"
+
+namespace cdpr {
+
+namespace {
+
+template <int Dof>
+SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U, const ParameterBox& P) {
+  // Local variables of one cable, physical units: pose, Fx, Fz, L0, E.
+  constexpr int K = Dof + 4;
+  using D1 = Dual<Interval, K>;
+  using D2 = Dual<D1, K>;
+  const Robot& robot = sys.robot();
+  const int n = sys.cableCount(), N = sys.size(), V = N + 2 * n;
+  const double Fs = sys.scaling().force;
+
+  SecondDerivatives s;
+  s.dHu.assign(V, IntervalMatrix(N, N));
+  s.dHp.assign(V, IntervalMatrix(N, 2 * n));
+
+  auto seed = [](const Interval& x, int k) {
+    D2 r(D1::variable(x, k));
+    r.d[k] = D1(1.0);
+    return r;
+  };
+  D2 pose[Dof];
+  for (int j = 0; j < Dof; ++j) pose[j] = seed(U[j] * sys.columnScale(j), j);
+  const auto placement = placePlatform<Dof>(robot, pose);
+
+  for (int i = 0; i < n; ++i) {
+    const int cx = Dof + 2 * i, cz = cx + 1;
+    const D2 Fx = seed(U[cx] * Fs, Dof), Fz = seed(U[cz] * Fs, Dof + 1);
+    const D2 L0 = seed(P.L0[i], Dof + 2), E = seed(P.E[i], Dof + 3);
+    const auto t = cableTerms<Dof, D2>(robot, i, placement, Fx, Fz, L0, E * robot.cables[i].area());
+
+    // Column of each local unknown and its scale; global index and scale of each local variable.
+    int column[Dof + 2], global[K];
+    double scale[K];
+    for (int j = 0; j < Dof; ++j) {
+      column[j] = global[j] = j;
+      scale[j] = sys.columnScale(j);
+    }
+    column[Dof] = global[Dof] = cx;
+    column[Dof + 1] = global[Dof + 1] = cz;
+    scale[Dof] = scale[Dof + 1] = Fs;
+    global[Dof + 2] = N + i;
+    global[Dof + 3] = N + n + i;
+    scale[Dof + 2] = scale[Dof + 3] = 1.0;
+
+    auto add = [&](int r, const D2& y) {
+      const double rs = sys.rowScale(r);
+      for (int v = 0; v < K; ++v) {
+        for (int c = 0; c < Dof + 2; ++c)
+          s.dHu[global[v]](r, column[c]) += y.d[c].d[v] * (scale[c] * scale[v] / rs);
+        s.dHp[global[v]](r, i) += y.d[Dof + 2].d[v] * (scale[v] / rs);
+        s.dHp[global[v]](r, n + i) += y.d[Dof + 3].d[v] * (scale[v] / rs);
+      }
+    };
+    add(2 * i, t.residualX);
+    add(2 * i + 1, t.residualZ);
+    for (int k = 0; k < Dof; ++k) add(2 * n + k, t.wrench[k]);
+  }
+  return s;
+}
+
+}  // namespace
+
+SecondDerivatives secondDerivatives(const SquareSystem& system, const IntervalVector& U,
+                                    const ParameterBox& P) {
+  return system.dof() == 3 ? second<3>(system, U, P) : second<6>(system, U, P);
+}
+
+IntervalMatrix times(const Eigen::MatrixXd& C, const IntervalMatrix& A) {
+  IntervalMatrix R(static_cast<int>(C.rows()), A.cols);
+  for (int j = 0; j < A.cols; ++j)
+    for (int l = 0; l < A.rows; ++l) {
+      const Interval& a = A(l, j);
+      if (a.lo == 0 && a.hi == 0) continue;
+      for (int i = 0; i < R.rows; ++i) R(i, j) += C(i, l) * a;
+    }
+  return R;
+}
+
+IntervalMatrix contractionEnclosure(const SquareSystem& sys, const IntervalVector& U,
+                                    const ParameterBox& P, const Eigen::MatrixXd& C) {
+  const int n = sys.cableCount(), N = sys.size(), V = N + 2 * n;
+  const SecondDerivatives s = secondDerivatives(sys, U, P);
+  const ParameterBox Pc = ParameterBox::point(P.mid());
+  IntervalVector Uc(N);
+  for (int j = 0; j < N; ++j) Uc[j] = Interval(U[j].mid());
+  // Offsets V_v - v~_v in the units of v (scaled unknowns, physical parameters).
+  std::vector<Interval> offset(V);
+  for (int j = 0; j < N; ++j) offset[j] = U[j] - Uc[j];
+  for (int i = 0; i < n; ++i) {
+    offset[N + i] = P.L0[i] - Pc.L0[i];
+    offset[N + n + i] = P.E[i] - Pc.E[i];
+  }
+  // I - C H_u(u~, p~), then the first-order change, C applied before enclosing.
+  const IntervalMatrix Jc = jacobianEnclosure(sys, Uc, Pc);
+  IntervalMatrix M = times(C, Jc);
+  for (int r = 0; r < N; ++r)
+    for (int c = 0; c < N; ++c) M(r, c) = Interval(r == c ? 1.0 : 0.0) - M(r, c);
+  for (int v = 0; v < V; ++v) {
+    if (offset[v].lo == 0 && offset[v].hi == 0) continue;
+    const IntervalMatrix CD = times(C, s.dHu[v]);
+    for (std::size_t e = 0; e < M.a.size(); ++e) M.a[e] -= CD.a[e] * offset[v];
+  }
+  return M;
+}
+
+IntervalVector preconditionedResidual(const SquareSystem& system, const Eigen::VectorXd& uTilde,
+                                      const ParameterBox& P, const Eigen::MatrixXd& C) {
+  const int N = system.size(), n = system.cableCount();
+  const IntervalVector Ut = pointBox(uTilde);
+  // Direct: C times the enclosure of H over P.
+  const IntervalVector H = residualEnclosure(system, Ut, P);
+  IntervalVector direct(N);
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) direct[i] += C(i, j) * H[j];
+  // Centered in p: C H(u~, p~) + [C H_p(u~, P)] (P - p~).
+  const ParameterBox Pc = ParameterBox::point(P.mid());
+  const IntervalVector Hc = residualEnclosure(system, Ut, Pc);
+  IntervalMatrix Hp;
+  jacobianEnclosure(system, Ut, P, &Hp);
+  const IntervalMatrix CHp = times(C, Hp);
+  IntervalVector centered(N);
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j < N; ++j) centered[i] += C(i, j) * Hc[j];
+    for (int q = 0; q < n; ++q) {
+      centered[i] += CHp(i, q) * (P.L0[q] - Pc.L0[q]);
+      centered[i] += CHp(i, n + q) * (P.E[q] - Pc.E[q]);
+    }
+  }
+  IntervalVector r(N);
+  for (int i = 0; i < N; ++i) r[i] = intersect(direct[i], centered[i]);
+  return r;
+}
+
+}  // namespace cdpr
