@@ -151,42 +151,59 @@ Interval cornerValue(const std::array<Interval, 4>& args, const std::array<Inter
 
 }  // namespace
 
-IrvineBoxEnclosure encloseIrvineOverBox(const Interval& Fx, const Interval& Fz, const Interval& L0,
-                                        const Interval& EA, double w) {
+namespace {
+
+IrvineBoxEnclosure unbounded() {
   IrvineBoxEnclosure e;
-  if (!certainlyPositive(Fx)) {
-    e.x.value = e.z.value = Interval::entire();
-    e.x.gradient.fill(Interval::entire());
-    e.z.gradient.fill(Interval::entire());
-    return e;
-  }
-  gradientForms(Fx, Fz, L0, EA, w, e.x.gradient, e.z.gradient);
-  const std::array<Interval, 4> args{Fx, Fz, L0, EA};
+  e.x.value = e.z.value = Interval::entire();
+  e.x.gradient.fill(Interval::entire());
+  e.z.gradient.fill(Interval::entire());
+  return e;
+}
+
+// The values, bounded at the corners that the gradients' proven signs select.
+void valuesFromGradients(IrvineBoxEnclosure& e, const std::array<Interval, 4>& args, double w) {
   e.x.value = Interval(cornerValue(args, e.x.gradient, w, true, -1).lo,
                        cornerValue(args, e.x.gradient, w, true, +1).hi);
   e.z.value = Interval(cornerValue(args, e.z.gradient, w, false, -1).lo,
                        cornerValue(args, e.z.gradient, w, false, +1).hi);
+}
+
+}  // namespace
+
+IrvineBoxEnclosure encloseIrvineOverBox(const Interval& Fx, const Interval& Fz, const Interval& L0,
+                                        const Interval& EA, double w) {
+  if (!certainlyPositive(Fx)) return unbounded();
+  IrvineBoxEnclosure e;
+  gradientForms(Fx, Fz, L0, EA, w, e.x.gradient, e.z.gradient);
+  valuesFromGradients(e, {Fx, Fz, L0, EA}, w);
   return e;
 }
 
 IrvineSecondOrder encloseIrvineSecondOrder(const Interval& Fx, const Interval& Fz,
                                            const Interval& L0, const Interval& EA, double w) {
   IrvineSecondOrder e;
-  e.first = encloseIrvineOverBox(Fx, Fz, L0, EA, w);
   if (!certainlyPositive(Fx)) {
+    e.first = unbounded();
     for (auto& row : e.hessianX) row.fill(Interval::entire());
     for (auto& row : e.hessianZ) row.fill(Interval::entire());
     return e;
   }
+  // The gradient forms in first-order duals: their values are the gradients, their derivatives
+  // the Hessians.
   using D = Dual<Interval, 4>;
   std::array<D, 4> gx, gz;
   gradientForms(D::variable(Fx, 0), D::variable(Fz, 1), D::variable(L0, 2), D::variable(EA, 3), w,
                 gx, gz);
-  for (int m = 0; m < 4; ++m)
+  for (int m = 0; m < 4; ++m) {
+    e.first.x.gradient[m] = gx[m].v;
+    e.first.z.gradient[m] = gz[m].v;
     for (int n = 0; n < 4; ++n) {
       e.hessianX[m][n] = gx[m].d[n];
       e.hessianZ[m][n] = gz[m].d[n];
     }
+  }
+  valuesFromGradients(e.first, {Fx, Fz, L0, EA}, w);
   return e;
 }
 
