@@ -104,37 +104,14 @@ CableEndPoint<Dual<Dual<Interval, K>, K>> cableEndPoint(const Dual<Dual<Interval
                                                         const Dual<Dual<Interval, K>, K>& L0,
                                                         const Dual<Dual<Interval, K>, K>& EA,
                                                         const Dual<Dual<Interval, K>, K>& w) {
-  using D1 = Dual<Interval, K>;
-  using D2 = Dual<D1, K>;
   bool constantWeight = w.v.v.isPoint();
   for (int k = 0; k < K; ++k)
     constantWeight = constantWeight && exactlyZero(w.v.d[k]) && exactlyZero(w.d[k].v);
   const double width = relativeWidth(Fx.v.v, Fz.v.v, L0.v.v, EA.v.v);
   if (width < kExactFormOnly || !constantWeight) return irvineEndPoint(Fx, Fz, L0, EA, w);
   const IrvineSecondOrder e = encloseIrvineSecondOrder(Fx.v.v, Fz.v.v, L0.v.v, EA.v.v, w.v.v.lo);
-  const D2* a[4] = {&Fx, &Fz, &L0, &EA};
   auto compose = [&](const IrvineJet& f, const std::array<std::array<Interval, 4>, 4>& hess) {
-    D2 r(D1(f.value));
-    for (int k = 0; k < K; ++k) {
-      Interval inner(0.0);
-      for (int m = 0; m < 4; ++m) inner += f.gradient[m] * a[m]->v.d[k];
-      r.v.d[k] = inner;
-    }
-    for (int j = 0; j < K; ++j) {
-      Interval outer(0.0);
-      for (int m = 0; m < 4; ++m) outer += f.gradient[m] * a[m]->d[j].v;
-      r.d[j].v = outer;
-      for (int k = 0; k < K; ++k) {
-        Interval s(0.0);
-        for (int m = 0; m < 4; ++m) {
-          s += f.gradient[m] * a[m]->d[j].d[k];
-          if (exactlyZero(a[m]->d[j].v)) continue;
-          for (int n = 0; n < 4; ++n) s += hess[m][n] * a[m]->d[j].v * a[n]->v.d[k];
-        }
-        r.d[j].d[k] = s;
-      }
-    }
-    return r;
+    return composeSecondOrder<Interval, K, 4>(f.value, f.gradient, hess, {&Fx, &Fz, &L0, &EA});
   };
   return {compose(e.first.x, e.hessianX), compose(e.first.z, e.hessianZ)};
 }

@@ -176,4 +176,33 @@ Dual<T, N> cos(const Dual<T, N>& x) {
   return chain(x, cos(x.v), -sin(x.v));
 }
 
+// y = f(a_0(.), ..., a_{M-1}(.)) for second-order duals a_m, from f's value, gradient f_m and
+// Hessian f_mn (in base scalars S): first and second derivatives by the chain rule.
+template <typename S, int K, int M>
+Dual<Dual<S, K>, K> composeSecondOrder(const S& f, const std::array<S, M>& grad,
+                                       const std::array<std::array<S, M>, M>& hess,
+                                       const std::array<const Dual<Dual<S, K>, K>*, M>& a) {
+  Dual<Dual<S, K>, K> r{Dual<S, K>(f)};
+  for (int k = 0; k < K; ++k) {
+    S inner(0.0);
+    for (int m = 0; m < M; ++m) inner = inner + grad[m] * a[m]->v.d[k];
+    r.v.d[k] = inner;
+  }
+  for (int j = 0; j < K; ++j) {
+    S outer(0.0);
+    for (int m = 0; m < M; ++m) outer = outer + grad[m] * a[m]->d[j].v;
+    r.d[j].v = outer;
+    for (int k = 0; k < K; ++k) {
+      S s(0.0);
+      for (int m = 0; m < M; ++m) {
+        s = s + grad[m] * a[m]->d[j].d[k];
+        if (exactlyZero(a[m]->d[j].v)) continue;
+        for (int n = 0; n < M; ++n) s = s + hess[m][n] * a[m]->d[j].v * a[n]->v.d[k];
+      }
+      r.d[j].d[k] = s;
+    }
+  }
+  return r;
+}
+
 }  // namespace cdpr

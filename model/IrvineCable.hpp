@@ -162,21 +162,11 @@ CableEndPoint<Dual<Dual<double, K>, K>> cableEndPoint(const Dual<Dual<double, K>
     return r;
   };
   const auto f = irvineEndPoint(seed(Fx.v.v, 0), seed(Fz.v.v, 1), E(L0.v.v), E(EA.v.v), E(w.v.v));
-  // y = f(a(.), b(.)): first and second derivatives by the chain rule.
   auto compose = [&](const E& y) {
-    const double fa = y.v.d[0], fb = y.v.d[1];
-    const double faa = y.d[0].d[0], fab = y.d[0].d[1], fbb = y.d[1].d[1];
-    const D& a = Fx;
-    const D& b = Fz;
-    D r(y.v.v);
-    for (int k = 0; k < K; ++k) r.v.d[k] = fa * a.v.d[k] + fb * b.v.d[k];
-    for (int j = 0; j < K; ++j) {
-      r.d[j].v = fa * a.d[j].v + fb * b.d[j].v;
-      for (int k = 0; k < K; ++k)
-        r.d[j].d[k] = fa * a.d[j].d[k] + fb * b.d[j].d[k] + faa * a.d[j].v * a.v.d[k] +
-                      fab * (a.d[j].v * b.v.d[k] + b.d[j].v * a.v.d[k]) + fbb * b.d[j].v * b.v.d[k];
-    }
-    return r;
+    const std::array<double, 2> grad{y.v.d[0], y.v.d[1]};
+    const std::array<std::array<double, 2>, 2> hess{
+        {{y.d[0].d[0], y.d[0].d[1]}, {y.d[1].d[0], y.d[1].d[1]}}};
+    return composeSecondOrder<double, K, 2>(y.v.v, grad, hess, {&Fx, &Fz});
   };
   return {compose(f.x), compose(f.z)};
 }
