@@ -54,8 +54,12 @@ add_library(cdpr_certify
   certify/Krawczyk.cpp
   certify/PreconditionedJacobian.cpp
   certify/CertifiedContinuation.cpp
-  certify/BranchTube.cpp)
-target_link_libraries(cdpr_certify PUBLIC cdpr_kinematics PkgConfig::MPFR)
+  certify/BranchTube.cpp
+  certify/Quantity.cpp
+  certify/BranchAndBound.cpp
+  certify/BranchCover.cpp
+  certify/Certifier.cpp)
+target_link_libraries(cdpr_certify PUBLIC cdpr_solvers PkgConfig::MPFR)
 
 # Files: robots and cases in, JSON out.
 add_library(cdpr_io

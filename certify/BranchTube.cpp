@@ -2,6 +2,8 @@
 
 #include <Eigen/LU>
 
+#include "kinematics/DirectKinematics.hpp"
+
 namespace cdpr {
 
 std::vector<Interval> parameterVector(const ParameterBox& P) {
@@ -35,6 +37,9 @@ IntervalVector BranchTube::enclosure(const ParameterBox& Q) const {
 }
 
 namespace {
+
+// Corners of the parameter box tried for the first remainder: 2^8 at most.
+constexpr int kGuessCornerBits = 8;
 
 // A + B c for interval matrices and an interval c, accumulated into A.
 void addScaled(IntervalMatrix& A, const IntervalMatrix& B, const Interval& c) {
@@ -91,12 +96,32 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
 
   const std::vector<Interval> d = t.offsets(P);
   const std::vector<int> positive = system.positiveVariables();
-  // The first remainder: a small fraction of the tangent's reach, which the iteration corrects.
+  // The first remainder: twice the Newton correction C H(u~ + S d, p~ + d) at the corners of the
+  // box (point evaluations, so a guess: the proof below decides).
+  std::vector<int> wide;
+  for (int k = 0; k < np; ++k)
+    if (!(d[k].lo == 0 && d[k].hi == 0)) wide.push_back(k);
+  const int corners = 1 << std::min<int>(static_cast<int>(wide.size()), kGuessCornerBits);
+  Eigen::VectorXd reach = Eigen::VectorXd::Zero(N);
+  for (int v = 0; v < corners; ++v) {
+    Eigen::VectorXd dv = Eigen::VectorXd::Zero(np);
+    for (std::size_t b = 0; b < wide.size(); ++b) {
+      const int k = wide[b];
+      const bool up = b < static_cast<std::size_t>(kGuessCornerBits) ? (v >> b & 1) : (v + b) & 1;
+      dv[k] = up ? d[k].hi : d[k].lo;
+    }
+    CableParameters q = Pc.mid();
+    for (int i = 0; i < system.cableCount(); ++i) {
+      q.L0[i] += dv[i];
+      q.E[i] += dv[system.cableCount() + i];
+    }
+    Eigen::VectorXd r;
+    system.residual(uTilde + t.S * dv, q, r);
+    reach = reach.cwiseMax((t.C * r).cwiseAbs());
+  }
   t.W.assign(N, Interval(0.0));
   for (int j = 0; j < N; ++j) {
-    double reach = 0;
-    for (int k = 0; k < np; ++k) reach += std::abs(t.S(j, k)) * d[k].magnitude();
-    const double r = 1e-3 * reach + 1e-13 * (1.0 + std::abs(uTilde[j]));
+    const double r = 2.0 * reach[j] + 1e-13 * (1.0 + std::abs(uTilde[j]));
     t.W[j] = Interval(-r, r);
   }
 
@@ -124,6 +149,15 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
       t.CdHp[j] = times(t.C, sd.dHp[j]);
     }
     const IntervalMatrix M = contraction(t, d);
+    // Contraction in the remainder's own weights: once it is lost, a wider remainder (which
+    // only widens M) will not bring it back.
+    double q = 0;
+    for (int i = 0; i < N; ++i) {
+      double row = 0;
+      for (int j = 0; j < N; ++j) row += M(i, j).magnitude() * t.W[j].magnitude();
+      q = std::max(q, row / t.W[i].magnitude());
+    }
+    if (!(q < 1) && attempt > 0) return std::nullopt;
 
     bool inside = true;
     IntervalVector K(N);
@@ -163,6 +197,18 @@ bool followsBranch(const BranchTube& inner, const BranchTube& outer) {
   for (std::size_t j = 0; j < slice.size(); ++j)
     if (!slice[j].contains(Interval(inner.uTilde[j]) + inner.W[j])) return false;
   return true;
+}
+
+std::optional<BranchTube> proveWithin(const SquareSystem& system, const BranchTube& outer,
+                                      const ParameterBox& Q) {
+  const ParameterBox at = ParameterBox::point(Q.mid());
+  const std::vector<Interval> d = outer.offsets(at);
+  Eigen::VectorXd u = outer.uTilde;
+  for (int k = 0; k < outer.S.cols(); ++k) u += outer.S.col(k) * d[k].mid();
+  if (!solveDirectKinematics(system, at.mid(), u).converged) return std::nullopt;
+  auto tube = proveTube(system, Q, u);
+  if (!tube || !followsBranch(*tube, outer)) return std::nullopt;
+  return tube;
 }
 
 std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& t, const ParameterBox& Q) {

@@ -1,29 +1,10 @@
 #include "certify/IrvineEnclosure.hpp"
 
-#include <type_traits>
+#include "certify/Taylor.hpp"
 
 namespace cdpr {
 
 namespace {
-
-using D1 = Dual<Interval, 1>;
-using D2 = Dual<D1, 1>;
-using D3 = Dual<D2, 1>;
-using D4 = Dual<D3, 1>;
-
-// s as the variable of nested one-direction duals: derivative k is the k-fold d component.
-D2 seed2(const Interval& s) {
-  D2 r(D1::variable(s, 0));
-  r.d[0] = D1(1.0);
-  return r;
-}
-D4 seed4(const Interval& s) {
-  D3 x3(seed2(s));
-  x3.d[0] = D2(1.0);
-  D4 r(x3);
-  r.d[0] = D3(1.0);
-  return r;
-}
 
 // The elementary functions of the slope s.
 template <typename T>
@@ -48,69 +29,79 @@ T slopeSquaredOverHypotCubed(const T& s) {  // s^2 (1 + s^2)^-3/2
   return s * s * invHypotCubed(s);
 }
 
-// The range of g over S: by monotonicity when g' has a proven sign on S (g evaluated at the ends),
-// else the mean-value form, intersected with the direct evaluation.
-template <typename G>
-Interval rangeOver(G g, const Interval& S) {
-  if (S.isPoint()) return g(S);
-  const D1 r = g(D1::variable(S, 0));
-  const Interval& slope = r.d[0];
-  if (slope.lo >= 0) return {g(Interval(S.lo)).lo, g(Interval(S.hi)).hi};
-  if (slope.hi <= 0) return {g(Interval(S.hi)).lo, g(Interval(S.lo)).hi};
-  const double m = S.mid();
-  return intersect(r.v, g(Interval(m)) + slope * (S - m));
+// What the mean forms need of one function g of the slope: its range and that of g' over the
+// mid slopes C, g'' and g''' over C, g'''' and g''''' over the hull S of all slopes.
+struct SlopeFunction {
+  Interval range, slopeRange, second, third, fourth, fifth;
+};
+
+// A range over C by monotonicity when the next derivative has a proven sign on C (the ends
+// evaluated as points), else the mean-value form, intersected with the direct evaluation.
+Interval monotoneRange(const Interval& direct, const Interval& derivative, const Interval& C,
+                       const Interval& atLo, const Interval& atHi, const Interval& atMid) {
+  if (C.isPoint()) return direct;
+  if (derivative.lo >= 0) return {atLo.lo, atHi.hi};
+  if (derivative.hi <= 0) return {atHi.lo, atLo.hi};
+  return intersect(direct, atMid + derivative * (C - C.mid()));
 }
 
-// The mean of g over [c - h/2, c + h/2], for every c in C and h in H (H >= 0); S holds all those
-// slopes.
 template <typename G>
-Interval meanOverSpan(G g, const Interval& C, const Interval& H, const Interval& S) {
-  const Interval second = g(seed2(C)).d[0].d[0];
-  const Interval fourth = g(seed4(S)).d[0].d[0].d[0].d[0];
+SlopeFunction slopeFunction(G g, const Interval& C, const Interval& S) {
+  const Taylor<3> overC = g(Taylor<3>::variable(C));
+  const Taylor<5> overS = g(Taylor<5>::variable(S));
+  const Taylor<1> lo = g(Taylor<1>::variable(Interval(C.lo)));
+  const Taylor<1> hi = g(Taylor<1>::variable(Interval(C.hi)));
+  const Taylor<1> mid = g(Taylor<1>::variable(Interval(C.mid())));
+  SlopeFunction f;
+  f.second = overC.derivative(2);
+  f.third = overC.derivative(3);
+  f.range = monotoneRange(overC.c[0], overC.c[1], C, lo.c[0], hi.c[0], mid.c[0]);
+  f.slopeRange = monotoneRange(overC.c[1], f.second, C, lo.c[1], hi.c[1], mid.c[1]);
+  f.fourth = overS.derivative(4);
+  f.fifth = overS.derivative(5);
+  return f;
+}
+
+// The mean of g over [c - h/2, c + h/2], for every c in C and h in H (H >= 0):
+//   g(c) + g''(c) h^2/24 + R, R in g''''(S) h^4/1920;
+// its derivative in c is the same form for g', and in h it is (trapezoid - mean) / h:
+//   g''(c) h/12 + h^3 (g''''(xi1)/384 - g''''(xi2)/1920).
+Interval meanValue(const SlopeFunction& f, const Interval& H) {
   const Interval h2 = sqr(H);
-  return rangeOver(g, C) + second * h2 / 24.0 + fourth * sqr(h2) / 1920.0;
+  return f.range + f.second * h2 / 24.0 + f.fourth * sqr(h2) / 1920.0;
+}
+Interval meanSlopeDerivative(const SlopeFunction& f, const Interval& H) {
+  const Interval h2 = sqr(H);
+  return f.slopeRange + f.third * h2 / 24.0 + f.fifth * sqr(h2) / 1920.0;
+}
+Interval meanSpanDerivative(const SlopeFunction& f, const Interval& H) {
+  return f.second * H / 12.0 + H * sqr(H) * (f.fourth / 384.0 - f.fourth / 1920.0);
 }
 
-// g' as a function of any scalar, by one more dual level.
-template <typename G>
-auto derivativeOf(G g) {
-  return [g](const auto& s) {
-    using S = std::decay_t<decltype(s)>;
-    return g(Dual<S, 1>::variable(s, 0)).d[0];
-  };
-}
+Interval slopesHull(const Interval& C, const Interval& H) { return hull(C - 0.5 * H, C + 0.5 * H); }
 
-// dM/dh of the mean over [c - h/2, c + h/2]: (trapezoid - mean) / h, by the same expansions:
-// g''(c) h / 12 + h^3 (g(xi1) / 384 - g(xi2) / 1920).
-template <typename G>
-Interval meanSpanDerivative(G g, const Interval& C, const Interval& H, const Interval& S) {
-  const Interval second = g(seed2(C)).d[0].d[0];
-  const Interval fourth = g(seed4(S)).d[0].d[0].d[0].d[0];
-  return second * H / 12.0 + H * sqr(H) * (fourth / 384.0 - fourth / 1920.0);
-}
-
-// The two enclosures above for first-order duals of the box's arguments: the mean's derivative
-// is d/dc M[g] = M[g'] and d/dh M[g] as above, chained with the duals' derivatives.
+// The forms above for intervals, and for first-order duals of the box's arguments (chained with
+// the duals' derivatives).
 template <typename G>
 Interval mean(G g, const Interval& C, const Interval& H) {
-  return meanOverSpan(g, C, H, hull(C - 0.5 * H, C + 0.5 * H));
+  return meanValue(slopeFunction(g, C, slopesHull(C, H)), H);
 }
 template <typename G, int K>
 Dual<Interval, K> mean(G g, const Dual<Interval, K>& C, const Dual<Interval, K>& H) {
-  const Interval S = hull(C.v - 0.5 * H.v, C.v + 0.5 * H.v);
-  Dual<Interval, K> r(meanOverSpan(g, C.v, H.v, S));
-  const Interval dc = meanOverSpan(derivativeOf(g), C.v, H.v, S);
-  const Interval dh = meanSpanDerivative(g, C.v, H.v, S);
+  const SlopeFunction f = slopeFunction(g, C.v, slopesHull(C.v, H.v));
+  Dual<Interval, K> r(meanValue(f, H.v));
+  const Interval dc = meanSlopeDerivative(f, H.v), dh = meanSpanDerivative(f, H.v);
   for (int k = 0; k < K; ++k) r.d[k] = dc * C.d[k] + dh * H.d[k];
   return r;
 }
 template <typename G>
 Interval range(G g, const Interval& B) {
-  return rangeOver(g, B);
+  return slopeFunction(g, B, B).range;
 }
 template <typename G, int K>
 Dual<Interval, K> range(G g, const Dual<Interval, K>& B) {
-  return chain(B, rangeOver(g, B.v), rangeOver(derivativeOf(g), B.v));
+  const SlopeFunction f = slopeFunction(g, B.v, B.v);
+  return chain(B, f.range, f.slopeRange);
 }
 
 // The first derivatives of x and z with respect to (Fx, Fz, L0, EA) in their mean forms (see the

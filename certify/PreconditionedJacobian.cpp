@@ -7,6 +7,23 @@ namespace cdpr {
 
 namespace {
 
+constexpr int kForcePieces = 3;
+
+// Piece a of kForcePieces equal parts of x, rounded outward (the pieces cover x).
+Interval piece(const Interval& x, int a) {
+  const double step = (x.hi - x.lo) / kForcePieces;
+  const double lo = a == 0 ? x.lo : roundDown(x.lo + a * step);
+  const double hi = a == kForcePieces - 1 ? x.hi : roundUp(x.lo + (a + 1) * step);
+  return {lo, hi};
+}
+
+void hullInto(Interval& a, const Interval& b) { a = hull(a, b); }
+template <typename T, int K>
+void hullInto(Dual<T, K>& a, const Dual<T, K>& b) {
+  hullInto(a.v, b.v);
+  for (int k = 0; k < K; ++k) hullInto(a.d[k], b.d[k]);
+}
+
 template <int Dof>
 SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U, const ParameterBox& P) {
   // Local variables of one cable, physical units: pose, Fx, Fz, L0, E.
@@ -32,9 +49,24 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U, const
 
   for (int i = 0; i < n; ++i) {
     const int cx = Dof + 2 * i, cz = cx + 1;
-    const D2 Fx = seed(U[cx] * Fs, Dof), Fz = seed(U[cz] * Fs, Dof + 1);
     const D2 L0 = seed(P.L0[i], Dof + 2), E = seed(P.E[i], Dof + 3);
-    const auto t = cableTerms<Dof, D2>(robot, i, placement, Fx, Fz, L0, E * robot.cables[i].area());
+    // The force box in pieces, the hull of their enclosures: the interval second derivatives
+    // overestimate in proportion to the box, and the forces are what the box is widest in.
+    const Interval FxBox = U[cx] * Fs, FzBox = U[cz] * Fs;
+    CableTerms<Dof, D2> t;
+    for (int a = 0; a < kForcePieces; ++a)
+      for (int b = 0; b < kForcePieces; ++b) {
+        const D2 Fx = seed(piece(FxBox, a), Dof), Fz = seed(piece(FzBox, b), Dof + 1);
+        const auto tp =
+            cableTerms<Dof, D2>(robot, i, placement, Fx, Fz, L0, E * robot.cables[i].area());
+        if (a == 0 && b == 0) {
+          t = tp;
+          continue;
+        }
+        hullInto(t.residualX, tp.residualX);
+        hullInto(t.residualZ, tp.residualZ);
+        for (int k = 0; k < Dof; ++k) hullInto(t.wrench[k], tp.wrench[k]);
+      }
 
     // Column of each local unknown and its scale; global index and scale of each local variable.
     int column[Dof + 2], global[K];

@@ -1,0 +1,144 @@
+#include "certify/BranchCover.hpp"
+
+#include <chrono>
+#include <deque>
+
+#include "kinematics/Continuation.hpp"
+
+namespace cdpr {
+
+ParameterBox parametersOf(const ExtremaProblem& problem, const std::vector<Interval>& box) {
+  ParameterBox P = ParameterBox::point(problem.nominal.parameters);
+  for (int j = 0; j < problem.box.size(); ++j) {
+    const UncertainParameter& q = problem.box[j];
+    (q.kind == ParameterKind::E ? P.E : P.L0)[q.cable] = box[j];
+  }
+  return P;
+}
+
+std::vector<Interval> searchBoxOf(const UncertaintyBox& box) {
+  std::vector<Interval> b;
+  for (const auto& q : box.parameters()) b.emplace_back(q.lower, q.upper);
+  return b;
+}
+
+namespace {
+
+const BranchTube& tubeOf(const SearchCell& c) {
+  return static_cast<const TubeProof&>(*c.proof).tube;
+}
+
+// The common part of two boxes; empty when a side does not meet.
+std::optional<std::vector<Interval>> common(const std::vector<Interval>& a,
+                                            const std::vector<Interval>& b) {
+  std::vector<Interval> c(a.size());
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    c[j] = intersect(a[j], b[j]);
+    if (c[j].lo > c[j].hi) return std::nullopt;
+  }
+  return c;
+}
+
+bool sliceInside(const BranchTube& point, const BranchTube& tube) {
+  const IntervalVector outer = tube.enclosure(point.box);
+  for (std::size_t j = 0; j < outer.size(); ++j)
+    if (!outer[j].contains(Interval(point.uTilde[j]) + point.W[j])) return false;
+  return true;
+}
+
+}  // namespace
+
+BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& system,
+                        const CoverOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  BranchCover cover;
+  const std::vector<Interval> root = searchBoxOf(problem.box);
+  const Eigen::VectorXd u0 = system.toScaled(problem.nominal.configuration);
+  const CableParameters& p0 = problem.nominal.parameters;
+
+  struct Pending {
+    std::vector<Interval> box;
+    int depth;
+  };
+  std::deque<Pending> todo{{root, 0}};
+  std::vector<SearchCell> leaves;
+  auto giveUp = [&](const std::vector<Interval>& box, const std::string& why) {
+    if (cover.unresolved.empty()) cover.reason = why;
+    cover.unresolved.push_back(box);
+  };
+  while (!todo.empty()) {
+    Pending c = todo.front();
+    todo.pop_front();
+    cover.depth = std::max(cover.depth, c.depth);
+    const ParameterBox P = parametersOf(problem, c.box);
+    std::optional<BranchTube> tube;
+    std::string why = "the branch could not be enclosed (a tube was not proven)";
+    try {
+      const Eigen::VectorXd u = continueBranch(system, u0, p0, P.mid());
+      ++cover.tubesTried;
+      tube = proveTube(system, P, u);
+    } catch (const ModelError& e) {
+      why = std::string("the branch was lost: ") + e.what();
+    }
+    if (tube) {
+      leaves.push_back({c.box, std::make_shared<TubeProof>(std::move(*tube)), c.depth});
+      continue;
+    }
+    if (c.depth >= options.maxDepth ||
+        static_cast<long>(leaves.size() + todo.size()) + 2 > options.maxLeaves) {
+      giveUp(c.box, why + ", at depth " + std::to_string(c.depth));
+      continue;
+    }
+    int split = 0;
+    for (std::size_t j = 1; j < c.box.size(); ++j)
+      if (c.box[j].width() / root[j].width() > c.box[split].width() / root[split].width())
+        split = static_cast<int>(j);
+    const double m = c.box[split].mid();
+    Pending a = {c.box, c.depth + 1}, b = a;
+    a.box[split].hi = m;
+    b.box[split].lo = m;
+    todo.push_back(a);
+    todo.push_back(b);
+  }
+
+  // Connection: from the nominal solution, then across shared faces.
+  std::vector<char> linked(leaves.size(), 0);
+  std::vector<std::size_t> frontier;
+  const std::vector<Interval> nominalPoint = [&] {
+    std::vector<Interval> p;
+    for (const auto& q : problem.box.parameters()) p.emplace_back(q.nominal);
+    return p;
+  }();
+  const ParameterBox nominalBox = ParameterBox::point(p0);
+  const auto nominalTube = proveTube(system, nominalBox, u0);
+  for (std::size_t a = 0; a < leaves.size() && nominalTube; ++a)
+    if (common(leaves[a].box, nominalPoint) && sliceInside(*nominalTube, tubeOf(leaves[a]))) {
+      linked[a] = 1;
+      frontier.push_back(a);
+    }
+  while (!frontier.empty()) {
+    const std::size_t a = frontier.back();
+    frontier.pop_back();
+    for (std::size_t b = 0; b < leaves.size(); ++b) {
+      if (linked[b]) continue;
+      const auto shared = common(leaves[a].box, leaves[b].box);
+      if (!shared) continue;
+      const ParameterBox q = ParameterBox::point(parametersOf(problem, *shared).mid());
+      const auto at = proveWithin(system, tubeOf(leaves[a]), q);
+      if (at && sliceInside(*at, tubeOf(leaves[b]))) {
+        linked[b] = 1;
+        frontier.push_back(b);
+      }
+    }
+  }
+  for (std::size_t a = 0; a < leaves.size(); ++a) {
+    if (linked[a])
+      cover.cells.push_back(std::move(leaves[a]));
+    else
+      giveUp(leaves[a].box, "a proven part of the box is not linked to the nominal branch");
+  }
+  cover.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return cover;
+}
+
+}  // namespace cdpr

@@ -1,0 +1,50 @@
+// The robot's branch over the whole uncertainty box, as proven tubes on sub-boxes that are all
+// connected to the nominal solution (model.md 4: the real pose is the branch reached from the
+// nominal one, not any other solution of H = 0).
+//
+// Cover: a tube is tried on the box; where it fails, the box is bisected along its widest side
+// (relative to the whole box) down to a depth limit. Connection: the leaf holding the nominal
+// parameters is linked when the nominal solution's own proven enclosure lies in the leaf's slice
+// there; two leaves sharing a face are linked when the proven solution at the centre of the
+// shared part lies in both slices (each slice holds one solution only, so both follow it). A leaf
+// not reached this way is unresolved: no claim is made on it.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "certify/BranchAndBound.hpp"
+#include "certify/BranchTube.hpp"
+#include "problem/ExtremaProblem.hpp"
+
+namespace cdpr {
+
+struct TubeProof : CellProof {
+  explicit TubeProof(BranchTube t) : tube(std::move(t)) {}
+  BranchTube tube;
+};
+
+// Search coordinates (the box's uncertain parameters, UncertaintyBox order) and the parameters of
+// the square system.
+ParameterBox parametersOf(const ExtremaProblem& problem, const std::vector<Interval>& box);
+std::vector<Interval> searchBoxOf(const UncertaintyBox& box);
+
+struct CoverOptions {
+  int maxDepth = 24;
+  long maxLeaves = 4096;
+};
+
+struct BranchCover {
+  std::vector<SearchCell> cells;                  // proven and connected
+  std::vector<std::vector<Interval>> unresolved;  // everything else
+  std::string reason;                             // why the first unresolved box is
+  long tubesTried = 0;
+  int depth = 0;
+  double seconds = 0;
+};
+
+BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& system,
+                        const CoverOptions& options = {});
+
+}  // namespace cdpr

@@ -1,0 +1,74 @@
+#include "certify/Quantity.hpp"
+
+#include "model/Robot.hpp"
+
+namespace cdpr {
+
+std::vector<Quantity> poseQuantities(const Robot& robot) {
+  std::vector<Quantity> q;
+  const auto names = poseCoordinateNames(robot.kind);
+  for (int k = 0; k < static_cast<int>(names.size()); ++k)
+    q.push_back({QuantityKind::PoseError, k, names[k]});
+  return q;
+}
+
+std::vector<Quantity> tensionQuantities(const Robot& robot) {
+  std::vector<Quantity> q;
+  for (int i = 0; i < robot.cableCount(); ++i) {
+    q.push_back({QuantityKind::TensionA, i, "tension_A_" + std::to_string(i + 1)});
+    q.push_back({QuantityKind::TensionB, i, "tension_B_" + std::to_string(i + 1)});
+  }
+  return q;
+}
+
+namespace {
+
+// The cable's forces at B [N] and the vertical force at A, Fz - w L0 [N].
+struct CableForces {
+  Interval Fx, Fz, FzA;
+};
+
+CableForces forcesOf(const SquareSystem& system, int i, const IntervalVector& U,
+                     const ParameterBox& P) {
+  const double Fs = system.scaling().force;
+  const int cx = system.dof() + 2 * i;
+  const Interval Fx = U[cx] * Fs, Fz = U[cx + 1] * Fs;
+  return {Fx, Fz, Fz - system.robot().weightPerLength(i) * P.L0[i]};
+}
+
+}  // namespace
+
+Interval quantityValue(const SquareSystem& system, const Quantity& q, const IntervalVector& U,
+                       const ParameterBox& P, const Eigen::VectorXd& nominalPose) {
+  if (q.kind == QuantityKind::PoseError)
+    return U[q.index] * system.columnScale(q.index) - nominalPose[q.index];
+  const CableForces f = forcesOf(system, q.index, U, P);
+  const Interval& vertical = q.kind == QuantityKind::TensionA ? f.FzA : f.Fz;
+  return sqrt(sqr(f.Fx) + sqr(vertical));
+}
+
+std::vector<Interval> quantityGradient(const SquareSystem& system, const Quantity& q,
+                                       const IntervalVector& U, const ParameterBox& P,
+                                       const IntervalMatrix& Y) {
+  const int np = Y.cols;
+  std::vector<Interval> g(np);
+  if (q.kind == QuantityKind::PoseError) {
+    for (int m = 0; m < np; ++m) g[m] = Y(q.index, m) * system.columnScale(q.index);
+    return g;
+  }
+  // T = sqrt(Fx^2 + Fv^2): dT = (Fx dFx + Fv dFv) / T; at A, Fv = Fz - w L0 moves with L0 too.
+  const int i = q.index, cx = system.dof() + 2 * i;
+  const double Fs = system.scaling().force;
+  const CableForces f = forcesOf(system, i, U, P);
+  const bool atA = q.kind == QuantityKind::TensionA;
+  const Interval& vertical = atA ? f.FzA : f.Fz;
+  const Interval T = sqrt(sqr(f.Fx) + sqr(vertical));
+  for (int m = 0; m < np; ++m) {
+    Interval dVertical = Y(cx + 1, m) * Fs;
+    if (atA && m == i) dVertical -= system.robot().weightPerLength(i);
+    g[m] = (f.Fx * (Y(cx, m) * Fs) + vertical * dVertical) / T;
+  }
+  return g;
+}
+
+}  // namespace cdpr
