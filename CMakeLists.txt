@@ -66,8 +66,9 @@ add_library(cdpr_io
   io/CaseFile.cpp
   io/JsonNode.cpp
   io/RobotFile.cpp
-  io/ResultJson.cpp)
-target_link_libraries(cdpr_io PUBLIC cdpr_solvers nlohmann_json::nlohmann_json)
+  io/ResultJson.cpp
+  io/CertificationJson.cpp)
+target_link_libraries(cdpr_io PUBLIC cdpr_certify nlohmann_json::nlohmann_json)
 
 add_executable(cdprbound
   cli/main.cpp

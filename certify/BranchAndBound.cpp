@@ -177,6 +177,13 @@ SearchResult searchExtremum(const SearchModel& model, std::vector<SearchCell> ce
     queue.pop();
   }
   const double upper = std::max(accounted, open);
+  if (!(bestLow > -kInf)) {  // no point was certified: nothing is known
+    r.lower = -kInf;
+    r.upper = kInf;
+    r.reason = r.reason.empty() ? "no point of the box was certified" : r.reason;
+    r.stats.seconds = elapsed();
+    return r;
+  }
   r.certified = r.unresolved == 0 && upper - bestLow <= options.alpha;
   if (r.unresolved > 0 && r.reason.empty())
     r.reason = "depth limit (" + std::to_string(options.maxDepth) + ") reached";

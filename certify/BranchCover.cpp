@@ -1,6 +1,7 @@
 #include "certify/BranchCover.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <deque>
 
 #include "kinematics/Continuation.hpp"
@@ -46,6 +47,29 @@ bool sliceInside(const BranchTube& point, const BranchTube& tube) {
   return true;
 }
 
+// What a failed proof owes to a cable going slack: a cable whose horizontal force at the box's
+// centre has fallen below kSlackFraction of its nominal value hangs rather than pulls, and the
+// sagging branch turns too fast for a proof.
+constexpr double kSlackFraction = 0.1;
+
+std::string slackness(const SquareSystem& system, const ExtremaProblem& problem,
+                      const Eigen::VectorXd& u) {
+  const Configuration c = system.fromScaled(u);
+  const auto& nominal = problem.nominal.configuration.forces;
+  for (int i = 0; i < system.cableCount(); ++i) {
+    const double share = c.forces(i, 0) / nominal(i, 0);
+    if (share < kSlackFraction) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "; cable %d goes slack there (its horizontal force falls to %.3g N, %.1f %% "
+                    "of nominal)",
+                    i + 1, c.forces(i, 0), 100 * share);
+      return text;
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& system,
@@ -62,8 +86,12 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
   };
   std::deque<Pending> todo{{root, 0}};
   std::vector<SearchCell> leaves;
+  // The reason reported: a slack cable if any box met one (the user can act on it), else the
+  // first.
   auto giveUp = [&](const std::vector<Interval>& box, const std::string& why) {
-    if (cover.unresolved.empty()) cover.reason = why;
+    const bool slack = why.find("slack") != std::string::npos;
+    if (cover.unresolved.empty() || (slack && cover.reason.find("slack") == std::string::npos))
+      cover.reason = why;
     cover.unresolved.push_back(box);
   };
   while (!todo.empty()) {
@@ -72,11 +100,12 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
     cover.depth = std::max(cover.depth, c.depth);
     const ParameterBox P = parametersOf(problem, c.box);
     std::optional<BranchTube> tube;
-    std::string why = "the branch could not be enclosed (a tube was not proven)";
+    std::string why;
     try {
       const Eigen::VectorXd u = continueBranch(system, u0, p0, P.mid());
       ++cover.tubesTried;
-      tube = proveTube(system, P, u);
+      tube = proveTube(system, P, u, &why);
+      if (!tube) why += slackness(system, problem, u);
     } catch (const ModelError& e) {
       why = std::string("the branch was lost: ") + e.what();
     }
@@ -86,7 +115,7 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
     }
     if (c.depth >= options.maxDepth ||
         static_cast<long>(leaves.size() + todo.size()) + 2 > options.maxLeaves) {
-      giveUp(c.box, why + ", at depth " + std::to_string(c.depth));
+      giveUp(c.box, "no proof of the branch on part of the box: " + why);
       continue;
     }
     int split = 0;

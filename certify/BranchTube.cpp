@@ -59,7 +59,11 @@ IntervalMatrix contraction(const BranchTube& t, const std::vector<Interval>& d) 
 }  // namespace
 
 std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterBox& P,
-                                    const Eigen::VectorXd& uTilde) {
+                                    const Eigen::VectorXd& uTilde, std::string* why) {
+  auto fail = [&](const std::string& reason) -> std::optional<BranchTube> {
+    if (why) *why = reason;
+    return std::nullopt;
+  };
   const int N = system.size(), np = system.parameterCount();
   BranchTube t;
   t.box = P;
@@ -71,7 +75,7 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
   Eigen::MatrixXd J, Jp;
   system.linearize(uTilde, Pc.mid(), h, J, &Jp);
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(J);
-  if (!(lu.rcond() > 1e-15)) return std::nullopt;
+  if (!(lu.rcond() > 1e-15)) return fail("the Jacobian H_u is singular at the box's centre");
   t.C = lu.inverse();
   t.S = -t.C * Jp;
 
@@ -125,11 +129,25 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
     t.W[j] = Interval(-r, r);
   }
 
+  // A cable whose force the branch's own tangent takes to Fx <= 0 on the box may go slack there:
+  // the model (and any claim) ends where a cable stops pulling.
+  {
+    std::vector<Interval> tangentOnly = t.W;
+    t.W.assign(N, Interval(0.0));
+    const IntervalVector reachOfTangent = t.enclosure(P);
+    t.W = std::move(tangentOnly);
+    for (int j : positive)
+      if (!(reachOfTangent[j].lo > 0))
+        return fail("cable " + std::to_string((j - system.dof()) / 2 + 1) +
+                    " may go slack (its horizontal force may reach 0)");
+  }
+
   constexpr int kInflations = 8;
   for (int attempt = 0; attempt < kInflations; ++attempt) {
     const IntervalVector hull = t.enclosure(P);
     for (int j : positive)
-      if (!(hull[j].lo > 0)) return std::nullopt;  // a cable may go slack: no claim
+      if (!(hull[j].lo > 0))
+        return fail("the Krawczyk test does not contract (the box is too wide)");
     const SecondDerivatives sd = secondDerivatives(system, hull, P);
     t.CDu.assign(np, IntervalMatrix());
     t.CDp.assign(np, IntervalMatrix());
@@ -157,7 +175,8 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
       for (int j = 0; j < N; ++j) row += M(i, j).magnitude() * t.W[j].magnitude();
       q = std::max(q, row / t.W[i].magnitude());
     }
-    if (!(q < 1) && attempt > 0) return std::nullopt;
+    if (!(q < 1) && attempt > 0)
+      return fail("the Krawczyk test does not contract (the box is too wide)");
 
     bool inside = true;
     IntervalVector K(N);
@@ -188,7 +207,7 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
       t.W[i] = Interval(-r, r);
     }
   }
-  return std::nullopt;
+  return fail("the Krawczyk test does not contract (the box is too wide)");
 }
 
 bool followsBranch(const BranchTube& inner, const BranchTube& outer) {

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "certify/PreconditionedJacobian.hpp"
@@ -46,9 +47,10 @@ struct BranchTube {
 };
 
 // Proves the tube over P around uTilde (a solution at mid P); nullopt when no remainder box tried
-// is proven (box too wide, a cable that may go slack: Fx not certainly positive, singular H_u).
+// is proven, with the reason in *why if given: a cable that may go slack (its Fx not certainly
+// positive on the tube), a Krawczyk test that does not contract (box too wide), singular H_u.
 std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterBox& P,
-                                    const Eigen::VectorXd& uTilde);
+                                    const Eigen::VectorXd& uTilde, std::string* why = nullptr);
 
 // Whether the tube `inner` (over a sub-box of outer's) follows the same branch as `outer`: its
 // proven slice at its centre lies in outer's slice there, whose solution is unique.

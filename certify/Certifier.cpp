@@ -1,6 +1,7 @@
 #include "certify/Certifier.hpp"
 
 #include <chrono>
+#include <limits>
 
 #include "solvers/vertex/VertexEnumeration.hpp"
 
@@ -118,11 +119,16 @@ Certification certifyExtrema(const ExtremaProblem& problem, const CertifyOptions
       x.maximize = maximize;
       x.search = searchExtremum(model, result.cover.cells, root, maximize, search, seeds);
       x.certified = x.search.certified && result.cover.unresolved.empty();
-      if (!result.cover.unresolved.empty())
+      if (!result.cover.unresolved.empty()) {
+        // Nothing is known where the branch is not enclosed: that side of the bound is open.
+        (maximize ? x.search.upper : x.search.lower) =
+            maximize ? std::numeric_limits<double>::infinity()
+                     : -std::numeric_limits<double>::infinity();
         x.reason = result.cover.reason + " (" + std::to_string(result.cover.unresolved.size()) +
                    " unresolved box" + (result.cover.unresolved.size() > 1 ? "es" : "") + ")";
-      else if (!x.search.certified)
+      } else if (!x.search.certified) {
         x.reason = x.search.reason;
+      }
       result.extrema.push_back(std::move(x));
     }
   }

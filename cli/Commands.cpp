@@ -7,6 +7,7 @@
 
 #include "cli/Tables.hpp"
 #include "io/CaseFile.hpp"
+#include "io/CertificationJson.hpp"
 #include "io/InputError.hpp"
 #include "io/ResultJson.hpp"
 #include "kinematics/Continuation.hpp"
@@ -123,6 +124,48 @@ int runExtrema(const std::string& caseFile, const std::string& backendName,
   else
     printExtrema(c.name, problem, result);
   return result.ok ? 0 : 1;
+}
+
+int runCertify(const CertifyRequest& r) {
+  CertifyOptions options;
+  options.tensions = false;
+  options.pose = false;
+  std::stringstream list(r.quantities);
+  for (std::string item; std::getline(list, item, ',');) {
+    if (item == "pose")
+      options.pose = true;
+    else if (item == "tensions")
+      options.tensions = true;
+    else
+      throw InputError("--quantities", "",
+                       "unknown quantity \"" + item + "\" (known: pose, tensions)");
+  }
+  if (!options.pose && !options.tensions)
+    throw InputError("--quantities", "", "names no quantity (known: pose, tensions)");
+  auto positive = [](const char* option, const std::optional<double>& v) {
+    if (v && !(*v > 0 && std::isfinite(*v)))
+      throw InputError(option, "", "must be a positive number");
+  };
+  positive("--alpha", r.alpha);
+  positive("--tension-alpha", r.tensionAlpha);
+  if (!(r.maxBoxes > 0)) throw InputError("--max-boxes", "", "must be a positive integer");
+  if (!(r.seconds > 0 && std::isfinite(r.seconds)))
+    throw InputError("--time-limit", "", "must be a positive number of seconds");
+  const CaseDefinition c = loadCase(r.caseFile);
+  ExtremaProblem problem = buildProblem(c);
+  if (r.alpha) problem.alpha = *r.alpha;
+  options.alpha = problem.alpha;
+  if (r.tensionAlpha) options.tensionAlpha = *r.tensionAlpha;
+  options.maxBoxes = r.maxBoxes;
+  options.seconds = r.seconds;
+  const Certification result = certifyExtrema(problem, options);
+  if (r.json)
+    std::cout << certificationJson(c.name, problem, options, result).dump(2) << "\n";
+  else
+    printCertification(c.name, problem, result);
+  for (const CertifiedExtremum& e : result.extrema)
+    if (!e.certified) return 1;
+  return 0;
 }
 
 int runCable(double x, double z, double L0, double EA, double w, bool json) {

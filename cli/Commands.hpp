@@ -13,6 +13,15 @@ int runInverseKinematics(const std::string& caseFile, bool json);
 int runDirectKinematics(const std::string& caseFile, const std::vector<std::string>& at, bool json);
 int runExtrema(const std::string& caseFile, const std::string& backend, std::optional<double> alpha,
                bool json);
+struct CertifyRequest {
+  std::string caseFile;
+  std::optional<double> alpha, tensionAlpha;
+  std::string quantities = "pose";  // comma-separated: pose, tensions
+  long maxBoxes = 20000;            // per extremum
+  double seconds = 120;             // per extremum
+  bool json = false;
+};
+int runCertify(const CertifyRequest& request);
 int runCable(double x, double z, double L0, double EA, double w, bool json);
 int runBackends();
 

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "io/CertificationJson.hpp"
 #include "model/IrvineCable.hpp"
 
 namespace cdpr {
@@ -60,6 +61,29 @@ void printExtrema(const std::string& caseName, const ExtremaProblem& problem,
     std::printf("d%-7s %+15.6e  %-22s %+15.6e  %-22s  [%s]\n", names[k].c_str(), e.min.value,
                 signs(e.min.vertex).c_str(), e.max.value, signs(e.max.vertex).c_str(),
                 static_cast<int>(k) < problem.robot.positionCount() ? "m" : "rad");
+  }
+}
+
+void printCertification(const std::string& caseName, const ExtremaProblem& problem,
+                        const Certification& result) {
+  std::printf(
+      "case %s, certified extrema: %d uncertain parameters; branch covered by %ld proven "
+      "tubes (%ld tried, depth %d) in %.3f s; total %.3f s\n",
+      caseName.c_str(), problem.box.size(), result.coverCells, result.cover.tubesTried,
+      result.cover.depth, result.cover.seconds, result.seconds);
+  if (!result.cover.unresolved.empty())
+    std::printf("UNRESOLVED: %zu boxes: %s\n", result.cover.unresolved.size(),
+                result.cover.reason.c_str());
+  std::printf("%-13s %-4s %16s %16s %10s  %-22s %s\n", "quantity", "", "lower", "upper", "width",
+              "reached at", "");
+  for (const CertifiedExtremum& e : result.extrema) {
+    const SearchResult& s = e.search;
+    const bool pose = e.quantity.kind == QuantityKind::PoseError;
+    const std::string name = pose ? "d" + e.quantity.name : e.quantity.name;
+    std::printf("%-13s %-4s %+16.9e %+16.9e %10.2e  %-22s %s\n", name.c_str(),
+                e.maximize ? "max" : "min", s.lower, s.upper, s.upper - s.lower,
+                signs(vertexSigns(problem.box, s.best)).c_str(),
+                e.certified ? "certified" : ("NOT CERTIFIED: " + e.reason).c_str());
   }
 }
 

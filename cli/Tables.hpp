@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "certify/Certifier.hpp"
 #include "model/Robot.hpp"
 #include "model/SquareSystem.hpp"
 #include "problem/ExtremaProblem.hpp"
@@ -14,5 +15,8 @@ void printConfiguration(const std::string& title, const Robot& robot, const Conf
                         const CableParameters& p, double residual);
 void printExtrema(const std::string& caseName, const ExtremaProblem& problem,
                   const ExtremaResult& result);
+
+void printCertification(const std::string& caseName, const ExtremaProblem& problem,
+                        const Certification& result);
 
 }  // namespace cdpr

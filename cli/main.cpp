@@ -30,6 +30,20 @@ int main(int argc, char** argv) {
   addCase(extrema);
   extrema->add_option("--backend", backend, "backend name (see: cdprbound backends)");
   extrema->add_option("--alpha", alpha, "accuracy asked of the extrema [m, rad]");
+  cdpr::CertifyRequest certifyRequest;
+  auto* certify = app.add_subcommand("certify", "interval-certified extrema (pose, tensions)");
+  certify->add_option("--case", certifyRequest.caseFile, "case file (data/cases/*.json)")
+      ->required();
+  certify->add_flag("--json", certifyRequest.json, "print one JSON document on stdout");
+  certify->add_option("--alpha", certifyRequest.alpha, "accuracy of the pose extrema [m, rad]");
+  certify->add_option("--tension-alpha", certifyRequest.tensionAlpha,
+                      "accuracy of the tension extrema [N] (default 1e-3)");
+  certify->add_option("--quantities", certifyRequest.quantities,
+                      "what to certify: pose, tensions or pose,tensions (default pose)");
+  certify->add_option("--max-boxes", certifyRequest.maxBoxes,
+                      "boxes per extremum before giving up (default 20000)");
+  certify->add_option("--time-limit", certifyRequest.seconds,
+                      "seconds per extremum before giving up (default 120)");
   auto* cable = app.add_subcommand("cable", "one Irvine cable: the forces at B for an end point");
   cable->add_option("--x", x, "horizontal distance from A to B [m]")->required();
   cable->add_option("--z", z, "height of B above A [m]")->required();
@@ -54,13 +68,15 @@ int main(int argc, char** argv) {
     if (*ik) return cdpr::runInverseKinematics(caseFile, json);
     if (*dk) return cdpr::runDirectKinematics(caseFile, at, json);
     if (*extrema) return cdpr::runExtrema(caseFile, backend, alpha, json);
+    if (*certify) return cdpr::runCertify(certifyRequest);
     if (*cable) return cdpr::runCable(x, z, L0, EA, w, json);
     if (*backends) return cdpr::runBackends();
   } catch (const cdpr::InputError& e) {
     std::cerr << "cdprbound: error: " << e.what() << "\n";
     return 2;
   } catch (const cdpr::ModelError& e) {
-    return cdpr::reportFailure(json, app.get_subcommands().front()->get_name(), e.what());
+    return cdpr::reportFailure(json || certifyRequest.json,
+                               app.get_subcommands().front()->get_name(), e.what());
   } catch (const std::exception& e) {
     std::cerr << "cdprbound: internal error: " << e.what() << "\n";
     return 1;

@@ -38,20 +38,20 @@ nlohmann::ordered_json boxPointJson(const ExtremaProblem& problem, const Eigen::
   return j;
 }
 
-nlohmann::ordered_json extremaJson(const std::string& caseName, const ExtremaProblem& problem,
-                                   const ExtremaResult& result) {
+nlohmann::ordered_json nominalJson(const ExtremaProblem& problem) {
   const auto& nominal = problem.nominal;
   nlohmann::ordered_json forces = nlohmann::ordered_json::array();
   for (int i = 0; i < nominal.configuration.forces.rows(); ++i)
     forces.push_back({nominal.configuration.forces(i, 0), nominal.configuration.forces(i, 1)});
+  return {{"pose", poseJson(problem.robot.kind, nominal.configuration.pose)},
+          {"L0", nominal.parameters.L0},
+          {"forces", forces}};
+}
+
+nlohmann::ordered_json extremaJson(const std::string& caseName, const ExtremaProblem& problem,
+                                   const ExtremaResult& result) {
   nlohmann::ordered_json doc{
-      {"case", caseName},
-      {"backend", result.backend},
-      {"nominal",
-       {{"pose", poseJson(problem.robot.kind, nominal.configuration.pose)},
-        {"L0", nominal.parameters.L0},
-        {"forces", forces}}},
-  };
+      {"case", caseName}, {"backend", result.backend}, {"nominal", nominalJson(problem)}};
   if (!result.ok) {
     doc["status"] = "failed";
     doc["message"] = result.message;

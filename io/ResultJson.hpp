@@ -21,6 +21,9 @@ nlohmann::ordered_json configurationJson(const Robot& robot, const Configuration
 // {"E": [...], "L0": [...]}: every cable's value of each uncertain kind at a point of the box.
 nlohmann::ordered_json boxPointJson(const ExtremaProblem& problem, const Eigen::VectorXd& point);
 
+// {"pose": .., "L0": [..], "forces": [[Fx, Fz], ..]} of the nominal solution.
+nlohmann::ordered_json nominalJson(const ExtremaProblem& problem);
+
 // The extrema document of one backend.
 nlohmann::ordered_json extremaJson(const std::string& caseName, const ExtremaProblem& problem,
                                    const ExtremaResult& result);

@@ -6,6 +6,7 @@ add_executable(cdpr_tests
   IntervalModelTest.cpp
   IrvineEnclosureTest.cpp
   BranchTubeTest.cpp
+  CertifierTest.cpp
   KrawczykTest.cpp
   CertifiedContinuationTest.cpp
   IrvineCableTest.cpp

@@ -3,7 +3,7 @@
 import copy
 import os
 
-from common import check, finish, load, run, temporary_directory, write_case
+from common import DATA, check, finish, load, run, temporary_directory, write_case
 
 nitrile = load("cases/paper-nitrile-1kg.json")
 robot = load("robots/planar4.json")
@@ -90,5 +90,12 @@ with temporary_directory() as tmp:
     expect_refused("cable: not a number", ["cable", "--x", "one", "--z", "0", "--L0", "1", "--EA", "1e3", "--w", "1"], "--x")
     expect_refused("unknown option", ["ik", "--case", case_path, "--colour"], "--colour")
     expect_refused("no command", [], "subcommand")
+
+# certify's options.
+aramid = os.path.join(DATA, "cases", "paper-aramid-1kg.json")
+expect_refused("certify, unknown quantity", ["certify", "--case", aramid, "--quantities", "pose,speed"],
+               "--quantities", "speed")
+expect_refused("certify, negative alpha", ["certify", "--case", aramid, "--alpha", "-1"], "--alpha", "positive")
+expect_refused("certify, zero time limit", ["certify", "--case", aramid, "--time-limit", "0"], "--time-limit")
 
 finish()

@@ -60,6 +60,23 @@ code, out, _ = run("dk", "--case", case("paper-nitrile-1kg"), "--at", "L0=1.39,1
 failed = json.loads(out) if out else {}
 check(code in (0, 1) and (code == 0 or failed.get("status") == "failed"), f"dk far away: exit {code}")
 
+# certify: the interval-certified extrema enclose the vertex values, at most alpha wide.
+code, out, _ = run("certify", "--case", case("paper-aramid-1kg"), "--quantities", "pose,tensions", "--json")
+cert = json.loads(out) if out else {}
+check(code == 0 and cert.get("status") == "ok" and cert.get("backend") == "certified", f"certify status ok (exit {code})")
+code, out, _ = run("extrema", "--case", case("paper-aramid-1kg"), "--json")
+vertex = json.loads(out)
+for k in ("x", "z", "theta"):
+    for sense in ("min", "max"):
+        c, v = cert["extrema"][k][sense], vertex["extrema"][k][sense]
+        check(c["certified"] and c["lower"] <= v["value"] <= c["upper"] and c["upper"] - c["lower"] <= cert["alpha"],
+              f"certify {sense} d{k} encloses the vertex value within alpha")
+        check(c["vertex"] == v["vertex"] and c["params"] == v["params"], f"certify {sense} d{k} at the same vertex")
+        check(set(c["stats"]) >= {"boxes", "monotone_fixes", "pruned", "bisections", "depth", "time_s"}, "certify stats")
+check(all(f"tension_{end}_{i}" in cert["extrema"] for end in "AB" for i in range(1, 5)), "certify tensions of every cable")
+t = cert["extrema"]["tension_B_1"]
+check(t["min"]["lower"] <= t["min"]["upper"] < t["max"]["lower"] <= t["max"]["upper"], "tension_B_1: min below max")
+
 # Human-readable output is a table, not JSON.
 code, out, _ = run("extrema", "--case", case("paper-aramid-1kg"))
 check(code == 0 and "dtheta" in out and "(+1,-1,+1,-1)" in out, "extrema table")

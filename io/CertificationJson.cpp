@@ -1,0 +1,90 @@
+#include "io/CertificationJson.hpp"
+
+#include <cmath>
+
+#include "io/ResultJson.hpp"
+
+namespace cdpr {
+
+std::vector<int> vertexSigns(const UncertaintyBox& box, const std::vector<double>& point) {
+  std::vector<int> s;
+  for (int j = 0; j < box.size(); ++j) {
+    if (point[j] == box[j].upper)
+      s.push_back(1);
+    else if (point[j] == box[j].lower)
+      s.push_back(-1);
+    else
+      return {};
+  }
+  return s;
+}
+
+namespace {
+
+// JSON has no infinity: an unbounded side is null.
+nlohmann::ordered_json number(double x) {
+  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json extremumJson(const ExtremaProblem& problem, const CertifiedExtremum& e) {
+  const SearchResult& s = e.search;
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  if (!s.best.empty()) {
+    const Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(s.best.data(), s.best.size());
+    j["value"] = s.bestValue.mid();
+    j["params"] = boxPointJson(problem, p);
+    const std::vector<int> v = vertexSigns(problem.box, s.best);
+    if (!v.empty()) j["vertex"] = v;
+  } else {
+    j["value"] = nullptr;
+  }
+  j["lower"] = number(s.lower);
+  j["upper"] = number(s.upper);
+  j["certified"] = e.certified;
+  if (!e.certified) {
+    j["reason"] = e.reason;
+    if (s.unresolved > 0) j["unresolved_boxes"] = s.unresolved;
+  }
+  j["stats"] = {{"boxes", s.stats.boxes},   {"monotone_fixes", s.stats.monotoneFixes},
+                {"pruned", s.stats.pruned}, {"bisections", s.stats.bisections},
+                {"points", s.stats.points}, {"depth", s.stats.maxDepth},
+                {"time_s", s.stats.seconds}};
+  return j;
+}
+
+}  // namespace
+
+nlohmann::ordered_json certificationJson(const std::string& caseName, const ExtremaProblem& problem,
+                                         const CertifyOptions& options,
+                                         const Certification& result) {
+  nlohmann::ordered_json extrema = nlohmann::ordered_json::object();
+  bool all = true;
+  for (const CertifiedExtremum& e : result.extrema) {
+    extrema[e.quantity.name][e.maximize ? "max" : "min"] = extremumJson(problem, e);
+    all = all && e.certified;
+  }
+  nlohmann::ordered_json unresolved = nlohmann::ordered_json::array();
+  for (const auto& box : result.cover.unresolved) {
+    nlohmann::ordered_json b = nlohmann::ordered_json::array();
+    for (const Interval& x : box) b.push_back({x.lo, x.hi});
+    unresolved.push_back(b);
+  }
+  return {{"case", caseName},
+          {"backend", "certified"},
+          {"nominal", nominalJson(problem)},
+          {"extrema", extrema},
+          {"status", all ? "ok" : "not_certified"},
+          {"time_s", result.seconds},
+          {"alpha", options.alpha},
+          {"tension_alpha", options.tensionAlpha},
+          {"parameters", problem.box.size()},
+          {"cover",
+           {{"cells", result.coverCells},
+            {"tubes_tried", result.cover.tubesTried},
+            {"depth", result.cover.depth},
+            {"time_s", result.cover.seconds},
+            {"unresolved", unresolved},
+            {"reason", result.cover.reason}}}};
+}
+
+}  // namespace cdpr
