@@ -55,6 +55,7 @@ add_library(cdpr_certify
   certify/PreconditionedJacobian.cpp
   certify/CertifiedContinuation.cpp
   certify/BranchTube.cpp
+  certify/CableFrames.cpp
   certify/Quantity.cpp
   certify/BranchAndBound.cpp
   certify/BranchCover.cpp

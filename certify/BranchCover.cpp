@@ -41,9 +41,9 @@ std::optional<std::vector<Interval>> common(const std::vector<Interval>& a,
 }
 
 bool sliceInside(const BranchTube& point, const BranchTube& tube) {
-  const IntervalVector outer = tube.enclosure(point.box);
+  const IntervalVector outer = tube.enclosure(point.box), own = point.enclosure(point.box);
   for (std::size_t j = 0; j < outer.size(); ++j)
-    if (!outer[j].contains(Interval(point.uTilde[j]) + point.W[j])) return false;
+    if (!outer[j].contains(own[j])) return false;
   return true;
 }
 

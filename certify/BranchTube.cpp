@@ -27,13 +27,28 @@ std::vector<Interval> BranchTube::offsets(const ParameterBox& Q) const {
 
 IntervalVector BranchTube::enclosure(const ParameterBox& Q) const {
   const std::vector<Interval> d = offsets(Q);
-  IntervalVector U(W.size());
-  for (int j = 0; j < static_cast<int>(U.size()); ++j) {
-    Interval u = Interval(uTilde[j]) + W[j];
-    for (int k = 0; k < S.cols(); ++k) u += S(j, k) * d[k];
-    U[j] = u;
+  const int N = static_cast<int>(W.size());
+  IntervalVector v(N);  // in the cables' frames
+  for (int j = 0; j < N; ++j) {
+    Interval x = W[j];
+    for (int k = 0; k < S.cols(); ++k) x += S(j, k) * d[k];
+    v[j] = x;
+  }
+  IntervalVector U(N);
+  for (int i = 0; i < N; ++i) {
+    Interval u = Interval(uTilde[i]);
+    for (int j = 0; j < N; ++j)
+      if (frames.T(i, j) != 0) u += frames.T(i, j) * v[j];
+    U[i] = u;
   }
   return U;
+}
+
+Eigen::VectorXd BranchTube::predict(const CableParameters& p) const {
+  const std::vector<Interval> d = offsets(ParameterBox::point(p));
+  Eigen::VectorXd dp(d.size());
+  for (std::size_t k = 0; k < d.size(); ++k) dp[static_cast<int>(k)] = d[k].mid();
+  return uTilde + frames.T * (S * dp);
 }
 
 namespace {
@@ -71,18 +86,23 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
   const ParameterBox Pc = ParameterBox::point(P.mid());
   for (const Interval& x : parameterVector(Pc)) t.center.push_back(x.lo);
 
+  // Everything below in the cables' frames: rows R H, unknowns v with u = u~ + T v.
+  t.frames = CableFrames::at(system, uTilde, Pc.mid());
+  const Eigen::MatrixXd& T = t.frames.T;
+  const Eigen::MatrixXd& R = t.frames.R;
   Eigen::VectorXd h;
   Eigen::MatrixXd J, Jp;
   system.linearize(uTilde, Pc.mid(), h, J, &Jp);
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(J);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(R * J * T);
   if (!(lu.rcond() > 1e-15)) return fail("the Jacobian H_u is singular at the box's centre");
   t.C = lu.inverse();
-  t.S = -t.C * Jp;
+  t.S = -t.C * (R * Jp);
 
   // Rigorous point quantities at (u~, p~).
   const IntervalVector Ut = pointBox(uTilde);
   IntervalMatrix Jc, Jpc;
-  Jc = jacobianEnclosure(system, Ut, Pc, &Jpc);
+  Jc = timesRight(times(R, jacobianEnclosure(system, Ut, Pc, &Jpc)), T);
+  Jpc = times(R, Jpc);
   t.identityMinusCJ = times(t.C, Jc);
   for (int r = 0; r < N; ++r)
     for (int c = 0; c < N; ++c)
@@ -94,9 +114,10 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
     for (int r = 0; r < N; ++r)
       for (int c = 0; c < N; ++c) tangentResidual(r, k) += Jc(r, c) * t.S(c, k);
   const IntervalMatrix firstOrder = times(t.C, tangentResidual);
+  const Eigen::MatrixXd CR = t.C * R;  // a point matrix: C R H0 in one product
   IntervalVector CH0(N);
   for (int i = 0; i < N; ++i)
-    for (int j = 0; j < N; ++j) CH0[i] += t.C(i, j) * H0[j];
+    for (int j = 0; j < N; ++j) CH0[i] += CR(i, j) * H0[j];
 
   const std::vector<Interval> d = t.offsets(P);
   const std::vector<int> positive = system.positiveVariables();
@@ -120,8 +141,8 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
       q.E[i] += dv[system.cableCount() + i];
     }
     Eigen::VectorXd r;
-    system.residual(uTilde + t.S * dv, q, r);
-    reach = reach.cwiseMax((t.C * r).cwiseAbs());
+    system.residual(uTilde + T * (t.S * dv), q, r);
+    reach = reach.cwiseMax((CR * r).cwiseAbs());
   }
   t.W.assign(N, Interval(0.0));
   for (int j = 0; j < N; ++j) {
@@ -148,7 +169,7 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
     for (int j : positive)
       if (!(hull[j].lo > 0))
         return fail("the Krawczyk test does not contract (the box is too wide)");
-    const SecondDerivatives sd = secondDerivatives(system, hull, P);
+    const SecondDerivatives sd = secondDerivativesInFrames(system, hull, P, t.frames);
     t.CDu.assign(np, IntervalMatrix());
     t.CDp.assign(np, IntervalMatrix());
     for (int k = 0; k < np; ++k) {
@@ -212,18 +233,16 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
 
 bool followsBranch(const BranchTube& inner, const BranchTube& outer) {
   const ParameterBox at = ParameterBox::point(inner.box.mid());
-  const IntervalVector slice = outer.enclosure(at);
+  const IntervalVector slice = outer.enclosure(at), own = inner.enclosure(at);
   for (std::size_t j = 0; j < slice.size(); ++j)
-    if (!slice[j].contains(Interval(inner.uTilde[j]) + inner.W[j])) return false;
+    if (!slice[j].contains(own[j])) return false;
   return true;
 }
 
 std::optional<BranchTube> proveWithin(const SquareSystem& system, const BranchTube& outer,
                                       const ParameterBox& Q) {
   const ParameterBox at = ParameterBox::point(Q.mid());
-  const std::vector<Interval> d = outer.offsets(at);
-  Eigen::VectorXd u = outer.uTilde;
-  for (int k = 0; k < outer.S.cols(); ++k) u += outer.S.col(k) * d[k].mid();
+  Eigen::VectorXd u = outer.predict(at.mid());
   if (!solveDirectKinematics(system, at.mid(), u).converged) return std::nullopt;
   auto tube = proveTube(system, Q, u);
   if (!tube || !followsBranch(*tube, outer)) return std::nullopt;
@@ -255,7 +274,7 @@ std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& t, const Pa
         next(i, k) = y;
         if (!Y(i, k).containsInInterior(y)) inside = false;
       }
-    if (inside) return next;
+    if (inside) return times(t.frames.T, next);  // du/dp = T dv/dp
     for (std::size_t e = 0; e < Y.a.size(); ++e) {
       const Interval h = hull(Y.a[e], next.a[e]);
       const double m = h.mid(), r = 0.55 * h.width() + 1e-300;

@@ -1,6 +1,8 @@
 // The robot's branch over a box of parameters, enclosed as a tube around its tangent:
-//   u(p) in u~ + S (p - p~) + W  for every p in P,
-// u~ a solution at p~ = mid P, S ~ du/dp there (any point matrix), W a small remainder box.
+//   u(p) in u~ + T (S (p - p~) + W)  for every p in P,
+// u~ a solution at p~ = mid P, T S ~ du/dp there (any point matrix), W a small remainder box, T
+// the rotation of every cable's forces onto its chord (CableFrames: where stiff cables are
+// well-conditioned).
 //
 // Proof: the parametric Krawczyk operator applied to the remainder w of u = u~ + S (p - p~) + w.
 // A box hull of the branch over P is fat in the 2n + dof unknowns while the branch itself is a
@@ -29,9 +31,11 @@ struct BranchTube {
   ParameterBox box;            // P
   std::vector<double> center;  // p~, parameter-vector order
   Eigen::VectorXd uTilde;      // solution at p~ (scaled unknowns)
-  Eigen::MatrixXd S;           // tangent: N x 2n
-  IntervalVector W;            // proven remainder
-  // What sensitivities over sub-boxes reuse: C, C (I - ...) terms along each direction.
+  // The proof is made in the cables' frames: u = u~ + T (S (p - p~) + w), rows R H.
+  CableFrames frames;
+  Eigen::MatrixXd S;  // tangent in the frames: N x 2n
+  IntervalVector W;   // proven remainder, in the frames
+  // What sensitivities over sub-boxes reuse (all in the frames, H_u meaning R H_u T):
   Eigen::MatrixXd C;                 // ~ H_u(u~, p~)^-1
   IntervalMatrix identityMinusCJ;    // I - C H_u(u~, p~)
   IntervalMatrix CJp;                // C H_p(u~, p~)
@@ -44,6 +48,8 @@ struct BranchTube {
   std::vector<Interval> offsets(const ParameterBox& Q) const;
   // Encloses u(p) for every p in the sub-box Q of P.
   IntervalVector enclosure(const ParameterBox& Q) const;
+  // The tangent's prediction of u at p (a point estimate).
+  Eigen::VectorXd predict(const CableParameters& p) const;
 };
 
 // Proves the tube over P around uTilde (a solution at mid P); nullopt when no remainder box tried

@@ -25,7 +25,8 @@ void hullInto(Dual<T, K>& a, const Dual<T, K>& b) {
 }
 
 template <int Dof>
-SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U, const ParameterBox& P) {
+SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U, const ParameterBox& P,
+                         bool withIrvine) {
   // Local variables of one cable, physical units: pose, Fx, Fz, L0, E.
   constexpr int K = Dof + 4;
   using D1 = Dual<Interval, K>;
@@ -58,7 +59,9 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U, const
       for (int b = 0; b < kForcePieces; ++b) {
         const D2 Fx = seed(piece(FxBox, a), Dof), Fz = seed(piece(FzBox, b), Dof + 1);
         const auto tp =
-            cableTerms<Dof, D2>(robot, i, placement, Fx, Fz, L0, E * robot.cables[i].area());
+            withIrvine
+                ? cableTerms<Dof, D2>(robot, i, placement, Fx, Fz, L0, E * robot.cables[i].area())
+                : cableTermsAround<Dof, D2>(robot, i, placement, Fx, Fz, {D2(0.0), D2(0.0)});
         if (a == 0 && b == 0) {
           t = tp;
           continue;
@@ -101,8 +104,75 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U, const
 }  // namespace
 
 SecondDerivatives secondDerivatives(const SquareSystem& system, const IntervalVector& U,
-                                    const ParameterBox& P) {
-  return system.dof() == 3 ? second<3>(system, U, P) : second<6>(system, U, P);
+                                    const ParameterBox& P, bool withIrvine) {
+  return system.dof() == 3 ? second<3>(system, U, P, withIrvine)
+                           : second<6>(system, U, P, withIrvine);
+}
+
+IntervalMatrix timesRight(const IntervalMatrix& A, const Eigen::MatrixXd& T) {
+  IntervalMatrix R(A.rows, static_cast<int>(T.cols()));
+  for (int j = 0; j < R.cols; ++j)
+    for (int l = 0; l < A.cols; ++l) {
+      if (T(l, j) == 0) continue;
+      for (int i = 0; i < A.rows; ++i) {
+        const Interval& a = A(i, l);
+        if (!(a.lo == 0 && a.hi == 0)) R(i, j) += a * T(l, j);
+      }
+    }
+  return R;
+}
+
+SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const IntervalVector& U,
+                                            const ParameterBox& P, const CableFrames& frames) {
+  const int n = sys.cableCount(), N = sys.size(), dof = sys.dof(), V = N + 2 * n;
+  const double Fs = sys.scaling().force;
+  // The pose's geometry and the wrenches, rotated: d/dv~ = sum_v T(v, v~) d/dv on the unknowns.
+  const SecondDerivatives geo = secondDerivatives(sys, U, P, false);
+  SecondDerivatives s;
+  s.dHu.assign(V, IntervalMatrix(N, N));
+  s.dHp.assign(V, IntervalMatrix(N, 2 * n));
+  for (int v = 0; v < V; ++v) {
+    IntervalMatrix du(N, N), dp(N, 2 * n);
+    for (int w = 0; w < V; ++w) {
+      const double t = v < N && w < N ? frames.T(w, v) : (v == w ? 1.0 : 0.0);
+      if (t == 0) continue;
+      for (std::size_t e = 0; e < du.a.size(); ++e) du.a[e] += geo.dHu[w].a[e] * t;
+      for (std::size_t e = 0; e < dp.a.size(); ++e) dp.a[e] += geo.dHp[w].a[e] * t;
+    }
+    s.dHu[v] = timesRight(times(frames.R, du), frames.T);
+    s.dHp[v] = times(frames.R, dp);
+  }
+  // Each cable's own part, in its frame, as the hull over pieces of its force box.
+  for (int i = 0; i < n; ++i) {
+    const int cx = dof + 2 * i;
+    const double area = sys.robot().cables[i].area(), w = sys.robot().weightPerLength(i);
+    const double Q[2][2] = {{frames.Q[i](0, 0), frames.Q[i](0, 1)},
+                            {frames.Q[i](1, 0), frames.Q[i](1, 1)}};
+    const Interval FxBox = U[cx] * Fs, FzBox = U[cx + 1] * Fs, EA = P.E[i] * area;
+    RotatedHessians h{};
+    for (int a = 0; a < kForcePieces; ++a)
+      for (int b = 0; b < kForcePieces; ++b) {
+        const RotatedHessians hp =
+            rotatedIrvineHessians(piece(FxBox, a), piece(FzBox, b), P.L0[i], EA, w, Q);
+        for (int o = 0; o < 2; ++o)
+          for (int m = 0; m < 4; ++m)
+            for (int q = 0; q < 4; ++q)
+              h[o][m][q] = a == 0 && b == 0 ? hp[o][m][q] : hull(h[o][m][q], hp[o][m][q]);
+      }
+    const int global[4] = {cx, cx + 1, N + i, N + n + i};
+    const double scale[4] = {Fs, Fs, 1.0, area};
+    for (int o = 0; o < 2; ++o) {
+      const int r = 2 * i + o;
+      const double rs = sys.rowScale(r);
+      for (int m = 0; m < 4; ++m) {
+        for (int q = 0; q < 2; ++q)
+          s.dHu[global[m]](r, cx + q) += h[o][q][m] * (Fs * scale[m] / rs);
+        s.dHp[global[m]](r, i) += h[o][2][m] * (scale[m] / rs);
+        s.dHp[global[m]](r, n + i) += h[o][3][m] * (area * scale[m] / rs);
+      }
+    }
+  }
+  return s;
 }
 
 IntervalMatrix times(const Eigen::MatrixXd& C, const IntervalMatrix& A) {

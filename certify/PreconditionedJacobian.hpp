@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "certify/CableFrames.hpp"
 #include "certify/IntervalSystem.hpp"
 
 namespace cdpr {
@@ -21,10 +22,17 @@ struct SecondDerivatives {
   std::vector<IntervalMatrix> dHu, dHp;
 };
 SecondDerivatives secondDerivatives(const SquareSystem& system, const IntervalVector& U,
-                                    const ParameterBox& P);
+                                    const ParameterBox& P, bool withIrvine = true);
+
+// The same in the cables' frames (CableFrames): rows R H, unknowns v with u = T v; U is the box
+// of the (unrotated) unknowns, the variables' order as above with v~ in place of u.
+SecondDerivatives secondDerivativesInFrames(const SquareSystem& system, const IntervalVector& U,
+                                            const ParameterBox& P, const CableFrames& frames);
 
 // C A for a point matrix C, rounded outward.
 IntervalMatrix times(const Eigen::MatrixXd& C, const IntervalMatrix& A);
+// A T for a point matrix T, rounded outward.
+IntervalMatrix timesRight(const IntervalMatrix& A, const Eigen::MatrixXd& T);
 
 // I - C H_u(U, P); the centre is (mid U, mid P).
 IntervalMatrix contractionEnclosure(const SquareSystem& system, const IntervalVector& U,

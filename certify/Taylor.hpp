@@ -81,6 +81,14 @@ Taylor<N> operator+(double a, const Taylor<N>& b) {
   return b + a;
 }
 template <int N>
+Taylor<N> operator-(const Taylor<N>& a, double b) {
+  return a + (-b);
+}
+template <int N>
+Taylor<N> operator*(const Taylor<N>& a, double b) {
+  return b * a;
+}
+template <int N>
 Taylor<N> operator*(double a, const Taylor<N>& b) {
   Taylor<N> r;
   for (int k = 0; k <= N; ++k) r.c[k] = a * b.c[k];

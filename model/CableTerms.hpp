@@ -70,9 +70,12 @@ std::array<T, Dof> wrenchAtAttachment(const PlatformPlacement<T>& placement, con
   }
 }
 
+// The terms of cable i around a given end point of its Irvine functions: what the geometry of the
+// pose and the forces contribute (the certifier adds the Irvine part itself, in its own frame).
 template <int Dof, typename T>
-CableTerms<Dof, T> cableTerms(const Robot& robot, int i, const PlatformPlacement<T>& placement,
-                              const T& Fx, const T& Fz, const T& L0, const T& EA) {
+CableTerms<Dof, T> cableTermsAround(const Robot& robot, int i,
+                                    const PlatformPlacement<T>& placement, const T& Fx, const T& Fz,
+                                    const CableEndPoint<T>& end) {
   using std::sqrt;
   const Vec3<T>& P = placement.P;
   const Vec3<T> rb = rotate(placement.R, robot.attachments[i]);
@@ -96,7 +99,6 @@ CableTerms<Dof, T> cableTerms(const Robot& robot, int i, const PlatformPlacement
     ey = dy / horizontal;
   }
 
-  const CableEndPoint<T> end = cableEndPoint(Fx, Fz, L0, EA, T(robot.weightPerLength(i)));
   CableTerms<Dof, T> terms;
   terms.residualX = end.x - horizontal;
   terms.residualZ = end.z - dz;
@@ -104,6 +106,13 @@ CableTerms<Dof, T> cableTerms(const Robot& robot, int i, const PlatformPlacement
   // Force of the cable on the platform: f = -(Fx e, Fz), at B_i.
   terms.wrench = wrenchAtAttachment<Dof>(placement, rb, Vec3<T>{-(Fx * ex), -(Fx * ey), -Fz});
   return terms;
+}
+
+template <int Dof, typename T>
+CableTerms<Dof, T> cableTerms(const Robot& robot, int i, const PlatformPlacement<T>& placement,
+                              const T& Fx, const T& Fz, const T& L0, const T& EA) {
+  return cableTermsAround<Dof, T>(robot, i, placement, Fx, Fz,
+                                  cableEndPoint(Fx, Fz, L0, EA, T(robot.weightPerLength(i))));
 }
 
 // The wrench that does not come from the cables: weight at G and the constant external wrench,

@@ -48,6 +48,9 @@ INSTANTIATE_TEST_SUITE_P(
         MaterialCase{"paper-nitrile-1kg",
                      {{-0.0303122, 0.0303122}, {-0.0284936, 0.0181821}, {-0.0710396, 0.0710396}}},
         MaterialCase{
+            "paper-nylon-1kg",
+            {{-5.14551e-5, 5.14551e-5}, {-5.46211e-5, 1.38742e-5}, {-8.07944e-5, 8.07944e-5}}},
+        MaterialCase{
             "paper-aramid-1kg",
             {{-2.62854e-6, 2.62854e-6}, {-2.95325e-6, 6.07404e-7}, {-4.12246e-6, 4.12246e-6}}}),
     [](const auto& info) { return std::string(info.param.name).substr(6, 6); });
