@@ -53,7 +53,10 @@ INSTANTIATE_TEST_SUITE_P(
         MaterialCase{
             "paper-aramid-1kg",
             {{-2.62854e-6, 2.62854e-6}, {-2.95325e-6, 6.07404e-7}, {-4.12246e-6, 4.12246e-6}}}),
-    [](const auto& info) { return std::string(info.param.name).substr(6, 6); });
+    [](const auto& info) {  // the material: paper-<material>-1kg
+      const std::string name = std::string(info.param.name).substr(6);
+      return name.substr(0, name.find('-'));
+    });
 
 TEST(Certifier, RandomInteriorPointsStayWithinTheCertifiedBounds) {
   const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
