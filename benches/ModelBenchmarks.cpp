@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "certify/BranchTube.hpp"
+#include "certify/Certifier.hpp"
 #include "certify/Krawczyk.hpp"
 #include "io/CaseFile.hpp"
 #include "kinematics/Continuation.hpp"
@@ -123,6 +124,40 @@ void BranchTubeProof(benchmark::State& state, const char* name, double r) {
 BENCHMARK_CAPTURE(BranchTubeProof, nitrile2pct, "paper-nitrile-1kg", 0.02)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BranchTubeProof, aramid5pct, "paper-aramid-1kg", 0.05)
+    ->Unit(benchmark::kMillisecond);
+
+// The certified extrema of every pose coordinate (6 for the planar cases): cover, searches and
+// all, with the statistics of the last run.
+void Certification(benchmark::State& state, const char* name) {
+  const ExtremaProblem p = problemOf(name);
+  CertifyOptions options;
+  options.alpha = p.alpha;
+  cdpr::Certification c;
+  for (auto _ : state) {
+    c = certifyExtrema(p, options);
+    for (const auto& e : c.extrema)
+      if (!e.certified) state.SkipWithError(("not certified: " + e.reason).c_str());
+  }
+  long boxes = 0, monotone = 0, pruned = 0, bisections = 0;
+  for (const auto& e : c.extrema) {
+    boxes += e.search.stats.boxes;
+    monotone += e.search.stats.monotoneFixes;
+    pruned += e.search.stats.pruned;
+    bisections += e.search.stats.bisections;
+  }
+  state.counters["tubes_tried"] = static_cast<double>(c.cover.tubesTried);
+  state.counters["cells"] = static_cast<double>(c.coverCells);
+  state.counters["boxes"] = static_cast<double>(boxes);
+  state.counters["monotone"] = static_cast<double>(monotone);
+  state.counters["pruned"] = static_cast<double>(pruned);
+  state.counters["bisections"] = static_cast<double>(bisections);
+}
+BENCHMARK_CAPTURE(Certification, nitrile, "paper-nitrile-1kg")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Certification, nylon, "paper-nylon-1kg")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Certification, aramid, "paper-aramid-1kg")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Certification, nitrileL0_001, "paper-nitrile-1kg-L0-0.01")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Certification, nitrileL0_002, "paper-nitrile-1kg-L0-0.02")
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

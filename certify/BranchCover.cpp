@@ -113,8 +113,11 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
       leaves.push_back({c.box, std::make_shared<TubeProof>(std::move(*tube)), c.depth});
       continue;
     }
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (c.depth >= options.maxDepth ||
-        static_cast<long>(leaves.size() + todo.size()) + 2 > options.maxLeaves) {
+        cover.tubesTried + static_cast<long>(todo.size()) + 2 > options.maxBoxes ||
+        elapsed > options.seconds) {
       giveUp(c.box, "no proof of the branch on part of the box: " + why);
       continue;
     }

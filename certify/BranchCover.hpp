@@ -32,7 +32,8 @@ std::vector<Interval> searchBoxOf(const UncertaintyBox& box);
 
 struct CoverOptions {
   int maxDepth = 24;
-  long maxLeaves = 4096;
+  long maxBoxes = 4096;  // boxes tried, proven or not
+  double seconds = 60;   // then every box still waiting is unresolved
 };
 
 struct BranchCover {

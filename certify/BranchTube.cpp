@@ -56,9 +56,10 @@ namespace {
 // Corners of the parameter box tried for the first remainder: 2^8 at most.
 constexpr int kGuessCornerBits = 8;
 
-// A + B c for interval matrices and an interval c, accumulated into A.
-void addScaled(IntervalMatrix& A, const IntervalMatrix& B, const Interval& c) {
-  if (c.lo == 0 && c.hi == 0) return;
+// A + B c for interval matrices and an interval or a point c, accumulated into A.
+template <typename Scale>
+void addScaled(IntervalMatrix& A, const IntervalMatrix& B, const Scale& c) {
+  if (exactlyZero(c)) return;
   for (std::size_t e = 0; e < A.a.size(); ++e)
     if (!(B.a[e].lo == 0 && B.a[e].hi == 0)) A.a[e] += B.a[e] * c;
 }
@@ -175,8 +176,8 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
     for (int k = 0; k < np; ++k) {
       IntervalMatrix Du = sd.dHu[N + k], Dp = sd.dHp[N + k];
       for (int j = 0; j < N; ++j) {
-        addScaled(Du, sd.dHu[j], Interval(t.S(j, k)));
-        addScaled(Dp, sd.dHp[j], Interval(t.S(j, k)));
+        addScaled(Du, sd.dHu[j], t.S(j, k));
+        addScaled(Dp, sd.dHp[j], t.S(j, k));
       }
       t.CDu[k] = times(t.C, Du);
       t.CDp[k] = times(t.C, Dp);

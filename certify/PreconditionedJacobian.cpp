@@ -9,11 +9,19 @@ namespace {
 
 constexpr int kForcePieces = 3;
 
-// Piece a of kForcePieces equal parts of x, rounded outward (the pieces cover x).
-Interval piece(const Interval& x, int a) {
-  const double step = (x.hi - x.lo) / kForcePieces;
+// Pieces for a force box: a box narrower than this (relative) gains nothing from them.
+int piecesFor(const Interval& Fx, const Interval& Fz) {
+  constexpr double kNarrow = 1e-6;
+  const bool narrow =
+      Fx.width() <= kNarrow * Fx.magnitude() && Fz.width() <= kNarrow * Fz.magnitude();
+  return narrow ? 1 : kForcePieces;
+}
+
+// Piece a of `pieces` equal parts of x, rounded outward (the pieces cover x).
+Interval piece(const Interval& x, int a, int pieces) {
+  const double step = (x.hi - x.lo) / pieces;
   const double lo = a == 0 ? x.lo : roundDown(x.lo + a * step);
-  const double hi = a == kForcePieces - 1 ? x.hi : roundUp(x.lo + (a + 1) * step);
+  const double hi = a == pieces - 1 ? x.hi : roundUp(x.lo + (a + 1) * step);
   return {lo, hi};
 }
 
@@ -53,11 +61,14 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U, const
     const D2 L0 = seed(P.L0[i], Dof + 2), E = seed(P.E[i], Dof + 3);
     // The force box in pieces, the hull of their enclosures: the interval second derivatives
     // overestimate in proportion to the box, and the forces are what the box is widest in.
+    // (The geometry and the wrenches are bilinear in the forces: one piece serves them.)
     const Interval FxBox = U[cx] * Fs, FzBox = U[cz] * Fs;
+    const int pieces = withIrvine ? piecesFor(FxBox, FzBox) : 1;
     CableTerms<Dof, D2> t;
-    for (int a = 0; a < kForcePieces; ++a)
-      for (int b = 0; b < kForcePieces; ++b) {
-        const D2 Fx = seed(piece(FxBox, a), Dof), Fz = seed(piece(FzBox, b), Dof + 1);
+    for (int a = 0; a < pieces; ++a)
+      for (int b = 0; b < pieces; ++b) {
+        const D2 Fx = seed(piece(FxBox, a, pieces), Dof),
+                 Fz = seed(piece(FzBox, b, pieces), Dof + 1);
         const auto tp =
             withIrvine
                 ? cableTerms<Dof, D2>(robot, i, placement, Fx, Fz, L0, E * robot.cables[i].area())
@@ -150,10 +161,11 @@ SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const Inter
                             {frames.Q[i](1, 0), frames.Q[i](1, 1)}};
     const Interval FxBox = U[cx] * Fs, FzBox = U[cx + 1] * Fs, EA = P.E[i] * area;
     RotatedHessians h{};
-    for (int a = 0; a < kForcePieces; ++a)
-      for (int b = 0; b < kForcePieces; ++b) {
-        const RotatedHessians hp =
-            rotatedIrvineHessians(piece(FxBox, a), piece(FzBox, b), P.L0[i], EA, w, Q);
+    const int pieces = piecesFor(FxBox, FzBox);
+    for (int a = 0; a < pieces; ++a)
+      for (int b = 0; b < pieces; ++b) {
+        const RotatedHessians hp = rotatedIrvineHessians(
+            piece(FxBox, a, pieces), piece(FzBox, b, pieces), P.L0[i], EA, w, Q);
         for (int o = 0; o < 2; ++o)
           for (int m = 0; m < 4; ++m)
             for (int q = 0; q < 4; ++q)

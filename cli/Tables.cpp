@@ -82,7 +82,7 @@ void printCertification(const std::string& caseName, const ExtremaProblem& probl
     const std::string name = pose ? "d" + e.quantity.name : e.quantity.name;
     std::printf("%-13s %-4s %+16.9e %+16.9e %10.2e  %-22s %s\n", name.c_str(),
                 e.maximize ? "max" : "min", s.lower, s.upper, s.upper - s.lower,
-                signs(vertexSigns(problem.box, s.best)).c_str(),
+                s.best.empty() ? "-" : signs(vertexSigns(problem.box, s.best)).c_str(),
                 e.certified ? "certified" : ("NOT CERTIFIED: " + e.reason).c_str());
   }
 }

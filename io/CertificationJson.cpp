@@ -8,6 +8,7 @@ namespace cdpr {
 
 std::vector<int> vertexSigns(const UncertaintyBox& box, const std::vector<double>& point) {
   std::vector<int> s;
+  if (static_cast<int>(point.size()) != box.size()) return s;  // no point
   for (int j = 0; j < box.size(); ++j) {
     if (point[j] == box[j].upper)
       s.push_back(1);
