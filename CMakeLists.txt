@@ -60,7 +60,8 @@ add_library(cdpr_certify
   certify/BranchAndBound.cpp
   certify/BranchCover.cpp
   certify/Certifier.cpp)
-target_link_libraries(cdpr_certify PUBLIC cdpr_solvers PkgConfig::MPFR)
+find_package(Threads REQUIRED)
+target_link_libraries(cdpr_certify PUBLIC cdpr_solvers PkgConfig::MPFR Threads::Threads)
 
 # Files: robots and cases in, JSON out.
 add_library(cdpr_io

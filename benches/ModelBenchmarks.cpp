@@ -152,13 +152,21 @@ void Certification(benchmark::State& state, const char* name) {
   state.counters["pruned"] = static_cast<double>(pruned);
   state.counters["bisections"] = static_cast<double>(bisections);
 }
-BENCHMARK_CAPTURE(Certification, nitrile, "paper-nitrile-1kg")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Certification, nylon, "paper-nylon-1kg")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Certification, aramid, "paper-aramid-1kg")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Certification, nitrile, "paper-nitrile-1kg")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(Certification, nylon, "paper-nylon-1kg")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(Certification, aramid, "paper-aramid-1kg")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(Certification, nitrileL0_001, "paper-nitrile-1kg-L0-0.01")
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(Certification, nitrileL0_002, "paper-nitrile-1kg-L0-0.02")
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace cdpr

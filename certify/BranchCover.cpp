@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <deque>
 
+#include "certify/Parallel.hpp"
 #include "kinematics/Continuation.hpp"
 
 namespace cdpr {
@@ -38,6 +39,18 @@ std::optional<std::vector<Interval>> common(const std::vector<Interval>& a,
     if (c[j].lo > c[j].hi) return std::nullopt;
   }
   return c;
+}
+
+// Two tubes follow the same solution at q when one's slice there lies in the other's: each
+// slice holds exactly one solution.
+bool slicesNest(const BranchTube& a, const BranchTube& b, const ParameterBox& q) {
+  const IntervalVector sa = a.enclosure(q), sb = b.enclosure(q);
+  bool aInB = true, bInA = true;
+  for (std::size_t j = 0; j < sa.size(); ++j) {
+    aInB = aInB && sb[j].contains(sa[j]);
+    bInA = bInA && sa[j].contains(sb[j]);
+  }
+  return aInB || bInA;
 }
 
 bool sliceInside(const BranchTube& point, const BranchTube& tube) {
@@ -94,43 +107,57 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
       cover.reason = why;
     cover.unresolved.push_back(box);
   };
-  while (!todo.empty()) {
-    Pending c = todo.front();
-    todo.pop_front();
-    cover.depth = std::max(cover.depth, c.depth);
-    const ParameterBox P = parametersOf(problem, c.box);
+  // One tube per box, a wave of boxes at a time on every core; then, in order, each box is a
+  // leaf, given up or split.
+  struct Attempt {
     std::optional<BranchTube> tube;
     std::string why;
+  };
+  auto attempt = [&](const Pending& c) {
+    Attempt a;
+    const ParameterBox P = parametersOf(problem, c.box);
     try {
       const Eigen::VectorXd u = continueBranch(system, u0, p0, P.mid());
-      ++cover.tubesTried;
-      tube = proveTube(system, P, u, &why);
-      if (!tube) why += slackness(system, problem, u);
+      a.tube = proveTube(system, P, u, &a.why);
+      if (!a.tube) a.why += slackness(system, problem, u);
     } catch (const ModelError& e) {
-      why = std::string("the branch was lost: ") + e.what();
+      a.why = std::string("the branch was lost: ") + e.what();
     }
-    if (tube) {
-      leaves.push_back({c.box, std::make_shared<TubeProof>(std::move(*tube)), c.depth});
-      continue;
+    return a;
+  };
+  while (!todo.empty()) {
+    const std::vector<Pending> wave(todo.begin(), todo.end());
+    todo.clear();
+    std::vector<Attempt> results(wave.size());
+    parallelFor(wave.size(), [&](std::size_t k) { results[k] = attempt(wave[k]); });
+    cover.tubesTried += static_cast<long>(wave.size());
+    for (std::size_t k = 0; k < wave.size(); ++k) {
+      const Pending& c = wave[k];
+      cover.depth = std::max(cover.depth, c.depth);
+      if (results[k].tube) {
+        leaves.push_back(
+            {c.box, std::make_shared<TubeProof>(std::move(*results[k].tube)), c.depth});
+        continue;
+      }
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      if (c.depth >= options.maxDepth ||
+          cover.tubesTried + static_cast<long>(todo.size()) + 2 > options.maxBoxes ||
+          elapsed > options.seconds) {
+        giveUp(c.box, "no proof of the branch on part of the box: " + results[k].why);
+        continue;
+      }
+      int split = 0;
+      for (std::size_t j = 1; j < c.box.size(); ++j)
+        if (c.box[j].width() / root[j].width() > c.box[split].width() / root[split].width())
+          split = static_cast<int>(j);
+      const double m = c.box[split].mid();
+      Pending a = {c.box, c.depth + 1}, b = a;
+      a.box[split].hi = m;
+      b.box[split].lo = m;
+      todo.push_back(a);
+      todo.push_back(b);
     }
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    if (c.depth >= options.maxDepth ||
-        cover.tubesTried + static_cast<long>(todo.size()) + 2 > options.maxBoxes ||
-        elapsed > options.seconds) {
-      giveUp(c.box, "no proof of the branch on part of the box: " + why);
-      continue;
-    }
-    int split = 0;
-    for (std::size_t j = 1; j < c.box.size(); ++j)
-      if (c.box[j].width() / root[j].width() > c.box[split].width() / root[split].width())
-        split = static_cast<int>(j);
-    const double m = c.box[split].mid();
-    Pending a = {c.box, c.depth + 1}, b = a;
-    a.box[split].hi = m;
-    b.box[split].lo = m;
-    todo.push_back(a);
-    todo.push_back(b);
   }
 
   // Connection: from the nominal solution, then across shared faces.
@@ -156,8 +183,10 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
       const auto shared = common(leaves[a].box, leaves[b].box);
       if (!shared) continue;
       const ParameterBox q = ParameterBox::point(parametersOf(problem, *shared).mid());
-      const auto at = proveWithin(system, tubeOf(leaves[a]), q);
-      if (at && sliceInside(*at, tubeOf(leaves[b]))) {
+      if (slicesNest(tubeOf(leaves[a]), tubeOf(leaves[b]), q) || [&] {
+            const auto at = proveWithin(system, tubeOf(leaves[a]), q);
+            return at && sliceInside(*at, tubeOf(leaves[b]));
+          }()) {
         linked[b] = 1;
         frontier.push_back(b);
       }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <limits>
 
+#include "certify/Parallel.hpp"
 #include "solvers/vertex/VertexEnumeration.hpp"
 
 namespace cdpr {
@@ -101,37 +102,44 @@ Certification certifyExtrema(const ExtremaProblem& problem, const CertifyOptions
   if (options.tensions)
     for (const Quantity& q : tensionQuantities(problem.robot)) quantities.push_back(q);
 
-  for (const Quantity& q : quantities) {
-    const bool pose = q.kind == QuantityKind::PoseError;
+  // Every quantity and sense is its own search, run on every core.
+  struct Job {
+    Quantity quantity;
+    bool maximize;
+  };
+  std::vector<Job> jobs;
+  for (const Quantity& q : quantities)
+    for (bool maximize : {false, true}) jobs.push_back({q, maximize});
+  result.extrema.resize(jobs.size());
+  parallelFor(jobs.size(), [&](std::size_t j) {
+    const Quantity& q = jobs[j].quantity;
+    const bool maximize = jobs[j].maximize, pose = q.kind == QuantityKind::PoseError;
     SearchOptions search;
     search.alpha = pose ? options.alpha : options.tensionAlpha;
     search.maxBoxes = options.maxBoxes;
     search.seconds = options.seconds;
     const BranchQuantity model(problem, system, q, search.alpha);
-    for (bool maximize : {false, true}) {
-      std::vector<std::vector<double>> seeds;
-      if (pose && !vertices.extrema.empty()) {
-        const CoordinateExtrema& e = vertices.extrema[q.index];
-        seeds.push_back(toVector((maximize ? e.max : e.min).point));
-      }
-      CertifiedExtremum x;
-      x.quantity = q;
-      x.maximize = maximize;
-      x.search = searchExtremum(model, result.cover.cells, root, maximize, search, seeds);
-      x.certified = x.search.certified && result.cover.unresolved.empty();
-      if (!result.cover.unresolved.empty()) {
-        // Nothing is known where the branch is not enclosed: that side of the bound is open.
-        (maximize ? x.search.upper : x.search.lower) =
-            maximize ? std::numeric_limits<double>::infinity()
-                     : -std::numeric_limits<double>::infinity();
-        x.reason = result.cover.reason + " (" + std::to_string(result.cover.unresolved.size()) +
-                   " unresolved box" + (result.cover.unresolved.size() > 1 ? "es" : "") + ")";
-      } else if (!x.search.certified) {
-        x.reason = x.search.reason;
-      }
-      result.extrema.push_back(std::move(x));
+    std::vector<std::vector<double>> seeds;
+    if (pose && !vertices.extrema.empty()) {
+      const CoordinateExtrema& e = vertices.extrema[q.index];
+      seeds.push_back(toVector((maximize ? e.max : e.min).point));
     }
-  }
+    CertifiedExtremum& x = result.extrema[j];
+    x.quantity = q;
+    x.maximize = maximize;
+    x.search = searchExtremum(model, result.cover.cells, root, maximize, search, seeds);
+    x.certified = x.search.certified && result.cover.unresolved.empty();
+    if (!result.cover.unresolved.empty()) {
+      // Nothing is known where the branch is not enclosed: that side of the bound is open.
+      (maximize ? x.search.upper : x.search.lower) = maximize
+                                                         ? std::numeric_limits<double>::infinity()
+                                                         : -std::numeric_limits<double>::infinity();
+      x.reason = result.cover.reason + " (" + std::to_string(result.cover.unresolved.size()) +
+                 " unresolved box" + (result.cover.unresolved.size() > 1 ? "es" : "") + ")";
+    } else if (!x.search.certified) {
+      x.reason = x.search.reason;
+    }
+  });
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

@@ -7,14 +7,13 @@ namespace cdpr {
 
 namespace {
 
-constexpr int kForcePieces = 3;
-
-// Pieces for a force box: a box narrower than this (relative) gains nothing from them.
+// Pieces of a force box per side, by its relative width: the interval second derivatives of a
+// cable overestimate in proportion to the box, so a wide box is cut finer (measured on the
+// nitrile case: 1, 2, 3, 4, 6 pieces per side need 240, 76, 61, 44, 30 tubes to cover its box).
 int piecesFor(const Interval& Fx, const Interval& Fz) {
-  constexpr double kNarrow = 1e-6;
-  const bool narrow =
-      Fx.width() <= kNarrow * Fx.magnitude() && Fz.width() <= kNarrow * Fz.magnitude();
-  return narrow ? 1 : kForcePieces;
+  constexpr double kNarrow = 1e-6, kWide = 1e-2;
+  const double width = std::max(Fx.width() / Fx.magnitude(), Fz.width() / Fz.magnitude());
+  return width < kNarrow ? 1 : width < kWide ? 3 : 6;
 }
 
 // Piece a of `pieces` equal parts of x, rounded outward (the pieces cover x).
