@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <limits>
+#include <map>
 #include <queue>
 
 namespace cdpr {
@@ -55,11 +56,16 @@ SearchResult searchExtremum(const SearchModel& model, std::vector<SearchCell> ce
       r.bestValue = maximize ? v : -v;
     }
   };
+  // Points already evaluated (a seed is often the corner that monotonicity leads to).
+  std::map<std::vector<double>, Interval> evaluated;
   auto evaluate = [&](const SearchCell& within, const std::vector<double>& p) {
+    const auto known = evaluated.find(p);
+    if (known != evaluated.end()) return known->second;
     SearchCell point{pointOf(p), within.proof, within.depth};
     ++r.stats.points;
     const Interval v = signed_(model.valueAt(point));
     consider(p, v);
+    evaluated.emplace(p, v);
     return v;
   };
 

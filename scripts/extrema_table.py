@@ -1,4 +1,5 @@
-"""Prints the extrema JSON documents of several cases (cdprbound extrema --json) side by side."""
+"""Prints the extrema JSON documents of several cases side by side (cdprbound extrema --json or
+certify --json; for certify, also whether every extremum is proven and the widest enclosure)."""
 import json
 import sys
 
@@ -16,3 +17,9 @@ for k in coordinates:
         vertex = ", ".join("(" + ", ".join(f"{s:+d}" for s in v) + ")" for v in sorted(vertices))
         print(f"{sense + ' d' + k:<12}{values}   {vertex}")
 print("time: " + ", ".join(f"{d['case']} {1e3 * d['time_s']:.2f} ms" for d in docs))
+if all("lower" in e for d in docs for c in d["extrema"].values() for e in c.values()):
+    extrema = [(d, e) for d in docs for c in d["extrema"].values() for e in c.values()]
+    proven = sum(1 for _, e in extrema if e["certified"])
+    widest = max((e["upper"] - e["lower"]) / d["alpha"] for d, e in extrema if e["certified"])
+    print(f"certified: {proven} of {len(extrema)} extrema; every enclosure [lower, upper] at most "
+          f"{widest:.2g} alpha wide (alpha: " + ", ".join(f"{d['alpha']:g}" for d in docs) + ")")
