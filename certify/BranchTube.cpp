@@ -6,21 +6,14 @@
 
 namespace cdpr {
 
-std::vector<Interval> parameterVector(const ParameterBox& P) {
+std::vector<Interval> tubeCoordinates(const ParameterBox& P) {
   std::vector<Interval> p(P.L0.begin(), P.L0.end());
-  p.insert(p.end(), P.E.begin(), P.E.end());
+  for (const Interval& E : P.E) p.push_back(1.0 / E);
   return p;
 }
 
-ParameterBox parameterBoxOf(const std::vector<Interval>& p, int cables) {
-  ParameterBox P;
-  P.L0.assign(p.begin(), p.begin() + cables);
-  P.E.assign(p.begin() + cables, p.end());
-  return P;
-}
-
 std::vector<Interval> BranchTube::offsets(const ParameterBox& Q) const {
-  std::vector<Interval> d = parameterVector(Q);
+  std::vector<Interval> d = tubeCoordinates(Q);
   for (std::size_t k = 0; k < d.size(); ++k) d[k] = d[k] - center[k];
   return d;
 }
@@ -84,8 +77,14 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
   BranchTube t;
   t.box = P;
   t.uTilde = uTilde;
-  const ParameterBox Pc = ParameterBox::point(P.mid());
-  for (const Interval& x : parameterVector(Pc)) t.center.push_back(x.lo);
+  // The centre: mid P's lengths, and the compliances of mid P's moduli, as doubles; the model is
+  // evaluated there with E = 1 / kappa~ enclosed.
+  const int n = system.cableCount();
+  const CableParameters mid = P.mid();
+  t.center.assign(mid.L0.begin(), mid.L0.end());
+  for (double E : mid.E) t.center.push_back(1.0 / E);
+  ParameterBox Pc = ParameterBox::point(mid);
+  for (int i = 0; i < n; ++i) Pc.E[i] = 1.0 / Interval(t.center[n + i]);
 
   // Everything below in the cables' frames: rows R H, unknowns v with u = u~ + T v.
   t.frames = CableFrames::at(system, uTilde, Pc.mid());
@@ -94,6 +93,7 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
   Eigen::VectorXd h;
   Eigen::MatrixXd J, Jp;
   system.linearize(uTilde, Pc.mid(), h, J, &Jp);
+  for (int i = 0; i < n; ++i) Jp.col(n + i) *= -mid.E[i] * mid.E[i];  // dH/dkappa = -E^2 dH/dE
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(R * J * T);
   if (!(lu.rcond() > 1e-15)) return fail("the Jacobian H_u is singular at the box's centre");
   t.C = lu.inverse();
@@ -103,6 +103,10 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
   const IntervalVector Ut = pointBox(uTilde);
   IntervalMatrix Jc, Jpc;
   Jc = timesRight(times(R, jacobianEnclosure(system, Ut, Pc, &Jpc)), T);
+  for (int i = 0; i < n; ++i) {
+    const Interval chain = -sqr(Pc.E[i]);
+    for (int r = 0; r < N; ++r) Jpc(r, n + i) = Jpc(r, n + i) * chain;
+  }
   Jpc = times(R, Jpc);
   t.identityMinusCJ = times(t.C, Jc);
   for (int r = 0; r < N; ++r)
@@ -136,10 +140,10 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
       const bool up = b < static_cast<std::size_t>(kGuessCornerBits) ? (v >> b & 1) : (v + b) & 1;
       dv[k] = up ? d[k].hi : d[k].lo;
     }
-    CableParameters q = Pc.mid();
-    for (int i = 0; i < system.cableCount(); ++i) {
+    CableParameters q = mid;
+    for (int i = 0; i < n; ++i) {
       q.L0[i] += dv[i];
-      q.E[i] += dv[system.cableCount() + i];
+      q.E[i] = 1.0 / (t.center[n + i] + dv[n + i]);
     }
     Eigen::VectorXd r;
     system.residual(uTilde + T * (t.S * dv), q, r);
@@ -275,7 +279,16 @@ std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& t, const Pa
         next(i, k) = y;
         if (!Y(i, k).containsInInterior(y)) inside = false;
       }
-    if (inside) return times(t.frames.T, next);  // du/dp = T dv/dp
+    if (inside) {
+      // du/dp = T dv/dq, and dkappa/dE = -kappa^2 over Q.
+      IntervalMatrix Y = times(t.frames.T, next);
+      const int n = np / 2;
+      for (int i = 0; i < n; ++i) {
+        const Interval chain = -sqr(1.0 / Q.E[i]);
+        for (int j = 0; j < N; ++j) Y(j, n + i) = Y(j, n + i) * chain;
+      }
+      return Y;
+    }
     for (std::size_t e = 0; e < Y.a.size(); ++e) {
       const Interval h = hull(Y.a[e], next.a[e]);
       const double m = h.mid(), r = 0.55 * h.width() + 1e-300;

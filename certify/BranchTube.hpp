@@ -1,17 +1,17 @@
 // The robot's branch over a box of parameters, enclosed as a tube around its tangent:
-//   u(p) in u~ + T (S (p - p~) + W)  for every p in P,
-// u~ a solution at p~ = mid P, T S ~ du/dp there (any point matrix), W a small remainder box, T
-// the rotation of every cable's forces onto its chord (CableFrames: where stiff cables are
-// well-conditioned).
+//   u(p) in u~ + T (S (q(p) - q~) + W)  for every p in P,
+// q(p) = (L0, 1/E) the tube coordinates (a cable is linear in its compliance 1/E), u~ a solution
+// at the centre, T S ~ du/dq there (any point matrix), W a small remainder box, T the rotation of
+// every cable's forces onto its chord (CableFrames: where stiff cables are well-conditioned).
 //
-// Proof: the parametric Krawczyk operator applied to the remainder w of u = u~ + S (p - p~) + w.
-// A box hull of the branch over P is fat in the 2n + dof unknowns while the branch itself is a
-// 2n-parameter sheet: on the hull, H_u varies in directions the branch never takes, and the
-// Krawczyk contraction fails on parameter boxes a few percent wide. Along the tangent the
-// variation of H_u is that of the branch alone (its directional second derivatives), and the
-// first-order change of H cancels in G(0, p) = H(u~ + S (p - p~), p), which leaves a second-order
-// remainder. K inside the interior of W proves, for every p in P, exactly one solution in the
-// slice u~ + S (p - p~) + W, and encloses it.
+// Proof: the parametric Krawczyk operator applied to the remainder w. A box hull of the branch
+// over P is fat in the 2n + dof unknowns while the branch itself is a 2n-parameter sheet: on the
+// hull, H_u varies in directions the branch never takes, and the Krawczyk contraction fails on
+// parameter boxes a few percent wide. Along the tangent the variation of H_u is that of the
+// branch alone (its directional second derivatives), and the first-order change of H cancels in
+// G(0, q) = H(u~ + T S (q - q~), q), which leaves a second-order remainder. K inside the interior
+// of W proves, for every p in P, exactly one solution in the slice u~ + T (S (q(p) - q~) + W),
+// and encloses it.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,13 +23,14 @@
 
 namespace cdpr {
 
-// Parameters as one vector, in H_p's column order: L0_1..L0_n [m], then E_1..E_n [Pa].
-std::vector<Interval> parameterVector(const ParameterBox& P);
-ParameterBox parameterBoxOf(const std::vector<Interval>& p, int cables);
+// The tube's parameter coordinates, in H_p's column order: L0_1..L0_n [m], then the compliances
+// kappa_i = 1/E_i [1/Pa], in which a cable's equations are linear (so the tube's tangent is
+// nearly exact along them and their second derivatives carry no interval width).
+std::vector<Interval> tubeCoordinates(const ParameterBox& P);
 
 struct BranchTube {
   ParameterBox box;            // P
-  std::vector<double> center;  // p~, parameter-vector order
+  std::vector<double> center;  // p~ in tube coordinates (L0, kappa)
   Eigen::VectorXd uTilde;      // solution at p~ (scaled unknowns)
   // The proof is made in the cables' frames: u = u~ + T (S (p - p~) + w), rows R H.
   CableFrames frames;
@@ -44,7 +45,7 @@ struct BranchTube {
   std::vector<IntervalMatrix> CdHu;  // C d(H_u)/du_j, j < N
   std::vector<IntervalMatrix> CdHp;  // C d(H_p)/du_j
 
-  // The offsets Q - p~ of a sub-box, parameter-vector order.
+  // The offsets Q - p~ of a sub-box, in tube coordinates.
   std::vector<Interval> offsets(const ParameterBox& Q) const;
   // Encloses u(p) for every p in the sub-box Q of P.
   IntervalVector enclosure(const ParameterBox& Q) const;

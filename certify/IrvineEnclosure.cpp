@@ -199,7 +199,7 @@ IrvineSecondOrder encloseIrvineSecondOrder(const Interval& Fx, const Interval& F
 }
 
 RotatedHessians rotatedIrvineHessians(const Interval& Fx, const Interval& Fz, const Interval& L0,
-                                      const Interval& EA, double w, const double Q[2][2]) {
+                                      const Interval& compliance, double w, const double Q[2][2]) {
   RotatedHessians h;
   if (!certainlyPositive(Fx)) {
     for (auto& o : h)
@@ -210,10 +210,9 @@ RotatedHessians rotatedIrvineHessians(const Interval& Fx, const Interval& Fz, co
   D fx(Fx), fz(Fz);
   fx.d = {Interval(Q[0][0]), Interval(Q[0][1]), Interval(0.0), Interval(0.0)};
   fz.d = {Interval(Q[1][0]), Interval(Q[1][1]), Interval(0.0), Interval(0.0)};
-  const D l0 = D::variable(L0, 2), ea = D::variable(EA, 3);
+  const D l0 = D::variable(L0, 2), f = D::variable(compliance, 3);
   const D wL0 = w * l0;
   const D H = wL0 / fx, C = (fz - 0.5 * wL0) / fx, B = (fz - wL0) / fx;
-  const D compliance = 1.0 / ea;
   const D k = l0 / fx;
   // Q^T (s, -1): the rotated direction of the cable's flexibility at slope s.
   const double a1 = Q[0][0], a2 = Q[1][0], n1 = Q[0][1], n2 = Q[1][1];
@@ -221,29 +220,29 @@ RotatedHessians rotatedIrvineHessians(const Interval& Fx, const Interval& Fz, co
   const Interval qan = Interval(a1) * n1 + Interval(a2) * n2;
   const Interval qnn = sqr(Interval(n1)) + sqr(Interval(n2));
   std::array<D, 4> g[2];
-  g[0][0] = l0 * compliance * D(qaa) + k * mean(
-                                               [=](const auto& s) {
-                                                 const auto wa = a1 * s - a2;
-                                                 return wa * wa * invHypotCubed(s);
-                                               },
-                                               C, H);
+  g[0][0] = l0 * f * D(qaa) + k * mean(
+                                      [=](const auto& s) {
+                                        const auto wa = a1 * s - a2;
+                                        return wa * wa * invHypotCubed(s);
+                                      },
+                                      C, H);
   g[0][1] =
-      l0 * compliance * D(qan) +
+      l0 * f * D(qan) +
       k * mean([=](const auto& s) { return (a1 * s - a2) * (n1 * s - n2) * invHypotCubed(s); }, C,
                H);
   g[1][0] = g[0][1];
-  g[1][1] = l0 * compliance * D(qnn) + k * mean(
-                                               [=](const auto& s) {
-                                                 const auto wn = n1 * s - n2;
-                                                 return wn * wn * invHypotCubed(s);
-                                               },
-                                               C, H);
+  g[1][1] = l0 * f * D(qnn) + k * mean(
+                                      [=](const auto& s) {
+                                        const auto wn = n1 * s - n2;
+                                        return wn * wn * invHypotCubed(s);
+                                      },
+                                      C, H);
   const double q1[2] = {a1, n1}, q2[2] = {a2, n2};
   for (int p = 0; p < 2; ++p) {
     const double c1 = q1[p], c2 = q2[p];
-    g[p][2] = (c1 * fx + c2 * (fz - wL0)) * compliance +
+    g[p][2] = (c1 * fx + c2 * (fz - wL0)) * f +
               range([=](const auto& s) { return (c1 + c2 * s) * invHypot(s); }, B);
-    g[p][3] = -(l0 * (compliance * compliance) * (c1 * fx + c2 * (fz - 0.5 * wL0)));
+    g[p][3] = l0 * (c1 * fx + c2 * (fz - 0.5 * wL0));  // linear in the compliance
   }
   for (int p = 0; p < 2; ++p)
     for (int m = 0; m < 4; ++m)

@@ -47,12 +47,13 @@ IrvineSecondOrder encloseIrvineSecondOrder(const Interval& Fx, const Interval& F
                                            const Interval& L0, const Interval& EA, double w);
 
 // The cable in a rotated frame: forces (a, n) with (Fx, Fz) = Q (a, n), end point Q^T (x, z).
-// Hessians of the two rotated outputs with respect to (a, n, L0, EA) over the box, [output][m][n],
-// from the mean forms with the rotated integrands: the small along-chord flexibility of a stiff
-// cable is then a mean of a small function, not a difference of large ones.
+// Hessians of the two rotated outputs with respect to (a, n, L0, f) over the box, f = 1/EA the
+// axial compliance [1/N] (in which the cable is linear), [output][m][n], from the mean forms with
+// the rotated integrands: the small along-chord flexibility of a stiff cable is then a mean of a
+// small function, not a difference of large ones.
 using RotatedHessians = std::array<std::array<std::array<Interval, 4>, 4>, 2>;
 RotatedHessians rotatedIrvineHessians(const Interval& Fx, const Interval& Fz, const Interval& L0,
-                                      const Interval& EA, double w, const double Q[2][2]);
+                                      const Interval& compliance, double w, const double Q[2][2]);
 
 // The largest width of the box's arguments relative to their magnitude: it chooses the form.
 double relativeWidth(const Interval& Fx, const Interval& Fz, const Interval& L0,

@@ -158,20 +158,21 @@ SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const Inter
     const double area = sys.robot().cables[i].area(), w = sys.robot().weightPerLength(i);
     const double Q[2][2] = {{frames.Q[i](0, 0), frames.Q[i](0, 1)},
                             {frames.Q[i](1, 0), frames.Q[i](1, 1)}};
-    const Interval FxBox = U[cx] * Fs, FzBox = U[cx + 1] * Fs, EA = P.E[i] * area;
+    const Interval FxBox = U[cx] * Fs, FzBox = U[cx + 1] * Fs, f = 1.0 / (P.E[i] * area);
     RotatedHessians h{};
     const int pieces = piecesFor(FxBox, FzBox);
     for (int a = 0; a < pieces; ++a)
       for (int b = 0; b < pieces; ++b) {
-        const RotatedHessians hp = rotatedIrvineHessians(
-            piece(FxBox, a, pieces), piece(FzBox, b, pieces), P.L0[i], EA, w, Q);
+        const RotatedHessians hp = rotatedIrvineHessians(piece(FxBox, a, pieces),
+                                                         piece(FzBox, b, pieces), P.L0[i], f, w, Q);
         for (int o = 0; o < 2; ++o)
           for (int m = 0; m < 4; ++m)
             for (int q = 0; q < 4; ++q)
               h[o][m][q] = a == 0 && b == 0 ? hp[o][m][q] : hull(h[o][m][q], hp[o][m][q]);
       }
+    // kappa = 1/E = area f: d/dkappa = d/df / area.
     const int global[4] = {cx, cx + 1, N + i, N + n + i};
-    const double scale[4] = {Fs, Fs, 1.0, area};
+    const Interval scale[4] = {Interval(Fs), Interval(Fs), Interval(1.0), 1.0 / Interval(area)};
     for (int o = 0; o < 2; ++o) {
       const int r = 2 * i + o;
       const double rs = sys.rowScale(r);
@@ -179,7 +180,7 @@ SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const Inter
         for (int q = 0; q < 2; ++q)
           s.dHu[global[m]](r, cx + q) += h[o][q][m] * (Fs * scale[m] / rs);
         s.dHp[global[m]](r, i) += h[o][2][m] * (scale[m] / rs);
-        s.dHp[global[m]](r, n + i) += h[o][3][m] * (area * scale[m] / rs);
+        s.dHp[global[m]](r, n + i) += h[o][3][m] * (scale[3] * scale[m] / rs);
       }
     }
   }

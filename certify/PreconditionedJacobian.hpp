@@ -24,8 +24,9 @@ struct SecondDerivatives {
 SecondDerivatives secondDerivatives(const SquareSystem& system, const IntervalVector& U,
                                     const ParameterBox& P, bool withIrvine = true);
 
-// The same in the cables' frames (CableFrames): rows R H, unknowns v with u = T v; U is the box
-// of the (unrotated) unknowns, the variables' order as above with v~ in place of u.
+// The same in the cables' frames (CableFrames): rows R H, unknowns v with u = T v, and the cables'
+// compliances kappa_i = 1/E_i [1/Pa] in place of E_i (the cable is linear in them); U is the box
+// of the (unrotated) unknowns, P of the parameters; the variables' order as above.
 SecondDerivatives secondDerivativesInFrames(const SquareSystem& system, const IntervalVector& U,
                                             const ParameterBox& P, const CableFrames& frames);
 
