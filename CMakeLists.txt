@@ -42,6 +42,7 @@ target_link_libraries(cdpr_kinematics PUBLIC cdpr_model)
 # The question: uncertainty box and extrema problem; the backends that answer it.
 add_library(cdpr_solvers
   problem/UncertaintyBox.cpp
+  problem/Quantity.cpp
   solvers/BackendRegistry.cpp
   solvers/vertex/VertexEnumeration.cpp)
 target_link_libraries(cdpr_solvers PUBLIC cdpr_kinematics)
@@ -56,7 +57,7 @@ add_library(cdpr_certify
   certify/CertifiedContinuation.cpp
   certify/BranchTube.cpp
   certify/CableFrames.cpp
-  certify/Quantity.cpp
+  certify/QuantityEnclosure.cpp
   certify/BranchAndBound.cpp
   certify/BranchCover.cpp
   certify/Certifier.cpp)

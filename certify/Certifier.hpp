@@ -8,7 +8,7 @@
 
 #include "certify/BranchAndBound.hpp"
 #include "certify/BranchCover.hpp"
-#include "certify/Quantity.hpp"
+#include "certify/QuantityEnclosure.hpp"
 
 namespace cdpr {
 

@@ -1,25 +1,6 @@
-#include "certify/Quantity.hpp"
-
-#include "model/Robot.hpp"
+#include "certify/QuantityEnclosure.hpp"
 
 namespace cdpr {
-
-std::vector<Quantity> poseQuantities(const Robot& robot) {
-  std::vector<Quantity> q;
-  const auto names = poseCoordinateNames(robot.kind);
-  for (int k = 0; k < static_cast<int>(names.size()); ++k)
-    q.push_back({QuantityKind::PoseError, k, names[k]});
-  return q;
-}
-
-std::vector<Quantity> tensionQuantities(const Robot& robot) {
-  std::vector<Quantity> q;
-  for (int i = 0; i < robot.cableCount(); ++i) {
-    q.push_back({QuantityKind::TensionA, i, "tension_A_" + std::to_string(i + 1)});
-    q.push_back({QuantityKind::TensionB, i, "tension_B_" + std::to_string(i + 1)});
-  }
-  return q;
-}
 
 namespace {
 

@@ -1,24 +1,13 @@
-// The quantities the certifier bounds on the robot's branch: the pose error of one coordinate
-// (X_k - X_n,k [m] or [rad]) and the tension at A or at B of one cable [N].
+// The quantities of problem/Quantity.hpp in intervals: enclosures of their values and of their
+// derivatives with respect to the parameters over boxes of the branch.
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include "certify/IntervalSystem.hpp"
+#include "problem/Quantity.hpp"
 
 namespace cdpr {
-
-enum class QuantityKind { PoseError, TensionA, TensionB };
-
-struct Quantity {
-  QuantityKind kind = QuantityKind::PoseError;
-  int index = 0;     // pose coordinate, or cable (0-based)
-  std::string name;  // "x", "theta", "tension_A_1", ... (cables 1-based, as people read them)
-};
-
-std::vector<Quantity> poseQuantities(const Robot& robot);
-std::vector<Quantity> tensionQuantities(const Robot& robot);  // A then B of cable 1, then 2, ...
 
 // Encloses the quantity for unknowns U (scaled, SquareSystem's order) and parameters P; the pose
 // error is taken from nominalPose (physical units).
