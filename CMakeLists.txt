@@ -43,7 +43,6 @@ target_link_libraries(cdpr_kinematics PUBLIC cdpr_model)
 add_library(cdpr_solvers
   problem/UncertaintyBox.cpp
   problem/Quantity.cpp
-  solvers/BackendRegistry.cpp
   solvers/vertex/VertexEnumeration.cpp)
 target_link_libraries(cdpr_solvers PUBLIC cdpr_kinematics)
 
@@ -65,6 +64,16 @@ find_package(Threads REQUIRED)
 target_link_libraries(cdpr_certify PUBLIC cdpr_solvers PkgConfig::MPFR Threads::Threads)
 
 # Files: robots and cases in, JSON out.
+# The optimisation backends, their interface and the registry of every backend by name (the
+# certified one included, hence after cdpr_certify).
+find_package(NLopt REQUIRED)
+add_library(cdpr_backends
+  solvers/BackendRegistry.cpp
+  solvers/BranchEvaluator.cpp
+  solvers/Recheck.cpp
+  solvers/nlopt/NloptBackends.cpp)
+target_link_libraries(cdpr_backends PUBLIC cdpr_certify NLopt::nlopt)
+
 add_library(cdpr_io
   io/CaseFile.cpp
   io/JsonNode.cpp
@@ -77,7 +86,7 @@ add_executable(cdprbound
   cli/main.cpp
   cli/Commands.cpp
   cli/Tables.cpp)
-target_link_libraries(cdprbound PRIVATE cdpr_io CLI11::CLI11)
+target_link_libraries(cdprbound PRIVATE cdpr_io cdpr_backends CLI11::CLI11)
 
 if(CDPR_BUILD_TESTS)
   enable_testing()

@@ -29,6 +29,10 @@ std::string signs(const std::vector<int>& v) {
   return s + ")";
 }
 
+Eigen::VectorXd pointOf(const std::vector<double>& p) {
+  return Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<int>(p.size()));
+}
+
 }  // namespace
 
 void printConfiguration(const std::string& title, const Robot& robot, const Configuration& c,
@@ -82,7 +86,7 @@ void printCertification(const std::string& caseName, const ExtremaProblem& probl
     const std::string name = pose ? "d" + e.quantity.name : e.quantity.name;
     std::printf("%-13s %-4s %+16.9e %+16.9e %10.2e  %-22s %s\n", name.c_str(),
                 e.maximize ? "max" : "min", s.lower, s.upper, s.upper - s.lower,
-                s.best.empty() ? "-" : signs(vertexSigns(problem.box, s.best)).c_str(),
+                s.best.empty() ? "-" : signs(problem.box.signsAt(pointOf(s.best))).c_str(),
                 e.certified ? "certified" : ("NOT CERTIFIED: " + e.reason).c_str());
   }
 }

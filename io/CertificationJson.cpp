@@ -6,20 +6,6 @@
 
 namespace cdpr {
 
-std::vector<int> vertexSigns(const UncertaintyBox& box, const std::vector<double>& point) {
-  std::vector<int> s;
-  if (static_cast<int>(point.size()) != box.size()) return s;  // no point
-  for (int j = 0; j < box.size(); ++j) {
-    if (point[j] == box[j].upper)
-      s.push_back(1);
-    else if (point[j] == box[j].lower)
-      s.push_back(-1);
-    else
-      return {};
-  }
-  return s;
-}
-
 namespace {
 
 // JSON has no infinity: an unbounded side is null.
@@ -34,7 +20,7 @@ nlohmann::ordered_json extremumJson(const ExtremaProblem& problem, const Certifi
     const Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(s.best.data(), s.best.size());
     j["value"] = s.bestValue.mid();
     j["params"] = boxPointJson(problem, p);
-    const std::vector<int> v = vertexSigns(problem.box, s.best);
+    const std::vector<int> v = problem.box.signsAt(p);
     if (!v.empty()) j["vertex"] = v;
   } else {
     j["value"] = nullptr;

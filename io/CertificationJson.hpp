@@ -15,7 +15,4 @@ nlohmann::ordered_json certificationJson(const std::string& caseName, const Extr
                                          const CertifyOptions& options,
                                          const Certification& result);
 
-// The sign vector of a point of the box when it is a vertex, else empty.
-std::vector<int> vertexSigns(const UncertaintyBox& box, const std::vector<double>& point);
-
 }  // namespace cdpr

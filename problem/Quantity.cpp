@@ -29,8 +29,8 @@ Quantity quantityNamed(const Robot& robot, const std::string& name) {
 }
 
 double quantityAt(const SquareSystem& system, const Quantity& q, const Eigen::VectorXd& u,
-                  const CableParameters& p, const Eigen::VectorXd& nominalPose,
-                  Eigen::VectorXd* du, Eigen::VectorXd* dp) {
+                  const CableParameters& p, const Eigen::VectorXd& nominalPose, Eigen::VectorXd* du,
+                  Eigen::VectorXd* dp) {
   const int N = system.size(), n = system.cableCount();
   if (du) *du = Eigen::VectorXd::Zero(N);
   if (dp) *dp = Eigen::VectorXd::Zero(2 * n);

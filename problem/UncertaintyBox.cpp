@@ -1,5 +1,7 @@
 #include "problem/UncertaintyBox.hpp"
 
+#include <cmath>
+
 namespace cdpr {
 
 const char* parameterKey(ParameterKind kind) { return kind == ParameterKind::E ? "E" : "L0"; }
@@ -18,6 +20,22 @@ Eigen::VectorXd UncertaintyBox::vertex(const std::vector<int>& signs) const {
   for (int j = 0; j < size(); ++j)
     p[j] = signs[j] > 0 ? parameters_[j].upper : parameters_[j].lower;
   return p;
+}
+
+std::vector<int> UncertaintyBox::signsAt(const Eigen::VectorXd& point, double tolerance) const {
+  std::vector<int> s;
+  if (point.size() != size()) return s;
+  for (int j = 0; j < size(); ++j) {
+    const auto& q = parameters_[j];
+    const double slack = tolerance * (q.upper - q.lower);
+    if (std::abs(point[j] - q.upper) <= slack)
+      s.push_back(1);
+    else if (std::abs(point[j] - q.lower) <= slack)
+      s.push_back(-1);
+    else
+      return {};
+  }
+  return s;
 }
 
 CableParameters UncertaintyBox::at(const CableParameters& nominal,

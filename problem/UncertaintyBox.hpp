@@ -34,6 +34,9 @@ class UncertaintyBox {
   Eigen::VectorXd nominalPoint() const;
   // The vertex of sign vector s (+1: upper bound, -1: lower bound).
   Eigen::VectorXd vertex(const std::vector<int>& signs) const;
+  // The sign vector of a point that is a vertex (each coordinate within tolerance * width of a
+  // bound), else empty.
+  std::vector<int> signsAt(const Eigen::VectorXd& point, double tolerance = 0) const;
   // The cable parameters at a point of the box; the others stay at their nominal values.
   CableParameters at(const CableParameters& nominal, const Eigen::VectorXd& point) const;
   // The kinds present, in a fixed order (E before L0).

@@ -1,5 +1,7 @@
 // Extrema backends by name, so that a command-line flag selects one. Each entry is stateless:
 // solve() takes the whole question and returns a result that says itself whether it failed.
+// Optimisation backends also answer one extremum at a time (extremum, solveExtremum in
+// Recheck.hpp): `compare` and `bench` ask them so.
 #pragma once
 
 #include <functional>
@@ -8,6 +10,7 @@
 
 #include "problem/ExtremaProblem.hpp"
 #include "solvers/ExtremaResult.hpp"
+#include "solvers/ExtremumBackend.hpp"
 
 namespace cdpr {
 
@@ -15,9 +18,15 @@ struct Backend {
   std::string name;
   std::string description;
   std::function<ExtremaResult(const ExtremaProblem&)> solve;
+  const ExtremumBackend* extremum = nullptr;  // set for the optimisation backends
 };
 
 const std::vector<Backend>& backendRegistry();
 const Backend* findBackend(const std::string& name);  // nullptr when unknown
+
+// Every pose extremum by one optimisation backend from the box's nominal point, each answer
+// re-checked: a point that fails the re-check makes the result failed (with the reason).
+ExtremaResult solvePoseExtrema(const ExtremumBackend& backend, const ExtremaProblem& problem,
+                               const SolveLimits& limits = {});
 
 }  // namespace cdpr

@@ -1,0 +1,51 @@
+#include "solvers/BranchEvaluator.hpp"
+
+#include <Eigen/LU>
+
+#include "kinematics/Continuation.hpp"
+
+namespace cdpr {
+
+BranchEvaluator::BranchEvaluator(const ExtremaProblem& problem, Quantity quantity,
+                                 Evaluations& counts)
+    : problem_(problem),
+      quantity_(std::move(quantity)),
+      counts_(counts),
+      system_(problem.robot, problem.nominal.scaling),
+      u_(system_.toScaled(problem.nominal.configuration)),
+      at_(problem.nominal.parameters) {}
+
+double BranchEvaluator::value(const Eigen::VectorXd& point, Eigen::VectorXd* gradient) {
+  const CableParameters p = problem_.box.at(problem_.nominal.parameters, point);
+  ++counts_.branch;
+  try {
+    u_ = continueBranch(system_, u_, at_, p);
+  } catch (const BranchLost&) {
+    // From the last point the path may leave the branch's domain; from the nominal it is the
+    // definition of the branch.
+    u_ = continueBranch(system_, system_.toScaled(problem_.nominal.configuration),
+                        problem_.nominal.parameters, p);
+  }
+  at_ = p;
+  ++counts_.objective;
+  Eigen::VectorXd du, dp;
+  const double q = quantityAt(system_, quantity_, u_, p, problem_.nominal.configuration.pose,
+                              gradient ? &du : nullptr, gradient ? &dp : nullptr);
+  if (gradient) {
+    ++counts_.gradient;
+    Eigen::VectorXd h;
+    Eigen::MatrixXd Hu, Hp;
+    system_.linearize(u_, p, h, Hu, &Hp);
+    const Eigen::VectorXd lambda = Hu.transpose().partialPivLu().solve(du);
+    const Eigen::VectorXd full = dp - Hp.transpose() * lambda;
+    const int n = system_.cableCount();
+    gradient->resize(problem_.box.size());
+    for (int j = 0; j < problem_.box.size(); ++j) {
+      const UncertainParameter& b = problem_.box[j];
+      (*gradient)[j] = full[(b.kind == ParameterKind::L0 ? 0 : n) + b.cable];
+    }
+  }
+  return q;
+}
+
+}  // namespace cdpr

@@ -1,0 +1,238 @@
+#include "solvers/nlopt/NloptBackends.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <nlopt.hpp>
+#include <stdexcept>
+
+#include "kinematics/Continuation.hpp"
+#include "solvers/BranchEvaluator.hpp"
+
+namespace cdpr {
+
+namespace {
+
+// The box coordinates scaled to [0, 1] and back.
+struct UnitBox {
+  Eigen::VectorXd lower, width;
+  explicit UnitBox(const UncertaintyBox& box) : lower(box.size()), width(box.size()) {
+    for (int j = 0; j < box.size(); ++j) {
+      lower[j] = box[j].lower;
+      width[j] = box[j].upper - box[j].lower;
+    }
+  }
+  Eigen::VectorXd point(const double* x) const {
+    Eigen::VectorXd p(lower.size());
+    for (int j = 0; j < p.size(); ++j) p[j] = lower[j] + x[j] * width[j];
+    return p;
+  }
+  std::vector<double> unit(const Eigen::VectorXd& p) const {
+    std::vector<double> x(p.size());
+    for (int j = 0; j < p.size(); ++j) x[j] = width[j] > 0 ? (p[j] - lower[j]) / width[j] : 0;
+    return x;
+  }
+};
+
+double option(const ExtremumQuery& q, const std::string& key, double fallback) {
+  const auto it = q.options.find(key);
+  return it == q.options.end() ? fallback : std::stod(it->second);
+}
+
+void configure(nlopt::opt& opt, const ExtremumQuery& q) {
+  opt.set_maxeval(q.limits.iterations);
+  opt.set_maxtime(q.limits.seconds);
+  opt.set_xtol_rel(option(q, "xtol_rel", 1e-10));
+  opt.set_ftol_rel(option(q, "ftol_rel", 1e-14));
+}
+
+// Runs the optimiser and turns NLopt's result (a code or an exception) into the unified status;
+// x holds NLopt's last point whatever happened.
+void run(nlopt::opt& opt, std::vector<double>& x, ExtremumSolution& s) {
+  double f = 0;
+  nlopt::result r = nlopt::FAILURE;
+  try {
+    r = opt.optimize(x, f);
+  } catch (const nlopt::roundoff_limited&) {
+    r = nlopt::ROUNDOFF_LIMITED;
+  } catch (const nlopt::forced_stop&) {
+    r = nlopt::FORCED_STOP;
+  } catch (const std::exception& e) {
+    s.message = e.what();
+    r = opt.last_optimize_result();
+  }
+  s.code = std::to_string(static_cast<int>(r));
+  switch (r) {
+    case nlopt::SUCCESS:
+    case nlopt::STOPVAL_REACHED:
+    case nlopt::FTOL_REACHED:
+    case nlopt::XTOL_REACHED:
+    case nlopt::ROUNDOFF_LIMITED:  // stopped by rounding near its optimum: the point stands
+      s.status = SolveStatus::Converged;
+      break;
+    case nlopt::MAXEVAL_REACHED:
+      s.status = SolveStatus::IterationLimit;
+      break;
+    case nlopt::MAXTIME_REACHED:
+      s.status = SolveStatus::TimeLimit;
+      break;
+    default:
+      s.status = SolveStatus::Failed;
+      if (s.message.empty()) s.message = "NLopt stopped with code " + s.code;
+  }
+}
+
+// Reduced space: the objective sign * q(p) on the unit box.
+ExtremumSolution solveReduced(nlopt::algorithm algorithm, const ExtremumQuery& q) {
+  const ExtremaProblem& problem = *q.problem;
+  const int np = problem.box.size();
+  ExtremumSolution s;
+  BranchEvaluator branch(problem, q.quantity, s.evaluations);
+  const UnitBox unit(problem.box);
+  const double sign = q.maximize ? -1.0 : 1.0;  // NLopt minimises
+  std::string lost;
+  auto objective = [&](const std::vector<double>& x, std::vector<double>& grad) {
+    Eigen::VectorXd g;
+    double value = 0;
+    try {
+      value = branch.value(unit.point(x.data()), grad.empty() ? nullptr : &g);
+    } catch (const ModelError& e) {
+      lost = e.what();
+      throw nlopt::forced_stop();
+    }
+    for (std::size_t j = 0; j < grad.size(); ++j) grad[j] = sign * g[j] * unit.width[j];
+    return sign * value;
+  };
+  using Objective = decltype(objective);
+  nlopt::opt opt(algorithm, static_cast<unsigned>(np));
+  opt.set_lower_bounds(std::vector<double>(np, 0.0));
+  opt.set_upper_bounds(std::vector<double>(np, 1.0));
+  opt.set_min_objective([](const std::vector<double>& x, std::vector<double>& grad,
+                           void* data) { return (*static_cast<Objective*>(data))(x, grad); },
+                        &objective);
+  configure(opt, q);
+  std::vector<double> x = unit.unit(q.start);
+  run(opt, x, s);
+  if (!lost.empty()) {
+    s.status = SolveStatus::Failed;
+    s.message = "the branch was lost: " + lost;
+    return s;
+  }
+  s.iterations = static_cast<int>(s.evaluations.objective);
+  s.hasPoint = s.status != SolveStatus::Failed;
+  s.point = unit.point(x.data());
+  if (s.hasPoint) s.value = branch.value(s.point);
+  return s;
+}
+
+// Full space: x = (u, unit box coordinates), H(u; p) = 0.
+ExtremumSolution solveFullSpace(const ExtremumQuery& q) {
+  const ExtremaProblem& problem = *q.problem;
+  const SquareSystem system(problem.robot, problem.nominal.scaling);
+  const int N = system.size(), np = problem.box.size(), n = system.cableCount();
+  const UnitBox unit(problem.box);
+  const double sign = q.maximize ? -1.0 : 1.0;
+  ExtremumSolution s;
+  auto split = [&](const double* x, Eigen::VectorXd& u, CableParameters& p) {
+    u = Eigen::Map<const Eigen::VectorXd>(x, N);
+    p = problem.box.at(problem.nominal.parameters, unit.point(x + N));
+  };
+  // Column of H_p of box coordinate j.
+  auto column = [&](int j) {
+    const UncertainParameter& b = problem.box[j];
+    return (b.kind == ParameterKind::L0 ? 0 : n) + b.cable;
+  };
+  auto objective = [&](const std::vector<double>& x, std::vector<double>& grad) {
+    Eigen::VectorXd u, du, dp;
+    CableParameters p;
+    split(x.data(), u, p);
+    ++s.evaluations.objective;
+    const double v = quantityAt(system, q.quantity, u, p, problem.nominal.configuration.pose,
+                                grad.empty() ? nullptr : &du, grad.empty() ? nullptr : &dp);
+    if (!grad.empty()) {
+      ++s.evaluations.gradient;
+      for (int j = 0; j < N; ++j) grad[j] = sign * du[j];
+      for (int j = 0; j < np; ++j) grad[N + j] = sign * dp[column(j)] * unit.width[j];
+    }
+    return sign * v;
+  };
+  auto constraints = [&](unsigned, double* result, unsigned, const double* x, double* grad) {
+    Eigen::VectorXd u, h;
+    CableParameters p;
+    split(x, u, p);
+    ++s.evaluations.constraints;
+    if (!grad) {
+      system.residual(u, p, h);
+    } else {
+      ++s.evaluations.jacobian;
+      Eigen::MatrixXd Hu, Hp;
+      system.linearize(u, p, h, Hu, &Hp);
+      const int cols = N + np;
+      for (int i = 0; i < N; ++i) {
+        for (int j = 0; j < N; ++j) grad[i * cols + j] = Hu(i, j);
+        for (int j = 0; j < np; ++j) grad[i * cols + N + j] = Hp(i, column(j)) * unit.width[j];
+      }
+    }
+    for (int i = 0; i < N; ++i) result[i] = h[i];
+  };
+  using Objective = decltype(objective);
+  using Constraints = decltype(constraints);
+  nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(N + np));
+  std::vector<double> lower(N + np, -HUGE_VAL), upper(N + np, HUGE_VAL);
+  for (int j : system.positiveVariables()) lower[j] = 1e-9;  // cables pull
+  for (int j = 0; j < np; ++j) {
+    lower[N + j] = 0;
+    upper[N + j] = 1;
+  }
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
+  opt.set_min_objective([](const std::vector<double>& x, std::vector<double>& grad,
+                           void* data) { return (*static_cast<Objective*>(data))(x, grad); },
+                        &objective);
+  opt.add_equality_mconstraint(
+      [](unsigned m, double* result, unsigned nx, const double* x, double* grad, void* data) {
+        (*static_cast<Constraints*>(data))(m, result, nx, x, grad);
+      },
+      &constraints, std::vector<double>(N, 1e-12));
+  configure(opt, q);
+  // Start on the branch at the starting point: a feasible start.
+  const CableParameters p0 = problem.box.at(problem.nominal.parameters, q.start);
+  ++s.evaluations.branch;
+  const Eigen::VectorXd u0 = continueBranch(system, system.toScaled(problem.nominal.configuration),
+                                            problem.nominal.parameters, p0);
+  std::vector<double> x(u0.data(), u0.data() + N);
+  const std::vector<double> x0 = unit.unit(q.start);
+  x.insert(x.end(), x0.begin(), x0.end());
+  run(opt, x, s);
+  s.iterations = static_cast<int>(s.evaluations.objective);
+  s.hasPoint = s.status != SolveStatus::Failed;
+  Eigen::VectorXd u;
+  CableParameters p;
+  split(x.data(), u, p);
+  s.u = u;
+  s.point = unit.point(x.data() + N);
+  s.value = quantityAt(system, q.quantity, u, p, problem.nominal.configuration.pose);
+  return s;
+}
+
+}  // namespace
+
+std::vector<ExtremumBackend> nloptBackends() {
+  const std::vector<std::string> options{"xtol_rel", "ftol_rel"};
+  auto reduced = [](nlopt::algorithm a) {
+    return [a](const ExtremumQuery& q) { return solveReduced(a, q); };
+  };
+  return {
+      {"nlopt-slsqp", "NLopt SLSQP, full space (u and p, H = 0 as equality constraints)", options,
+       solveFullSpace},
+      {"nlopt-lbfgs", "NLopt L-BFGS, reduced space (p only, gradient by implicit differentiation)",
+       options, reduced(nlopt::LD_LBFGS)},
+      {"nlopt-mma", "NLopt MMA, reduced space (p only, gradient by implicit differentiation)",
+       options, reduced(nlopt::LD_MMA)},
+      {"nlopt-cobyla", "NLopt COBYLA, reduced space, derivative-free", options,
+       reduced(nlopt::LN_COBYLA)},
+      {"nlopt-direct", "NLopt DIRECT-L, reduced space, global, derivative-free", options,
+       reduced(nlopt::GN_DIRECT_L)},
+  };
+}
+
+}  // namespace cdpr
