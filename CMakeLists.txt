@@ -70,6 +70,8 @@ find_package(NLopt REQUIRED)
 add_library(cdpr_backends
   solvers/BackendRegistry.cpp
   solvers/BranchEvaluator.cpp
+  solvers/Comparison.cpp
+  solvers/Starts.cpp
   solvers/Recheck.cpp
   solvers/nlopt/NloptBackends.cpp)
 target_link_libraries(cdpr_backends PUBLIC cdpr_certify NLopt::nlopt)
@@ -79,8 +81,9 @@ add_library(cdpr_io
   io/JsonNode.cpp
   io/RobotFile.cpp
   io/ResultJson.cpp
-  io/CertificationJson.cpp)
-target_link_libraries(cdpr_io PUBLIC cdpr_certify nlohmann_json::nlohmann_json)
+  io/CertificationJson.cpp
+  io/ComparisonJson.cpp)
+target_link_libraries(cdpr_io PUBLIC cdpr_backends nlohmann_json::nlohmann_json)
 
 add_executable(cdprbound
   cli/main.cpp

@@ -1,5 +1,6 @@
 #include "cli/Commands.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include "cli/Tables.hpp"
 #include "io/CaseFile.hpp"
 #include "io/CertificationJson.hpp"
+#include "io/ComparisonJson.hpp"
 #include "io/InputError.hpp"
 #include "io/ResultJson.hpp"
 #include "kinematics/Continuation.hpp"
@@ -104,26 +106,97 @@ int runDirectKinematics(const std::string& caseFile, const std::vector<std::stri
   return 0;
 }
 
-int runExtrema(const std::string& caseFile, const std::string& backendName,
-               std::optional<double> alpha, bool json) {
-  const Backend* backend = findBackend(backendName);
-  if (!backend) {
-    std::string names;
-    for (const auto& b : backendRegistry()) names += (names.empty() ? "" : ", ") + b.name;
-    throw InputError("--backend", "",
-                     "unknown backend \"" + backendName + "\" (this build has: " + names + ")");
+namespace {
+
+const Backend& backendNamed(const std::string& name) {
+  const Backend* backend = findBackend(name);
+  if (backend) return *backend;
+  std::string names;
+  for (const auto& b : backendRegistry()) names += (names.empty() ? "" : ", ") + b.name;
+  throw InputError("--backend", "",
+                   "unknown backend \"" + name + "\" (this build has: " + names + ")");
+}
+
+// The run settings, checked against what the chosen backends accept.
+RunSettings runSettings(const RunOptions& o, const std::vector<const Backend*>& backends) {
+  RunSettings r;
+  try {
+    r.start = parseStartRule(o.start);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--start", "", e.what());
   }
+  if (!(o.maxIterations >= 1)) throw InputError("--max-iterations", "", "must be at least 1");
+  if (!(o.seconds > 0 && std::isfinite(o.seconds)))
+    throw InputError("--time-limit", "", "must be a positive number of seconds");
+  r.limits = {o.maxIterations, o.seconds};
+  for (const std::string& kv : o.opts) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("--opt", "", "expected key=value, not \"" + kv + "\"");
+    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+    for (const Backend* b : backends) {
+      const auto& accepted = b->extremum ? b->extremum->options : std::vector<std::string>{};
+      if (std::find(accepted.begin(), accepted.end(), key) == accepted.end())
+        throw InputError("--opt", "",
+                         "backend " + b->name + " has no option \"" + key + "\"" +
+                             (accepted.empty() ? " (it takes none)" : ""));
+    }
+    std::size_t used = 0;
+    try {
+      std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (value.empty() || used != value.size())
+      throw InputError("--opt", "", key + " must be a number, not \"" + value + "\"");
+    r.options[key] = value;
+  }
+  return r;
+}
+
+}  // namespace
+
+int runExtrema(const std::string& caseFile, const std::string& backendName,
+               std::optional<double> alpha, const RunOptions& run, bool json) {
+  const Backend& backend = backendNamed(backendName);
+  const RunSettings settings = runSettings(run, {&backend});
   if (alpha && !(*alpha > 0 && std::isfinite(*alpha)))
     throw InputError("--alpha", "", "must be a positive number");
   const CaseDefinition c = loadCase(caseFile);
   ExtremaProblem problem = buildProblem(c);
   if (alpha) problem.alpha = *alpha;
-  const ExtremaResult result = backend->solve(problem);
+  const ExtremaResult result = backend.extremum
+                                   ? solvePoseExtrema(*backend.extremum, problem, settings)
+                                   : backend.solve(problem);
   if (json)
     std::cout << extremaJson(c.name, problem, result).dump(2) << "\n";
   else
     printExtrema(c.name, problem, result);
   return result.ok ? 0 : 1;
+}
+
+int runCompare(const std::string& caseFile, const std::string& backends, const RunOptions& run,
+               bool json) {
+  ComparisonRequest request;
+  std::vector<const Backend*> chosen;
+  if (backends.empty()) {
+    for (const auto& b : backendRegistry())
+      if (b.name != "certified") request.backends.push_back(b.name);
+  } else {
+    std::stringstream list(backends);
+    for (std::string name; std::getline(list, name, ',');) request.backends.push_back(name);
+  }
+  for (const std::string& name : request.backends) chosen.push_back(&backendNamed(name));
+  request.run = runSettings(run, chosen);
+  const CaseDefinition c = loadCase(caseFile);
+  const ExtremaProblem problem = buildProblem(c);
+  request.certify.alpha = problem.alpha;
+  const Comparison result = compareBackends(problem, request);
+  if (json)
+    std::cout << comparisonJson(c.name, problem, request.certify, result).dump(2) << "\n";
+  else
+    printComparison(c.name, result);
+  return 0;
 }
 
 int runCertify(const CertifyRequest& r) {

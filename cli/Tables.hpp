@@ -7,6 +7,7 @@
 #include "model/Robot.hpp"
 #include "model/SquareSystem.hpp"
 #include "problem/ExtremaProblem.hpp"
+#include "solvers/Comparison.hpp"
 #include "solvers/ExtremaResult.hpp"
 
 namespace cdpr {
@@ -16,6 +17,7 @@ void printConfiguration(const std::string& title, const Robot& robot, const Conf
 void printExtrema(const std::string& caseName, const ExtremaProblem& problem,
                   const ExtremaResult& result);
 
+void printComparison(const std::string& caseName, const Comparison& result);
 void printCertification(const std::string& caseName, const ExtremaProblem& problem,
                         const Certification& result);
 

@@ -30,6 +30,19 @@ int main(int argc, char** argv) {
   addCase(extrema);
   extrema->add_option("--backend", backend, "backend name (see: cdprbound backends)");
   extrema->add_option("--alpha", alpha, "accuracy asked of the extrema [m, rad]");
+  cdpr::RunOptions run;
+  auto addRun = [&](CLI::App* cmd) {
+    cmd->add_option("--start", run.start, "nominal (default), vertex or random:N (multi-start)");
+    cmd->add_option("--opt", run.opts, "key=value passed to the backend (repeatable)");
+    cmd->add_option("--max-iterations", run.maxIterations, "per extremum (default 200)");
+    cmd->add_option("--time-limit", run.seconds, "seconds per extremum and start (default 10)");
+  };
+  addRun(extrema);
+  std::string compareBackends;
+  auto* compare = app.add_subcommand("compare", "every backend against the certified answer");
+  addCase(compare);
+  compare->add_option("--backends", compareBackends, "comma-separated names (default: all)");
+  addRun(compare);
   cdpr::CertifyRequest certifyRequest;
   auto* certify = app.add_subcommand("certify", "interval-certified extrema (pose, tensions)");
   certify->add_option("--case", certifyRequest.caseFile, "case file (data/cases/*.json)")
@@ -67,7 +80,8 @@ int main(int argc, char** argv) {
   try {
     if (*ik) return cdpr::runInverseKinematics(caseFile, json);
     if (*dk) return cdpr::runDirectKinematics(caseFile, at, json);
-    if (*extrema) return cdpr::runExtrema(caseFile, backend, alpha, json);
+    if (*extrema) return cdpr::runExtrema(caseFile, backend, alpha, run, json);
+    if (*compare) return cdpr::runCompare(caseFile, compareBackends, run, json);
     if (*certify) return cdpr::runCertify(certifyRequest);
     if (*cable) return cdpr::runCable(x, z, L0, EA, w, json);
     if (*backends) return cdpr::runBackends();

@@ -55,11 +55,13 @@ const std::vector<ExtremumBackend>& optimisationBackends() {
 }  // namespace
 
 ExtremaResult solvePoseExtrema(const ExtremumBackend& backend, const ExtremaProblem& problem,
-                               const SolveLimits& limits) {
+                               const RunSettings& settings) {
   const auto started = std::chrono::steady_clock::now();
   ExtremaResult r;
   r.backend = backend.name;
   r.ok = true;
+  ExtremaResult vertices;
+  if (settings.start.kind == StartRule::Kind::Vertex) vertices = enumerateVertices(problem);
   for (const Quantity& q : poseQuantities(problem.robot)) {
     CoordinateExtrema e;
     for (bool maximize : {false, true}) {
@@ -67,14 +69,21 @@ ExtremaResult solvePoseExtrema(const ExtremumBackend& backend, const ExtremaProb
       query.problem = &problem;
       query.quantity = q;
       query.maximize = maximize;
-      query.start = problem.box.nominalPoint();
-      query.limits = limits;
-      const ExtremumSolution s = solveExtremum(backend, query);
+      query.limits = settings.limits;
+      query.options = settings.options;
+      const Eigen::VectorXd candidate =
+          vertices.extrema.empty()
+              ? Eigen::VectorXd()
+              : (maximize ? vertices.extrema[q.index].max : vertices.extrema[q.index].min).point;
+      const ExtremumSolution s =
+          solveFromStarts(backend, query, startingPoints(problem, settings.start, candidate));
       r.evaluations += s.evaluations.branch + s.evaluations.objective;
-      if (!s.feasible) {
+      if (!s.feasible || s.status != SolveStatus::Converged) {
         r.ok = false;
         r.message = q.name + (maximize ? " max: " : " min: ") +
-                    (s.status == SolveStatus::Failed ? s.message : s.recheck);
+                    (s.status != SolveStatus::Converged
+                         ? statusName(s.status) + std::string(": ") + s.message
+                         : s.recheck);
       }
       (maximize ? e.max : e.min) = {s.checkedValue, s.point,
                                     problem.box.signsAt(s.point, kBoxTolerance)};

@@ -11,6 +11,7 @@
 #include "problem/ExtremaProblem.hpp"
 #include "solvers/ExtremaResult.hpp"
 #include "solvers/ExtremumBackend.hpp"
+#include "solvers/Starts.hpp"
 
 namespace cdpr {
 
@@ -24,9 +25,16 @@ struct Backend {
 const std::vector<Backend>& backendRegistry();
 const Backend* findBackend(const std::string& name);  // nullptr when unknown
 
-// Every pose extremum by one optimisation backend from the box's nominal point, each answer
-// re-checked: a point that fails the re-check makes the result failed (with the reason).
+// How an optimisation backend is run for `extrema` and `compare`.
+struct RunSettings {
+  StartRule start;
+  std::map<std::string, std::string> options;
+  SolveLimits limits;
+};
+
+// Every pose extremum by one optimisation backend, each answer re-checked: a point that fails
+// the re-check makes the result failed (with the reason).
 ExtremaResult solvePoseExtrema(const ExtremumBackend& backend, const ExtremaProblem& problem,
-                               const SolveLimits& limits = {});
+                               const RunSettings& settings = {});
 
 }  // namespace cdpr

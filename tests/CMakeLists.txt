@@ -7,6 +7,7 @@ add_executable(cdpr_tests
   IrvineEnclosureTest.cpp
   BranchTubeTest.cpp
   CertifierTest.cpp
+  BackendsTest.cpp
   KrawczykTest.cpp
   CertifiedContinuationTest.cpp
   IrvineCableTest.cpp

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <nlopt.hpp>
 #include <stdexcept>
 
@@ -71,10 +72,15 @@ void run(nlopt::opt& opt, std::vector<double>& x, ExtremumSolution& s) {
       break;
     case nlopt::MAXEVAL_REACHED:
       s.status = SolveStatus::IterationLimit;
+      s.message = "iteration limit reached (" + std::to_string(opt.get_maxeval()) + ")";
       break;
-    case nlopt::MAXTIME_REACHED:
+    case nlopt::MAXTIME_REACHED: {
       s.status = SolveStatus::TimeLimit;
+      char text[64];
+      std::snprintf(text, sizeof text, "time limit reached (%g s)", opt.get_maxtime());
+      s.message = text;
       break;
+    }
     default:
       s.status = SolveStatus::Failed;
       if (s.message.empty()) s.message = "NLopt stopped with code " + s.code;

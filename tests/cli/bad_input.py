@@ -98,4 +98,14 @@ expect_refused("certify, unknown quantity", ["certify", "--case", aramid, "--qua
 expect_refused("certify, negative alpha", ["certify", "--case", aramid, "--alpha", "-1"], "--alpha", "positive")
 expect_refused("certify, zero time limit", ["certify", "--case", aramid, "--time-limit", "0"], "--time-limit")
 
+expect_refused("unknown option", ["extrema", "--case", aramid, "--backend", "nlopt-lbfgs", "--opt", "colour=1"],
+               "--opt", "colour")
+expect_refused("option of a backend that takes none", ["extrema", "--case", aramid, "--opt", "xtol_rel=1e-8"],
+               "--opt", "takes none")
+expect_refused("option value", ["extrema", "--case", aramid, "--backend", "nlopt-mma", "--opt", "xtol_rel=small"],
+               "--opt", "number")
+expect_refused("start rule", ["compare", "--case", aramid, "--start", "random:0"], "--start", "random:N")
+expect_refused("compare, unknown backend", ["compare", "--case", aramid, "--backends", "vertex,nope"],
+               "--backend", "nope")
+
 finish()

@@ -9,7 +9,10 @@ case = lambda name: os.path.join(DATA, "cases", name + ".json")
 close = lambda a, b, rel: abs(a - b) <= rel * abs(b)
 
 code, out, _ = run("backends")
-check(code == 0 and out.split() == ["vertex"], f"backends lists vertex: {out!r}")
+names = out.split()
+check(code == 0 and names[:2] == ["vertex", "certified"] and
+      {"nlopt-slsqp", "nlopt-lbfgs", "nlopt-mma", "nlopt-cobyla", "nlopt-direct"} <= set(names),
+      f"backends lists vertex, certified and the optimisers: {out!r}")
 
 code, out, _ = run("ik", "--case", case("paper-nitrile-1kg"), "--json")
 ik = json.loads(out)
@@ -76,6 +79,24 @@ for k in ("x", "z", "theta"):
 check(all(f"tension_{end}_{i}" in cert["extrema"] for end in "AB" for i in range(1, 5)), "certify tensions of every cable")
 t = cert["extrema"]["tension_B_1"]
 check(t["min"]["lower"] <= t["min"]["upper"] < t["max"]["lower"] <= t["max"]["upper"], "tension_B_1: min below max")
+
+# compare: every backend against the certified answer, one result per backend, coordinate, sense.
+code, out, _ = run("compare", "--case", case("paper-aramid-1kg"), "--backends", "vertex,nlopt-slsqp,nlopt-lbfgs", "--json")
+cmp = json.loads(out) if out else {}
+check(code == 0 and set(cmp) >= {"case", "certified", "results"}, f"compare JSON (exit {code})")
+check(len(cmp.get("results", [])) == 3 * 6, "compare: 3 backends x 6 extrema")
+for r in cmp.get("results", []):
+    check(set(r) >= {"backend", "coordinate", "sense", "value", "params", "status", "gap", "time_s",
+                     "iterations", "evaluations", "message"}, "compare result keys")
+    check(r["status"] == "global", f"compare {r['backend']} {r['sense']} {r['coordinate']}: {r['status']} {r['message']}")
+code, out, _ = run("compare", "--case", case("paper-aramid-1kg"), "--backends", "nlopt-mma", "--time-limit", "1e-9", "--json")
+tiny = json.loads(out) if out else {}
+check(code == 0 and all(r["status"] == "failed" and "time limit" in r["message"] for r in tiny["results"]),
+      "a tiny time limit fails every extremum, saying why")
+code, out, _ = run("extrema", "--case", case("paper-nitrile-1kg"), "--backend", "nlopt-slsqp", "--start", "random:2", "--json")
+ms = json.loads(out) if out else {}
+check(code == 0 and ms["status"] == "ok" and close(ms["extrema"]["x"]["max"]["value"], 0.0303122, 1e-5),
+      "extrema --backend nlopt-slsqp --start random:2")
 
 # Human-readable output is a table, not JSON.
 code, out, _ = run("extrema", "--case", case("paper-aramid-1kg"))

@@ -1,0 +1,79 @@
+#include "solvers/Starts.hpp"
+
+#include <random>
+#include <stdexcept>
+
+#include "solvers/Recheck.hpp"
+
+namespace cdpr {
+
+StartRule parseStartRule(const std::string& text) {
+  if (text == "nominal") return {StartRule::Kind::Nominal, 1};
+  if (text == "vertex") return {StartRule::Kind::Vertex, 1};
+  const std::string prefix = "random:";
+  if (text.compare(0, prefix.size(), prefix) == 0) {
+    const std::string n = text.substr(prefix.size());
+    std::size_t used = 0;
+    int count = 0;
+    try {
+      count = std::stoi(n, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == n.size() && count >= 1) return {StartRule::Kind::Random, count};
+    throw std::invalid_argument("random:N needs a positive whole N, not \"" + n + "\"");
+  }
+  throw std::invalid_argument("expected nominal, vertex or random:N, not \"" + text + "\"");
+}
+
+std::vector<Eigen::VectorXd> startingPoints(const ExtremaProblem& problem, const StartRule& rule,
+                                            const Eigen::VectorXd& vertexCandidate) {
+  switch (rule.kind) {
+    case StartRule::Kind::Nominal:
+      return {problem.box.nominalPoint()};
+    case StartRule::Kind::Vertex:
+      return {vertexCandidate.size() ? vertexCandidate : problem.box.nominalPoint()};
+    case StartRule::Kind::Random:
+      break;
+  }
+  std::mt19937 rng(1);  // seeded: the same starts every run
+  std::vector<Eigen::VectorXd> starts;
+  for (int s = 0; s < rule.count; ++s) {
+    Eigen::VectorXd p(problem.box.size());
+    for (int j = 0; j < p.size(); ++j)
+      p[j] =
+          std::uniform_real_distribution<double>(problem.box[j].lower, problem.box[j].upper)(rng);
+    starts.push_back(p);
+  }
+  return starts;
+}
+
+ExtremumSolution solveFromStarts(const ExtremumBackend& backend, ExtremumQuery query,
+                                 const std::vector<Eigen::VectorXd>& starts) {
+  ExtremumSolution best;
+  bool have = false;
+  Evaluations total;
+  double seconds = 0;
+  for (const Eigen::VectorXd& start : starts) {
+    query.start = start;
+    ExtremumSolution s = solveExtremum(backend, query);
+    total.objective += s.evaluations.objective;
+    total.gradient += s.evaluations.gradient;
+    total.constraints += s.evaluations.constraints;
+    total.jacobian += s.evaluations.jacobian;
+    total.hessian += s.evaluations.hessian;
+    total.branch += s.evaluations.branch;
+    seconds += s.seconds;
+    const bool usable = s.feasible && s.status != SolveStatus::Failed;
+    const bool better =
+        !have || !(best.feasible && best.status != SolveStatus::Failed) ||
+        (query.maximize ? s.checkedValue > best.checkedValue : s.checkedValue < best.checkedValue);
+    if (!have || (usable && better)) best = std::move(s);
+    have = true;
+  }
+  best.evaluations = total;
+  best.seconds = seconds;
+  return best;
+}
+
+}  // namespace cdpr
