@@ -73,8 +73,12 @@ add_library(cdpr_backends
   solvers/Comparison.cpp
   solvers/Starts.cpp
   solvers/Recheck.cpp
-  solvers/nlopt/NloptBackends.cpp)
-target_link_libraries(cdpr_backends PUBLIC cdpr_certify NLopt::nlopt)
+  solvers/nlopt/NloptBackends.cpp
+  solvers/ipopt/IpoptBackend.cpp
+  solvers/ceres/CeresBackend.cpp)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(Ceres REQUIRED)
+target_link_libraries(cdpr_backends PUBLIC cdpr_certify NLopt::nlopt PkgConfig::IPOPT Ceres::ceres)
 
 add_library(cdpr_io
   io/CaseFile.cpp

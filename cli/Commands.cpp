@@ -134,20 +134,24 @@ RunSettings runSettings(const RunOptions& o, const std::vector<const Backend*>& 
     if (eq == std::string::npos || eq == 0)
       throw InputError("--opt", "", "expected key=value, not \"" + kv + "\"");
     const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+    bool numeric = false;
     for (const Backend* b : backends) {
-      const auto& accepted = b->extremum ? b->extremum->options : std::vector<std::string>{};
-      if (std::find(accepted.begin(), accepted.end(), key) == accepted.end())
+      const auto& accepted = b->extremum ? b->extremum->options : std::vector<OptionSpec>{};
+      const auto spec = std::find_if(accepted.begin(), accepted.end(),
+                                     [&](const OptionSpec& o) { return o.name == key; });
+      if (spec == accepted.end())
         throw InputError("--opt", "",
                          "backend " + b->name + " has no option \"" + key + "\"" +
                              (accepted.empty() ? " (it takes none)" : ""));
+      numeric = numeric || spec->numeric;
     }
     std::size_t used = 0;
     try {
-      std::stod(value, &used);
+      if (numeric) std::stod(value, &used);
     } catch (const std::exception&) {
       used = 0;
     }
-    if (value.empty() || used != value.size())
+    if (numeric && (value.empty() || used != value.size()))
       throw InputError("--opt", "", key + " must be a number, not \"" + value + "\"");
     r.options[key] = value;
   }

@@ -4,6 +4,8 @@
 
 #include "certify/Certifier.hpp"
 #include "solvers/Recheck.hpp"
+#include "solvers/ceres/CeresBackend.hpp"
+#include "solvers/ipopt/IpoptBackend.hpp"
 #include "solvers/nlopt/NloptBackends.hpp"
 #include "solvers/vertex/VertexEnumeration.hpp"
 
@@ -48,7 +50,12 @@ ExtremaResult solveByCertification(const ExtremaProblem& problem) {
 }
 
 const std::vector<ExtremumBackend>& optimisationBackends() {
-  static const std::vector<ExtremumBackend> all = nloptBackends();
+  static const std::vector<ExtremumBackend> all = [] {
+    std::vector<ExtremumBackend> b{ipoptBackend()};
+    for (ExtremumBackend& n : nloptBackends()) b.push_back(std::move(n));
+    b.push_back(ceresBackend());
+    return b;
+  }();
   return all;
 }
 

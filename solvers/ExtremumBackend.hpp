@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "problem/ExtremaProblem.hpp"
 #include "problem/Quantity.hpp"
@@ -54,10 +55,16 @@ struct ExtremumSolution {
   double checkedValue = 0;  // the quantity on the robot's branch at the point
 };
 
+// One --opt key a backend accepts; a numeric one must parse as a number.
+struct OptionSpec {
+  std::string name;
+  bool numeric = true;
+};
+
 struct ExtremumBackend {
   std::string name;
   std::string description;
-  std::vector<std::string> options;  // the --opt keys it accepts
+  std::vector<OptionSpec> options;
   std::function<ExtremumSolution(const ExtremumQuery&)> solve;
 };
 

@@ -30,7 +30,10 @@ ExtremaProblem* NitrileComparison::problem = nullptr;
 Comparison* NitrileComparison::comparison = nullptr;
 
 TEST_F(NitrileComparison, EveryBackendReturnsPointsTheRecheckAccepts) {
-  ASSERT_EQ(comparison->rows.size(), 5u * 6u);
+  std::size_t optimisers = 0;
+  for (const auto& b : backendRegistry()) optimisers += b.extremum ? 1 : 0;
+  ASSERT_EQ(optimisers, 7u);  // ipopt, five NLopt algorithms, ceres
+  ASSERT_EQ(comparison->rows.size(), optimisers * 6);
   for (const ComparisonRow& row : comparison->rows) {
     EXPECT_TRUE(row.solution.feasible) << row.backend << " " << row.quantity.name << " "
                                        << row.solution.recheck << row.solution.message;

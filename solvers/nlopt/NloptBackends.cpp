@@ -223,7 +223,7 @@ ExtremumSolution solveFullSpace(const ExtremumQuery& q) {
 }  // namespace
 
 std::vector<ExtremumBackend> nloptBackends() {
-  const std::vector<std::string> options{"xtol_rel", "ftol_rel"};
+  const std::vector<OptionSpec> options{{"xtol_rel"}, {"ftol_rel"}};
   auto reduced = [](nlopt::algorithm a) {
     return [a](const ExtremumQuery& q) { return solveReduced(a, q); };
   };

@@ -11,7 +11,7 @@ close = lambda a, b, rel: abs(a - b) <= rel * abs(b)
 code, out, _ = run("backends")
 names = out.split()
 check(code == 0 and names[:2] == ["vertex", "certified"] and
-      {"nlopt-slsqp", "nlopt-lbfgs", "nlopt-mma", "nlopt-cobyla", "nlopt-direct"} <= set(names),
+      {"ipopt", "nlopt-slsqp", "nlopt-lbfgs", "nlopt-mma", "nlopt-cobyla", "nlopt-direct", "ceres"} <= set(names),
       f"backends lists vertex, certified and the optimisers: {out!r}")
 
 code, out, _ = run("ik", "--case", case("paper-nitrile-1kg"), "--json")
@@ -81,7 +81,7 @@ t = cert["extrema"]["tension_B_1"]
 check(t["min"]["lower"] <= t["min"]["upper"] < t["max"]["lower"] <= t["max"]["upper"], "tension_B_1: min below max")
 
 # compare: every backend against the certified answer, one result per backend, coordinate, sense.
-code, out, _ = run("compare", "--case", case("paper-aramid-1kg"), "--backends", "vertex,nlopt-slsqp,nlopt-lbfgs", "--json")
+code, out, _ = run("compare", "--case", case("paper-nitrile-1kg"), "--backends", "vertex,ipopt,ceres", "--json")
 cmp = json.loads(out) if out else {}
 check(code == 0 and set(cmp) >= {"case", "certified", "results"}, f"compare JSON (exit {code})")
 check(len(cmp.get("results", [])) == 3 * 6, "compare: 3 backends x 6 extrema")

@@ -1,0 +1,300 @@
+#include "solvers/ipopt/IpoptBackend.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+
+#include "certify/PreconditionedJacobian.hpp"
+#include "kinematics/Continuation.hpp"
+
+namespace cdpr {
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+// The extremum as an Ipopt NLP: x = (u, unit box coordinates), g(x) = H(u; p).
+class ExtremumNlp : public Ipopt::TNLP {
+ public:
+  ExtremumNlp(const ExtremumQuery& q, ExtremumSolution& s)
+      : q_(q),
+        s_(s),
+        problem_(*q.problem),
+        system_(problem_.robot, problem_.nominal.scaling),
+        N_(system_.size()),
+        np_(problem_.box.size()),
+        sign_(q.maximize ? -1.0 : 1.0),
+        started_(std::chrono::steady_clock::now()) {
+    for (int j = 0; j < np_; ++j) {
+      const UncertainParameter& b = problem_.box[j];
+      lower_.push_back(b.lower);
+      width_.push_back(b.upper - b.lower);
+      column_.push_back((b.kind == ParameterKind::L0 ? 0 : system_.cableCount()) + b.cable);
+    }
+  }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = N_ + np_;
+    m = N_;
+    nnz_jac_g = N_ * n;
+    nnz_h_lag = n * (n + 1) / 2;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    for (Index j = 0; j < n; ++j) {
+      x_l[j] = j < N_ ? -2e19 : 0.0;
+      x_u[j] = j < N_ ? 2e19 : 1.0;
+    }
+    for (int j : system_.positiveVariables()) x_l[j] = 1e-9;  // cables pull
+    for (Index i = 0; i < m; ++i) g_l[i] = g_u[i] = 0.0;
+    return true;
+  }
+
+  bool get_starting_point(Index, bool, Number* x, bool, Number*, Number*, Index, bool,
+                          Number*) override {
+    // On the branch at the starting point: a feasible start.
+    const CableParameters p0 = problem_.box.at(problem_.nominal.parameters, q_.start);
+    ++s_.evaluations.branch;
+    const Eigen::VectorXd u0 = continueBranch(
+        system_, system_.toScaled(problem_.nominal.configuration), problem_.nominal.parameters, p0);
+    for (int j = 0; j < N_; ++j) x[j] = u0[j];
+    for (int j = 0; j < np_; ++j)
+      x[N_ + j] = width_[j] > 0 ? (q_.start[j] - lower_[j]) / width_[j] : 0.0;
+    return true;
+  }
+
+  bool eval_f(Index, const Number* x, bool, Number& obj) override {
+    ++s_.evaluations.objective;
+    obj = sign_ * value(x, nullptr, nullptr);
+    return true;
+  }
+
+  bool eval_grad_f(Index, const Number* x, bool, Number* grad) override {
+    ++s_.evaluations.gradient;
+    Eigen::VectorXd du, dp;
+    value(x, &du, &dp);
+    for (int j = 0; j < N_; ++j) grad[j] = sign_ * du[j];
+    for (int j = 0; j < np_; ++j) grad[N_ + j] = sign_ * dp[column_[j]] * width_[j];
+    return true;
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    ++s_.evaluations.constraints;
+    Eigen::VectorXd u, h;
+    CableParameters p;
+    split(x, u, p);
+    system_.residual(u, p, h);
+    for (int i = 0; i < N_; ++i) g[i] = h[i];
+    return true;
+  }
+
+  bool eval_jac_g(Index n, const Number* x, bool, Index, Index, Index* iRow, Index* jCol,
+                  Number* values) override {
+    if (!values) {
+      for (int i = 0, e = 0; i < N_; ++i)
+        for (Index j = 0; j < n; ++j, ++e) {
+          iRow[e] = i;
+          jCol[e] = j;
+        }
+      return true;
+    }
+    ++s_.evaluations.jacobian;
+    Eigen::VectorXd u, h;
+    CableParameters p;
+    split(x, u, p);
+    Eigen::MatrixXd Hu, Hp;
+    system_.linearize(u, p, h, Hu, &Hp);
+    for (int i = 0, e = 0; i < N_; ++i) {
+      for (int j = 0; j < N_; ++j) values[e++] = Hu(i, j);
+      for (int j = 0; j < np_; ++j) values[e++] = Hp(i, column_[j]) * width_[j];
+    }
+    return true;
+  }
+
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
+              Index, Index* iRow, Index* jCol, Number* values) override {
+    if (!values) {
+      for (Index r = 0, e = 0; r < n; ++r)
+        for (Index c = 0; c <= r; ++c, ++e) {
+          iRow[e] = r;
+          jCol[e] = c;
+        }
+      return true;
+    }
+    ++s_.evaluations.hessian;
+    Eigen::VectorXd u;
+    CableParameters p;
+    split(x, u, p);
+    // The model's second derivatives at the point (thin intervals: exact to rounding), in the
+    // variables (u, then the box coordinates), and the objective's.
+    const SecondDerivatives sd = secondDerivatives(system_, pointBox(u), ParameterBox::point(p));
+    auto variable = [&](Index v) { return v < N_ ? v : N_ + column_[v - N_]; };
+    auto scale = [&](Index v) { return v < N_ ? 1.0 : width_[v - N_]; };
+    const Eigen::MatrixXd objective = objectiveHessian(u, p);
+    for (Index r = 0, e = 0; r < n; ++r)
+      for (Index c = 0; c <= r; ++c, ++e) {
+        double h = 0;
+        for (int i = 0; i < N_; ++i) {
+          const double d2 = c < N_ ? sd.dHu[variable(r)](i, c).mid()
+                                   : sd.dHp[variable(r)](i, column_[c - N_]).mid();
+          h += lambda[i] * d2;
+        }
+        values[e] = (h + obj_factor * sign_ * objective(r, c)) * scale(r) * scale(c);
+      }
+    return true;
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number,
+                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    s_.iterations = iter;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    timedOut_ = elapsed > q_.limits.seconds;
+    return !timedOut_;  // false stops Ipopt: its only way to a wall-time limit
+  }
+
+  void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number*,
+                         const Number*, Index, const Number*, const Number*, Number,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    Eigen::VectorXd u;
+    CableParameters p;
+    split(x, u, p);
+    s_.u = u;
+    s_.point.resize(np_);
+    for (int j = 0; j < np_; ++j) s_.point[j] = lower_[j] + x[N_ + j] * width_[j];
+    s_.value = quantityAt(system_, q_.quantity, u, p, problem_.nominal.configuration.pose);
+    s_.code = std::to_string(static_cast<int>(status));
+    s_.hasPoint = true;
+    switch (status) {
+      case Ipopt::SUCCESS:
+      case Ipopt::STOP_AT_ACCEPTABLE_POINT:
+        s_.status = SolveStatus::Converged;
+        break;
+      case Ipopt::MAXITER_EXCEEDED:
+        s_.status = SolveStatus::IterationLimit;
+        s_.message = "iteration limit reached (" + std::to_string(q_.limits.iterations) + ")";
+        break;
+      case Ipopt::USER_REQUESTED_STOP:
+        s_.status = timedOut_ ? SolveStatus::TimeLimit : SolveStatus::Failed;
+        s_.message = timedOut_ ? "time limit reached" : "stopped";
+        break;
+      default:
+        s_.status = SolveStatus::Failed;
+        s_.message = "Ipopt stopped with status " + s_.code;
+    }
+  }
+
+ private:
+  void split(const Number* x, Eigen::VectorXd& u, CableParameters& p) const {
+    u = Eigen::Map<const Eigen::VectorXd>(x, N_);
+    Eigen::VectorXd point(np_);
+    for (int j = 0; j < np_; ++j) point[j] = lower_[j] + x[N_ + j] * width_[j];
+    p = problem_.box.at(problem_.nominal.parameters, point);
+  }
+
+  double value(const Number* x, Eigen::VectorXd* du, Eigen::VectorXd* dp) const {
+    Eigen::VectorXd u;
+    CableParameters p;
+    split(x, u, p);
+    return quantityAt(system_, q_.quantity, u, p, problem_.nominal.configuration.pose, du, dp);
+  }
+
+  // Second derivatives of the quantity in (u, p full): zero for a pose error; for a tension
+  // T = |(Fx, Fv)|, (I - f f^T / T^2) / T in (Fx, Fv), Fv = Fz (- w L0 at A).
+  Eigen::MatrixXd objectiveHessian(const Eigen::VectorXd& u, const CableParameters& p) const {
+    const int n = system_.cableCount();
+    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(N_ + 2 * n, N_ + 2 * n);
+    if (q_.quantity.kind == QuantityKind::PoseError) return reduceToBox(h);
+    const int i = q_.quantity.index, cx = system_.dof() + 2 * i;
+    const double Fs = system_.scaling().force, w = system_.robot().weightPerLength(i);
+    const bool atA = q_.quantity.kind == QuantityKind::TensionA;
+    const double Fx = u[cx] * Fs, Fv = u[cx + 1] * Fs - (atA ? w * p.L0[i] : 0.0);
+    const double T = std::hypot(Fx, Fv);
+    const double f[2] = {Fx, Fv};
+    // d(Fx, Fv)/d(variables): u[cx] -> Fs, u[cx + 1] -> Fs, L0_i -> -w (at A).
+    std::vector<std::pair<int, double>> dFx{{cx, Fs}}, dFv{{cx + 1, Fs}};
+    if (atA) dFv.push_back({N_ + i, -w});
+    const std::vector<std::pair<int, double>>* d[2] = {&dFx, &dFv};
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) {
+        const double hab = ((a == b ? 1.0 : 0.0) - f[a] * f[b] / (T * T)) / T;
+        for (const auto& [va, ca] : *d[a])
+          for (const auto& [vb, cb] : *d[b]) h(va, vb) += hab * ca * cb;
+      }
+    return reduceToBox(h);
+  }
+
+  // From (u, L0_1..n, E_1..n) to (u, box coordinates in physical units).
+  Eigen::MatrixXd reduceToBox(const Eigen::MatrixXd& full) const {
+    Eigen::MatrixXd r(N_ + np_, N_ + np_);
+    auto index = [&](int v) { return v < N_ ? v : N_ + column_[v - N_]; };
+    for (int a = 0; a < N_ + np_; ++a)
+      for (int b = 0; b < N_ + np_; ++b) r(a, b) = full(index(a), index(b));
+    return r;
+  }
+
+  const ExtremumQuery& q_;
+  ExtremumSolution& s_;
+  const ExtremaProblem& problem_;
+  SquareSystem system_;
+  int N_, np_;
+  double sign_;
+  std::vector<double> lower_, width_;
+  std::vector<int> column_;
+  std::chrono::steady_clock::time_point started_;
+  bool timedOut_ = false;
+};
+
+std::mutex& ipoptMutex() {
+  static std::mutex m;
+  return m;
+}
+
+ExtremumSolution solveWithIpopt(const ExtremumQuery& q) {
+  ExtremumSolution s;
+  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new ExtremumNlp(q, s);
+  const std::lock_guard<std::mutex> lock(ipoptMutex());
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetIntegerValue("max_iter", q.limits.iterations);
+  app->Options()->SetNumericValue("tol", 1e-12);
+  app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
+  for (const auto& [key, value] : q.options) {
+    if (key == "hessian")
+      app->Options()->SetStringValue("hessian_approximation", value);
+    else
+      app->Options()->SetNumericValue(key, std::stod(value));
+  }
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    s.message = "Ipopt could not be initialised";
+    return s;
+  }
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+  if (s.code.empty()) {  // finalize_solution was not reached
+    s.status = SolveStatus::Failed;
+    s.code = std::to_string(static_cast<int>(status));
+    s.message = "Ipopt returned " + s.code + " without a solution";
+  }
+  return s;
+}
+
+}  // namespace
+
+ExtremumBackend ipoptBackend() {
+  return {"ipopt",
+          "Ipopt interior point, full space (u and p, H = 0 as equality constraints), exact "
+          "Hessian",
+          {{"tol"}, {"acceptable_tol"}, {"mu_init"}, {"hessian", false}},
+          solveWithIpopt};
+}
+
+}  // namespace cdpr
