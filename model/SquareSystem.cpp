@@ -68,17 +68,19 @@ void SquareSystem::linearize(const Eigen::VectorXd& u, const CableParameters& p,
            Hp ? Hp->data() : nullptr);
 }
 
-CableHessians SquareSystem::cableHessians(const Eigen::VectorXd& u,
-                                          const CableParameters& p) const {
-  return dof_ == 3 ? cableHessiansImpl<3>(u, p) : cableHessiansImpl<6>(u, p);
+CableHessians SquareSystem::cableHessians(const Eigen::VectorXd& u, const CableParameters& p,
+                                          bool withParameters) const {
+  if (dof_ == 3)
+    return withParameters ? cableHessiansImpl<3, 7>(u, p) : cableHessiansImpl<3, 5>(u, p);
+  return withParameters ? cableHessiansImpl<6, 10>(u, p) : cableHessiansImpl<6, 8>(u, p);
 }
 
-template <int Dof>
+template <int Dof, int K>
 CableHessians SquareSystem::cableHessiansImpl(const Eigen::VectorXd& u,
                                               const CableParameters& p) const {
-  constexpr int K = Dof + 2;
   using D1 = Dual<double, K>;
   using D2 = Dual<D1, K>;
+  constexpr bool withParameters = K == Dof + 4;
   auto seed = [](double x, int k) {
     D2 r(D1::variable(x, k));
     r.d[k] = D1(1.0);
@@ -89,11 +91,13 @@ CableHessians SquareSystem::cableHessiansImpl(const Eigen::VectorXd& u,
   h.dof = Dof;
   h.cables = n;
   h.outputs = Dof + 2;
+  h.locals = K;
   h.hessian.resize(static_cast<std::size_t>(n * h.outputs * K * K));
   h.row.resize(n * h.outputs);
   double scale[K];
   for (int j = 0; j < Dof; ++j) scale[j] = columnScale(j);
   scale[Dof] = scale[Dof + 1] = scaling_.force;
+  if constexpr (withParameters) scale[Dof + 2] = scale[Dof + 3] = 1.0;
 
   D2 pose[Dof];
   for (int j = 0; j < Dof; ++j) pose[j] = seed(u[j] * scale[j], j);
@@ -102,8 +106,13 @@ CableHessians SquareSystem::cableHessiansImpl(const Eigen::VectorXd& u,
     const int cx = Dof + 2 * c;
     const D2 Fx = seed(u[cx] * scaling_.force, Dof);
     const D2 Fz = seed(u[cx + 1] * scaling_.force, Dof + 1);
-    const auto t = cableTerms<Dof, D2>(robot_, c, placement, Fx, Fz, D2(p.L0[c]),
-                                       D2(p.E[c] * robot_.cables[c].area()));
+    D2 L0(p.L0[c]), E(p.E[c]);
+    if constexpr (withParameters) {
+      L0 = seed(p.L0[c], Dof + 2);
+      E = seed(p.E[c], Dof + 3);
+    }
+    const auto t =
+        cableTerms<Dof, D2>(robot_, c, placement, Fx, Fz, L0, E * robot_.cables[c].area());
     for (int o = 0; o < h.outputs; ++o) {
       const D2& y = o == 0 ? t.residualX : o == 1 ? t.residualZ : t.wrench[o - 2];
       const int e = c * h.outputs + o;

@@ -34,13 +34,14 @@ struct Configuration {
 
 // Second derivatives of the square system, cable by cable: entry (c, o) is the Hessian of output o
 // of cable c (o = 0, 1: its Irvine residuals; then its wrench components) with respect to that
-// cable's local unknowns (pose, then Fx_c, Fz_c), in scaled variables, divided by the row scale.
-// Every other second derivative of H is zero.
+// cable's local variables (pose, then Fx_c, Fz_c, and with parameters also L0_c [m], E_c [Pa]),
+// the unknowns scaled, divided by the row scale. Every other second derivative of H is zero.
 struct CableHessians {
   int dof = 0;
   int cables = 0;
-  int outputs = 0;              // dof + 2 outputs per cable; also dof + 2 local unknowns
-  std::vector<double> hessian;  // block e = c * outputs + o: outputs^2 entries, row-major
+  int outputs = 0;              // dof + 2 outputs per cable
+  int locals = 0;               // dof + 2 local unknowns, dof + 4 with the parameters
+  std::vector<double> hessian;  // block e = c * outputs + o: locals^2 entries, row-major
   std::vector<int> row;         // the row of H of each block
 };
 
@@ -66,14 +67,15 @@ class SquareSystem {
                  Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp = nullptr) const;
   // Second derivatives of every cable's terms with respect to its local unknowns, in scaled
   // variables and scaled rows (see CableHessians).
-  CableHessians cableHessians(const Eigen::VectorXd& u, const CableParameters& p) const;
+  CableHessians cableHessians(const Eigen::VectorXd& u, const CableParameters& p,
+                              bool withParameters = false) const;
 
   // Scale factors: physical = scaled * columnScale (u); scaled = physical / rowScale (H).
   double columnScale(int j) const;
   double rowScale(int i) const;
 
  private:
-  template <int Dof>
+  template <int Dof, int Locals>
   CableHessians cableHessiansImpl(const Eigen::VectorXd& u, const CableParameters& p) const;
 
   const Robot& robot_;

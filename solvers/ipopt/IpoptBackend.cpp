@@ -6,7 +6,6 @@
 #include <cmath>
 #include <mutex>
 
-#include "certify/PreconditionedJacobian.hpp"
 #include "kinematics/Continuation.hpp"
 
 namespace cdpr {
@@ -132,22 +131,38 @@ class ExtremumNlp : public Ipopt::TNLP {
     Eigen::VectorXd u;
     CableParameters p;
     split(x, u, p);
-    // The model's second derivatives at the point (thin intervals: exact to rounding), in the
-    // variables (u, then the box coordinates), and the objective's.
-    const SecondDerivatives sd = secondDerivatives(system_, pointBox(u), ParameterBox::point(p));
-    auto variable = [&](Index v) { return v < N_ ? v : N_ + column_[v - N_]; };
-    auto scale = [&](Index v) { return v < N_ ? 1.0 : width_[v - N_]; };
-    const Eigen::MatrixXd objective = objectiveHessian(u, p);
-    for (Index r = 0, e = 0; r < n; ++r)
-      for (Index c = 0; c <= r; ++c, ++e) {
-        double h = 0;
-        for (int i = 0; i < N_; ++i) {
-          const double d2 = c < N_ ? sd.dHu[variable(r)](i, c).mid()
-                                   : sd.dHp[variable(r)](i, column_[c - N_]).mid();
-          h += lambda[i] * d2;
-        }
-        values[e] = (h + obj_factor * sign_ * objective(r, c)) * scale(r) * scale(c);
+    // The model's second derivatives, cable by cable in its local variables (pose, Fx, Fz, L0,
+    // E), gathered into the Lagrangian in Ipopt's variables (u, then the unit box coordinates).
+    const CableHessians ch = system_.cableHessians(u, p, true);
+    const int K = ch.locals, dof = system_.dof();
+    Eigen::MatrixXd lagrangian = sign_ * obj_factor * objectiveHessian(u, p);
+    for (int c = 0; c < ch.cables; ++c) {
+      int variable[10];
+      double scale[10];
+      for (int j = 0; j < K; ++j) {
+        scale[j] = 1.0;
+        if (j < dof)
+          variable[j] = j;
+        else if (j < dof + 2)
+          variable[j] = dof + 2 * c + (j - dof);
+        else
+          variable[j] =
+              boxVariable(j == dof + 2 ? ParameterKind::L0 : ParameterKind::E, c, scale[j]);
       }
+      for (int o = 0; o < ch.outputs; ++o) {
+        const int e = c * ch.outputs + o;
+        const double l = lambda[ch.row[e]];
+        const double* block = &ch.hessian[static_cast<std::size_t>(e * K * K)];
+        for (int a = 0; a < K; ++a) {
+          if (variable[a] < 0) continue;
+          for (int b = 0; b < K; ++b)
+            if (variable[b] >= 0)
+              lagrangian(variable[a], variable[b]) += l * block[a * K + b] * scale[a] * scale[b];
+        }
+      }
+    }
+    for (Index r = 0, e = 0; r < n; ++r)
+      for (Index c = 0; c <= r; ++c, ++e) values[e] = lagrangian(r, c);
     return true;
   }
 
@@ -232,13 +247,24 @@ class ExtremumNlp : public Ipopt::TNLP {
     return reduceToBox(h);
   }
 
-  // From (u, L0_1..n, E_1..n) to (u, box coordinates in physical units).
+  // From (u, L0_1..n, E_1..n) to Ipopt's variables (u, unit box coordinates).
   Eigen::MatrixXd reduceToBox(const Eigen::MatrixXd& full) const {
     Eigen::MatrixXd r(N_ + np_, N_ + np_);
     auto index = [&](int v) { return v < N_ ? v : N_ + column_[v - N_]; };
+    auto scale = [&](int v) { return v < N_ ? 1.0 : width_[v - N_]; };
     for (int a = 0; a < N_ + np_; ++a)
-      for (int b = 0; b < N_ + np_; ++b) r(a, b) = full(index(a), index(b));
+      for (int b = 0; b < N_ + np_; ++b) r(a, b) = full(index(a), index(b)) * scale(a) * scale(b);
     return r;
+  }
+
+  // Ipopt's variable of the box coordinate (kind, cable), with its scale; -1 when not in the box.
+  int boxVariable(ParameterKind kind, int cable, double& scale) const {
+    for (int j = 0; j < np_; ++j)
+      if (problem_.box[j].kind == kind && problem_.box[j].cable == cable) {
+        scale = width_[j];
+        return N_ + j;
+      }
+    return -1;
   }
 
   const ExtremumQuery& q_;
