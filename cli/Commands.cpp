@@ -134,7 +134,6 @@ RunSettings runSettings(const RunOptions& o, const std::vector<const Backend*>& 
     if (eq == std::string::npos || eq == 0)
       throw InputError("--opt", "", "expected key=value, not \"" + kv + "\"");
     const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
-    bool numeric = false;
     for (const Backend* b : backends) {
       const auto& accepted = b->extremum ? b->extremum->options : std::vector<OptionSpec>{};
       const auto spec = std::find_if(accepted.begin(), accepted.end(),
@@ -143,16 +142,24 @@ RunSettings runSettings(const RunOptions& o, const std::vector<const Backend*>& 
         throw InputError("--opt", "",
                          "backend " + b->name + " has no option \"" + key + "\"" +
                              (accepted.empty() ? " (it takes none)" : ""));
-      numeric = numeric || spec->numeric;
+      if (!spec->choices.empty()) {
+        if (std::find(spec->choices.begin(), spec->choices.end(), value) == spec->choices.end()) {
+          std::string list;
+          for (const auto& c : spec->choices) list += (list.empty() ? "" : ", ") + c;
+          throw InputError("--opt", "",
+                           key + " must be one of " + list + ", not \"" + value + "\"");
+        }
+        continue;
+      }
+      std::size_t used = 0;
+      try {
+        std::stod(value, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (value.empty() || used != value.size())
+        throw InputError("--opt", "", key + " must be a number, not \"" + value + "\"");
     }
-    std::size_t used = 0;
-    try {
-      if (numeric) std::stod(value, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (numeric && (value.empty() || used != value.size()))
-      throw InputError("--opt", "", key + " must be a number, not \"" + value + "\"");
     r.options[key] = value;
   }
   return r;

@@ -55,10 +55,10 @@ struct ExtremumSolution {
   double checkedValue = 0;  // the quantity on the robot's branch at the point
 };
 
-// One --opt key a backend accepts; a numeric one must parse as a number.
+// One --opt key a backend accepts: a number, or one of the choices.
 struct OptionSpec {
   std::string name;
-  bool numeric = true;
+  std::vector<std::string> choices;  // empty: the value is a number
 };
 
 struct ExtremumBackend {

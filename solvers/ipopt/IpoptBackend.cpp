@@ -279,6 +279,11 @@ class ExtremumNlp : public Ipopt::TNLP {
   bool timedOut_ = false;
 };
 
+double option(const ExtremumQuery& q, const std::string& key, double fallback) {
+  const auto it = q.options.find(key);
+  return it == q.options.end() ? fallback : std::stod(it->second);
+}
+
 std::mutex& ipoptMutex() {
   static std::mutex m;
   return m;
@@ -288,22 +293,23 @@ ExtremumSolution solveWithIpopt(const ExtremumQuery& q) {
   ExtremumSolution s;
   Ipopt::SmartPtr<Ipopt::TNLP> nlp = new ExtremumNlp(q, s);
   const std::lock_guard<std::mutex> lock(ipoptMutex());
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetIntegerValue("print_level", 0);
-  app->Options()->SetStringValue("sb", "yes");
+  // One application, initialised once (its start-up is a large part of a small solve); every
+  // option this backend sets is set again on each call.
+  static Ipopt::SmartPtr<Ipopt::IpoptApplication> app = [] {
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> a = IpoptApplicationFactory();
+    a->Options()->SetIntegerValue("print_level", 0);
+    a->Options()->SetStringValue("sb", "yes");
+    a->Initialize();
+    return a;
+  }();
   app->Options()->SetIntegerValue("max_iter", q.limits.iterations);
-  app->Options()->SetNumericValue("tol", 1e-12);
+  app->Options()->SetNumericValue("tol", option(q, "tol", 1e-12));
+  app->Options()->SetNumericValue("acceptable_tol", option(q, "acceptable_tol", 1e-6));
+  app->Options()->SetNumericValue("mu_init", option(q, "mu_init", 0.1));
   app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
-  for (const auto& [key, value] : q.options) {
-    if (key == "hessian")
-      app->Options()->SetStringValue("hessian_approximation", value);
-    else
-      app->Options()->SetNumericValue(key, std::stod(value));
-  }
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
-    s.message = "Ipopt could not be initialised";
-    return s;
-  }
+  const auto hessian = q.options.find("hessian");
+  app->Options()->SetStringValue("hessian_approximation",
+                                 hessian == q.options.end() ? "exact" : hessian->second);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
   if (s.code.empty()) {  // finalize_solution was not reached
     s.status = SolveStatus::Failed;
@@ -319,7 +325,7 @@ ExtremumBackend ipoptBackend() {
   return {"ipopt",
           "Ipopt interior point, full space (u and p, H = 0 as equality constraints), exact "
           "Hessian",
-          {{"tol"}, {"acceptable_tol"}, {"mu_init"}, {"hessian", false}},
+          {{"tol"}, {"acceptable_tol"}, {"mu_init"}, {"hessian", {"exact", "limited-memory"}}},
           solveWithIpopt};
 }
 

@@ -104,6 +104,8 @@ expect_refused("option of a backend that takes none", ["extrema", "--case", aram
                "--opt", "takes none")
 expect_refused("option value", ["extrema", "--case", aramid, "--backend", "nlopt-mma", "--opt", "xtol_rel=small"],
                "--opt", "number")
+expect_refused("option choice", ["extrema", "--case", aramid, "--backend", "ipopt", "--opt", "hessian=bogus"],
+               "--opt", "one of exact, limited-memory")
 expect_refused("start rule", ["compare", "--case", aramid, "--start", "random:0"], "--start", "random:N")
 expect_refused("compare, unknown backend", ["compare", "--case", aramid, "--backends", "vertex,nope"],
                "--backend", "nope")
