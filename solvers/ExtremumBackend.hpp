@@ -57,6 +57,8 @@ struct ExtremumSolution {
 
 // One --opt key a backend accepts: a number, or one of the choices.
 struct OptionSpec {
+  OptionSpec(std::string n, std::vector<std::string> c = {})  // NOLINT: {"key"} reads well
+      : name(std::move(n)), choices(std::move(c)) {}
   std::string name;
   std::vector<std::string> choices;  // empty: the value is a number
 };
