@@ -165,6 +165,24 @@ RunSettings runSettings(const RunOptions& o, const std::vector<const Backend*>& 
   return r;
 }
 
+// --quantities: pose, tensions or both, into the certifier's options.
+void chooseQuantities(const std::string& quantities, CertifyOptions& options) {
+  options.tensions = false;
+  options.pose = false;
+  std::stringstream list(quantities);
+  for (std::string item; std::getline(list, item, ',');) {
+    if (item == "pose")
+      options.pose = true;
+    else if (item == "tensions")
+      options.tensions = true;
+    else
+      throw InputError("--quantities", "",
+                       "unknown quantity \"" + item + "\" (known: pose, tensions)");
+  }
+  if (!options.pose && !options.tensions)
+    throw InputError("--quantities", "", "names no quantity (known: pose, tensions)");
+}
+
 }  // namespace
 
 int runExtrema(const std::string& caseFile, const std::string& backendName,
@@ -186,9 +204,10 @@ int runExtrema(const std::string& caseFile, const std::string& backendName,
   return result.ok ? 0 : 1;
 }
 
-int runCompare(const std::string& caseFile, const std::string& backends, const RunOptions& run,
-               bool json) {
+int runCompare(const std::string& caseFile, const std::string& backends,
+               const std::string& quantities, const RunOptions& run, bool json) {
   ComparisonRequest request;
+  chooseQuantities(quantities, request.certify);
   std::vector<const Backend*> chosen;
   if (backends.empty()) {
     for (const auto& b : backendRegistry())
@@ -212,20 +231,7 @@ int runCompare(const std::string& caseFile, const std::string& backends, const R
 
 int runCertify(const CertifyRequest& r) {
   CertifyOptions options;
-  options.tensions = false;
-  options.pose = false;
-  std::stringstream list(r.quantities);
-  for (std::string item; std::getline(list, item, ',');) {
-    if (item == "pose")
-      options.pose = true;
-    else if (item == "tensions")
-      options.tensions = true;
-    else
-      throw InputError("--quantities", "",
-                       "unknown quantity \"" + item + "\" (known: pose, tensions)");
-  }
-  if (!options.pose && !options.tensions)
-    throw InputError("--quantities", "", "names no quantity (known: pose, tensions)");
+  chooseQuantities(r.quantities, options);
   auto positive = [](const char* option, const std::optional<double>& v) {
     if (v && !(*v > 0 && std::isfinite(*v)))
       throw InputError(option, "", "must be a positive number");

@@ -21,8 +21,8 @@ struct RunOptions {
 
 int runExtrema(const std::string& caseFile, const std::string& backend, std::optional<double> alpha,
                const RunOptions& run, bool json);
-int runCompare(const std::string& caseFile, const std::string& backends, const RunOptions& run,
-               bool json);
+int runCompare(const std::string& caseFile, const std::string& backends,
+               const std::string& quantities, const RunOptions& run, bool json);
 struct CertifyRequest {
   std::string caseFile;
   std::optional<double> alpha, tensionAlpha;

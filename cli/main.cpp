@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
   auto* compare = app.add_subcommand("compare", "every backend against the certified answer");
   addCase(compare);
   compare->add_option("--backends", compareBackends, "comma-separated names (default: all)");
+  std::string compareQuantities = "pose";
+  compare->add_option("--quantities", compareQuantities, "pose (default), tensions or both");
   addRun(compare);
   cdpr::CertifyRequest certifyRequest;
   auto* certify = app.add_subcommand("certify", "interval-certified extrema (pose, tensions)");
@@ -81,7 +83,7 @@ int main(int argc, char** argv) {
     if (*ik) return cdpr::runInverseKinematics(caseFile, json);
     if (*dk) return cdpr::runDirectKinematics(caseFile, at, json);
     if (*extrema) return cdpr::runExtrema(caseFile, backend, alpha, run, json);
-    if (*compare) return cdpr::runCompare(caseFile, compareBackends, run, json);
+    if (*compare) return cdpr::runCompare(caseFile, compareBackends, compareQuantities, run, json);
     if (*certify) return cdpr::runCertify(certifyRequest);
     if (*cable) return cdpr::runCable(x, z, L0, EA, w, json);
     if (*backends) return cdpr::runBackends();

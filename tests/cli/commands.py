@@ -89,6 +89,13 @@ for r in cmp.get("results", []):
     check(set(r) >= {"backend", "coordinate", "sense", "value", "params", "status", "gap", "time_s",
                      "iterations", "evaluations", "message"}, "compare result keys")
     check(r["status"] == "global", f"compare {r['backend']} {r['sense']} {r['coordinate']}: {r['status']} {r['message']}")
+code, out, _ = run("compare", "--case", case("paper-aramid-1kg"), "--backends", "ipopt,nlopt-lbfgs", "--quantities", "tensions", "--json")
+ten = json.loads(out) if out else {}
+check(code == 0 and len(ten["results"]) == 2 * 16 and all(r["coordinate"].startswith("tension_") for r in ten["results"]),
+      "compare --quantities tensions: 2 backends x 8 tensions x 2 senses")
+check(all(r["status"] == "global" for r in ten["results"]),
+      "tension extrema found globally: " + ", ".join(f"{r['backend']} {r['sense']} {r['coordinate']} {r['status']}"
+                                                     for r in ten["results"] if r["status"] != "global"))
 code, out, _ = run("compare", "--case", case("paper-aramid-1kg"), "--backends", "nlopt-mma", "--time-limit", "1e-9", "--json")
 tiny = json.loads(out) if out else {}
 check(code == 0 and all(r["status"] == "failed" and "time limit" in r["message"] for r in tiny["results"]),
