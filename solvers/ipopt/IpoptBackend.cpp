@@ -305,8 +305,13 @@ ExtremumSolution solveWithIpopt(const ExtremumQuery& q) {
   app->Options()->SetIntegerValue("max_iter", q.limits.iterations);
   app->Options()->SetNumericValue("tol", option(q, "tol", 1e-12));
   app->Options()->SetNumericValue("acceptable_tol", option(q, "acceptable_tol", 1e-6));
-  app->Options()->SetNumericValue("mu_init", option(q, "mu_init", 0.1));
+  // The start is feasible, on the branch: a small barrier parameter suits it (aramid: 7 rather
+  // than 10 iterations per extremum).
+  app->Options()->SetNumericValue("mu_init", option(q, "mu_init", 1e-3));
   app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
+  // MUMPS's default work space (10 times its estimate) costs more in page faults than these
+  // small systems take to solve: measured 5.5-7.7 ms per extremum with it, 3.9-4.4 ms without.
+  app->Options()->SetIntegerValue("mumps_mem_percent", 100);
   const auto hessian = q.options.find("hessian");
   app->Options()->SetStringValue("hessian_approximation",
                                  hessian == q.options.end() ? "exact" : hessian->second);
