@@ -45,21 +45,40 @@ Interval monotoneRange(const Interval& direct, const Interval& derivative, const
   return intersect(direct, atMid + derivative * (C - C.mid()));
 }
 
+// The Taylor series of a function of the slope where the forms need them: over the mid slopes C
+// (to order 3), over the hull S of all slopes (order 5), at C's ends and middle (order 1).
+struct SlopeSeries {
+  Taylor<3> overC;
+  Taylor<5> overS;
+  Taylor<1> lo, hi, mid;
+};
+
+template <typename G>
+SlopeSeries seriesOf(G g, const Interval& C, const Interval& S) {
+  return {g(Taylor<3>::variable(C)), g(Taylor<5>::variable(S)),
+          g(Taylor<1>::variable(Interval(C.lo))), g(Taylor<1>::variable(Interval(C.hi))),
+          g(Taylor<1>::variable(Interval(C.mid())))};
+}
+
+// The series of a product: a polynomial factor times a shared, costlier base.
+SlopeSeries operator*(const SlopeSeries& a, const SlopeSeries& b) {
+  return {a.overC * b.overC, a.overS * b.overS, a.lo * b.lo, a.hi * b.hi, a.mid * b.mid};
+}
+
+SlopeFunction slopeFunction(const SlopeSeries& t, const Interval& C) {
+  SlopeFunction f;
+  f.second = t.overC.derivative(2);
+  f.third = t.overC.derivative(3);
+  f.range = monotoneRange(t.overC.c[0], t.overC.c[1], C, t.lo.c[0], t.hi.c[0], t.mid.c[0]);
+  f.slopeRange = monotoneRange(t.overC.c[1], f.second, C, t.lo.c[1], t.hi.c[1], t.mid.c[1]);
+  f.fourth = t.overS.derivative(4);
+  f.fifth = t.overS.derivative(5);
+  return f;
+}
+
 template <typename G>
 SlopeFunction slopeFunction(G g, const Interval& C, const Interval& S) {
-  const Taylor<3> overC = g(Taylor<3>::variable(C));
-  const Taylor<5> overS = g(Taylor<5>::variable(S));
-  const Taylor<1> lo = g(Taylor<1>::variable(Interval(C.lo)));
-  const Taylor<1> hi = g(Taylor<1>::variable(Interval(C.hi)));
-  const Taylor<1> mid = g(Taylor<1>::variable(Interval(C.mid())));
-  SlopeFunction f;
-  f.second = overC.derivative(2);
-  f.third = overC.derivative(3);
-  f.range = monotoneRange(overC.c[0], overC.c[1], C, lo.c[0], hi.c[0], mid.c[0]);
-  f.slopeRange = monotoneRange(overC.c[1], f.second, C, lo.c[1], hi.c[1], mid.c[1]);
-  f.fourth = overS.derivative(4);
-  f.fifth = overS.derivative(5);
-  return f;
+  return slopeFunction(seriesOf(g, C, S), C);
 }
 
 // The mean of g over [c - h/2, c + h/2], for every c in C and h in H (H >= 0):
@@ -86,13 +105,17 @@ template <typename G>
 Interval mean(G g, const Interval& C, const Interval& H) {
   return meanValue(slopeFunction(g, C, slopesHull(C, H)), H);
 }
-template <typename G, int K>
-Dual<Interval, K> mean(G g, const Dual<Interval, K>& C, const Dual<Interval, K>& H) {
-  const SlopeFunction f = slopeFunction(g, C.v, slopesHull(C.v, H.v));
+template <int K>
+Dual<Interval, K> meanOf(const SlopeFunction& f, const Dual<Interval, K>& C,
+                         const Dual<Interval, K>& H) {
   Dual<Interval, K> r(meanValue(f, H.v));
   const Interval dc = meanSlopeDerivative(f, H.v), dh = meanSpanDerivative(f, H.v);
   for (int k = 0; k < K; ++k) r.d[k] = dc * C.d[k] + dh * H.d[k];
   return r;
+}
+template <typename G, int K>
+Dual<Interval, K> mean(G g, const Dual<Interval, K>& C, const Dual<Interval, K>& H) {
+  return meanOf(slopeFunction(g, C.v, slopesHull(C.v, H.v)), C, H);
 }
 template <typename G>
 Interval range(G g, const Interval& B) {
@@ -219,24 +242,24 @@ RotatedHessians rotatedIrvineHessians(const Interval& Fx, const Interval& Fz, co
   const Interval qaa = sqr(Interval(a1)) + sqr(Interval(a2));
   const Interval qan = Interval(a1) * n1 + Interval(a2) * n2;
   const Interval qnn = sqr(Interval(n1)) + sqr(Interval(n2));
+  // The three flexibility integrands share (1 + s^2)^-3/2: its series once, times each factor.
+  const Interval S = slopesHull(C.v, H.v);
+  const SlopeSeries base = seriesOf([](const auto& s) { return invHypotCubed(s); }, C.v, S);
+  auto flexibility = [&](auto factor) {
+    return meanOf(slopeFunction(seriesOf(factor, C.v, S) * base, C.v), C, H);
+  };
   std::array<D, 4> g[2];
-  g[0][0] = l0 * f * D(qaa) + k * mean(
-                                      [=](const auto& s) {
-                                        const auto wa = a1 * s - a2;
-                                        return wa * wa * invHypotCubed(s);
-                                      },
-                                      C, H);
-  g[0][1] =
-      l0 * f * D(qan) +
-      k * mean([=](const auto& s) { return (a1 * s - a2) * (n1 * s - n2) * invHypotCubed(s); }, C,
-               H);
+  g[0][0] = l0 * f * D(qaa) + k * flexibility([=](const auto& s) {
+                                const auto wa = a1 * s - a2;
+                                return wa * wa;
+                              });
+  g[0][1] = l0 * f * D(qan) +
+            k * flexibility([=](const auto& s) { return (a1 * s - a2) * (n1 * s - n2); });
   g[1][0] = g[0][1];
-  g[1][1] = l0 * f * D(qnn) + k * mean(
-                                      [=](const auto& s) {
-                                        const auto wn = n1 * s - n2;
-                                        return wn * wn * invHypotCubed(s);
-                                      },
-                                      C, H);
+  g[1][1] = l0 * f * D(qnn) + k * flexibility([=](const auto& s) {
+                                const auto wn = n1 * s - n2;
+                                return wn * wn;
+                              });
   const double q1[2] = {a1, n1}, q2[2] = {a2, n2};
   for (int p = 0; p < 2; ++p) {
     const double c1 = q1[p], c2 = q2[p];
