@@ -36,15 +36,18 @@ bool mayContainPeriodic(double lo, double hi, double c) {
 
 Interval operator/(const Interval& a, const Interval& b) {
   if (b.contains(0.0)) return Interval::entire();
-  auto q = [](double x, double y) { return x / y; };
-  const double v[4] = {q(a.lo, b.lo), q(a.lo, b.hi), q(a.hi, b.lo), q(a.hi, b.hi)};
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (double x : v) {
-    if (std::isnan(x)) return Interval::entire();
-    lo = std::min(lo, roundDown(x));
-    hi = std::max(hi, roundUp(x));
+  if (a.lo == 0 && a.hi == 0) return Interval(0.0);
+  // By the signs: two quotients, as for the product (b has one sign).
+  double lo, hi;
+  if (b.lo > 0) {
+    lo = a.lo / (a.lo >= 0 ? b.hi : b.lo);
+    hi = a.hi / (a.hi <= 0 ? b.hi : b.lo);
+  } else {
+    lo = a.hi / (a.hi <= 0 ? b.lo : b.hi);
+    hi = a.lo / (a.lo >= 0 ? b.lo : b.hi);
   }
-  return {lo, hi};
+  if (std::isnan(lo) || std::isnan(hi)) return Interval::entire();
+  return {roundDown(lo), roundUp(hi)};
 }
 
 Interval sqrt(const Interval& x) {
