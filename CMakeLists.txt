@@ -71,6 +71,7 @@ add_library(cdpr_backends
   solvers/BackendRegistry.cpp
   solvers/BranchEvaluator.cpp
   solvers/Comparison.cpp
+  solvers/FullSpaceProblem.cpp
   solvers/Starts.cpp
   solvers/Recheck.cpp
   solvers/nlopt/NloptBackends.cpp

@@ -6,8 +6,9 @@
 #include <nlopt.hpp>
 #include <stdexcept>
 
-#include "kinematics/Continuation.hpp"
+#include "model/ModelError.hpp"
 #include "solvers/BranchEvaluator.hpp"
+#include "solvers/FullSpaceProblem.hpp"
 
 namespace cdpr {
 
@@ -130,93 +131,41 @@ ExtremumSolution solveReduced(nlopt::algorithm algorithm, const ExtremumQuery& q
   return s;
 }
 
-// Full space: x = (u, unit box coordinates), H(u; p) = 0.
+// Full space (FullSpaceProblem): H(u; p) = 0 as one vector equality constraint.
 ExtremumSolution solveFullSpace(const ExtremumQuery& q) {
-  const ExtremaProblem& problem = *q.problem;
-  const SquareSystem system(problem.robot, problem.nominal.scaling);
-  const int N = system.size(), np = problem.box.size(), n = system.cableCount();
-  const UnitBox unit(problem.box);
-  const double sign = q.maximize ? -1.0 : 1.0;
   ExtremumSolution s;
-  auto split = [&](const double* x, Eigen::VectorXd& u, CableParameters& p) {
-    u = Eigen::Map<const Eigen::VectorXd>(x, N);
-    p = problem.box.at(problem.nominal.parameters, unit.point(x + N));
-  };
-  // Column of H_p of box coordinate j.
-  auto column = [&](int j) {
-    const UncertainParameter& b = problem.box[j];
-    return (b.kind == ParameterKind::L0 ? 0 : n) + b.cable;
-  };
+  FullSpaceProblem problem(q, s);
+  const int n = problem.variables(), m = problem.constraints();
   auto objective = [&](const std::vector<double>& x, std::vector<double>& grad) {
-    Eigen::VectorXd u, du, dp;
-    CableParameters p;
-    split(x.data(), u, p);
-    ++s.evaluations.objective;
-    const double v = quantityAt(system, q.quantity, u, p, problem.nominal.configuration.pose,
-                                grad.empty() ? nullptr : &du, grad.empty() ? nullptr : &dp);
-    if (!grad.empty()) {
-      ++s.evaluations.gradient;
-      for (int j = 0; j < N; ++j) grad[j] = sign * du[j];
-      for (int j = 0; j < np; ++j) grad[N + j] = sign * dp[column(j)] * unit.width[j];
-    }
-    return sign * v;
+    return problem.objective(x.data(), grad.empty() ? nullptr : grad.data());
   };
-  auto constraints = [&](unsigned, double* result, unsigned, const double* x, double* grad) {
-    Eigen::VectorXd u, h;
-    CableParameters p;
-    split(x, u, p);
-    ++s.evaluations.constraints;
-    if (!grad) {
-      system.residual(u, p, h);
-    } else {
-      ++s.evaluations.jacobian;
-      Eigen::MatrixXd Hu, Hp;
-      system.linearize(u, p, h, Hu, &Hp);
-      const int cols = N + np;
-      for (int i = 0; i < N; ++i) {
-        for (int j = 0; j < N; ++j) grad[i * cols + j] = Hu(i, j);
-        for (int j = 0; j < np; ++j) grad[i * cols + N + j] = Hp(i, column(j)) * unit.width[j];
-      }
-    }
-    for (int i = 0; i < N; ++i) result[i] = h[i];
+  auto constraints = [&](double* result, const double* x, double* grad) {
+    problem.constraintValues(x, result);
+    if (grad) problem.constraintJacobian(x, grad);
   };
   using Objective = decltype(objective);
   using Constraints = decltype(constraints);
-  nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(N + np));
-  std::vector<double> lower(N + np, -HUGE_VAL), upper(N + np, HUGE_VAL);
-  for (int j : system.positiveVariables()) lower[j] = 1e-9;  // cables pull
-  for (int j = 0; j < np; ++j) {
-    lower[N + j] = 0;
-    upper[N + j] = 1;
-  }
+  nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
+  std::vector<double> lower, upper;
+  problem.bounds(lower, upper);
+  for (double& l : lower) l = std::isinf(l) ? -HUGE_VAL : l;
+  for (double& u : upper) u = std::isinf(u) ? HUGE_VAL : u;
   opt.set_lower_bounds(lower);
   opt.set_upper_bounds(upper);
   opt.set_min_objective([](const std::vector<double>& x, std::vector<double>& grad,
                            void* data) { return (*static_cast<Objective*>(data))(x, grad); },
                         &objective);
   opt.add_equality_mconstraint(
-      [](unsigned m, double* result, unsigned nx, const double* x, double* grad, void* data) {
-        (*static_cast<Constraints*>(data))(m, result, nx, x, grad);
+      [](unsigned, double* result, unsigned, const double* x, double* grad, void* data) {
+        (*static_cast<Constraints*>(data))(result, x, grad);
       },
-      &constraints, std::vector<double>(N, 1e-12));
+      &constraints, std::vector<double>(m, 1e-12));
   configure(opt, q);
-  // Start on the branch at the starting point: a feasible start.
-  const CableParameters p0 = problem.box.at(problem.nominal.parameters, q.start);
-  ++s.evaluations.branch;
-  const Eigen::VectorXd u0 = continueBranch(system, system.toScaled(problem.nominal.configuration),
-                                            problem.nominal.parameters, p0);
-  std::vector<double> x(u0.data(), u0.data() + N);
-  const std::vector<double> x0 = unit.unit(q.start);
-  x.insert(x.end(), x0.begin(), x0.end());
+  std::vector<double> x = problem.start();
   run(opt, x, s);
   s.iterations = static_cast<int>(s.evaluations.objective);
   s.hasPoint = s.status != SolveStatus::Failed;
-  Eigen::VectorXd u;
-  CableParameters p;
-  split(x.data(), u, p);
-  s.u = u;
-  s.point = unit.point(x.data() + N);
-  s.value = quantityAt(system, q.quantity, u, p, problem.nominal.configuration.pose);
+  problem.finish(x.data(), s);
   return s;
 }
 

@@ -1,0 +1,60 @@
+// The full-space description of one extremum, built from the model, for the backends that take
+// equality constraints (Ipopt, NLopt SLSQP): variables x = (u, y), u the scaled unknowns of
+// SquareSystem and y the box coordinates scaled to [0, 1]; objective s q(u, p(y)) with s = +1 for
+// a minimum and -1 for a maximum (both backends minimise); constraints H(u; p(y)) = 0; bounds
+// Fx >= kPullingForce on the cables' horizontal forces and 0 <= y <= 1. Every derivative is the
+// model's own (forward AD): the gradient, the dense Jacobian and the Hessian of the Lagrangian.
+// Evaluations are counted into the solution the backend returns.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "model/SquareSystem.hpp"
+#include "solvers/ExtremumBackend.hpp"
+
+namespace cdpr {
+
+constexpr double kPullingForce = 1e-9;  // scaled: the lower bound of every Fx
+
+class FullSpaceProblem {
+ public:
+  FullSpaceProblem(const ExtremumQuery& query, ExtremumSolution& counts);
+
+  int variables() const { return N_ + np_; }
+  int constraints() const { return N_; }
+  // Bounds of x; an unbounded side is +-infinity.
+  void bounds(std::vector<double>& lower, std::vector<double>& upper) const;
+  // The start: the query's point and the branch's unknowns there (a feasible start).
+  std::vector<double> start();
+
+  // The objective and, if asked, its gradient; counted as an objective evaluation unless only
+  // the gradient is wanted.
+  double objective(const double* x, double* gradient, bool valueWanted = true);
+  void constraintValues(const double* x, double* g);
+  // The Jacobian of the constraints, dense, row-major (constraints x variables).
+  void constraintJacobian(const double* x, double* jacobian);
+  // sigma * Hessian of the objective + sum_i lambda_i Hessian of H_i, dense.
+  Eigen::MatrixXd lagrangianHessian(const double* x, double sigma, const double* lambda);
+
+  // Fills the solution's point, unknowns and value from x.
+  void finish(const double* x, ExtremumSolution& s) const;
+
+ private:
+  void split(const double* x, Eigen::VectorXd& u, CableParameters& p) const;
+  int boxVariable(ParameterKind kind, int cable, double& scale) const;
+  Eigen::MatrixXd objectiveHessian(const Eigen::VectorXd& u, const CableParameters& p) const;
+  // From (u, L0_1..n, E_1..n) to the variables x.
+  Eigen::MatrixXd reduceToBox(const Eigen::MatrixXd& full) const;
+
+  const ExtremumQuery& q_;
+  ExtremumSolution& s_;
+  const ExtremaProblem& problem_;
+  SquareSystem system_;
+  int N_, np_;
+  double sign_;
+  std::vector<double> lower_, width_;
+  std::vector<int> column_;  // H_p's column of each box coordinate
+};
+
+}  // namespace cdpr
