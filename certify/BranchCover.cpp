@@ -141,10 +141,14 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
       }
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      if (c.depth >= options.maxDepth ||
-          cover.tubesTried + static_cast<long>(todo.size()) + 2 > options.maxBoxes ||
-          elapsed > options.seconds) {
-        giveUp(c.box, "no proof of the branch on part of the box: " + results[k].why);
+      const char* limit = c.depth >= options.maxDepth ? "depth limit"
+                          : cover.tubesTried + static_cast<long>(todo.size()) + 2 > options.maxBoxes
+                              ? "box budget"
+                          : elapsed > options.seconds ? "time limit"
+                                                      : nullptr;
+      if (limit) {
+        giveUp(c.box, std::string("no proof of the branch on part of the box (") + limit +
+                          " of the cover reached): " + results[k].why);
         continue;
       }
       int split = 0;

@@ -168,7 +168,7 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
                     " may go slack (its horizontal force may reach 0)");
   }
 
-  constexpr int kInflations = 8;
+  constexpr int kInflations = 3;
   for (int attempt = 0; attempt < kInflations; ++attempt) {
     const IntervalVector hull = t.enclosure(P);
     for (int j : positive)
