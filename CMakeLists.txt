@@ -87,7 +87,9 @@ add_library(cdpr_io
   io/RobotFile.cpp
   io/ResultJson.cpp
   io/CertificationJson.cpp
-  io/ComparisonJson.cpp)
+  io/ComparisonJson.cpp
+  io/SuiteFile.cpp
+  io/BenchReport.cpp)
 target_link_libraries(cdpr_io PUBLIC cdpr_backends nlohmann_json::nlohmann_json)
 
 add_executable(cdprbound

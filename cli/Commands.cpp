@@ -3,18 +3,24 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "cli/Tables.hpp"
+#include "io/BenchReport.hpp"
 #include "io/CaseFile.hpp"
 #include "io/CertificationJson.hpp"
 #include "io/ComparisonJson.hpp"
 #include "io/InputError.hpp"
 #include "io/ResultJson.hpp"
+#include "io/SuiteFile.hpp"
 #include "kinematics/Continuation.hpp"
 #include "model/IrvineCable.hpp"
 #include "model/IrvineCableInverse.hpp"
+#include "model/ModelError.hpp"
 #include "solvers/BackendRegistry.hpp"
 
 namespace cdpr {
@@ -255,6 +261,87 @@ int runCertify(const CertifyRequest& r) {
     printCertification(c.name, problem, result);
   for (const CertifiedExtremum& e : result.extrema)
     if (!e.certified) return 1;
+  return 0;
+}
+
+int runBench(const BenchRequest& r) {
+  const Suite suite = loadSuite(r.suiteFile);
+  std::vector<std::string> names;
+  if (!r.backends.empty()) {
+    std::stringstream list(r.backends);
+    for (std::string name; std::getline(list, name, ',');) names.push_back(name);
+  } else if (!suite.backends.empty()) {
+    names = suite.backends;
+  } else {
+    for (const auto& b : backendRegistry())
+      if (b.name != "certified") names.push_back(b.name);
+  }
+  std::vector<const Backend*> chosen;
+  for (const std::string& name : names) chosen.push_back(&backendNamed(name));
+  ComparisonRequest request;
+  request.backends = names;
+  request.run = runSettings(r.run, chosen);
+  // Per-run limits, so that one case cannot stall the suite: the cover and each search.
+  request.certify.cover.maxBoxes = 1024;
+  request.certify.cover.seconds = 30;
+  request.certify.seconds = 10;
+
+  const std::filesystem::path out(r.out);
+  std::error_code error;
+  std::filesystem::create_directories(out, error);
+  if (error)
+    throw InputError("--out", "", "cannot create " + out.string() + ": " + error.message());
+  const std::string resultsFile = (out / "results.json").string();
+  nlohmann::ordered_json results{
+      {"suite", suite.name}, {"backends", names}, {"cases", nlohmann::ordered_json::array()}};
+  std::set<std::string> done;
+  if (r.resume && std::filesystem::exists(resultsFile)) {
+    const nlohmann::ordered_json previous =
+        nlohmann::ordered_json::parse(std::ifstream(resultsFile), nullptr, false);
+    if (previous.is_discarded() || previous.value("suite", "") != suite.name ||
+        previous.value("backends", nlohmann::ordered_json()) != results["backends"])
+      throw InputError(resultsFile, "",
+                       "is not a run of this suite with these backends: cannot resume");
+    results = previous;
+    for (const auto& c : results["cases"]) done.insert(c["case"].get<std::string>());
+  }
+  auto writeAll = [&] {
+    writeFileAtomically(resultsFile, results.dump(2) + "\n");
+    writeFileAtomically((out / "results.csv").string(), resultsCsv(results));
+    writeFileAtomically((out / "report.md").string(), reportMarkdown(results));
+    writeFileAtomically((out / "profile.svg").string(), performanceProfileSvg(results));
+    writeFileAtomically((out / "gaps.svg").string(), gapsSvg(results));
+  };
+  const std::size_t total = suite.cases.size();
+  for (std::size_t k = 0; k < total; ++k) {
+    const CaseDefinition& c = suite.cases[k];
+    const int filled = static_cast<int>(30 * k / total);
+    std::cerr << "\r[" << std::string(filled, '#') << std::string(30 - filled, '.') << "] " << k + 1
+              << "/" << total << " " << c.name << std::string(20, ' ') << std::flush;
+    if (done.count(c.name)) continue;
+    nlohmann::ordered_json doc;
+    try {
+      const ExtremaProblem problem = buildProblem(c);
+      request.certify.alpha = problem.alpha;
+      const Comparison comparison = compareBackends(problem, request);
+      doc = comparisonJson(c.name, problem, request.certify, comparison);
+      doc["alpha"] = problem.alpha;
+      doc["cover"] =
+          certificationJson(c.name, problem, request.certify, comparison.certified)["cover"];
+    } catch (const ModelError& e) {  // no nominal solution: the case is reported, not run
+      doc = {{"case", c.name},
+             {"certified", nlohmann::ordered_json::object()},
+             {"results", nlohmann::ordered_json::array()},
+             {"error", e.what()}};
+    }
+    results["cases"].push_back(doc);
+    writeAll();
+  }
+  std::cerr << "\r[" << std::string(30, '#') << "] " << total << "/" << total << " done"
+            << std::string(40, ' ') << "\n";
+  writeAll();
+  std::cout << "wrote " << resultsFile << ", results.csv, report.md, profile.svg, gaps.svg in "
+            << out.string() << "\n";
   return 0;
 }
 

@@ -32,6 +32,14 @@ struct CertifyRequest {
   bool json = false;
 };
 int runCertify(const CertifyRequest& request);
+struct BenchRequest {
+  std::string suiteFile;
+  std::string backends;  // comma-separated; default: the suite's, else every one
+  std::string out = "bench-out";
+  bool resume = false;
+  RunOptions run;
+};
+int runBench(const BenchRequest& request);
 int runCable(double x, double z, double L0, double EA, double w, bool json);
 int runBackends();
 

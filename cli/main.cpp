@@ -59,6 +59,14 @@ int main(int argc, char** argv) {
                       "boxes per extremum before giving up (default 20000)");
   certify->add_option("--time-limit", certifyRequest.seconds,
                       "seconds per extremum before giving up (default 120)");
+  cdpr::BenchRequest benchRequest;
+  auto* bench = app.add_subcommand("bench", "a whole suite through every backend, with reports");
+  bench->add_option("--suite", benchRequest.suiteFile, "suite file (data/suites/*.json)")
+      ->required();
+  bench->add_option("--backends", benchRequest.backends, "comma-separated names (default: all)");
+  bench->add_option("--out", benchRequest.out, "output directory (default bench-out)");
+  bench->add_flag("--resume", benchRequest.resume, "continue an interrupted run");
+  addRun(bench);
   auto* cable = app.add_subcommand("cable", "one Irvine cable: the forces at B for an end point");
   cable->add_option("--x", x, "horizontal distance from A to B [m]")->required();
   cable->add_option("--z", z, "height of B above A [m]")->required();
@@ -85,6 +93,10 @@ int main(int argc, char** argv) {
     if (*extrema) return cdpr::runExtrema(caseFile, backend, alpha, run, json);
     if (*compare) return cdpr::runCompare(caseFile, compareBackends, compareQuantities, run, json);
     if (*certify) return cdpr::runCertify(certifyRequest);
+    if (*bench) {
+      benchRequest.run = run;
+      return cdpr::runBench(benchRequest);
+    }
     if (*cable) return cdpr::runCable(x, z, L0, EA, w, json);
     if (*backends) return cdpr::runBackends();
   } catch (const cdpr::InputError& e) {

@@ -109,12 +109,16 @@ void readUncertainty(const JsonNode& node, int cables, std::vector<ParameterUnce
 
 CaseDefinition loadCase(const std::string& file) {
   const nlohmann::json doc = JsonNode::parseFile(file);
-  const JsonNode root(doc, file);
+  return readCase(JsonNode(doc, file), std::filesystem::path(file).stem().string());
+}
+
+CaseDefinition readCase(const JsonNode& root, const std::string& defaultName) {
+  const std::string& file = root.file();
   root.allowOnly({"name", "description", "robot", "cables", "platform_mass", "pose", "ik_closure",
                   "L0", "uncertainty", "alpha"});
   CaseDefinition c;
   c.file = file;
-  c.name = root.has("name") ? root["name"].string() : std::filesystem::path(file).stem().string();
+  c.name = root.has("name") ? root["name"].string() : defaultName;
   const JsonNode robotField = root["robot"];
   const std::filesystem::path robotPath =
       std::filesystem::path(file).parent_path() / robotField.string();

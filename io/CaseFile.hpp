@@ -35,6 +35,10 @@ struct CaseDefinition {
 
 // Reads and validates a case file and the robot it names; throws InputError.
 CaseDefinition loadCase(const std::string& file);
+// The same for a case written inside another file (a suite): paths are relative to that file,
+// messages name it and the case's field path.
+class JsonNode;
+CaseDefinition readCase(const JsonNode& node, const std::string& defaultName);
 
 // The box around a nominal solution; throws InputError when a bound is not physical
 // (a non-positive E or L0).

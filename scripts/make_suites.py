@@ -1,0 +1,77 @@
+"""Writes the benchmark suites of data/suites/ (issue 5): paper.json (every case of the paper's
+example), workspace.json (poses spread over the planar robot's workspace, seeded, with E and L0
+uncertainties of several sizes, some near slack) and spatial.json (the 8-cable robot at several
+poses). Run from the repository root: python3 scripts/make_suites.py"""
+import json
+import random
+
+MATERIALS = {"nitrile": 5e6, "nylon": 5e9, "aramid": 1e11}
+
+
+def planar(name, material, mass, uncertainty, alpha, pose=(0.0, -0.2, 0.0), description=""):
+    x, z, theta = pose
+    return {"name": name, "description": description, "robot": "../robots/planar4.json",
+            "cables": {"E": MATERIALS[material]}, "platform_mass": mass,
+            "pose": {"x": x, "z": z, "theta": theta},
+            "ik_closure": [{"cable": 1, "Fz": -20.0 * mass}], "uncertainty": uncertainty,
+            "alpha": alpha}
+
+
+E20 = {"E": {"relative": [-0.2, 0.0]}}
+paper = {
+    "name": "paper",
+    "description": "Every case of the example of model.md section 5.",
+    "cases": [
+        "../cases/paper-nitrile-1kg.json",
+        "../cases/paper-nylon-1kg.json",
+        "../cases/paper-aramid-1kg.json",
+        planar("paper-nylon-100kg", "nylon", 100.0, E20, 1e-8, description="nylon, 100 kg, E in [0.8 E, E]"),
+        planar("paper-aramid-100kg", "aramid", 100.0, E20, 1e-9, description="aramid, 100 kg, E in [0.8 E, E]"),
+        "../cases/paper-nitrile-1kg-L0-0.01.json",
+        "../cases/paper-nitrile-1kg-L0-0.02.json",
+        "../cases/paper-aramid-100kg-L0-0.01.json",
+        "../cases/paper-aramid-100kg-L0-0.02.json",
+    ],
+}
+
+rng = random.Random(2026)
+workspace = {"name": "workspace",
+             "description": "56 seeded poses over the planar robot's workspace; E and L0 "
+                            "uncertainties of several sizes; the last poses near the edges, where "
+                            "the lower cables come close to slack.",
+             "cases": []}
+for k in range(56):
+    edge = k >= 48
+    x = rng.uniform(-0.55, 0.55) if edge else rng.uniform(-0.4, 0.4)
+    z = rng.uniform(0.1, 0.35) if edge else rng.uniform(-0.5, 0.2)
+    theta = rng.uniform(-0.1, 0.1)
+    material = ["nitrile", "nylon", "aramid"][k % 3]
+    if k % 2 == 0:
+        size = [0.05, 0.1, 0.2][(k // 2) % 3]
+        uncertainty = {"E": {"relative": [-size, 0.0]}}
+        alpha = {"nitrile": 1e-5, "nylon": 1e-9, "aramid": 1e-10}[material]
+    else:
+        d = {"nitrile": [0.002, 0.005, 0.01], "nylon": [1e-5, 1e-4, 1e-3],
+             "aramid": [1e-6, 1e-5, 1e-4]}[material][(k // 2) % 3]
+        uncertainty = {"L0": {"plus_minus": d}}
+        alpha = 1e-6 if material == "nitrile" else 1e-9
+    workspace["cases"].append(planar(f"ws{k + 1:02d}-{material}", material, 1.0, uncertainty, alpha,
+                                     (round(x, 4), round(z, 4), round(theta, 4))))
+
+spatial = {"name": "spatial",
+           "description": "The 8-cable robot (cogiro8.json) at several poses, E of every cable "
+                          "in [0.95 E, E] (8 parameters).",
+           "cases": []}
+for k, pose in enumerate([(0, 0, 2, 0, 0, 0), (0.8, -0.5, 2.4, 0.03, -0.02, 0.05),
+                          (-1.5, 1, 1.5, -0.04, 0.05, -0.1), (1.2, 1.2, 2.0, 0, 0, 0.1)]):
+    x, y, z, roll, pitch, yaw = pose
+    spatial["cases"].append({
+        "name": f"cogiro-{k + 1}", "robot": "../robots/cogiro8.json",
+        "pose": {"x": x, "y": y, "z": z, "roll": roll, "pitch": pitch, "yaw": yaw},
+        "ik_closure": [{"cable": 1, "tension_B": 400.0}, {"cable": 2, "tension_B": 400.0}],
+        "uncertainty": {"E": {"relative": [-0.05, 0.0]}}, "alpha": 1e-9})
+
+for suite in (paper, workspace, spatial):
+    with open(f"data/suites/{suite['name']}.json", "w") as f:
+        json.dump(suite, f, indent=1)
+        f.write("\n")
