@@ -105,7 +105,27 @@ std::string reportMarkdown(const nlohmann::ordered_json& results) {
         ++extrema;
         certified += e["certified"].get<bool>();
       }
-  out << "Certified: " << certified << " of " << extrema << " extrema.\n\n";
+  // Extrema the certificate puts off the box's vertices: where vertex enumeration is not enough.
+  std::vector<std::string> interior, uncertified;
+  for (const auto& c : results["cases"]) {
+    if (c.contains("error"))
+      uncertified.push_back(c["case"].get<std::string>() + " (" + c["error"].get<std::string>() +
+                            ")");
+    bool any = false;
+    for (const auto& [name, senses] : c["certified"].items())
+      for (const auto& [sense, e] : senses.items()) {
+        if (e["certified"].get<bool>() && !e.contains("vertex"))
+          interior.push_back(c["case"].get<std::string>() + " " + sense + " " + name);
+        any = any || !e["certified"].get<bool>();
+      }
+    if (any) uncertified.push_back(c["case"].get<std::string>());
+  }
+  out << "Certified: " << certified << " of " << extrema << " extrema. Certified extrema not at a "
+      << "vertex of the box: " << interior.size();
+  for (const std::string& x : interior) out << (x == interior.front() ? " (" : ", ") << x;
+  out << (interior.empty() ? "" : ")") << ". Cases not fully certified: " << uncertified.size();
+  for (const std::string& x : uncertified) out << (x == uncertified.front() ? " (" : ", ") << x;
+  out << (uncertified.empty() ? "" : ")") << ".\n\n";
   out << "| backend | global | local | infeasible | failed | unjudged | median time | worst time "
          "| mean evaluations |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& b : backendsOf(results)) {

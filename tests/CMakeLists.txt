@@ -26,3 +26,6 @@ add_test(NAME cli_bad_input
 add_test(NAME cli_commands
   COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound>
           python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/commands.py ${PROJECT_SOURCE_DIR}/data)
+add_test(NAME cli_bench
+  COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound>
+          python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench.py ${PROJECT_SOURCE_DIR}/data)
