@@ -151,11 +151,22 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
                           " of the cover reached): " + results[k].why);
         continue;
       }
+      // The widest side relative to the whole box, a modulus measured and halved in its
+      // compliance 1/E: the tubes' own coordinate.
+      auto isModulus = [&](std::size_t j) {
+        return problem.box[static_cast<int>(j)].kind == ParameterKind::E;
+      };
+      auto share = [&](std::size_t j) {
+        const Interval& x = c.box[j];
+        const Interval& whole = root[j];
+        return isModulus(j) ? (1.0 / x.lo - 1.0 / x.hi) / (1.0 / whole.lo - 1.0 / whole.hi)
+                            : x.width() / whole.width();
+      };
       int split = 0;
       for (std::size_t j = 1; j < c.box.size(); ++j)
-        if (c.box[j].width() / root[j].width() > c.box[split].width() / root[split].width())
-          split = static_cast<int>(j);
-      const double m = c.box[split].mid();
+        if (share(j) > share(split)) split = static_cast<int>(j);
+      const Interval& side = c.box[split];
+      const double m = isModulus(split) ? 2.0 / (1.0 / side.lo + 1.0 / side.hi) : side.mid();
       Pending a = {c.box, c.depth + 1}, b = a;
       a.box[split].hi = m;
       b.box[split].lo = m;
