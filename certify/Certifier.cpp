@@ -86,7 +86,7 @@ Certification certifyExtrema(const ExtremaProblem& problem, const CertifyOptions
   Certification result;
 
   // Candidates: the vertex enumeration (fast, and usually where the extrema are).
-  ExtremaResult vertices;
+  ExtremaResult& vertices = result.vertices;
   try {
     vertices = enumerateVertices(problem);
   } catch (const ModelError&) {

@@ -9,6 +9,7 @@
 #include "certify/BranchAndBound.hpp"
 #include "certify/BranchCover.hpp"
 #include "certify/QuantityEnclosure.hpp"
+#include "solvers/ExtremaResult.hpp"
 
 namespace cdpr {
 
@@ -32,7 +33,8 @@ struct CertifiedExtremum {
 
 struct Certification {
   std::vector<CertifiedExtremum> extrema;  // per quantity: min, then max
-  BranchCover cover;                       // cells moved into the searches; counts kept
+  BranchCover cover;                       // its cells are shared by every search
+  ExtremaResult vertices;                  // the vertex enumeration that seeded the searches
   long coverCells = 0;
   double seconds = 0;
 };

@@ -1,7 +1,6 @@
 #include "solvers/Comparison.hpp"
 
 #include "solvers/Recheck.hpp"
-#include "solvers/vertex/VertexEnumeration.hpp"
 
 namespace cdpr {
 
@@ -30,12 +29,7 @@ Comparison compareBackends(const ExtremaProblem& problem, const ComparisonReques
   CertifyOptions certify = request.certify;
   certify.alpha = problem.alpha;
   c.certified = certifyExtrema(problem, certify);
-  ExtremaResult vertices;
-  try {
-    vertices = enumerateVertices(problem);
-  } catch (const ModelError&) {
-    vertices.extrema.clear();
-  }
+  const ExtremaResult& vertices = c.certified.vertices;  // the certifier's own candidates
   for (const std::string& name : request.backends) {
     const Backend* backend = findBackend(name);
     if (!backend || name == "certified") continue;
