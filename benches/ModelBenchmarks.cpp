@@ -146,7 +146,7 @@ void Certification(benchmark::State& state, const char* name) {
     bisections += e.search.stats.bisections;
   }
   state.counters["tubes_tried"] = static_cast<double>(c.cover.tubesTried);
-  state.counters["cells"] = static_cast<double>(c.coverCells);
+  state.counters["cells"] = static_cast<double>(c.cover.cells.size());
   state.counters["boxes"] = static_cast<double>(boxes);
   state.counters["monotone"] = static_cast<double>(monotone);
   state.counters["pruned"] = static_cast<double>(pruned);

@@ -94,7 +94,6 @@ Certification certifyExtrema(const ExtremaProblem& problem, const CertifyOptions
   }
 
   result.cover = coverBranch(problem, system, options.cover);
-  result.coverCells = static_cast<long>(result.cover.cells.size());
   const std::vector<Interval> root = searchBoxOf(problem.box);
 
   std::vector<Quantity> quantities;

@@ -35,7 +35,6 @@ struct Certification {
   std::vector<CertifiedExtremum> extrema;  // per quantity: min, then max
   BranchCover cover;                       // its cells are shared by every search
   ExtremaResult vertices;                  // the vertex enumeration that seeded the searches
-  long coverCells = 0;
   double seconds = 0;
 };
 

@@ -71,9 +71,9 @@ void printExtrema(const std::string& caseName, const ExtremaProblem& problem,
 void printCertification(const std::string& caseName, const ExtremaProblem& problem,
                         const Certification& result) {
   std::printf(
-      "case %s, certified extrema: %d uncertain parameters; branch covered by %ld proven "
+      "case %s, certified extrema: %d uncertain parameters; branch covered by %zu proven "
       "tubes (%ld tried, depth %d) in %.3f s; total %.3f s\n",
-      caseName.c_str(), problem.box.size(), result.coverCells, result.cover.tubesTried,
+      caseName.c_str(), problem.box.size(), result.cover.cells.size(), result.cover.tubesTried,
       result.cover.depth, result.cover.seconds, result.seconds);
   if (!result.cover.unresolved.empty())
     std::printf("UNRESOLVED: %zu boxes: %s\n", result.cover.unresolved.size(),

@@ -66,7 +66,7 @@ nlohmann::ordered_json certificationJson(const std::string& caseName, const Extr
           {"tension_alpha", options.tensionAlpha},
           {"parameters", problem.box.size()},
           {"cover",
-           {{"cells", result.coverCells},
+           {{"cells", result.cover.cells.size()},
             {"tubes_tried", result.cover.tubesTried},
             {"depth", result.cover.depth},
             {"time_s", result.cover.seconds},
