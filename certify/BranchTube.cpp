@@ -174,7 +174,13 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
     for (int j : positive)
       if (!(hull[j].lo > 0))
         return fail("the Krawczyk test does not contract (the box is too wide)");
-    const SecondDerivatives sd = secondDerivativesInFrames(system, hull, P, t.frames);
+    TubeShape shape{uTilde, IntervalVector(N)};
+    for (int j = 0; j < N; ++j) {
+      Interval x = t.W[j];
+      for (int k = 0; k < np; ++k) x += t.S(j, k) * d[k];
+      shape.offsets[j] = x;
+    }
+    const SecondDerivatives sd = secondDerivativesInFrames(system, hull, P, t.frames, shape);
     t.CDu.assign(np, IntervalMatrix());
     t.CDp.assign(np, IntervalMatrix());
     for (int k = 0; k < np; ++k) {

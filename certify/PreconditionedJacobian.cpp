@@ -8,12 +8,16 @@ namespace cdpr {
 namespace {
 
 // Pieces of a force box per side, by its relative width: the interval second derivatives of a
-// cable overestimate in proportion to the box, so a wide box is cut finer (measured on the
-// nitrile case: 1, 2, 3, 4, 6 pieces per side need 240, 76, 61, 44, 30 tubes to cover its box).
+// cable overestimate in proportion to the box, so a wide box is cut finer. The tubes cut along
+// each cable's own axes (kWidePieces on the longer one, secondDerivativesInFrames; nitrile: 16
+// cells cover the box, against 61 with 3 x 3 pieces in (Fx, Fz) and 24 with 6 x 6); the box
+// hull of the plain Krawczyk test uses a grid in (Fx, Fz) (piecesFor).
+constexpr double kNarrowBox = 1e-6, kWideBox = 1e-2;
+constexpr int kWidePieces = 8;
+
 int piecesFor(const Interval& Fx, const Interval& Fz) {
-  constexpr double kNarrow = 1e-6, kWide = 1e-2;
   const double width = std::max(Fx.width() / Fx.magnitude(), Fz.width() / Fz.magnitude());
-  return width < kNarrow ? 1 : width < kWide ? 3 : 6;
+  return width < kNarrowBox ? 1 : width < kWideBox ? 3 : 6;
 }
 
 // Piece a of `pieces` equal parts of x, rounded outward (the pieces cover x).
@@ -133,7 +137,8 @@ IntervalMatrix timesRight(const IntervalMatrix& A, const Eigen::MatrixXd& T) {
 }
 
 SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const IntervalVector& U,
-                                            const ParameterBox& P, const CableFrames& frames) {
+                                            const ParameterBox& P, const CableFrames& frames,
+                                            const TubeShape& shape) {
   const int n = sys.cableCount(), N = sys.size(), dof = sys.dof(), V = N + 2 * n;
   const double Fs = sys.scaling().force;
   // The pose's geometry and the wrenches, rotated: d/dv~ = sum_v T(v, v~) d/dv on the unknowns.
@@ -158,19 +163,34 @@ SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const Inter
     const double area = sys.robot().cables[i].area(), w = sys.robot().weightPerLength(i);
     const double Q[2][2] = {{frames.Q[i](0, 0), frames.Q[i](0, 1)},
                             {frames.Q[i](1, 0), frames.Q[i](1, 1)}};
-    const Interval FxBox = U[cx] * Fs, FzBox = U[cx + 1] * Fs, f = 1.0 / (P.E[i] * area);
+    const Interval f = 1.0 / (P.E[i] * area);
     RotatedHessians h{};
-    const int pieces = piecesFor(FxBox, FzBox);
-    for (int a = 0; a < pieces; ++a)
-      for (int b = 0; b < pieces; ++b) {
-        const RotatedHessians hp = rotatedIrvineHessians(piece(FxBox, a, pieces),
-                                                         piece(FzBox, b, pieces), P.L0[i], f, w, Q);
-        for (int o = 0; o < 2; ++o)
-          for (int m = 0; m < 4; ++m)
-            for (int q = 0; q < 4; ++q)
-              h[o][m][q] = a == 0 && b == 0 ? hp[o][m][q] : hull(h[o][m][q], hp[o][m][q]);
+    bool first = true;
+    auto add = [&](const Interval& Fx, const Interval& Fz) {
+      const RotatedHessians hp = rotatedIrvineHessians(Fx, Fz, P.L0[i], f, w, Q);
+      for (int o = 0; o < 2; ++o)
+        for (int m = 0; m < 4; ++m)
+          for (int q = 0; q < 4; ++q)
+            h[o][m][q] = first ? hp[o][m][q] : hull(h[o][m][q], hp[o][m][q]);
+      first = false;
+    };
+    // Pieces along the cable's own axes: the tube is long along the chord and thin across it,
+    // so a grid in (a, n) follows it where one in (Fx, Fz) would not (nitrile: 16 cells instead
+    // of 24 for the cover, at fewer pieces).
+    const double Fx0 = shape.center[cx] * Fs, Fz0 = shape.center[cx + 1] * Fs;
+    const Interval A = shape.offsets[cx] * Fs, Nn = shape.offsets[cx + 1] * Fs;
+    const double size = std::hypot(Fx0, Fz0);
+    const double wa = A.width() / size, wn = Nn.width() / size, wmax = std::max(wa, wn);
+    const int most = wmax < kNarrowBox ? 1 : wmax < kWideBox ? 3 : kWidePieces;
+    auto count = [&](double width) {
+      return std::max(1, static_cast<int>(std::ceil(most * width / wmax)));
+    };
+    const int pa = count(wa), pn = count(wn);
+    for (int a = 0; a < pa; ++a)
+      for (int b = 0; b < pn; ++b) {
+        const Interval ai = piece(A, a, pa), ni = piece(Nn, b, pn);
+        add(Fx0 + Q[0][0] * ai + Q[0][1] * ni, Fz0 + Q[1][0] * ai + Q[1][1] * ni);
       }
-    // kappa = 1/E = area f: d/dkappa = d/df / area.
     const int global[4] = {cx, cx + 1, N + i, N + n + i};
     const Interval scale[4] = {Interval(Fs), Interval(Fs), Interval(1.0), 1.0 / Interval(area)};
     for (int o = 0; o < 2; ++o) {

@@ -27,8 +27,15 @@ SecondDerivatives secondDerivatives(const SquareSystem& system, const IntervalVe
 // The same in the cables' frames (CableFrames): rows R H, unknowns v with u = T v, and the cables'
 // compliances kappa_i = 1/E_i [1/Pa] in place of E_i (the cable is linear in them); U is the box
 // of the (unrotated) unknowns, P of the parameters; the variables' order as above.
+// The tube's shape (BranchTube): its centre u~ and its offsets in the frames, v = S d + W; each
+// cable's force box is cut in pieces along the cable's own axes, where the tube is long or thin.
+struct TubeShape {
+  Eigen::VectorXd center;
+  IntervalVector offsets;
+};
 SecondDerivatives secondDerivativesInFrames(const SquareSystem& system, const IntervalVector& U,
-                                            const ParameterBox& P, const CableFrames& frames);
+                                            const ParameterBox& P, const CableFrames& frames,
+                                            const TubeShape& shape);
 
 // C A for a point matrix C, rounded outward.
 IntervalMatrix times(const Eigen::MatrixXd& C, const IntervalMatrix& A);
