@@ -193,11 +193,7 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
       t.CDp[k] = times(t.C, Dp);
     }
     t.CdHu.resize(N);
-    t.CdHp.resize(N);
-    for (int j = 0; j < N; ++j) {
-      t.CdHu[j] = times(t.C, sd.dHu[j]);
-      t.CdHp[j] = times(t.C, sd.dHp[j]);
-    }
+    for (int j = 0; j < N; ++j) t.CdHu[j] = times(t.C, sd.dHu[j]);
     const IntervalMatrix M = contraction(t, d);
     // Contraction in the remainder's own weights: once it is lost, a wider remainder (which
     // only widens M) will not bring it back.
@@ -232,6 +228,9 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
     }
     if (inside) {
       t.W = K;
+      // Only the sensitivities need these: made for proven tubes alone.
+      t.CdHp.resize(N);
+      for (int j = 0; j < N; ++j) t.CdHp[j] = times(t.C, sd.dHp[j]);
       return t;
     }
     for (int i = 0; i < N; ++i) {
