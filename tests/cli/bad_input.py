@@ -110,4 +110,17 @@ expect_refused("start rule", ["compare", "--case", aramid, "--start", "random:0"
 expect_refused("compare, unknown backend", ["compare", "--case", aramid, "--backends", "vertex,nope"],
                "--backend", "nope")
 
+# bench: a suite that cannot be read, or whose inline case is wrong, is refused before anything runs.
+with temporary_directory() as tmp:
+    bad_suite = os.path.join(tmp, "suite.json")
+    with open(bad_suite, "w") as f:
+        f.write('{"cases": [{"robot": "nope.json"}]}')
+    expect_refused("bench, inline case without its robot", ["bench", "--suite", bad_suite, "--out", tmp],
+                   "suite.json", "cases[0].robot", "no robot file")
+    with open(bad_suite, "w") as f:
+        f.write('{"cases": []}')
+    expect_refused("bench, empty suite", ["bench", "--suite", bad_suite, "--out", tmp], '"cases"', "at least 1")
+    expect_refused("bench, no suite file", ["bench", "--suite", os.path.join(tmp, "none.json"), "--out", tmp],
+                   "none.json", "cannot open")
+
 finish()
