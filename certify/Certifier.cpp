@@ -85,12 +85,14 @@ Certification certifyExtrema(const ExtremaProblem& problem, const CertifyOptions
   const SquareSystem system(problem.robot, problem.nominal.scaling);
   Certification result;
 
-  // Candidates: the vertex enumeration (fast, and usually where the extrema are).
+  // Candidates: the vertex enumeration (fast, and usually where the extrema are), for boxes
+  // whose 2^n vertices stay cheap; otherwise, and when it fails, the search finds its own points.
+  constexpr int kSeedingParameters = 12;
   ExtremaResult& vertices = result.vertices;
   try {
-    vertices = enumerateVertices(problem);
+    if (problem.box.size() <= kSeedingParameters) vertices = enumerateVertices(problem);
   } catch (const ModelError&) {
-    vertices.extrema.clear();  // no seeds: the search finds its own points
+    vertices.extrema.clear();
   }
 
   result.cover = coverBranch(problem, system, options.cover);
