@@ -1,6 +1,7 @@
 #include "solvers/Comparison.hpp"
 
 #include "solvers/Recheck.hpp"
+#include "solvers/vertex/VertexEnumeration.hpp"
 
 namespace cdpr {
 
@@ -29,7 +30,15 @@ Comparison compareBackends(const ExtremaProblem& problem, const ComparisonReques
   CertifyOptions certify = request.certify;
   certify.alpha = problem.alpha;
   c.certified = certifyExtrema(problem, certify);
-  const ExtremaResult& vertices = c.certified.vertices;  // the certifier's own candidates
+  // The certifier's own candidates, or (for boxes it does not seed from) an enumeration here.
+  ExtremaResult vertices = c.certified.vertices;
+  if (vertices.extrema.empty()) {
+    try {
+      vertices = enumerateVertices(problem);
+    } catch (const ModelError&) {
+      vertices.extrema.clear();
+    }
+  }
   for (const std::string& name : request.backends) {
     const Backend* backend = findBackend(name);
     if (!backend || name == "certified") continue;
