@@ -161,10 +161,10 @@ BENCHMARK_CAPTURE(Certification, nylon, "paper-nylon-1kg")
 BENCHMARK_CAPTURE(Certification, aramid, "paper-aramid-1kg")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(Certification, nitrileL0_001, "paper-nitrile-1kg-L0-0.01")
+BENCHMARK_CAPTURE(Certification, nitrileL0_001, "paper-nitrile-L0-0.01-1kg")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(Certification, nitrileL0_002, "paper-nitrile-1kg-L0-0.02")
+BENCHMARK_CAPTURE(Certification, nitrileL0_002, "paper-nitrile-L0-0.02-1kg")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

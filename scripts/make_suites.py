@@ -27,10 +27,10 @@ paper = {
         "../cases/paper-aramid-1kg.json",
         planar("paper-nylon-100kg", "nylon", 100.0, E20, 1e-8, description="nylon, 100 kg, E in [0.8 E, E]"),
         planar("paper-aramid-100kg", "aramid", 100.0, E20, 1e-9, description="aramid, 100 kg, E in [0.8 E, E]"),
-        "../cases/paper-nitrile-1kg-L0-0.01.json",
-        "../cases/paper-nitrile-1kg-L0-0.02.json",
-        "../cases/paper-aramid-100kg-L0-0.01.json",
-        "../cases/paper-aramid-100kg-L0-0.02.json",
+        "../cases/paper-nitrile-L0-0.01-1kg.json",
+        "../cases/paper-nitrile-L0-0.02-1kg.json",
+        "../cases/paper-aramid-L0-0.01-100kg.json",
+        "../cases/paper-aramid-L0-0.02-100kg.json",
     ],
 }
 
