@@ -26,10 +26,6 @@ std::vector<Interval> searchBoxOf(const UncertaintyBox& box) {
 
 namespace {
 
-const BranchTube& tubeOf(const SearchCell& c) {
-  return static_cast<const TubeProof&>(*c.proof).tube;
-}
-
 // The common part of two boxes; empty when a side does not meet.
 std::optional<std::vector<Interval>> common(const std::vector<Interval>& a,
                                             const std::vector<Interval>& b) {
@@ -51,13 +47,6 @@ bool slicesNest(const BranchTube& a, const BranchTube& b, const ParameterBox& q)
     bInA = bInA && sa[j].contains(sb[j]);
   }
   return aInB || bInA;
-}
-
-bool sliceInside(const BranchTube& point, const BranchTube& tube) {
-  const IntervalVector outer = tube.enclosure(point.box), own = point.enclosure(point.box);
-  for (std::size_t j = 0; j < outer.size(); ++j)
-    if (!outer[j].contains(own[j])) return false;
-  return true;
 }
 
 // What a failed proof owes to a cable going slack: a cable whose horizontal force at the box's
@@ -186,7 +175,7 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
   const ParameterBox nominalBox = ParameterBox::point(p0);
   const auto nominalTube = proveTube(system, nominalBox, u0);
   for (std::size_t a = 0; a < leaves.size() && nominalTube; ++a)
-    if (common(leaves[a].box, nominalPoint) && sliceInside(*nominalTube, tubeOf(leaves[a]))) {
+    if (common(leaves[a].box, nominalPoint) && followsBranch(*nominalTube, tubeOf(leaves[a]))) {
       linked[a] = 1;
       frontier.push_back(a);
     }
@@ -200,7 +189,7 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
       const ParameterBox q = ParameterBox::point(parametersOf(problem, *shared).mid());
       if (slicesNest(tubeOf(leaves[a]), tubeOf(leaves[b]), q) || [&] {
             const auto at = proveWithin(system, tubeOf(leaves[a]), q);
-            return at && sliceInside(*at, tubeOf(leaves[b]));
+            return at && followsBranch(*at, tubeOf(leaves[b]));
           }()) {
         linked[b] = 1;
         frontier.push_back(b);

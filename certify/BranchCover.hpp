@@ -25,6 +25,11 @@ struct TubeProof : CellProof {
   BranchTube tube;
 };
 
+// The tube of a cell of the robot's cover.
+inline const BranchTube& tubeOf(const SearchCell& c) {
+  return static_cast<const TubeProof&>(*c.proof).tube;
+}
+
 // Search coordinates (the box's uncertain parameters, UncertaintyBox order) and the parameters of
 // the square system.
 ParameterBox parametersOf(const ExtremaProblem& problem, const std::vector<Interval>& box);

@@ -10,10 +10,6 @@ namespace cdpr {
 
 namespace {
 
-const BranchTube& tubeOf(const SearchCell& c) {
-  return static_cast<const TubeProof&>(*c.proof).tube;
-}
-
 // One quantity on the robot's branch, each cell carrying its tube.
 class BranchQuantity : public SearchModel {
  public:

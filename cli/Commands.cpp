@@ -21,6 +21,7 @@
 #include "model/IrvineCable.hpp"
 #include "model/IrvineCableInverse.hpp"
 #include "model/ModelError.hpp"
+#include "problem/TextNumber.hpp"
 #include "solvers/BackendRegistry.hpp"
 
 namespace cdpr {
@@ -37,16 +38,10 @@ void applyAt(const std::string& spec, int cables, CableParameters& p) {
   std::stringstream in(spec.substr(eq + 1));
   std::string item;
   while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || !std::isfinite(v) || !(v > 0))
+    const std::optional<double> v = wholeNumber(item);
+    if (!v || !(*v > 0))
       throw InputError("--at", kind, "\"" + item + "\" is not a positive number");
-    values.push_back(v);
+    values.push_back(*v);
   }
   if (static_cast<int>(values.size()) != cables)
     throw InputError("--at", kind,
@@ -157,13 +152,7 @@ RunSettings runSettings(const RunOptions& o, const std::vector<const Backend*>& 
         }
         continue;
       }
-      std::size_t used = 0;
-      try {
-        std::stod(value, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (value.empty() || used != value.size())
+      if (!wholeNumber(value))
         throw InputError("--opt", "", key + " must be a number, not \"" + value + "\"");
     }
     r.options[key] = value;

@@ -47,9 +47,7 @@ int main(int argc, char** argv) {
   addRun(compare);
   cdpr::CertifyRequest certifyRequest;
   auto* certify = app.add_subcommand("certify", "interval-certified extrema (pose, tensions)");
-  certify->add_option("--case", certifyRequest.caseFile, "case file (data/cases/*.json)")
-      ->required();
-  certify->add_flag("--json", certifyRequest.json, "print one JSON document on stdout");
+  addCase(certify);
   certify->add_option("--alpha", certifyRequest.alpha, "accuracy of the pose extrema [m, rad]");
   certify->add_option("--tension-alpha", certifyRequest.tensionAlpha,
                       "accuracy of the tension extrema [N] (default 1e-3)");
@@ -92,7 +90,11 @@ int main(int argc, char** argv) {
     if (*dk) return cdpr::runDirectKinematics(caseFile, at, json);
     if (*extrema) return cdpr::runExtrema(caseFile, backend, alpha, run, json);
     if (*compare) return cdpr::runCompare(caseFile, compareBackends, compareQuantities, run, json);
-    if (*certify) return cdpr::runCertify(certifyRequest);
+    if (*certify) {
+      certifyRequest.caseFile = caseFile;
+      certifyRequest.json = json;
+      return cdpr::runCertify(certifyRequest);
+    }
     if (*bench) {
       benchRequest.run = run;
       return cdpr::runBench(benchRequest);
@@ -103,8 +105,7 @@ int main(int argc, char** argv) {
     std::cerr << "cdprbound: error: " << e.what() << "\n";
     return 2;
   } catch (const cdpr::ModelError& e) {
-    return cdpr::reportFailure(json || certifyRequest.json,
-                               app.get_subcommands().front()->get_name(), e.what());
+    return cdpr::reportFailure(json, app.get_subcommands().front()->get_name(), e.what());
   } catch (const std::exception& e) {
     std::cerr << "cdprbound: internal error: " << e.what() << "\n";
     return 1;

@@ -63,6 +63,12 @@ struct OptionSpec {
   std::vector<std::string> choices;  // empty: the value is a number
 };
 
+// A numeric --opt value, or the backend's default (the command line has checked it is a number).
+inline double numericOption(const ExtremumQuery& q, const std::string& key, double fallback) {
+  const auto it = q.options.find(key);
+  return it == q.options.end() ? fallback : std::stod(it->second);
+}
+
 struct ExtremumBackend {
   std::string name;
   std::string description;

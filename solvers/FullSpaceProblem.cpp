@@ -14,11 +14,10 @@ FullSpaceProblem::FullSpaceProblem(const ExtremumQuery& query, ExtremumSolution&
       system_(problem_.robot, problem_.nominal.scaling),
       N_(system_.size()),
       np_(problem_.box.size()),
-      sign_(query.maximize ? -1.0 : 1.0) {
+      sign_(query.maximize ? -1.0 : 1.0),
+      unit_(problem_.box) {
   for (int j = 0; j < np_; ++j) {
     const UncertainParameter& b = problem_.box[j];
-    lower_.push_back(b.lower);
-    width_.push_back(b.upper - b.lower);
     column_.push_back((b.kind == ParameterKind::L0 ? 0 : system_.cableCount()) + b.cable);
   }
 }
@@ -40,16 +39,14 @@ std::vector<double> FullSpaceProblem::start() {
   const Eigen::VectorXd u0 = continueBranch(
       system_, system_.toScaled(problem_.nominal.configuration), problem_.nominal.parameters, p0);
   std::vector<double> x(u0.data(), u0.data() + N_);
-  for (int j = 0; j < np_; ++j)
-    x.push_back(width_[j] > 0 ? (q_.start[j] - lower_[j]) / width_[j] : 0.0);
+  const std::vector<double> y = unit_.unit(q_.start);
+  x.insert(x.end(), y.begin(), y.end());
   return x;
 }
 
 void FullSpaceProblem::split(const double* x, Eigen::VectorXd& u, CableParameters& p) const {
   u = Eigen::Map<const Eigen::VectorXd>(x, N_);
-  Eigen::VectorXd point(np_);
-  for (int j = 0; j < np_; ++j) point[j] = lower_[j] + x[N_ + j] * width_[j];
-  p = problem_.box.at(problem_.nominal.parameters, point);
+  p = problem_.box.at(problem_.nominal.parameters, unit_.point(x + N_));
 }
 
 double FullSpaceProblem::objective(const double* x, double* gradient, bool valueWanted) {
@@ -62,7 +59,7 @@ double FullSpaceProblem::objective(const double* x, double* gradient, bool value
   if (gradient) {
     ++s_.evaluations.gradient;
     for (int j = 0; j < N_; ++j) gradient[j] = sign_ * du[j];
-    for (int j = 0; j < np_; ++j) gradient[N_ + j] = sign_ * dp[column_[j]] * width_[j];
+    for (int j = 0; j < np_; ++j) gradient[N_ + j] = sign_ * dp[column_[j]] * unit_.width[j];
   }
   return sign_ * v;
 }
@@ -86,14 +83,14 @@ void FullSpaceProblem::constraintJacobian(const double* x, double* jacobian) {
   const int cols = variables();
   for (int i = 0; i < N_; ++i) {
     for (int j = 0; j < N_; ++j) jacobian[i * cols + j] = Hu(i, j);
-    for (int j = 0; j < np_; ++j) jacobian[i * cols + N_ + j] = Hp(i, column_[j]) * width_[j];
+    for (int j = 0; j < np_; ++j) jacobian[i * cols + N_ + j] = Hp(i, column_[j]) * unit_.width[j];
   }
 }
 
 int FullSpaceProblem::boxVariable(ParameterKind kind, int cable, double& scale) const {
   for (int j = 0; j < np_; ++j)
     if (problem_.box[j].kind == kind && problem_.box[j].cable == cable) {
-      scale = width_[j];
+      scale = unit_.width[j];
       return N_ + j;
     }
   return -1;
@@ -142,7 +139,7 @@ Eigen::MatrixXd FullSpaceProblem::lagrangianHessian(const double* x, double sigm
 Eigen::MatrixXd FullSpaceProblem::reduceToBox(const Eigen::MatrixXd& full) const {
   Eigen::MatrixXd r(N_ + np_, N_ + np_);
   auto index = [&](int v) { return v < N_ ? v : N_ + column_[v - N_]; };
-  auto scale = [&](int v) { return v < N_ ? 1.0 : width_[v - N_]; };
+  auto scale = [&](int v) { return v < N_ ? 1.0 : unit_.width[v - N_]; };
   for (int a = 0; a < N_ + np_; ++a)
     for (int b = 0; b < N_ + np_; ++b) r(a, b) = full(index(a), index(b)) * scale(a) * scale(b);
   return r;
@@ -177,8 +174,7 @@ void FullSpaceProblem::finish(const double* x, ExtremumSolution& s) const {
   CableParameters p;
   split(x, u, p);
   s.u = u;
-  s.point.resize(np_);
-  for (int j = 0; j < np_; ++j) s.point[j] = lower_[j] + x[N_ + j] * width_[j];
+  s.point = unit_.point(x + N_);
   s.value = quantityAt(system_, q_.quantity, u, p, problem_.nominal.configuration.pose);
 }
 

@@ -12,6 +12,7 @@
 
 #include "model/SquareSystem.hpp"
 #include "solvers/ExtremumBackend.hpp"
+#include "solvers/UnitBox.hpp"
 
 namespace cdpr {
 
@@ -53,7 +54,7 @@ class FullSpaceProblem {
   SquareSystem system_;
   int N_, np_;
   double sign_;
-  std::vector<double> lower_, width_;
+  UnitBox unit_;
   std::vector<int> column_;  // H_p's column of each box coordinate
 };
 

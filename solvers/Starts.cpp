@@ -1,8 +1,10 @@
 #include "solvers/Starts.hpp"
 
+#include <cmath>
 #include <random>
 #include <stdexcept>
 
+#include "problem/TextNumber.hpp"
 #include "solvers/Recheck.hpp"
 
 namespace cdpr {
@@ -13,14 +15,9 @@ StartRule parseStartRule(const std::string& text) {
   const std::string prefix = "random:";
   if (text.compare(0, prefix.size(), prefix) == 0) {
     const std::string n = text.substr(prefix.size());
-    std::size_t used = 0;
-    int count = 0;
-    try {
-      count = std::stoi(n, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == n.size() && count >= 1) return {StartRule::Kind::Random, count};
+    const std::optional<double> count = wholeNumber(n);
+    if (count && *count >= 1 && *count == std::floor(*count) && *count <= 1e6)
+      return {StartRule::Kind::Random, static_cast<int>(*count)};
     throw std::invalid_argument("random:N needs a positive whole N, not \"" + n + "\"");
   }
   throw std::invalid_argument("expected nominal, vertex or random:N, not \"" + text + "\"");

@@ -6,6 +6,7 @@
 
 #include "model/ModelError.hpp"
 #include "solvers/BranchEvaluator.hpp"
+#include "solvers/UnitBox.hpp"
 
 namespace cdpr {
 
@@ -13,61 +14,45 @@ namespace {
 
 class ExtremumResidual : public ceres::CostFunction {
  public:
-  ExtremumResidual(BranchEvaluator& branch, const UncertaintyBox& box, double sign, double target,
+  ExtremumResidual(BranchEvaluator& branch, const UnitBox& unit, double sign, double target,
                    std::string& lost)
-      : branch_(branch), box_(box), sign_(sign), target_(target), lost_(lost) {
+      : branch_(branch), unit_(unit), sign_(sign), target_(target), lost_(lost) {
     set_num_residuals(1);
-    mutable_parameter_block_sizes()->push_back(box.size());
+    mutable_parameter_block_sizes()->push_back(unit.size());
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    const double* x = parameters[0];
-    Eigen::VectorXd point(box_.size()), g;
-    for (int j = 0; j < box_.size(); ++j)
-      point[j] = box_[j].lower + x[j] * (box_[j].upper - box_[j].lower);
+    Eigen::VectorXd g;
     try {
-      const double q = branch_.value(point, jacobians && jacobians[0] ? &g : nullptr);
+      const double q =
+          branch_.value(unit_.point(parameters[0]), jacobians && jacobians[0] ? &g : nullptr);
       residuals[0] = sign_ * q - target_;
     } catch (const ModelError& e) {
       lost_ = e.what();
       return false;  // Ceres treats the step as unsuccessful
     }
     if (jacobians && jacobians[0])
-      for (int j = 0; j < box_.size(); ++j)
-        jacobians[0][j] = sign_ * g[j] * (box_[j].upper - box_[j].lower);
+      for (int j = 0; j < unit_.size(); ++j) jacobians[0][j] = sign_ * g[j] * unit_.width[j];
     return true;
   }
 
  private:
   BranchEvaluator& branch_;
-  const UncertaintyBox& box_;
+  const UnitBox& unit_;
   double sign_, target_;
   std::string& lost_;
 };
 
-double option(const ExtremumQuery& q, const std::string& key, double fallback) {
-  const auto it = q.options.find(key);
-  return it == q.options.end() ? fallback : std::stod(it->second);
-}
-
 ExtremumSolution solveWithCeres(const ExtremumQuery& q) {
   const ExtremaProblem& problem = *q.problem;
-  const UncertaintyBox& box = problem.box;
-  const int np = box.size();
+  const UnitBox unit(problem.box);
+  const int np = unit.size();
   const double sign = q.maximize ? -1.0 : 1.0;
   ExtremumSolution s;
   BranchEvaluator branch(problem, q.quantity, s.evaluations);
-  std::vector<double> x(np);
-  for (int j = 0; j < np; ++j) {
-    const double w = box[j].upper - box[j].lower;
-    x[j] = w > 0 ? (q.start[j] - box[j].lower) / w : 0;
-  }
-  auto pointOf = [&] {
-    Eigen::VectorXd point(np);
-    for (int j = 0; j < np; ++j) point[j] = box[j].lower + x[j] * (box[j].upper - box[j].lower);
-    return point;
-  };
+  std::vector<double> x = unit.unit(q.start);
+  auto pointOf = [&] { return unit.point(x.data()); };
   // Rounds of a moving target: t one tangent reach below the current value, so that the
   // Gauss-Newton model (which aims at r = 0) is right about how far it can go; a round that
   // gains nothing ends the search.
@@ -79,10 +64,10 @@ ExtremumSolution solveWithCeres(const ExtremumQuery& q) {
     Eigen::VectorXd g;
     const double current = sign * branch.value(pointOf(), &g);
     double reach = 0;
-    for (int j = 0; j < np; ++j) reach += std::abs(g[j]) * (box[j].upper - box[j].lower);
+    for (int j = 0; j < np; ++j) reach += std::abs(g[j]) * unit.width[j];
     const double target = current - 4 * reach - 1e-12 * (1 + std::abs(current));
     ceres::Problem nlp;
-    nlp.AddResidualBlock(new ExtremumResidual(branch, box, sign, target, lost), nullptr, x.data());
+    nlp.AddResidualBlock(new ExtremumResidual(branch, unit, sign, target, lost), nullptr, x.data());
     for (int j = 0; j < np; ++j) {
       nlp.SetParameterLowerBound(x.data(), j, 0.0);
       nlp.SetParameterUpperBound(x.data(), j, 1.0);
@@ -90,8 +75,8 @@ ExtremumSolution solveWithCeres(const ExtremumQuery& q) {
     ceres::Solver::Options options;
     options.max_num_iterations = std::max(1, q.limits.iterations - iterations);
     options.max_solver_time_in_seconds = q.limits.seconds;
-    options.function_tolerance = option(q, "function_tolerance", 1e-15);
-    options.gradient_tolerance = option(q, "gradient_tolerance", 1e-14);
+    options.function_tolerance = numericOption(q, "function_tolerance", 1e-15);
+    options.gradient_tolerance = numericOption(q, "gradient_tolerance", 1e-14);
     options.parameter_tolerance = 1e-14;
     options.logging_type = ceres::SILENT;
     ceres::Solve(options, &nlp, &summary);

@@ -136,11 +136,6 @@ class ExtremumNlp : public Ipopt::TNLP {
   bool timedOut_ = false;
 };
 
-double option(const ExtremumQuery& q, const std::string& key, double fallback) {
-  const auto it = q.options.find(key);
-  return it == q.options.end() ? fallback : std::stod(it->second);
-}
-
 std::mutex& ipoptMutex() {
   static std::mutex m;
   return m;
@@ -160,11 +155,11 @@ ExtremumSolution solveWithIpopt(const ExtremumQuery& q) {
     return a;
   }();
   app->Options()->SetIntegerValue("max_iter", q.limits.iterations);
-  app->Options()->SetNumericValue("tol", option(q, "tol", 1e-12));
-  app->Options()->SetNumericValue("acceptable_tol", option(q, "acceptable_tol", 1e-6));
+  app->Options()->SetNumericValue("tol", numericOption(q, "tol", 1e-12));
+  app->Options()->SetNumericValue("acceptable_tol", numericOption(q, "acceptable_tol", 1e-6));
   // The start is feasible, on the branch: a small barrier parameter suits it (aramid: 7 rather
   // than 10 iterations per extremum).
-  app->Options()->SetNumericValue("mu_init", option(q, "mu_init", 1e-3));
+  app->Options()->SetNumericValue("mu_init", numericOption(q, "mu_init", 1e-3));
   app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
   // MUMPS's default work space (10 times its estimate) costs more in page faults than these
   // small systems take to solve: measured 5.5-7.7 ms per extremum with it, 3.9-4.4 ms without.

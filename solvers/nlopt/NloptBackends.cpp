@@ -9,42 +9,17 @@
 #include "model/ModelError.hpp"
 #include "solvers/BranchEvaluator.hpp"
 #include "solvers/FullSpaceProblem.hpp"
+#include "solvers/UnitBox.hpp"
 
 namespace cdpr {
 
 namespace {
 
-// The box coordinates scaled to [0, 1] and back.
-struct UnitBox {
-  Eigen::VectorXd lower, width;
-  explicit UnitBox(const UncertaintyBox& box) : lower(box.size()), width(box.size()) {
-    for (int j = 0; j < box.size(); ++j) {
-      lower[j] = box[j].lower;
-      width[j] = box[j].upper - box[j].lower;
-    }
-  }
-  Eigen::VectorXd point(const double* x) const {
-    Eigen::VectorXd p(lower.size());
-    for (int j = 0; j < p.size(); ++j) p[j] = lower[j] + x[j] * width[j];
-    return p;
-  }
-  std::vector<double> unit(const Eigen::VectorXd& p) const {
-    std::vector<double> x(p.size());
-    for (int j = 0; j < p.size(); ++j) x[j] = width[j] > 0 ? (p[j] - lower[j]) / width[j] : 0;
-    return x;
-  }
-};
-
-double option(const ExtremumQuery& q, const std::string& key, double fallback) {
-  const auto it = q.options.find(key);
-  return it == q.options.end() ? fallback : std::stod(it->second);
-}
-
 void configure(nlopt::opt& opt, const ExtremumQuery& q) {
   opt.set_maxeval(q.limits.iterations);
   opt.set_maxtime(q.limits.seconds);
-  opt.set_xtol_rel(option(q, "xtol_rel", 1e-10));
-  opt.set_ftol_rel(option(q, "ftol_rel", 1e-14));
+  opt.set_xtol_rel(numericOption(q, "xtol_rel", 1e-10));
+  opt.set_ftol_rel(numericOption(q, "ftol_rel", 1e-14));
 }
 
 // Runs the optimiser and turns NLopt's result (a code or an exception) into the unified status;
