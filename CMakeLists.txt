@@ -43,12 +43,13 @@ target_link_libraries(cdpr_kinematics PUBLIC cdpr_model)
 add_library(cdpr_solvers
   problem/UncertaintyBox.cpp
   problem/Quantity.cpp
+  problem/BuildProblem.cpp
   solvers/vertex/VertexEnumeration.cpp)
 target_link_libraries(cdpr_solvers PUBLIC cdpr_kinematics)
 
 # Interval arithmetic that is a proof, and the certification built on it.
 add_library(cdpr_certify
-  certify/Interval.cpp
+  interval/Interval.cpp
   certify/IrvineEnclosure.cpp
   certify/IntervalSystem.cpp
   certify/Krawczyk.cpp

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "io/CaseFile.hpp"
+#include "problem/BuildProblem.hpp"
 #include "solvers/Comparison.hpp"
 #include "solvers/Recheck.hpp"
 

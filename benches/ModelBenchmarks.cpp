@@ -6,6 +6,7 @@
 #include "certify/Certifier.hpp"
 #include "certify/Krawczyk.hpp"
 #include "io/CaseFile.hpp"
+#include "problem/BuildProblem.hpp"
 #include "kinematics/Continuation.hpp"
 #include "kinematics/DirectKinematics.hpp"
 #include "model/IrvineCable.hpp"

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "certify/Interval.hpp"
+#include "interval/Interval.hpp"
 
 namespace cdpr {
 

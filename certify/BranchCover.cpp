@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <deque>
 
-#include "certify/Parallel.hpp"
+#include "parallel/ParallelFor.hpp"
 #include "kinematics/Continuation.hpp"
 
 namespace cdpr {

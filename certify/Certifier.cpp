@@ -3,7 +3,7 @@
 #include <chrono>
 #include <limits>
 
-#include "certify/Parallel.hpp"
+#include "parallel/ParallelFor.hpp"
 #include "solvers/vertex/VertexEnumeration.hpp"
 
 namespace cdpr {

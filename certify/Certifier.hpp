@@ -9,7 +9,7 @@
 #include "certify/BranchAndBound.hpp"
 #include "certify/BranchCover.hpp"
 #include "certify/QuantityEnclosure.hpp"
-#include "solvers/ExtremaResult.hpp"
+#include "problem/ExtremaResult.hpp"
 
 namespace cdpr {
 

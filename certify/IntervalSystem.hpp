@@ -1,10 +1,13 @@
 // The square system H(u; p) evaluated in intervals: enclosures of H and of its Jacobians over a
-// box of unknowns U (scaled, as SquareSystem) and a box of cable parameters P.
+// box of unknowns U (scaled, as SquareSystem) and a box of cable parameters P. Every translation
+// unit that evaluates the model in intervals includes this header, so that it sees the cable's
+// tight enclosures (IrvineEnclosure.hpp) and the interval model has one definition.
 #pragma once
 
 #include <vector>
 
-#include "certify/Interval.hpp"
+#include "certify/IrvineEnclosure.hpp"
+#include "interval/Interval.hpp"
 #include "model/SquareSystem.hpp"
 
 namespace cdpr {

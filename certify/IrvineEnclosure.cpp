@@ -1,6 +1,6 @@
 #include "certify/IrvineEnclosure.hpp"
 
-#include "certify/Taylor.hpp"
+#include "interval/Taylor.hpp"
 
 namespace cdpr {
 

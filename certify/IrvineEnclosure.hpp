@@ -18,7 +18,7 @@
 
 #include <array>
 
-#include "certify/Interval.hpp"
+#include "interval/Interval.hpp"
 #include "model/IrvineCable.hpp"
 
 namespace cdpr {

@@ -8,7 +8,7 @@
 #include "model/SquareSystem.hpp"
 #include "problem/ExtremaProblem.hpp"
 #include "solvers/Comparison.hpp"
-#include "solvers/ExtremaResult.hpp"
+#include "problem/ExtremaResult.hpp"
 
 namespace cdpr {
 

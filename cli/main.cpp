@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "cli/Commands.hpp"
-#include "io/InputError.hpp"
+#include "problem/InputError.hpp"
 #include "model/ModelError.hpp"
 
 int main(int argc, char** argv) {

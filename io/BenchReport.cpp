@@ -11,7 +11,7 @@
 #include <sstream>
 #include <vector>
 
-#include "io/InputError.hpp"
+#include "problem/InputError.hpp"
 
 namespace cdpr {
 

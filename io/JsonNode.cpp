@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/InputError.hpp"
+#include "problem/InputError.hpp"
 
 namespace cdpr {
 

@@ -7,7 +7,7 @@
 #include "model/Robot.hpp"
 #include "model/SquareSystem.hpp"
 #include "problem/ExtremaProblem.hpp"
-#include "solvers/ExtremaResult.hpp"
+#include "problem/ExtremaResult.hpp"
 
 namespace cdpr {
 

@@ -2,7 +2,7 @@
 
 #include <functional>
 
-#include "io/InputError.hpp"
+#include "problem/InputError.hpp"
 
 namespace cdpr {
 

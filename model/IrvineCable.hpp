@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include "model/Dual.hpp"
 
@@ -136,8 +137,13 @@ namespace cdpr {
 // The Irvine end point as the robot equations use it. For second-order duals it is evaluated in
 // its own two variables (Fx, Fz) and composed by the chain rule: the Irvine functions are the
 // costly part of the model and depend on two of the robot's local variables only.
+// Interval scalars have overloads of their own (certify/IrvineEnclosure.hpp, seen through
+// certify/IntervalSystem.hpp); a translation unit that missed them fails here rather than
+// compiling a second, looser definition of the interval model.
 template <typename T>
 CableEndPoint<T> cableEndPoint(const T& Fx, const T& Fz, const T& L0, const T& EA, const T& w) {
+  static_assert(std::is_same_v<decltype(baseScalar(Fx)), double>,
+                "interval cables need certify/IrvineEnclosure.hpp: include certify/IntervalSystem.hpp");
   return irvineEndPoint(Fx, Fz, L0, EA, w);
 }
 

@@ -28,6 +28,21 @@ Quantity quantityNamed(const Robot& robot, const std::string& name) {
   return {QuantityKind::PoseError, -1, ""};
 }
 
+std::vector<Target> targetsOf(const std::vector<Quantity>& quantities) {
+  std::vector<Target> targets;
+  for (const Quantity& q : quantities)
+    for (bool maximize : {false, true}) targets.push_back({q, maximize});
+  return targets;
+}
+
+std::vector<Target> extremaTargets(const Robot& robot, bool pose, bool tensions) {
+  std::vector<Quantity> quantities;
+  if (pose) quantities = poseQuantities(robot);
+  if (tensions)
+    for (const Quantity& q : tensionQuantities(robot)) quantities.push_back(q);
+  return targetsOf(quantities);
+}
+
 double quantityAt(const SquareSystem& system, const Quantity& q, const Eigen::VectorXd& u,
                   const CableParameters& p, const Eigen::VectorXd& nominalPose, Eigen::VectorXd* du,
                   Eigen::VectorXd* dp) {

@@ -18,10 +18,20 @@ struct Quantity {
   std::string name;  // "x", "theta", "tension_A_1", ... (cables 1-based, as people read them)
 };
 
+// One extremum asked: the min or the max of a quantity over the box.
+struct Target {
+  Quantity quantity;
+  bool maximize = false;
+};
+
 std::vector<Quantity> poseQuantities(const Robot& robot);
 std::vector<Quantity> tensionQuantities(const Robot& robot);  // A then B of cable 1, then 2, ...
 // By name; nullopt-like empty name when unknown.
 Quantity quantityNamed(const Robot& robot, const std::string& name);
+// The min, then the max, of each quantity in turn.
+std::vector<Target> targetsOf(const std::vector<Quantity>& quantities);
+// The pose errors, then (if asked) the tensions, as targetsOf orders them.
+std::vector<Target> extremaTargets(const Robot& robot, bool pose, bool tensions);
 
 // The quantity at the scaled unknowns u and parameters p, and its derivatives with respect to u
 // (scaled) and to p (L0_1..L0_n, E_1..E_n) when asked.

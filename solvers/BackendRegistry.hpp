@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "problem/ExtremaProblem.hpp"
-#include "solvers/ExtremaResult.hpp"
+#include "problem/ExtremaResult.hpp"
 #include "solvers/ExtremumBackend.hpp"
 #include "solvers/Starts.hpp"
 

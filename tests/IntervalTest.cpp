@@ -6,7 +6,7 @@
 #include <functional>
 #include <random>
 
-#include "certify/Interval.hpp"
+#include "interval/Interval.hpp"
 #include "model/IrvineCable.hpp"
 
 namespace cdpr {

@@ -4,7 +4,8 @@
 
 #include <random>
 
-#include "certify/Interval.hpp"
+#include "certify/IrvineEnclosure.hpp"
+#include "interval/Interval.hpp"
 #include "model/IrvineCable.hpp"
 
 namespace cdpr {

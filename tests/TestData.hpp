@@ -4,6 +4,7 @@
 #include <string>
 
 #include "io/CaseFile.hpp"
+#include "problem/BuildProblem.hpp"
 
 namespace cdpr::test {
 

@@ -9,7 +9,7 @@
 
 #include "kinematics/Continuation.hpp"
 #include "problem/ExtremaProblem.hpp"
-#include "solvers/ExtremaResult.hpp"
+#include "problem/ExtremaResult.hpp"
 
 namespace cdpr {
 

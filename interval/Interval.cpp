@@ -1,4 +1,4 @@
-#include "certify/Interval.hpp"
+#include "interval/Interval.hpp"
 
 #include <mpfr.h>
 

@@ -1,11 +1,14 @@
 // Runs independent jobs on the machine's cores: job(k) for k in [0, count), each index once.
 // The proofs are pure functions of constant inputs (MPFR keeps its numbers per thread), so only
-// the caller's result slots are written, one per index.
+// the caller's result slots are written, one per index. A job that throws stops the others from
+// taking new indices; the first exception is rethrown in the caller once every thread is done.
 #pragma once
 
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <exception>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -20,13 +23,24 @@ void parallelFor(std::size_t count, const Job& job) {
     return;
   }
   std::atomic<std::size_t> next{0};
+  std::exception_ptr first;
+  std::mutex firstMutex;
   auto work = [&] {
-    for (std::size_t k = next++; k < count; k = next++) job(k);
+    for (std::size_t k = next++; k < count; k = next++) {
+      try {
+        job(k);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(firstMutex);
+        if (!first) first = std::current_exception();
+        next = count;  // no new jobs: the run has failed
+      }
+    }
   };
   std::vector<std::thread> threads;
   for (std::size_t w = 1; w < workers; ++w) threads.emplace_back(work);
   work();
   for (auto& t : threads) t.join();
+  if (first) std::rethrow_exception(first);
 }
 
 }  // namespace cdpr

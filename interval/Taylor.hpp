@@ -5,7 +5,7 @@
 
 #include <array>
 
-#include "certify/Interval.hpp"
+#include "interval/Interval.hpp"
 
 namespace cdpr {
 

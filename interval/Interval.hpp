@@ -186,7 +186,3 @@ Dual<Dual<Interval, N>, N> withTruncationError(const Dual<Dual<Interval, N>, N>&
 }
 
 }  // namespace cdpr
-
-// Every user of intervals sees the cable's tight enclosure, so that the robot equations in
-// intervals have one definition in every translation unit.
-#include "certify/IrvineEnclosure.hpp"  // IWYU pragma: export

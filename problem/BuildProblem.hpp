@@ -1,0 +1,17 @@
+// From a case to the question it asks: the nominal solution (IK at the pose, or DK at the given
+// lengths) and the uncertainty box around it.
+#pragma once
+
+#include "problem/CaseDefinition.hpp"
+#include "problem/ExtremaProblem.hpp"
+
+namespace cdpr {
+
+// The box around a nominal solution; throws InputError (naming the case file and the field) when
+// a bound is not physical (a non-positive E or L0).
+UncertaintyBox buildBox(const CaseDefinition& c, const CableParameters& nominal);
+
+// The whole question. Throws ModelError when the nominal solution cannot be computed.
+ExtremaProblem buildProblem(const CaseDefinition& c);
+
+}  // namespace cdpr
