@@ -20,6 +20,9 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 
+# One library per folder; a folder's library links only the folders below it (the order below),
+# which scripts/check_layers.py checks from the includes.
+
 # The physics: Irvine cable, robot, the square systems and their derivatives. No solver library.
 add_library(cdpr_model
   model/Closure.cpp
@@ -39,17 +42,20 @@ add_library(cdpr_kinematics
   kinematics/Kantorovich.cpp)
 target_link_libraries(cdpr_kinematics PUBLIC cdpr_model)
 
-# The question: uncertainty box and extrema problem; the backends that answer it.
-add_library(cdpr_solvers
-  problem/UncertaintyBox.cpp
-  problem/Quantity.cpp
+# The question: the case, the uncertainty box, the quantities, the nominal solution, results.
+add_library(cdpr_problem
   problem/BuildProblem.cpp
-  solvers/vertex/VertexEnumeration.cpp)
-target_link_libraries(cdpr_solvers PUBLIC cdpr_kinematics)
+  problem/Quantity.cpp
+  problem/UncertaintyBox.cpp)
+target_link_libraries(cdpr_problem PUBLIC cdpr_kinematics)
 
-# Interval arithmetic that is a proof, and the certification built on it.
+# Interval arithmetic that is a proof (outward rounding; MPFR for the elementary functions).
+add_library(cdpr_interval interval/Interval.cpp)
+target_link_libraries(cdpr_interval PUBLIC cdpr_model PkgConfig::MPFR)
+
+# The certification: the model in intervals, Krawczyk, tubes, the cover, the search.
+find_package(Threads REQUIRED)
 add_library(cdpr_certify
-  interval/Interval.cpp
   certify/IrvineEnclosure.cpp
   certify/IntervalSystem.cpp
   certify/Krawczyk.cpp
@@ -61,43 +67,81 @@ add_library(cdpr_certify
   certify/BranchAndBound.cpp
   certify/BranchCover.cpp
   certify/Certifier.cpp)
-find_package(Threads REQUIRED)
-target_link_libraries(cdpr_certify PUBLIC cdpr_solvers PkgConfig::MPFR Threads::Threads)
+target_link_libraries(cdpr_certify PUBLIC cdpr_problem cdpr_interval Threads::Threads)
 
-# Files: robots and cases in, JSON out.
-# The optimisation backends, their interface and the registry of every backend by name (the
-# certified one included, hence after cdpr_certify).
-find_package(NLopt REQUIRED)
-add_library(cdpr_backends
-  solvers/BackendRegistry.cpp
-  solvers/BranchEvaluator.cpp
-  solvers/Comparison.cpp
-  solvers/FullSpaceProblem.cpp
-  solvers/Starts.cpp
+# The solver interface: one Solver for every backend, its options, starts and the re-check.
+add_library(cdpr_solvers
+  solvers/PoseExtrema.cpp
   solvers/Recheck.cpp
-  solvers/nlopt/NloptBackends.cpp
-  solvers/ipopt/IpoptBackend.cpp
-  solvers/ceres/CeresBackend.cpp)
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-find_package(Ceres REQUIRED)
-target_link_libraries(cdpr_backends PUBLIC cdpr_certify NLopt::nlopt PkgConfig::IPOPT Ceres::ceres)
+  solvers/Solver.cpp
+  solvers/Starts.cpp)
+target_link_libraries(cdpr_solvers PUBLIC cdpr_certify)
 
+# The two descriptions of one extremum that optimisation backends share.
+add_library(cdpr_formulations
+  solvers/formulations/BranchEvaluator.cpp
+  solvers/formulations/FullSpaceProblem.cpp)
+target_link_libraries(cdpr_formulations PUBLIC cdpr_solvers)
+
+# The backends, one library each; those whose library is missing are listed as unavailable.
+add_library(cdpr_solver_vertex solvers/vertex/VertexEnumeration.cpp solvers/vertex/VertexSolver.cpp)
+target_link_libraries(cdpr_solver_vertex PUBLIC cdpr_solvers)
+add_library(cdpr_solver_certified solvers/certified/CertifiedSolver.cpp)
+target_link_libraries(cdpr_solver_certified PUBLIC cdpr_solver_vertex)
+set(backends cdpr_solver_vertex cdpr_solver_certified)
+set(backend_definitions)
+
+pkg_check_modules(IPOPT IMPORTED_TARGET ipopt)
+if(IPOPT_FOUND)
+  add_library(cdpr_solver_ipopt solvers/ipopt/IpoptBackend.cpp)
+  target_link_libraries(cdpr_solver_ipopt PUBLIC cdpr_formulations PRIVATE PkgConfig::IPOPT)
+  list(APPEND backends cdpr_solver_ipopt)
+  list(APPEND backend_definitions CDPR_WITH_IPOPT)
+endif()
+find_package(NLopt QUIET)
+if(NLopt_FOUND)
+  add_library(cdpr_solver_nlopt solvers/nlopt/NloptBackends.cpp)
+  target_link_libraries(cdpr_solver_nlopt PUBLIC cdpr_formulations PRIVATE NLopt::nlopt)
+  list(APPEND backends cdpr_solver_nlopt)
+  list(APPEND backend_definitions CDPR_WITH_NLOPT)
+endif()
+find_package(Ceres QUIET)
+if(Ceres_FOUND)
+  add_library(cdpr_solver_ceres solvers/ceres/CeresBackend.cpp)
+  target_link_libraries(cdpr_solver_ceres PUBLIC cdpr_formulations PRIVATE Ceres::ceres)
+  list(APPEND backends cdpr_solver_ceres)
+  list(APPEND backend_definitions CDPR_WITH_CERES)
+endif()
+
+# Every backend by name. Users see the interface only: the backends' libraries link privately.
+add_library(cdpr_registry solvers/registry/Registry.cpp)
+target_link_libraries(cdpr_registry PUBLIC cdpr_solvers PRIVATE ${backends})
+target_compile_definitions(cdpr_registry PRIVATE ${backend_definitions})
+
+# Files: robots, cases and suites in; JSON documents, reports and command-line values.
 add_library(cdpr_io
+  io/BenchReport.cpp
   io/CaseFile.cpp
-  io/JsonNode.cpp
-  io/RobotFile.cpp
-  io/ResultJson.cpp
   io/CertificationJson.cpp
-  io/ComparisonJson.cpp
-  io/SuiteFile.cpp
-  io/BenchReport.cpp)
-target_link_libraries(cdpr_io PUBLIC cdpr_backends nlohmann_json::nlohmann_json)
+  io/CommandLine.cpp
+  io/JsonNode.cpp
+  io/ResultJson.cpp
+  io/RobotFile.cpp
+  io/SuiteFile.cpp)
+target_link_libraries(cdpr_io PUBLIC cdpr_registry nlohmann_json::nlohmann_json)
+
+# The arena: every backend against the certified answer, one case (compare) or a suite (bench).
+add_library(cdpr_arena
+  arena/Comparison.cpp
+  arena/ComparisonJson.cpp
+  arena/SuiteRun.cpp)
+target_link_libraries(cdpr_arena PUBLIC cdpr_io)
 
 add_executable(cdprbound
   cli/main.cpp
   cli/Commands.cpp
   cli/Tables.cpp)
-target_link_libraries(cdprbound PRIVATE cdpr_io cdpr_backends CLI11::CLI11)
+target_link_libraries(cdprbound PRIVATE cdpr_arena CLI11::CLI11)
 
 if(CDPR_BUILD_TESTS)
   enable_testing()

@@ -4,7 +4,6 @@
 #include <limits>
 
 #include "parallel/ParallelFor.hpp"
-#include "solvers/vertex/VertexEnumeration.hpp"
 
 namespace cdpr {
 
@@ -76,55 +75,33 @@ std::vector<double> toVector(const Eigen::VectorXd& v) {
 
 }  // namespace
 
-Certification certifyExtrema(const ExtremaProblem& problem, const CertifyOptions& options) {
+Certification certifyExtrema(const ExtremaProblem& problem, const std::vector<Target>& targets,
+                             const CertifyOptions& options,
+                             const std::vector<Eigen::VectorXd>& seeds) {
   const auto started = std::chrono::steady_clock::now();
   const SquareSystem system(problem.robot, problem.nominal.scaling);
   Certification result;
-
-  // Candidates: the vertex enumeration (fast, and usually where the extrema are), for boxes
-  // whose 2^n vertices stay cheap; otherwise, and when it fails, the search finds its own points.
-  constexpr int kSeedingParameters = 12;
-  ExtremaResult& vertices = result.vertices;
-  try {
-    if (problem.box.size() <= kSeedingParameters) vertices = enumerateVertices(problem);
-  } catch (const ModelError&) {
-    vertices.extrema.clear();
-  }
-
+  result.alpha = options.alpha;
+  result.tensionAlpha = options.tensionAlpha;
   result.cover = coverBranch(problem, system, options.cover);
   const std::vector<Interval> root = searchBoxOf(problem.box);
 
-  std::vector<Quantity> quantities;
-  if (options.pose) quantities = poseQuantities(problem.robot);
-  if (options.tensions)
-    for (const Quantity& q : tensionQuantities(problem.robot)) quantities.push_back(q);
-
-  // Every quantity and sense is its own search, run on every core.
-  struct Job {
-    Quantity quantity;
-    bool maximize;
-  };
-  std::vector<Job> jobs;
-  for (const Quantity& q : quantities)
-    for (bool maximize : {false, true}) jobs.push_back({q, maximize});
-  result.extrema.resize(jobs.size());
-  parallelFor(jobs.size(), [&](std::size_t j) {
-    const Quantity& q = jobs[j].quantity;
-    const bool maximize = jobs[j].maximize, pose = q.kind == QuantityKind::PoseError;
+  // Every target is its own search, run on every core.
+  result.extrema.resize(targets.size());
+  parallelFor(targets.size(), [&](std::size_t j) {
+    const Quantity& q = targets[j].quantity;
+    const bool maximize = targets[j].maximize, pose = q.kind == QuantityKind::PoseError;
     SearchOptions search;
     search.alpha = pose ? options.alpha : options.tensionAlpha;
     search.maxBoxes = options.maxBoxes;
     search.seconds = options.seconds;
     const BranchQuantity model(problem, system, q, search.alpha);
-    std::vector<std::vector<double>> seeds;
-    if (pose && !vertices.extrema.empty()) {
-      const CoordinateExtrema& e = vertices.extrema[q.index];
-      seeds.push_back(toVector((maximize ? e.max : e.min).point));
-    }
+    std::vector<std::vector<double>> seed;
+    if (j < seeds.size() && seeds[j].size() > 0) seed.push_back(toVector(seeds[j]));
     CertifiedExtremum& x = result.extrema[j];
     x.quantity = q;
     x.maximize = maximize;
-    x.search = searchExtremum(model, result.cover.cells, root, maximize, search, seeds);
+    x.search = searchExtremum(model, result.cover.cells, root, maximize, search, seed);
     x.certified = x.search.certified && result.cover.unresolved.empty();
     if (!result.cover.unresolved.empty()) {
       // Nothing is known where the branch is not enclosed: that side of the bound is open.

@@ -1,6 +1,6 @@
-// The interval-certified global extrema (model.md 4b; issue 3): the branch covered by proven
-// tubes (BranchCover), then, for every quantity and sense, the branch and bound (BranchAndBound)
-// seeded with the vertex enumeration's candidates.
+// The interval-certified global extrema (model.md 4b): the branch covered by proven tubes
+// (BranchCover), then, for every target (quantity and sense), the branch and bound
+// (BranchAndBound) seeded with the caller's candidate points (the vertex enumeration's, say).
 #pragma once
 
 #include <string>
@@ -9,15 +9,13 @@
 #include "certify/BranchAndBound.hpp"
 #include "certify/BranchCover.hpp"
 #include "certify/QuantityEnclosure.hpp"
-#include "problem/ExtremaResult.hpp"
+#include "problem/ExtremaProblem.hpp"
 
 namespace cdpr {
 
 struct CertifyOptions {
   double alpha = 1e-6;         // pose errors [m] or [rad]
   double tensionAlpha = 1e-3;  // tensions [N]
-  bool pose = true;
-  bool tensions = false;
   long maxBoxes = 20000;  // per extremum
   double seconds = 120;   // per extremum
   CoverOptions cover;
@@ -32,12 +30,15 @@ struct CertifiedExtremum {
 };
 
 struct Certification {
-  std::vector<CertifiedExtremum> extrema;  // per quantity: min, then max
+  std::vector<CertifiedExtremum> extrema;  // one per target, in their order
   BranchCover cover;                       // its cells are shared by every search
-  ExtremaResult vertices;                  // the vertex enumeration that seeded the searches
+  double alpha = 0, tensionAlpha = 0;      // what was asked
   double seconds = 0;
 };
 
-Certification certifyExtrema(const ExtremaProblem& problem, const CertifyOptions& options);
+// seeds: one point (box coordinates) per target, or none (empty vectors where a target has none).
+Certification certifyExtrema(const ExtremaProblem& problem, const std::vector<Target>& targets,
+                             const CertifyOptions& options,
+                             const std::vector<Eigen::VectorXd>& seeds = {});
 
 }  // namespace cdpr

@@ -1,57 +1,28 @@
 #include "cli/Commands.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <set>
-#include <sstream>
 
+#include "arena/ComparisonJson.hpp"
+#include "arena/SuiteRun.hpp"
 #include "cli/Tables.hpp"
-#include "io/BenchReport.hpp"
 #include "io/CaseFile.hpp"
-#include "problem/BuildProblem.hpp"
 #include "io/CertificationJson.hpp"
-#include "io/ComparisonJson.hpp"
-#include "problem/InputError.hpp"
 #include "io/ResultJson.hpp"
 #include "io/SuiteFile.hpp"
 #include "kinematics/Continuation.hpp"
 #include "model/IrvineCable.hpp"
 #include "model/IrvineCableInverse.hpp"
 #include "model/ModelError.hpp"
-#include "problem/TextNumber.hpp"
-#include "solvers/BackendRegistry.hpp"
+#include "problem/BuildProblem.hpp"
+#include "problem/InputError.hpp"
+#include "solvers/PoseExtrema.hpp"
+#include "solvers/Recheck.hpp"
+#include "solvers/registry/Registry.hpp"
 
 namespace cdpr {
 
-namespace {
-
-// --at KIND=v1,v2,...: one value per cable, applied over the nominal parameters.
-void applyAt(const std::string& spec, int cables, CableParameters& p) {
-  const auto eq = spec.find('=');
-  const std::string kind = spec.substr(0, eq);
-  if (eq == std::string::npos || (kind != "E" && kind != "L0"))
-    throw InputError("--at", kind, "expected E=v1,...,vn or L0=v1,...,vn, found \"" + spec + "\"");
-  std::vector<double> values;
-  std::stringstream in(spec.substr(eq + 1));
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const std::optional<double> v = wholeNumber(item);
-    if (!v || !(*v > 0))
-      throw InputError("--at", kind, "\"" + item + "\" is not a positive number");
-    values.push_back(*v);
-  }
-  if (static_cast<int>(values.size()) != cables)
-    throw InputError("--at", kind,
-                     "needs " + std::to_string(cables) + " values (one per cable), found " +
-                         std::to_string(values.size()));
-  (kind == "E" ? p.E : p.L0) = values;
-}
-
-}  // namespace
 
 int reportFailure(bool json, const std::string& command, const std::string& message) {
   if (json)
@@ -110,89 +81,45 @@ int runDirectKinematics(const std::string& caseFile, const std::vector<std::stri
 
 namespace {
 
-const Backend& backendNamed(const std::string& name) {
-  const Backend* backend = findBackend(name);
-  if (backend) return *backend;
-  std::string names;
-  for (const auto& b : backendRegistry()) names += (names.empty() ? "" : ", ") + b.name;
-  throw InputError("--backend", "",
-                   "unknown backend \"" + name + "\" (this build has: " + names + ")");
+// The backends compare and bench run when none are named: every one this build has but the
+// reference itself.
+std::vector<std::string> comparedByDefault() {
+  std::vector<std::string> names;
+  for (const Solver* b : allSolvers())
+    if (b->available() && !b->capabilities().certified) names.push_back(b->name());
+  return names;
 }
 
-// The run settings, checked against what the chosen backends accept.
-RunSettings runSettings(const RunOptions& o, const std::vector<const Backend*>& backends) {
-  RunSettings r;
-  try {
-    r.start = parseStartRule(o.start);
-  } catch (const std::invalid_argument& e) {
-    throw InputError("--start", "", e.what());
-  }
-  if (!(o.maxIterations >= 1)) throw InputError("--max-iterations", "", "must be at least 1");
-  if (!(o.seconds > 0 && std::isfinite(o.seconds)))
-    throw InputError("--time-limit", "", "must be a positive number of seconds");
-  r.limits = {o.maxIterations, o.seconds};
-  for (const std::string& kv : o.opts) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw InputError("--opt", "", "expected key=value, not \"" + kv + "\"");
-    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
-    for (const Backend* b : backends) {
-      const auto& accepted = b->extremum ? b->extremum->options : std::vector<OptionSpec>{};
-      const auto spec = std::find_if(accepted.begin(), accepted.end(),
-                                     [&](const OptionSpec& o) { return o.name == key; });
-      if (spec == accepted.end())
-        throw InputError("--opt", "",
-                         "backend " + b->name + " has no option \"" + key + "\"" +
-                             (accepted.empty() ? " (it takes none)" : ""));
-      if (!spec->choices.empty()) {
-        if (std::find(spec->choices.begin(), spec->choices.end(), value) == spec->choices.end()) {
-          std::string list;
-          for (const auto& c : spec->choices) list += (list.empty() ? "" : ", ") + c;
-          throw InputError("--opt", "",
-                           key + " must be one of " + list + ", not \"" + value + "\"");
-        }
-        continue;
-      }
-      if (!wholeNumber(value))
-        throw InputError("--opt", "", key + " must be a number, not \"" + value + "\"");
-    }
-    r.options[key] = value;
-  }
-  return r;
-}
-
-// --quantities: pose, tensions or both, into the certifier's options.
-void chooseQuantities(const std::string& quantities, CertifyOptions& options) {
-  options.tensions = false;
-  options.pose = false;
-  std::stringstream list(quantities);
-  for (std::string item; std::getline(list, item, ',');) {
-    if (item == "pose")
-      options.pose = true;
-    else if (item == "tensions")
-      options.tensions = true;
-    else
-      throw InputError("--quantities", "",
-                       "unknown quantity \"" + item + "\" (known: pose, tensions)");
-  }
-  if (!options.pose && !options.tensions)
-    throw InputError("--quantities", "", "names no quantity (known: pose, tensions)");
+std::vector<const Solver*> solversNamed(const std::vector<std::string>& names,
+                                        const std::string& option) {
+  std::vector<const Solver*> s;
+  for (const std::string& name : names) s.push_back(&solverNamed(name, option));
+  return s;
 }
 
 }  // namespace
 
 int runExtrema(const std::string& caseFile, const std::string& backendName,
                std::optional<double> alpha, const RunOptions& run, bool json) {
-  const Backend& backend = backendNamed(backendName);
-  const RunSettings settings = runSettings(run, {&backend});
-  if (alpha && !(*alpha > 0 && std::isfinite(*alpha)))
-    throw InputError("--alpha", "", "must be a positive number");
+  const Solver& backend = solverNamed(backendName, "--backend");
+  ExtremaQuery query;
+  query.run = runSettings(run, {&backend});
+  if (alpha) positiveOption(*alpha, "--alpha");
   const CaseDefinition c = loadCase(caseFile);
   ExtremaProblem problem = buildProblem(c);
   if (alpha) problem.alpha = *alpha;
-  const ExtremaResult result = backend.extremum
-                                   ? solvePoseExtrema(*backend.extremum, problem, settings)
-                                   : backend.solve(problem);
+  query.problem = &problem;
+  query.targets = extremaTargets(problem.robot, true, false);
+  if (query.run.start.kind == StartRule::Kind::Vertex) {
+    // The candidates of every target: the vertex enumeration's, which must succeed.
+    const ExtremaAnswer candidates = solveExtrema(candidateSolver(), query);
+    for (const ExtremumSolution& s : candidates.solutions) {
+      if (!s.hasPoint) throw ModelError("the vertex enumeration failed: " + s.message);
+      query.candidates.push_back(s.point);
+    }
+  }
+  const ExtremaAnswer answer = solveExtrema(backend, query);
+  const ExtremaResult result = poseExtremaOf(backend, problem, query, answer);
   if (json)
     std::cout << extremaJson(c.name, problem, result).dump(2) << "\n";
   else
@@ -203,50 +130,40 @@ int runExtrema(const std::string& caseFile, const std::string& backendName,
 int runCompare(const std::string& caseFile, const std::string& backends,
                const std::string& quantities, const RunOptions& run, bool json) {
   ComparisonRequest request;
-  chooseQuantities(quantities, request.certify);
-  std::vector<const Backend*> chosen;
-  if (backends.empty()) {
-    for (const auto& b : backendRegistry())
-      if (b.name != "certified") request.backends.push_back(b.name);
-  } else {
-    std::stringstream list(backends);
-    for (std::string name; std::getline(list, name, ',');) request.backends.push_back(name);
-  }
-  for (const std::string& name : request.backends) chosen.push_back(&backendNamed(name));
-  request.run = runSettings(run, chosen);
+  const QuantityChoice chosen = parseQuantities(quantities);
+  request.pose = chosen.pose;
+  request.tensions = chosen.tensions;
+  request.backends = backends.empty() ? comparedByDefault() : commaList(backends, "--backends");
+  request.run = runSettings(run, solversNamed(request.backends, "--backends"));
   const CaseDefinition c = loadCase(caseFile);
   const ExtremaProblem problem = buildProblem(c);
-  request.certify.alpha = problem.alpha;
   const Comparison result = compareBackends(problem, request);
   if (json)
-    std::cout << comparisonJson(c.name, problem, request.certify, result).dump(2) << "\n";
+    std::cout << comparisonJson(c.name, problem, result).dump(2) << "\n";
   else
     printComparison(c.name, result);
   return 0;
 }
 
 int runCertify(const CertifyRequest& r) {
-  CertifyOptions options;
-  chooseQuantities(r.quantities, options);
-  auto positive = [](const char* option, const std::optional<double>& v) {
-    if (v && !(*v > 0 && std::isfinite(*v)))
-      throw InputError(option, "", "must be a positive number");
-  };
-  positive("--alpha", r.alpha);
-  positive("--tension-alpha", r.tensionAlpha);
+  const QuantityChoice chosen = parseQuantities(r.quantities);
+  if (r.alpha) positiveOption(*r.alpha, "--alpha");
+  if (r.tensionAlpha) positiveOption(*r.tensionAlpha, "--tension-alpha");
   if (!(r.maxBoxes > 0)) throw InputError("--max-boxes", "", "must be a positive integer");
-  if (!(r.seconds > 0 && std::isfinite(r.seconds)))
-    throw InputError("--time-limit", "", "must be a positive number of seconds");
+  const Solver& certifier = referenceSolver();
+  ExtremaQuery query;
+  query.run.limits.seconds = positiveOption(r.seconds, "--time-limit");
+  query.run.options.setNumber("max_boxes", static_cast<double>(r.maxBoxes));
+  if (r.tensionAlpha) query.run.options.setNumber("tension_alpha", *r.tensionAlpha);
   const CaseDefinition c = loadCase(r.caseFile);
   ExtremaProblem problem = buildProblem(c);
   if (r.alpha) problem.alpha = *r.alpha;
-  options.alpha = problem.alpha;
-  if (r.tensionAlpha) options.tensionAlpha = *r.tensionAlpha;
-  options.maxBoxes = r.maxBoxes;
-  options.seconds = r.seconds;
-  const Certification result = certifyExtrema(problem, options);
+  query.problem = &problem;
+  query.targets = extremaTargets(problem.robot, chosen.pose, chosen.tensions);
+  const ExtremaAnswer answer = solveExtrema(certifier, query);
+  const Certification& result = *answer.certification;
   if (r.json)
-    std::cout << certificationJson(c.name, problem, options, result).dump(2) << "\n";
+    std::cout << certificationJson(c.name, problem, result).dump(2) << "\n";
   else
     printCertification(c.name, problem, result);
   for (const CertifiedExtremum& e : result.extrema)
@@ -256,82 +173,26 @@ int runCertify(const CertifyRequest& r) {
 
 int runBench(const BenchRequest& r) {
   const Suite suite = loadSuite(r.suiteFile);
-  std::vector<std::string> names;
-  if (!r.backends.empty()) {
-    std::stringstream list(r.backends);
-    for (std::string name; std::getline(list, name, ',');) names.push_back(name);
-  } else if (!suite.backends.empty()) {
-    names = suite.backends;
-  } else {
-    for (const auto& b : backendRegistry())
-      if (b.name != "certified") names.push_back(b.name);
-  }
-  std::vector<const Backend*> chosen;
-  for (const std::string& name : names) chosen.push_back(&backendNamed(name));
-  ComparisonRequest request;
-  request.backends = names;
-  request.run = runSettings(r.run, chosen);
-  // Per-run limits, so that one case cannot stall the suite: the cover and each search.
-  request.certify.cover.maxBoxes = 1024;
-  request.certify.cover.seconds = 30;
-  request.certify.seconds = 10;
-
-  const std::filesystem::path out(r.out);
-  std::error_code error;
-  std::filesystem::create_directories(out, error);
-  if (error)
-    throw InputError("--out", "", "cannot create " + out.string() + ": " + error.message());
-  const std::string resultsFile = (out / "results.json").string();
-  nlohmann::ordered_json results{
-      {"suite", suite.name}, {"backends", names}, {"cases", nlohmann::ordered_json::array()}};
-  std::set<std::string> done;
-  if (r.resume && std::filesystem::exists(resultsFile)) {
-    const nlohmann::ordered_json previous =
-        nlohmann::ordered_json::parse(std::ifstream(resultsFile), nullptr, false);
-    if (previous.is_discarded() || previous.value("suite", "") != suite.name ||
-        previous.value("backends", nlohmann::ordered_json()) != results["backends"])
-      throw InputError(resultsFile, "",
-                       "is not a run of this suite with these backends: cannot resume");
-    results = previous;
-    for (const auto& c : results["cases"]) done.insert(c["case"].get<std::string>());
-  }
-  auto writeAll = [&] {
-    writeFileAtomically(resultsFile, results.dump(2) + "\n");
-    writeFileAtomically((out / "results.csv").string(), resultsCsv(results));
-    writeFileAtomically((out / "report.md").string(), reportMarkdown(results));
-    writeFileAtomically((out / "profile.svg").string(), performanceProfileSvg(results));
-    writeFileAtomically((out / "gaps.svg").string(), gapsSvg(results));
-  };
-  const std::size_t total = suite.cases.size();
-  for (std::size_t k = 0; k < total; ++k) {
-    const CaseDefinition& c = suite.cases[k];
-    const int filled = static_cast<int>(30 * k / total);
-    std::cerr << "\r[" << std::string(filled, '#') << std::string(30 - filled, '.') << "] " << k + 1
-              << "/" << total << " " << c.name << std::string(20, ' ') << std::flush;
-    if (done.count(c.name)) continue;
-    nlohmann::ordered_json doc;
-    try {
-      const ExtremaProblem problem = buildProblem(c);
-      request.certify.alpha = problem.alpha;
-      const Comparison comparison = compareBackends(problem, request);
-      doc = comparisonJson(c.name, problem, request.certify, comparison);
-      doc["alpha"] = problem.alpha;
-      doc["cover"] =
-          certificationJson(c.name, problem, request.certify, comparison.certified)["cover"];
-    } catch (const ModelError& e) {  // no nominal solution: the case is reported, not run
-      doc = {{"case", c.name},
-             {"certified", nlohmann::ordered_json::object()},
-             {"results", nlohmann::ordered_json::array()},
-             {"error", e.what()}};
-    }
-    results["cases"].push_back(doc);
-    writeAll();
-  }
+  SuiteRunRequest request;
+  request.backends = !r.backends.empty()       ? commaList(r.backends, "--backends")
+                     : !suite.backends.empty() ? suite.backends
+                                               : comparedByDefault();
+  request.run = runSettings(r.run, solversNamed(request.backends, "--backends"));
+  request.reference = suiteReferenceSettings();
+  request.out = r.out;
+  request.resume = r.resume;
+  std::size_t total = 0;
+  const std::string results =
+      runSuite(suite, request, [&](std::size_t k, std::size_t count, const std::string& name) {
+        total = count;
+        const int filled = static_cast<int>(30 * k / count);
+        std::cerr << "\r[" << std::string(filled, '#') << std::string(30 - filled, '.') << "] "
+                  << k + 1 << "/" << count << " " << name << std::string(20, ' ') << std::flush;
+      });
   std::cerr << "\r[" << std::string(30, '#') << "] " << total << "/" << total << " done"
             << std::string(40, ' ') << "\n";
-  writeAll();
-  std::cout << "wrote " << resultsFile << ", results.csv, report.md, profile.svg, gaps.svg in "
-            << out.string() << "\n";
+  std::cout << "wrote " << results << ", results.csv, report.md, profile.svg, gaps.svg in "
+            << r.out << "\n";
   return 0;
 }
 
@@ -363,7 +224,14 @@ int runCable(double x, double z, double L0, double EA, double w, bool json) {
 }
 
 int runBackends() {
-  for (const auto& b : backendRegistry()) std::cout << b.name << "\n";
+  for (const Solver* b : allSolvers()) {
+    const Capabilities& c = b->capabilities();
+    std::string traits = c.certified ? "certified" : c.global ? "global" : "local";
+    traits += c.derivatives ? ", derivatives" : ", derivative-free";
+    if (c.poseOnly) traits += ", pose errors only";
+    std::printf("%-13s %s [%s]%s\n", b->name().c_str(), b->description().c_str(), traits.c_str(),
+                b->available() ? "" : " (not in this build)");
+  }
   return 0;
 }
 

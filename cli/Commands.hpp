@@ -7,18 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "io/CommandLine.hpp"
+
 namespace cdpr {
 
 int runInverseKinematics(const std::string& caseFile, bool json);
 int runDirectKinematics(const std::string& caseFile, const std::vector<std::string>& at, bool json);
-// How the optimisation backends are run (extrema, compare), as given on the command line.
-struct RunOptions {
-  std::string start = "nominal";  // nominal, vertex, random:N
-  std::vector<std::string> opts;  // key=value, passed to the backend
-  int maxIterations = 200;
-  double seconds = 10;  // per extremum and start
-};
-
 int runExtrema(const std::string& caseFile, const std::string& backend, std::optional<double> alpha,
                const RunOptions& run, bool json);
 int runCompare(const std::string& caseFile, const std::string& backends,

@@ -93,16 +93,17 @@ void printCertification(const std::string& caseName, const ExtremaProblem& probl
 
 void printComparison(const std::string& caseName, const Comparison& result) {
   std::printf("case %s: every backend against the certified extrema (%.3f s)\n", caseName.c_str(),
-              result.certified.seconds);
+              result.certification().seconds);
   std::printf("%-14s %-12s %-4s %-11s %10s %10s %8s  %s\n", "backend", "quantity", "", "status",
               "gap", "time [ms]", "evals", "message");
   for (const ComparisonRow& row : result.rows) {
     const ExtremumSolution& s = row.solution;
-    const bool judged = row.status == "global" || row.status == "local";
+    const bool judged = row.verdict == Verdict::Global || row.verdict == Verdict::Local;
     char gap[32] = "-";
     if (judged) std::snprintf(gap, sizeof gap, "%.3g", row.gap);
     std::printf("%-14s %-12s %-4s %-11s %10s %10.3f %8ld  %s\n", row.backend.c_str(),
-                row.quantity.name.c_str(), row.maximize ? "max" : "min", row.status.c_str(), gap,
+                row.target.quantity.name.c_str(), row.target.maximize ? "max" : "min",
+                verdictName(row.verdict), gap,
                 1e3 * s.seconds, s.evaluations.objective + s.evaluations.branch,
                 (!s.message.empty() ? s.message
                  : s.feasible       ? ""

@@ -7,7 +7,7 @@
 #include "model/Robot.hpp"
 #include "model/SquareSystem.hpp"
 #include "problem/ExtremaProblem.hpp"
-#include "solvers/Comparison.hpp"
+#include "arena/Comparison.hpp"
 #include "problem/ExtremaResult.hpp"
 
 namespace cdpr {

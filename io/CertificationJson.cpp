@@ -42,7 +42,6 @@ nlohmann::ordered_json extremumJson(const ExtremaProblem& problem, const Certifi
 }  // namespace
 
 nlohmann::ordered_json certificationJson(const std::string& caseName, const ExtremaProblem& problem,
-                                         const CertifyOptions& options,
                                          const Certification& result) {
   nlohmann::ordered_json extrema = nlohmann::ordered_json::object();
   bool all = true;
@@ -62,8 +61,8 @@ nlohmann::ordered_json certificationJson(const std::string& caseName, const Extr
           {"extrema", extrema},
           {"status", all ? "ok" : "not_certified"},
           {"time_s", result.seconds},
-          {"alpha", options.alpha},
-          {"tension_alpha", options.tensionAlpha},
+          {"alpha", result.alpha},
+          {"tension_alpha", result.tensionAlpha},
           {"parameters", problem.box.size()},
           {"cover",
            {{"cells", result.cover.cells.size()},

@@ -12,7 +12,6 @@
 namespace cdpr {
 
 nlohmann::ordered_json certificationJson(const std::string& caseName, const ExtremaProblem& problem,
-                                         const CertifyOptions& options,
                                          const Certification& result);
 
 }  // namespace cdpr

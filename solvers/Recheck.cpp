@@ -6,27 +6,13 @@
 
 namespace cdpr {
 
-const char* statusName(SolveStatus s) {
-  switch (s) {
-    case SolveStatus::Converged:
-      return "converged";
-    case SolveStatus::IterationLimit:
-      return "iteration limit";
-    case SolveStatus::TimeLimit:
-      return "time limit";
-    case SolveStatus::Failed:
-      break;
-  }
-  return "failed";
-}
-
-void recheck(const ExtremumQuery& query, ExtremumSolution& s) {
+void recheck(const ExtremaProblem& problem, const Quantity& quantity, ExtremumSolution& s) {
+  s.checked = true;
   s.feasible = false;
   if (!s.hasPoint) {
     s.recheck = "no point returned";
     return;
   }
-  const ExtremaProblem& problem = *query.problem;
   for (int j = 0; j < problem.box.size(); ++j) {
     const UncertainParameter& b = problem.box[j];
     const double slack = kBoxTolerance * (b.upper - b.lower);
@@ -64,23 +50,31 @@ void recheck(const ExtremumQuery& query, ExtremumSolution& s) {
     }
   }
   s.checkedValue =
-      quantityAt(system, query.quantity, branch, p, problem.nominal.configuration.pose);
+      quantityAt(system, quantity, branch, p, problem.nominal.configuration.pose);
   s.feasible = true;
 }
 
-ExtremumSolution solveExtremum(const ExtremumBackend& backend, const ExtremumQuery& query) {
+ExtremumSolution solveExtremum(const ExtremumSolver& backend, const ExtremumQuery& query) {
   const auto started = std::chrono::steady_clock::now();
   ExtremumSolution s;
   try {
-    s = backend.solve(query);
+    s = backend.solveOne(query);
   } catch (const std::exception& e) {
     s = ExtremumSolution{};
     s.status = SolveStatus::Failed;
     s.message = e.what();
   }
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  recheck(query, s);
+  recheck(*query.problem, query.quantity, s);
   return s;
+}
+
+ExtremaAnswer solveExtrema(const Solver& backend, const ExtremaQuery& query) {
+  ExtremaAnswer answer = backend.solve(query);
+  for (std::size_t t = 0; t < answer.solutions.size(); ++t)
+    if (!answer.solutions[t].checked)
+      recheck(*query.problem, query.targets[t].quantity, answer.solutions[t]);
+  return answer;
 }
 
 }  // namespace cdpr

@@ -4,7 +4,7 @@
 // the branch's (not another solution of H = 0). The quantity is then recomputed on the branch.
 #pragma once
 
-#include "solvers/ExtremumBackend.hpp"
+#include "solvers/Solver.hpp"
 
 namespace cdpr {
 
@@ -12,10 +12,13 @@ constexpr double kBoxTolerance = 1e-9;       // relative to each side of the box
 constexpr double kResidualTolerance = 1e-8;  // scaled residual, full-space formulations
 constexpr double kBranchTolerance = 1e-6;    // scaled distance to the branch's solution
 
-void recheck(const ExtremumQuery& query, ExtremumSolution& solution);
+void recheck(const ExtremaProblem& problem, const Quantity& quantity, ExtremumSolution& solution);
 
-// Runs the backend: times it, turns an exception into a failure, enforces nothing it cannot
-// observe, and re-checks the point.
-ExtremumSolution solveExtremum(const ExtremumBackend& backend, const ExtremumQuery& query);
+// One extremum by an optimisation backend: timed, an exception turned into a failure, the point
+// re-checked.
+ExtremumSolution solveExtremum(const ExtremumSolver& backend, const ExtremumQuery& query);
+
+// Any backend on a query, every solution re-checked: what every caller runs.
+ExtremaAnswer solveExtrema(const Solver& backend, const ExtremaQuery& query);
 
 }  // namespace cdpr

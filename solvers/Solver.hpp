@@ -29,6 +29,13 @@ struct Capabilities {
   bool exactValues = false;
 };
 
+// An optimiser that searches from its start for a local extremum.
+inline Capabilities localOptimiser(bool usesDerivatives) {
+  Capabilities c;
+  c.derivatives = usesDerivatives;
+  return c;
+}
+
 enum class SolveStatus { Converged, IterationLimit, TimeLimit, Failed };
 const char* statusName(SolveStatus s);
 

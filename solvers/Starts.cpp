@@ -45,7 +45,7 @@ std::vector<Eigen::VectorXd> startingPoints(const ExtremaProblem& problem, const
   return starts;
 }
 
-ExtremumSolution solveFromStarts(const ExtremumBackend& backend, ExtremumQuery query,
+ExtremumSolution solveFromStarts(const ExtremumSolver& backend, ExtremumQuery query,
                                  const std::vector<Eigen::VectorXd>& starts) {
   ExtremumSolution best;
   bool have = false;
@@ -54,12 +54,7 @@ ExtremumSolution solveFromStarts(const ExtremumBackend& backend, ExtremumQuery q
   for (const Eigen::VectorXd& start : starts) {
     query.start = start;
     ExtremumSolution s = solveExtremum(backend, query);
-    total.objective += s.evaluations.objective;
-    total.gradient += s.evaluations.gradient;
-    total.constraints += s.evaluations.constraints;
-    total.jacobian += s.evaluations.jacobian;
-    total.hessian += s.evaluations.hessian;
-    total.branch += s.evaluations.branch;
+    total.add(s.evaluations);
     seconds += s.seconds;
     const bool usable = s.feasible && s.status != SolveStatus::Failed;
     const bool better =

@@ -2,11 +2,12 @@
 
 #include <ceres/ceres.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "model/ModelError.hpp"
-#include "solvers/BranchEvaluator.hpp"
-#include "solvers/UnitBox.hpp"
+#include "solvers/formulations/BranchEvaluator.hpp"
+#include "solvers/formulations/UnitBox.hpp"
 
 namespace cdpr {
 
@@ -44,7 +45,17 @@ class ExtremumResidual : public ceres::CostFunction {
   std::string& lost_;
 };
 
-ExtremumSolution solveWithCeres(const ExtremumQuery& q) {
+class CeresSolver : public ExtremumSolver {
+ public:
+  CeresSolver()
+      : ExtremumSolver(
+            "ceres",
+            "Ceres bounded least squares, reduced space (p only; r = s q - t, t below every value)",
+            localOptimiser(true), {{"function_tolerance"}, {"gradient_tolerance"}}) {}
+  ExtremumSolution solveOne(const ExtremumQuery& q) const override;
+};
+
+ExtremumSolution CeresSolver::solveOne(const ExtremumQuery& q) const {
   const ExtremaProblem& problem = *q.problem;
   const UnitBox unit(problem.box);
   const int np = unit.size();
@@ -59,8 +70,18 @@ ExtremumSolution solveWithCeres(const ExtremumQuery& q) {
   std::string lost;
   ceres::Solver::Summary summary;
   int iterations = 0;
+  // One time limit for all the rounds: each gets what the earlier ones left.
+  const auto started = std::chrono::steady_clock::now();
+  bool outOfTime = false;
   constexpr int kRounds = 12;
   for (int round = 0; round < kRounds; ++round) {
+    const double left =
+        q.limits.seconds -
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (!(left > 0)) {
+      outOfTime = true;
+      break;
+    }
     Eigen::VectorXd g;
     const double current = sign * branch.value(pointOf(), &g);
     double reach = 0;
@@ -74,9 +95,9 @@ ExtremumSolution solveWithCeres(const ExtremumQuery& q) {
     }
     ceres::Solver::Options options;
     options.max_num_iterations = std::max(1, q.limits.iterations - iterations);
-    options.max_solver_time_in_seconds = q.limits.seconds;
-    options.function_tolerance = numericOption(q, "function_tolerance", 1e-15);
-    options.gradient_tolerance = numericOption(q, "gradient_tolerance", 1e-14);
+    options.max_solver_time_in_seconds = left;
+    options.function_tolerance = q.options.number("function_tolerance", 1e-15);
+    options.gradient_tolerance = q.options.number("gradient_tolerance", 1e-14);
     options.parameter_tolerance = 1e-14;
     options.logging_type = ceres::SILENT;
     ceres::Solve(options, &nlp, &summary);
@@ -90,6 +111,13 @@ ExtremumSolution solveWithCeres(const ExtremumQuery& q) {
   if (!lost.empty()) {
     s.status = SolveStatus::Failed;
     s.message = "the branch was lost: " + lost;
+    return s;
+  }
+  if (outOfTime) {
+    s.status = SolveStatus::TimeLimit;
+    s.message = "time limit reached between rounds of the moving target";
+    s.hasPoint = true;
+    s.value = branch.value(s.point);
     return s;
   }
   switch (summary.termination_type) {
@@ -116,11 +144,6 @@ ExtremumSolution solveWithCeres(const ExtremumQuery& q) {
 
 }  // namespace
 
-ExtremumBackend ceresBackend() {
-  return {"ceres",
-          "Ceres bounded least squares, reduced space (p only; r = s q - t, t below every value)",
-          {{"function_tolerance"}, {"gradient_tolerance"}},
-          solveWithCeres};
-}
+std::unique_ptr<Solver> makeCeresSolver() { return std::make_unique<CeresSolver>(); }
 
 }  // namespace cdpr

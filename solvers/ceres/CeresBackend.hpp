@@ -10,10 +10,12 @@
 // point where the gradient vanishes. Options: function_tolerance, gradient_tolerance (numbers).
 #pragma once
 
-#include "solvers/ExtremumBackend.hpp"
+#include <memory>
+
+#include "solvers/Solver.hpp"
 
 namespace cdpr {
 
-ExtremumBackend ceresBackend();
+std::unique_ptr<Solver> makeCeresSolver();
 
 }  // namespace cdpr

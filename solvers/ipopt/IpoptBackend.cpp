@@ -6,7 +6,7 @@
 #include <cmath>
 #include <mutex>
 
-#include "solvers/FullSpaceProblem.hpp"
+#include "solvers/formulations/FullSpaceProblem.hpp"
 
 namespace cdpr {
 
@@ -141,7 +141,21 @@ std::mutex& ipoptMutex() {
   return m;
 }
 
-ExtremumSolution solveWithIpopt(const ExtremumQuery& q) {
+class IpoptSolver : public ExtremumSolver {
+ public:
+  IpoptSolver()
+      : ExtremumSolver("ipopt",
+                       "Ipopt interior point, full space (u and p, H = 0 as equality "
+                       "constraints), exact Hessian",
+                       localOptimiser(true),
+                       {{"tol"},
+                        {"acceptable_tol"},
+                        {"mu_init"},
+                        {"hessian", {"exact", "limited-memory"}}}) {}
+  ExtremumSolution solveOne(const ExtremumQuery& q) const override;
+};
+
+ExtremumSolution IpoptSolver::solveOne(const ExtremumQuery& q) const {
   ExtremumSolution s;
   Ipopt::SmartPtr<Ipopt::TNLP> nlp = new ExtremumNlp(q, s);
   const std::lock_guard<std::mutex> lock(ipoptMutex());
@@ -155,18 +169,16 @@ ExtremumSolution solveWithIpopt(const ExtremumQuery& q) {
     return a;
   }();
   app->Options()->SetIntegerValue("max_iter", q.limits.iterations);
-  app->Options()->SetNumericValue("tol", numericOption(q, "tol", 1e-12));
-  app->Options()->SetNumericValue("acceptable_tol", numericOption(q, "acceptable_tol", 1e-6));
+  app->Options()->SetNumericValue("tol", q.options.number("tol", 1e-12));
+  app->Options()->SetNumericValue("acceptable_tol", q.options.number("acceptable_tol", 1e-6));
   // The start is feasible, on the branch: a small barrier parameter suits it (aramid: 7 rather
   // than 10 iterations per extremum).
-  app->Options()->SetNumericValue("mu_init", numericOption(q, "mu_init", 1e-3));
+  app->Options()->SetNumericValue("mu_init", q.options.number("mu_init", 1e-3));
   app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
   // MUMPS's default work space (10 times its estimate) costs more in page faults than these
   // small systems take to solve: measured 5.5-7.7 ms per extremum with it, 3.9-4.4 ms without.
   app->Options()->SetIntegerValue("mumps_mem_percent", 100);
-  const auto hessian = q.options.find("hessian");
-  app->Options()->SetStringValue("hessian_approximation",
-                                 hessian == q.options.end() ? "exact" : hessian->second);
+  app->Options()->SetStringValue("hessian_approximation", q.options.choice("hessian", "exact"));
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
   if (s.code.empty()) {  // finalize_solution was not reached
     s.status = SolveStatus::Failed;
@@ -178,12 +190,6 @@ ExtremumSolution solveWithIpopt(const ExtremumQuery& q) {
 
 }  // namespace
 
-ExtremumBackend ipoptBackend() {
-  return {"ipopt",
-          "Ipopt interior point, full space (u and p, H = 0 as equality constraints), exact "
-          "Hessian",
-          {{"tol"}, {"acceptable_tol"}, {"mu_init"}, {"hessian", {"exact", "limited-memory"}}},
-          solveWithIpopt};
-}
+std::unique_ptr<Solver> makeIpoptSolver() { return std::make_unique<IpoptSolver>(); }
 
 }  // namespace cdpr

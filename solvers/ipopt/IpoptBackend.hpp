@@ -7,10 +7,12 @@
 // Options: tol, acceptable_tol, mu_init (numbers), hessian (exact | limited-memory).
 #pragma once
 
-#include "solvers/ExtremumBackend.hpp"
+#include <memory>
+
+#include "solvers/Solver.hpp"
 
 namespace cdpr {
 
-ExtremumBackend ipoptBackend();
+std::unique_ptr<Solver> makeIpoptSolver();
 
 }  // namespace cdpr

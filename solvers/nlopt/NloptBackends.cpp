@@ -7,9 +7,9 @@
 #include <stdexcept>
 
 #include "model/ModelError.hpp"
-#include "solvers/BranchEvaluator.hpp"
-#include "solvers/FullSpaceProblem.hpp"
-#include "solvers/UnitBox.hpp"
+#include "solvers/formulations/BranchEvaluator.hpp"
+#include "solvers/formulations/FullSpaceProblem.hpp"
+#include "solvers/formulations/UnitBox.hpp"
 
 namespace cdpr {
 
@@ -18,8 +18,8 @@ namespace {
 void configure(nlopt::opt& opt, const ExtremumQuery& q) {
   opt.set_maxeval(q.limits.iterations);
   opt.set_maxtime(q.limits.seconds);
-  opt.set_xtol_rel(numericOption(q, "xtol_rel", 1e-10));
-  opt.set_ftol_rel(numericOption(q, "ftol_rel", 1e-14));
+  opt.set_xtol_rel(q.options.number("xtol_rel", 1e-10));
+  opt.set_ftol_rel(q.options.number("ftol_rel", 1e-14));
 }
 
 // Runs the optimiser and turns NLopt's result (a code or an exception) into the unified status;
@@ -144,25 +144,46 @@ ExtremumSolution solveFullSpace(const ExtremumQuery& q) {
   return s;
 }
 
+// One NLopt algorithm behind the interface, in the reduced or the full space.
+class NloptSolver : public ExtremumSolver {
+ public:
+  NloptSolver(std::string name, std::string description, Capabilities capabilities,
+              nlopt::algorithm algorithm, bool fullSpace)
+      : ExtremumSolver(std::move(name), std::move(description), capabilities,
+                       {{"xtol_rel"}, {"ftol_rel"}}),
+        algorithm_(algorithm),
+        fullSpace_(fullSpace) {}
+  ExtremumSolution solveOne(const ExtremumQuery& q) const override {
+    return fullSpace_ ? solveFullSpace(q) : solveReduced(algorithm_, q);
+  }
+
+ private:
+  nlopt::algorithm algorithm_;
+  bool fullSpace_;
+};
+
 }  // namespace
 
-std::vector<ExtremumBackend> nloptBackends() {
-  const std::vector<OptionSpec> options{{"xtol_rel"}, {"ftol_rel"}};
-  auto reduced = [](nlopt::algorithm a) {
-    return [a](const ExtremumQuery& q) { return solveReduced(a, q); };
-  };
-  return {
-      {"nlopt-slsqp", "NLopt SLSQP, full space (u and p, H = 0 as equality constraints)", options,
-       solveFullSpace},
-      {"nlopt-lbfgs", "NLopt L-BFGS, reduced space (p only, gradient by implicit differentiation)",
-       options, reduced(nlopt::LD_LBFGS)},
-      {"nlopt-mma", "NLopt MMA, reduced space (p only, gradient by implicit differentiation)",
-       options, reduced(nlopt::LD_MMA)},
-      {"nlopt-cobyla", "NLopt COBYLA, reduced space, derivative-free", options,
-       reduced(nlopt::LN_COBYLA)},
-      {"nlopt-direct", "NLopt DIRECT-L, reduced space, global, derivative-free", options,
-       reduced(nlopt::GN_DIRECT_L)},
-  };
+std::vector<std::unique_ptr<Solver>> makeNloptSolvers() {
+  Capabilities global = localOptimiser(false);
+  global.global = true;
+  std::vector<std::unique_ptr<Solver>> s;
+  s.push_back(std::make_unique<NloptSolver>(
+      "nlopt-slsqp", "NLopt SLSQP, full space (u and p, H = 0 as equality constraints)",
+      localOptimiser(true), nlopt::LD_SLSQP, true));
+  s.push_back(std::make_unique<NloptSolver>(
+      "nlopt-lbfgs", "NLopt L-BFGS, reduced space (p only, gradient by implicit differentiation)",
+      localOptimiser(true), nlopt::LD_LBFGS, false));
+  s.push_back(std::make_unique<NloptSolver>(
+      "nlopt-mma", "NLopt MMA, reduced space (p only, gradient by implicit differentiation)",
+      localOptimiser(true), nlopt::LD_MMA, false));
+  s.push_back(std::make_unique<NloptSolver>("nlopt-cobyla",
+                                            "NLopt COBYLA, reduced space, derivative-free",
+                                            localOptimiser(false), nlopt::LN_COBYLA, false));
+  s.push_back(std::make_unique<NloptSolver>(
+      "nlopt-direct", "NLopt DIRECT-L, reduced space, global, derivative-free", global,
+      nlopt::GN_DIRECT_L, false));
+  return s;
 }
 
 }  // namespace cdpr

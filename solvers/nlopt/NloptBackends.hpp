@@ -9,12 +9,13 @@
 // The box coordinates are scaled to [0, 1]. Options: xtol_rel, ftol_rel (numbers).
 #pragma once
 
+#include <memory>
 #include <vector>
 
-#include "solvers/ExtremumBackend.hpp"
+#include "solvers/Solver.hpp"
 
 namespace cdpr {
 
-std::vector<ExtremumBackend> nloptBackends();
+std::vector<std::unique_ptr<Solver>> makeNloptSolvers();
 
 }  // namespace cdpr

@@ -1,4 +1,4 @@
-#include "solvers/BranchEvaluator.hpp"
+#include "solvers/formulations/BranchEvaluator.hpp"
 
 #include <Eigen/LU>
 

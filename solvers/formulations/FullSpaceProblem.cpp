@@ -1,4 +1,4 @@
-#include "solvers/FullSpaceProblem.hpp"
+#include "solvers/formulations/FullSpaceProblem.hpp"
 
 #include <cmath>
 #include <limits>

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "model/SquareSystem.hpp"
-#include "solvers/ExtremumBackend.hpp"
-#include "solvers/UnitBox.hpp"
+#include "solvers/Solver.hpp"
+#include "solvers/formulations/UnitBox.hpp"
 
 namespace cdpr {
 

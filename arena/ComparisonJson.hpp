@@ -5,11 +5,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "solvers/Comparison.hpp"
+#include "arena/Comparison.hpp"
 
 namespace cdpr {
 
 nlohmann::ordered_json comparisonJson(const std::string& caseName, const ExtremaProblem& problem,
-                                      const CertifyOptions& options, const Comparison& c);
+                                      const Comparison& c);
 
 }  // namespace cdpr

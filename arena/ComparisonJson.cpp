@@ -1,4 +1,4 @@
-#include "io/ComparisonJson.hpp"
+#include "arena/ComparisonJson.hpp"
 
 #include "io/CertificationJson.hpp"
 #include "io/ResultJson.hpp"
@@ -6,19 +6,19 @@
 namespace cdpr {
 
 nlohmann::ordered_json comparisonJson(const std::string& caseName, const ExtremaProblem& problem,
-                                      const CertifyOptions& options, const Comparison& c) {
+                                      const Comparison& c) {
   nlohmann::ordered_json results = nlohmann::ordered_json::array();
   for (const ComparisonRow& row : c.rows) {
     const ExtremumSolution& s = row.solution;
     nlohmann::ordered_json j{{"backend", row.backend},
-                             {"coordinate", row.quantity.name},
-                             {"sense", row.maximize ? "max" : "min"}};
+                             {"coordinate", row.target.quantity.name},
+                             {"sense", row.target.maximize ? "max" : "min"}};
     j["value"] = s.hasPoint ? nlohmann::ordered_json(s.feasible ? s.checkedValue : s.value)
                             : nlohmann::ordered_json(nullptr);
     j["params"] = s.hasPoint ? boxPointJson(problem, s.point) : nlohmann::ordered_json(nullptr);
-    j["status"] = row.status;
-    j["gap"] = row.status == "global" || row.status == "local" ? nlohmann::ordered_json(row.gap)
-                                                               : nlohmann::ordered_json(nullptr);
+    const bool judged = row.verdict == Verdict::Global || row.verdict == Verdict::Local;
+    j["status"] = verdictName(row.verdict);
+    j["gap"] = judged ? nlohmann::ordered_json(row.gap) : nlohmann::ordered_json(nullptr);
     j["time_s"] = s.seconds;
     j["iterations"] = s.iterations;
     j["evaluations"] = {
@@ -31,7 +31,7 @@ nlohmann::ordered_json comparisonJson(const std::string& caseName, const Extrema
     results.push_back(j);
   }
   const nlohmann::ordered_json certified =
-      certificationJson(caseName, problem, options, c.certified);
+      certificationJson(caseName, problem, c.certification());
   return {{"case", caseName}, {"certified", certified["extrema"]}, {"results", results}};
 }
 

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 
 #include "model/SquareSystem.hpp"
-#include "solvers/ExtremumBackend.hpp"
+#include "solvers/Solver.hpp"
 
 namespace cdpr {
 

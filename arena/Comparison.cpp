@@ -1,0 +1,112 @@
+#include "arena/Comparison.hpp"
+
+#include "solvers/Recheck.hpp"
+#include "solvers/registry/Registry.hpp"
+
+namespace cdpr {
+
+const char* verdictName(Verdict v) {
+  switch (v) {
+    case Verdict::Global:
+      return "global";
+    case Verdict::Local:
+      return "local";
+    case Verdict::Infeasible:
+      return "infeasible";
+    case Verdict::Unjudged:
+      return "unjudged";
+    case Verdict::Failed:
+      break;
+  }
+  return "failed";
+}
+
+void judge(ComparisonRow& row, const CertifiedExtremum& reference, double alpha) {
+  const ExtremumSolution& s = row.solution;
+  if (s.status != SolveStatus::Converged || !s.hasPoint) {
+    row.verdict = Verdict::Failed;
+    return;
+  }
+  if (!s.feasible) {
+    row.verdict = Verdict::Infeasible;
+    return;
+  }
+  if (!reference.certified) {
+    row.verdict = Verdict::Unjudged;
+    return;
+  }
+  row.gap = row.target.maximize ? reference.search.upper - s.checkedValue
+                                : s.checkedValue - reference.search.lower;
+  row.verdict = row.gap <= alpha ? Verdict::Global : Verdict::Local;
+}
+
+namespace {
+
+// The query of a backend: the targets it answers, the candidates that go with them.
+ExtremaQuery queryFor(const Solver& backend, const ExtremaProblem& problem,
+                      const std::vector<Target>& targets,
+                      const std::vector<Eigen::VectorXd>& candidates, const RunSettings& run,
+                      std::vector<std::size_t>& asked) {
+  ExtremaQuery q;
+  q.problem = &problem;
+  q.run = run;
+  asked.clear();
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    if (backend.capabilities().poseOnly && targets[t].quantity.kind != QuantityKind::PoseError)
+      continue;
+    asked.push_back(t);
+    q.targets.push_back(targets[t]);
+    q.candidates.push_back(candidates[t]);
+  }
+  return q;
+}
+
+}  // namespace
+
+Comparison compareBackends(const ExtremaProblem& problem, const ComparisonRequest& request) {
+  const std::vector<Target> targets =
+      extremaTargets(problem.robot, request.pose, request.tensions);
+  // The candidates, once: the reference's seeds, the starts of --start vertex, and the rows of
+  // the candidate backend if it is compared.
+  const Solver& candidates = candidateSolver();
+  std::vector<std::size_t> asked;
+  const ExtremaQuery candidateQuery =
+      queryFor(candidates, problem, targets, std::vector<Eigen::VectorXd>(targets.size()),
+               RunSettings{}, asked);
+  const ExtremaAnswer candidateAnswer = solveExtrema(candidates, candidateQuery);
+  std::vector<Eigen::VectorXd> points(targets.size());
+  for (std::size_t k = 0; k < asked.size(); ++k) {
+    const ExtremumSolution& s = candidateAnswer.solutions[k];
+    if (s.hasPoint) points[asked[k]] = s.point;
+  }
+
+  Comparison c;
+  const Solver& reference = referenceSolver();
+  ExtremaQuery referenceQuery;
+  referenceQuery.problem = &problem;
+  referenceQuery.targets = targets;
+  referenceQuery.run = request.reference;
+  referenceQuery.candidates = points;
+  c.reference = solveExtrema(reference, referenceQuery);
+  const Certification& certified = c.certification();
+
+  for (const std::string& name : request.backends) {
+    const Solver* backend = findSolver(name);
+    if (!backend || backend->capabilities().certified) continue;
+    const ExtremaQuery query = queryFor(*backend, problem, targets, points, request.run, asked);
+    const ExtremaAnswer answer =
+        backend == &candidates ? candidateAnswer : solveExtrema(*backend, query);
+    for (std::size_t k = 0; k < asked.size(); ++k) {
+      ComparisonRow row;
+      row.backend = name;
+      row.target = targets[asked[k]];
+      row.solution = answer.solutions[k];
+      const bool pose = row.target.quantity.kind == QuantityKind::PoseError;
+      judge(row, certified.extrema[asked[k]], pose ? certified.alpha : certified.tensionAlpha);
+      c.rows.push_back(std::move(row));
+    }
+  }
+  return c;
+}
+
+}  // namespace cdpr

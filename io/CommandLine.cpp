@@ -1,0 +1,108 @@
+#include "io/CommandLine.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "problem/InputError.hpp"
+#include "problem/TextNumber.hpp"
+#include "solvers/Starts.hpp"
+#include "solvers/registry/Registry.hpp"
+
+namespace cdpr {
+
+std::vector<std::string> commaList(const std::string& text, const std::string& option) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (item.empty()) throw InputError(option, "", "an empty item in \"" + text + "\"");
+    items.push_back(item);
+  }
+  if (!text.empty() && text.back() == ',')
+    throw InputError(option, "", "an empty item in \"" + text + "\"");
+  return items;
+}
+
+const Solver& solverNamed(const std::string& name, const std::string& option) {
+  const Solver* backend = findSolver(name);
+  if (backend && backend->available()) return *backend;
+  std::string names;
+  for (const Solver* b : allSolvers())
+    if (b->available()) names += (names.empty() ? "" : ", ") + b->name();
+  throw InputError(option, "",
+                   (backend ? "backend \"" + name + "\" is not in this build"
+                            : "unknown backend \"" + name + "\"") +
+                       " (this build has: " + names + ")");
+}
+
+RunSettings runSettings(const RunOptions& o, const std::vector<const Solver*>& backends) {
+  RunSettings r;
+  try {
+    r.start = parseStartRule(o.start);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--start", "", e.what());
+  }
+  if (!(o.maxIterations >= 1)) throw InputError("--max-iterations", "", "must be at least 1");
+  r.limits = {o.maxIterations, positiveOption(o.seconds, "--time-limit")};
+  std::map<std::string, std::string> given;
+  for (const std::string& kv : o.opts) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("--opt", "", "expected key=value, not \"" + kv + "\"");
+    given[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  for (const Solver* b : backends) {
+    try {
+      r.options = b->parseOptions(given);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--opt", "", e.what());
+    }
+  }
+  return r;
+}
+
+QuantityChoice parseQuantities(const std::string& text) {
+  QuantityChoice q;
+  for (const std::string& item : commaList(text, "--quantities")) {
+    if (item == "pose")
+      q.pose = true;
+    else if (item == "tensions")
+      q.tensions = true;
+    else
+      throw InputError("--quantities", "",
+                       "unknown quantity \"" + item + "\" (known: pose, tensions)");
+  }
+  if (!q.pose && !q.tensions)
+    throw InputError("--quantities", "", "names no quantity (known: pose, tensions)");
+  return q;
+}
+
+void applyAt(const std::string& spec, int cables, CableParameters& p) {
+  const auto eq = spec.find('=');
+  const std::string kind = spec.substr(0, eq);
+  if (eq == std::string::npos || (kind != "E" && kind != "L0"))
+    throw InputError("--at", kind, "expected E=v1,...,vn or L0=v1,...,vn, found \"" + spec + "\"");
+  std::vector<double> values;
+  std::stringstream in(spec.substr(eq + 1));
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const std::optional<double> v = wholeNumber(item);
+    if (!v || !(*v > 0))
+      throw InputError("--at", kind, "\"" + item + "\" is not a positive number");
+    values.push_back(*v);
+  }
+  if (static_cast<int>(values.size()) != cables)
+    throw InputError("--at", kind,
+                     "needs " + std::to_string(cables) + " values (one per cable), found " +
+                         std::to_string(values.size()));
+  (kind == "E" ? p.E : p.L0) = values;
+}
+
+double positiveOption(double value, const std::string& option) {
+  if (!(value > 0 && std::isfinite(value)))
+    throw InputError(option, "", option == "--time-limit" ? "must be a positive number of seconds"
+                                                          : "must be a positive number");
+  return value;
+}
+
+}  // namespace cdpr

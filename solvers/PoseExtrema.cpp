@@ -1,0 +1,33 @@
+#include "solvers/PoseExtrema.hpp"
+
+#include "solvers/Recheck.hpp"
+
+namespace cdpr {
+
+ExtremaResult poseExtremaOf(const Solver& backend, const ExtremaProblem& problem,
+                            const ExtremaQuery& query, const ExtremaAnswer& answer) {
+  ExtremaResult r;
+  r.backend = backend.name();
+  r.ok = true;
+  r.seconds = answer.seconds;
+  r.evaluations = answer.evaluations;
+  r.extrema.resize(problem.robot.dof());
+  for (std::size_t t = 0; t < query.targets.size(); ++t) {
+    const Target& target = query.targets[t];
+    const ExtremumSolution& s = answer.solutions[t];
+    if (!s.feasible || s.status != SolveStatus::Converged) {
+      r.ok = false;
+      r.message = target.quantity.name + (target.maximize ? " max: " : " min: ") +
+                  (s.status != SolveStatus::Converged
+                       ? statusName(s.status) + std::string(": ") + s.message
+                       : s.recheck);
+    }
+    const double value = backend.capabilities().exactValues ? s.value : s.checkedValue;
+    CoordinateExtrema& e = r.extrema[target.quantity.index];
+    (target.maximize ? e.max : e.min) = {value, s.point,
+                                         problem.box.signsAt(s.point, kBoxTolerance)};
+  }
+  return r;
+}
+
+}  // namespace cdpr

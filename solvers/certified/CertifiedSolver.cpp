@@ -1,0 +1,85 @@
+#include "solvers/certified/CertifiedSolver.hpp"
+
+#include "solvers/vertex/VertexEnumeration.hpp"
+
+namespace cdpr {
+
+CertifyOptions certifyOptionsOf(const ExtremaProblem& problem, const RunSettings& run) {
+  CertifyOptions o;
+  o.alpha = problem.alpha;
+  o.tensionAlpha = run.options.number("tension_alpha", o.tensionAlpha);
+  o.maxBoxes = static_cast<long>(run.options.number("max_boxes", static_cast<double>(o.maxBoxes)));
+  o.seconds = run.limits.seconds;
+  o.cover.maxBoxes =
+      static_cast<long>(run.options.number("cover_boxes", static_cast<double>(o.cover.maxBoxes)));
+  o.cover.seconds = run.options.number("cover_seconds", o.cover.seconds);
+  return o;
+}
+
+namespace {
+
+// The vertex enumeration's point for each pose target; none where it cannot run.
+std::vector<Eigen::VectorXd> vertexSeeds(const ExtremaProblem& problem,
+                                         const std::vector<Target>& targets) {
+  std::vector<Eigen::VectorXd> seeds(targets.size());
+  if (problem.box.size() > kSeedingParameters) return seeds;
+  ExtremaResult vertices;
+  try {
+    vertices = enumerateVertices(problem);
+  } catch (const ModelError&) {
+    return seeds;
+  }
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    if (targets[t].quantity.kind != QuantityKind::PoseError) continue;
+    const CoordinateExtrema& e = vertices.extrema[targets[t].quantity.index];
+    seeds[t] = (targets[t].maximize ? e.max : e.min).point;
+  }
+  return seeds;
+}
+
+class CertifiedSolver : public Solver {
+ public:
+  CertifiedSolver()
+      : Solver("certified", "interval-certified global extrema (the reference)",
+               [] {
+                 Capabilities c;
+                 c.global = true;
+                 c.certified = true;
+                 c.derivatives = true;
+                 c.exactValues = true;
+                 return c;
+               }(),
+               {{"max_boxes"}, {"tension_alpha"}, {"cover_boxes"}, {"cover_seconds"}}) {}
+
+  ExtremaAnswer solve(const ExtremaQuery& query) const override {
+    const ExtremaProblem& problem = *query.problem;
+    const bool given = !query.candidates.empty();
+    auto certification = std::make_shared<Certification>(
+        certifyExtrema(problem, query.targets, certifyOptionsOf(problem, query.run),
+                       given ? query.candidates : vertexSeeds(problem, query.targets)));
+    ExtremaAnswer answer;
+    answer.seconds = certification->seconds;
+    for (const CertifiedExtremum& e : certification->extrema) {
+      ExtremumSolution s;
+      s.seconds = e.search.stats.seconds;
+      s.iterations = static_cast<int>(e.search.stats.boxes);
+      s.status = e.certified ? SolveStatus::Converged : SolveStatus::Failed;
+      s.message = e.reason;
+      s.hasPoint = !e.search.best.empty();
+      if (s.hasPoint) {
+        s.point = Eigen::Map<const Eigen::VectorXd>(e.search.best.data(),
+                                                    static_cast<int>(e.search.best.size()));
+        s.value = e.search.bestValue.mid();
+      }
+      answer.solutions.push_back(std::move(s));
+    }
+    answer.certification = std::move(certification);
+    return answer;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Solver> makeCertifiedSolver() { return std::make_unique<CertifiedSolver>(); }
+
+}  // namespace cdpr
