@@ -1,14 +1,15 @@
-// Each optimisation backend on the paper's cases: the 6 pose extrema from the nominal point,
-// each re-checked and judged against the certified answer (computed once per case, outside the
-// timing). Counters: time per extremum, evaluations per extremum, extrema found globally.
+// Every backend of the registry (but the reference) on the paper's cases: the 6 pose extrema from
+// the nominal point through the solver interface, each re-checked and judged against the
+// certified answer (computed once per case, outside the timing). Counters: time per extremum,
+// evaluations per extremum, extrema found globally. Names: Backend/<backend>/<case>.
 #include <benchmark/benchmark.h>
 
 #include <map>
 
-#include "io/CaseFile.hpp"
-#include "problem/BuildProblem.hpp"
-#include "solvers/Comparison.hpp"
+#include "TestData.hpp"
+#include "arena/Comparison.hpp"
 #include "solvers/Recheck.hpp"
+#include "solvers/registry/Registry.hpp"
 
 namespace cdpr {
 namespace {
@@ -16,11 +17,7 @@ namespace {
 const ExtremaProblem& problemNamed(const std::string& name) {
   static std::map<std::string, ExtremaProblem> cache;
   auto it = cache.find(name);
-  if (it == cache.end())
-    it = cache
-             .emplace(name, buildProblem(
-                                loadCase(std::string(CDPR_DATA_DIR) + "/cases/" + name + ".json")))
-             .first;
+  if (it == cache.end()) it = cache.emplace(name, test::problemOf(name)).first;
   return it->second;
 }
 
@@ -30,32 +27,29 @@ const Certification& certifiedOf(const std::string& name) {
   if (it == cache.end()) {
     CertifyOptions options;
     options.alpha = problemNamed(name).alpha;
-    it = cache.emplace(name, certifyExtrema(problemNamed(name), options)).first;
+    it = cache.emplace(name, test::certify(problemNamed(name), options)).first;
   }
   return it->second;
 }
 
-void Backend(benchmark::State& state, const char* backendName, const char* caseName) {
+void Backend(benchmark::State& state, const Solver* backend, const std::string& caseName) {
   const ExtremaProblem& p = problemNamed(caseName);
   const Certification& certified = certifiedOf(caseName);
-  const ExtremumBackend& backend = *findBackend(backendName)->extremum;
-  long globals = 0, evaluations = 0, runs = 0;
+  ExtremaQuery query;
+  query.problem = &p;
+  for (const CertifiedExtremum& e : certified.extrema) query.targets.push_back({e.quantity, e.maximize});
+  long globals = 0, evaluations = 0;
   for (auto _ : state) {
-    globals = evaluations = 0;
-    for (const CertifiedExtremum& reference : certified.extrema) {
-      ExtremumQuery q;
-      q.problem = &p;
-      q.quantity = reference.quantity;
-      q.maximize = reference.maximize;
-      q.start = p.box.nominalPoint();
+    const ExtremaAnswer answer = solveExtrema(*backend, query);
+    globals = 0;
+    evaluations = answer.evaluations;
+    for (std::size_t t = 0; t < answer.solutions.size(); ++t) {
       ComparisonRow row;
-      row.maximize = reference.maximize;
-      row.solution = solveExtremum(backend, q);
-      classify(row, reference, p.alpha);
-      globals += row.status == "global";
-      evaluations += row.solution.evaluations.objective + row.solution.evaluations.branch;
+      row.target = query.targets[t];
+      row.solution = answer.solutions[t];
+      judge(row, certified.extrema[t], p.alpha);
+      globals += row.verdict == Verdict::Global;
     }
-    ++runs;
   }
   const double extrema = static_cast<double>(certified.extrema.size());
   state.counters["per_extremum"] = benchmark::Counter(
@@ -64,21 +58,20 @@ void Backend(benchmark::State& state, const char* backendName, const char* caseN
   state.counters["global"] = static_cast<double>(globals);
 }
 
-#define CDPR_BACKEND_BENCHMARKS(backend, tag)                             \
-  BENCHMARK_CAPTURE(Backend, tag##_nitrile, backend, "paper-nitrile-1kg") \
-      ->Unit(benchmark::kMillisecond);                                    \
-  BENCHMARK_CAPTURE(Backend, tag##_nylon, backend, "paper-nylon-1kg")     \
-      ->Unit(benchmark::kMillisecond);                                    \
-  BENCHMARK_CAPTURE(Backend, tag##_aramid, backend, "paper-aramid-1kg")   \
-      ->Unit(benchmark::kMillisecond)
-
-CDPR_BACKEND_BENCHMARKS("ipopt", ipopt);
-CDPR_BACKEND_BENCHMARKS("nlopt-slsqp", slsqp);
-CDPR_BACKEND_BENCHMARKS("nlopt-lbfgs", lbfgs);
-CDPR_BACKEND_BENCHMARKS("nlopt-mma", mma);
-CDPR_BACKEND_BENCHMARKS("nlopt-cobyla", cobyla);
-CDPR_BACKEND_BENCHMARKS("nlopt-direct", direct);
-CDPR_BACKEND_BENCHMARKS("ceres", ceres);
+const bool registered = [] {
+  for (const Solver* backend : allSolvers()) {
+    if (!backend->available() || backend->capabilities().certified) continue;
+    for (const char* material : {"nitrile", "nylon", "aramid"}) {
+      const std::string caseName = std::string("paper-") + material + "-1kg";
+      benchmark::RegisterBenchmark(("Backend/" + backend->name() + "/" + material).c_str(),
+                                   [backend, caseName](benchmark::State& s) {
+                                     Backend(s, backend, caseName);
+                                   })
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+  return true;
+}();
 
 }  // namespace
 }  // namespace cdpr

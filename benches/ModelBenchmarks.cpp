@@ -2,11 +2,9 @@
 // 256 vertices < 50 ms on the 2-core machine). Run: build/benches/cdpr_benchmarks
 #include <benchmark/benchmark.h>
 
+#include "TestData.hpp"
 #include "certify/BranchTube.hpp"
-#include "certify/Certifier.hpp"
 #include "certify/Krawczyk.hpp"
-#include "io/CaseFile.hpp"
-#include "problem/BuildProblem.hpp"
 #include "kinematics/Continuation.hpp"
 #include "kinematics/DirectKinematics.hpp"
 #include "model/IrvineCable.hpp"
@@ -15,9 +13,7 @@
 namespace cdpr {
 namespace {
 
-ExtremaProblem problemOf(const std::string& name) {
-  return buildProblem(loadCase(std::string(CDPR_DATA_DIR) + "/cases/" + name + ".json"));
-}
+using test::problemOf;
 
 void IrvineEndPoint(benchmark::State& state) {
   double Fx = 11.1, Fz = -20.0;
@@ -134,8 +130,11 @@ void Certification(benchmark::State& state, const char* name) {
   CertifyOptions options;
   options.alpha = p.alpha;
   cdpr::Certification c;
+  const std::vector<Target> targets = extremaTargets(p.robot, true, false);
   for (auto _ : state) {
-    c = certifyExtrema(p, options);
+    // The seeds are part of the certification's time, as in `cdprbound certify`.
+    const std::vector<Eigen::VectorXd> seeds = vertexSeeds(p, targets);
+    c = certifyExtrema(p, targets, options, seeds);
     for (const auto& e : c.extrema)
       if (!e.certified) state.SkipWithError(("not certified: " + e.reason).c_str());
   }

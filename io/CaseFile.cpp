@@ -5,6 +5,7 @@
 #include "problem/InputError.hpp"
 #include "io/JsonNode.hpp"
 #include "io/RobotFile.hpp"
+#include "problem/BuildProblem.hpp"
 
 namespace cdpr {
 
@@ -110,6 +111,8 @@ CaseDefinition loadCase(const std::string& file) {
   const nlohmann::json doc = JsonNode::parseFile(file);
   return readCase(JsonNode(doc, file), std::filesystem::path(file).stem().string());
 }
+
+ExtremaProblem loadProblem(const std::string& file) { return buildProblem(loadCase(file)); }
 
 CaseDefinition readCase(const JsonNode& root, const std::string& defaultName) {
   const std::string& file = root.file();

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "problem/CaseDefinition.hpp"
+#include "problem/ExtremaProblem.hpp"
 
 namespace cdpr {
 
@@ -12,6 +13,9 @@ CaseDefinition loadCase(const std::string& file);
 // The same for a case written inside another file (a suite): paths are relative to that file,
 // messages name it and the case's field path.
 class JsonNode;
+
+// A case file's whole question: loadCase, then buildProblem (problem/BuildProblem.hpp).
+ExtremaProblem loadProblem(const std::string& file);
 CaseDefinition readCase(const JsonNode& node, const std::string& defaultName);
 
 }  // namespace cdpr

@@ -3,19 +3,27 @@
 #include <gtest/gtest.h>
 
 #include "TestData.hpp"
-#include "solvers/Comparison.hpp"
+#include "arena/Comparison.hpp"
 #include "solvers/Recheck.hpp"
+#include "solvers/registry/Registry.hpp"
 
 namespace cdpr {
 namespace {
+
+// The optimisation backends of the registry: neither the reference nor the candidates.
+std::vector<const ExtremumSolver*> optimisers() {
+  std::vector<const ExtremumSolver*> s;
+  for (const Solver* b : allSolvers())
+    if (const auto* o = dynamic_cast<const ExtremumSolver*>(b)) s.push_back(o);
+  return s;
+}
 
 class NitrileComparison : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     problem = new ExtremaProblem(test::problemOf("paper-nitrile-1kg"));
     ComparisonRequest request;
-    for (const auto& b : backendRegistry())
-      if (b.extremum) request.backends.push_back(b.name);
+    for (const Solver* b : optimisers()) request.backends.push_back(b->name());
     request.run.limits.iterations = 3000;  // DIRECT needs evaluations to close on a vertex
     comparison = new Comparison(compareBackends(*problem, request));
   }
@@ -30,52 +38,60 @@ ExtremaProblem* NitrileComparison::problem = nullptr;
 Comparison* NitrileComparison::comparison = nullptr;
 
 TEST_F(NitrileComparison, EveryBackendReturnsPointsTheRecheckAccepts) {
-  std::size_t optimisers = 0;
-  for (const auto& b : backendRegistry()) optimisers += b.extremum ? 1 : 0;
-  ASSERT_EQ(optimisers, 7u);  // ipopt, five NLopt algorithms, ceres
-  ASSERT_EQ(comparison->rows.size(), optimisers * 6);
+  ASSERT_EQ(optimisers().size(), 7u);  // ipopt, five NLopt algorithms, ceres
+  ASSERT_EQ(comparison->rows.size(), optimisers().size() * 6);
   for (const ComparisonRow& row : comparison->rows) {
-    EXPECT_TRUE(row.solution.feasible) << row.backend << " " << row.quantity.name << " "
+    EXPECT_TRUE(row.solution.feasible) << row.backend << " " << row.target.quantity.name << " "
                                        << row.solution.recheck << row.solution.message;
-    EXPECT_NE(row.status, "failed") << row.backend << " " << row.solution.message;
+    EXPECT_NE(row.verdict, Verdict::Failed) << row.backend << " " << row.solution.message;
   }
 }
 
 TEST_F(NitrileComparison, ClassificationAgreesWithTheCertifiedBounds) {
   for (const ComparisonRow& row : comparison->rows) {
     const CertifiedExtremum* ref = nullptr;
-    for (const CertifiedExtremum& e : comparison->certified.extrema)
-      if (e.quantity.name == row.quantity.name && e.maximize == row.maximize) ref = &e;
+    for (const CertifiedExtremum& e : comparison->certification().extrema)
+      if (e.quantity.name == row.target.quantity.name && e.maximize == row.target.maximize)
+        ref = &e;
     ASSERT_NE(ref, nullptr);
     ASSERT_TRUE(ref->certified);
     // The re-checked value lies on the right side of the certified extremum...
-    if (row.maximize)
+    if (row.target.maximize)
       EXPECT_LE(row.solution.checkedValue, ref->search.upper) << row.backend;
     else
       EXPECT_GE(row.solution.checkedValue, ref->search.lower) << row.backend;
     // ...and "global" means within alpha of it.
-    const double gap = row.maximize ? ref->search.upper - row.solution.checkedValue
+    const double gap = row.target.maximize ? ref->search.upper - row.solution.checkedValue
                                     : row.solution.checkedValue - ref->search.lower;
-    EXPECT_EQ(row.status == "global", gap <= problem->alpha) << row.backend;
+    EXPECT_EQ(row.verdict == Verdict::Global, gap <= problem->alpha) << row.backend;
     // The local gradient methods and SLSQP reach the vertices from the nominal point.
     if (row.backend != "nlopt-direct") {
-      EXPECT_EQ(row.status, "global") << row.backend;
+      EXPECT_EQ(row.verdict, Verdict::Global) << row.backend;
     }
   }
 }
 
 // A backend that reports success at whatever point it is told to.
-ExtremumBackend liar(Eigen::VectorXd point, Eigen::VectorXd u) {
-  return {"liar", "claims success", {}, [point, u](const ExtremumQuery&) {
-            ExtremumSolution s;
-            s.status = SolveStatus::Converged;
-            s.hasPoint = true;
-            s.point = point;
-            s.u = u;
-            s.value = -1.0;  // any claim
-            return s;
-          }};
-}
+class Liar : public ExtremumSolver {
+ public:
+  Liar(Eigen::VectorXd point, Eigen::VectorXd u)
+      : ExtremumSolver("liar", "claims success", localOptimiser(false)),
+        point_(std::move(point)),
+        u_(std::move(u)) {}
+  ExtremumSolution solveOne(const ExtremumQuery&) const override {
+    ExtremumSolution s;
+    s.status = SolveStatus::Converged;
+    s.hasPoint = true;
+    s.point = point_;
+    s.u = u_;
+    s.value = -1.0;  // any claim
+    return s;
+  }
+
+ private:
+  Eigen::VectorXd point_, u_;
+};
+Liar liar(Eigen::VectorXd point, Eigen::VectorXd u) { return Liar(std::move(point), std::move(u)); }
 
 TEST(Recheck, AnInfeasiblePointIsInfeasibleWhateverTheBackendSaid) {
   const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
@@ -111,27 +127,26 @@ TEST(Recheck, AnInfeasiblePointIsInfeasibleWhateverTheBackendSaid) {
   row.solution = solveExtremum(liar(outside, {}), q);
   CertifiedExtremum reference;
   reference.certified = true;
-  classify(row, reference, 1e-5);
-  EXPECT_EQ(row.status, "infeasible");
+  judge(row, reference, 1e-5);
+  EXPECT_EQ(row.verdict, Verdict::Infeasible);
 }
 
 TEST(Backends, ATinyTimeLimitFailsWithTheReason) {
   const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
-  for (const auto& b : backendRegistry()) {
-    if (!b.extremum) continue;
+  for (const ExtremumSolver* b : optimisers()) {
     ExtremumQuery q;
     q.problem = &p;
     q.quantity = poseQuantities(p.robot)[0];
     q.start = p.box.nominalPoint();
     q.limits.seconds = 1e-9;
     ComparisonRow row;
-    row.solution = solveExtremum(*b.extremum, q);
+    row.solution = solveExtremum(*b, q);
     CertifiedExtremum reference;
     reference.certified = true;
-    classify(row, reference, 1e-5);
-    EXPECT_EQ(row.status, "failed") << b.name;
+    judge(row, reference, 1e-5);
+    EXPECT_EQ(row.verdict, Verdict::Failed) << b->name();
     EXPECT_NE(row.solution.message.find("time limit"), std::string::npos)
-        << b.name << ": " << row.solution.message;
+        << b->name() << ": " << row.solution.message;
   }
 }
 

@@ -24,7 +24,7 @@ TEST_P(CertifiedMaterials, EncloseTheTableAndTheVertexValuesWithinAlpha) {
   const ExtremaProblem p = test::problemOf(GetParam().name);
   CertifyOptions options;
   options.alpha = p.alpha;
-  const Certification c = certifyExtrema(p, options);
+  const Certification c = test::certify(p, options);
   const ExtremaResult vertices = enumerateVertices(p);
   ASSERT_EQ(c.extrema.size(), 6u);
   for (const CertifiedExtremum& e : c.extrema) {
@@ -62,7 +62,7 @@ TEST(Certifier, RandomInteriorPointsStayWithinTheCertifiedBounds) {
   const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
   CertifyOptions options;
   options.alpha = p.alpha;
-  const Certification c = certifyExtrema(p, options);
+  const Certification c = test::certify(p, options);
   const SquareSystem system(p.robot, p.nominal.scaling);
   const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
   std::mt19937 rng(17);
@@ -88,9 +88,7 @@ TEST(Certifier, TensionsEncloseTheirValuesAtTheVertices) {
   const ExtremaProblem p = test::problemOf("paper-aramid-1kg");
   CertifyOptions options;
   options.alpha = p.alpha;
-  options.pose = false;
-  options.tensions = true;
-  const Certification c = certifyExtrema(p, options);
+  const Certification c = test::certify(p, options, false, true);
   ASSERT_EQ(c.extrema.size(), 2u * 2 * p.robot.cableCount());
   // Every vertex's tensions (continuation, double) lie within the certified [min, max].
   const SquareSystem system(p.robot, p.nominal.scaling);
@@ -135,7 +133,7 @@ TEST(Certifier, ACableThatMayGoSlackIsNotCertified) {
   CertifyOptions options;
   options.alpha = 1e-6;
   options.cover.maxDepth = 6;
-  const Certification c = certifyExtrema(p, options);
+  const Certification c = test::certify(p, options);
   EXPECT_FALSE(c.cover.unresolved.empty());
   for (const CertifiedExtremum& e : c.extrema) {
     EXPECT_FALSE(e.certified) << e.quantity.name;

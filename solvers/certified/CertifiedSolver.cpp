@@ -16,9 +16,6 @@ CertifyOptions certifyOptionsOf(const ExtremaProblem& problem, const RunSettings
   return o;
 }
 
-namespace {
-
-// The vertex enumeration's point for each pose target; none where it cannot run.
 std::vector<Eigen::VectorXd> vertexSeeds(const ExtremaProblem& problem,
                                          const std::vector<Target>& targets) {
   std::vector<Eigen::VectorXd> seeds(targets.size());
@@ -36,6 +33,8 @@ std::vector<Eigen::VectorXd> vertexSeeds(const ExtremaProblem& problem,
   }
   return seeds;
 }
+
+namespace {
 
 class CertifiedSolver : public Solver {
  public:

@@ -16,6 +16,11 @@ constexpr int kSeedingParameters = 12;
 // The certifier's settings from a run's (the pose alpha is the problem's).
 CertifyOptions certifyOptionsOf(const ExtremaProblem& problem, const RunSettings& run);
 
+// The vertex enumeration's point for each pose target (the seeds the solver uses when the query
+// has none); none where the box is too large or the enumeration fails.
+std::vector<Eigen::VectorXd> vertexSeeds(const ExtremaProblem& problem,
+                                         const std::vector<Target>& targets);
+
 std::unique_ptr<Solver> makeCertifiedSolver();
 
 }  // namespace cdpr

@@ -9,10 +9,15 @@ case = lambda name: os.path.join(DATA, "cases", name + ".json")
 close = lambda a, b, rel: abs(a - b) <= rel * abs(b)
 
 code, out, _ = run("backends")
-names = out.split()
+lines = out.splitlines()
+names = [l.split()[0] for l in lines]  # a line a backend, its name first
 check(code == 0 and names[:2] == ["vertex", "certified"] and
       {"ipopt", "nlopt-slsqp", "nlopt-lbfgs", "nlopt-mma", "nlopt-cobyla", "nlopt-direct", "ceres"} <= set(names),
       f"backends lists vertex, certified and the optimisers: {out!r}")
+check(all("[" in l and "]" in l for l in lines) and "[certified, derivatives]" in lines[1]
+      and "global" in lines[names.index("nlopt-direct")]
+      and "not in this build" not in out,
+      f"backends says what each one is, its capabilities, and that this build has it: {out!r}")
 
 code, out, _ = run("ik", "--case", case("paper-nitrile-1kg"), "--json")
 ik = json.loads(out)
