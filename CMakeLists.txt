@@ -46,7 +46,7 @@ target_link_libraries(cdpr_kinematics PUBLIC cdpr_model)
 add_library(cdpr_problem
   problem/BuildProblem.cpp
   problem/Quantity.cpp
-  problem/UncertaintyBox.cpp)
+  problem/ParameterBox.cpp)
 target_link_libraries(cdpr_problem PUBLIC cdpr_kinematics)
 
 # Interval arithmetic that is a proof (outward rounding; MPFR for the elementary functions).

@@ -91,7 +91,7 @@ void KrawczykProof(benchmark::State& state, const char* name) {
   const ExtremaProblem p = problemOf(name);
   const SquareSystem system(p.robot, p.nominal.scaling);
   const Eigen::VectorXd u = system.toScaled(p.nominal.configuration);
-  const ParameterBox P = ParameterBox::point(p.nominal.parameters);
+  const IntervalParameters P = pointParameters(p.nominal.parameters);
   for (auto _ : state) {
     const auto r = encloseSolutions(system, u, P);
     if (!r) state.SkipWithError("not proven");
@@ -107,9 +107,9 @@ void BranchTubeProof(benchmark::State& state, const char* name, double r) {
   const ExtremaProblem p = problemOf(name);
   const SquareSystem system(p.robot, p.nominal.scaling);
   const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
-  ParameterBox P = ParameterBox::point(p.nominal.parameters);
+  IntervalParameters P = pointParameters(p.nominal.parameters);
   for (auto& E : P.E) E = Interval((1 - r) * E.lo, E.lo);
-  const Eigen::VectorXd uMid = continueBranch(system, u0, p.nominal.parameters, P.mid());
+  const Eigen::VectorXd uMid = continueBranch(system, u0, p.nominal.parameters, midpoint(P));
   for (auto _ : state) {
     const auto tube = proveTube(system, P, uMid);
     if (!tube) state.SkipWithError("not proven");

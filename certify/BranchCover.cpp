@@ -9,19 +9,8 @@
 
 namespace cdpr {
 
-ParameterBox parametersOf(const ExtremaProblem& problem, const std::vector<Interval>& box) {
-  ParameterBox P = ParameterBox::point(problem.nominal.parameters);
-  for (int j = 0; j < problem.box.size(); ++j) {
-    const UncertainParameter& q = problem.box[j];
-    (q.kind == ParameterKind::E ? P.E : P.L0)[q.cable] = box[j];
-  }
-  return P;
-}
-
-std::vector<Interval> searchBoxOf(const UncertaintyBox& box) {
-  std::vector<Interval> b;
-  for (const auto& q : box.parameters()) b.emplace_back(q.lower, q.upper);
-  return b;
+IntervalParameters parametersOf(const ExtremaProblem& problem, const std::vector<Interval>& box) {
+  return problem.box.at<Interval>(problem.nominal.parameters, box);
 }
 
 namespace {
@@ -39,7 +28,7 @@ std::optional<std::vector<Interval>> common(const std::vector<Interval>& a,
 
 // Two tubes follow the same solution at q when one's slice there lies in the other's: each
 // slice holds exactly one solution.
-bool slicesNest(const BranchTube& a, const BranchTube& b, const ParameterBox& q) {
+bool slicesNest(const BranchTube& a, const BranchTube& b, const IntervalParameters& q) {
   const IntervalVector sa = a.enclosure(q), sb = b.enclosure(q);
   bool aInB = true, bInA = true;
   for (std::size_t j = 0; j < sa.size(); ++j) {
@@ -78,7 +67,7 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
                         const CoverOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   BranchCover cover;
-  const std::vector<Interval> root = searchBoxOf(problem.box);
+  const std::vector<Interval> root = problem.box.sides<Interval>();
   const Eigen::VectorXd u0 = system.toScaled(problem.nominal.configuration);
   const CableParameters& p0 = problem.nominal.parameters;
 
@@ -104,9 +93,9 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
   };
   auto attempt = [&](const Pending& c) {
     Attempt a;
-    const ParameterBox P = parametersOf(problem, c.box);
+    const IntervalParameters P = parametersOf(problem, c.box);
     try {
-      const Eigen::VectorXd u = continueBranch(system, u0, p0, P.mid());
+      const Eigen::VectorXd u = continueBranch(system, u0, p0, midpoint(P));
       a.tube = proveTube(system, P, u, &a.why);
       if (!a.tube) a.why += slackness(system, problem, u);
     } catch (const ModelError& e) {
@@ -169,10 +158,10 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
   std::vector<std::size_t> frontier;
   const std::vector<Interval> nominalPoint = [&] {
     std::vector<Interval> p;
-    for (const auto& q : problem.box.parameters()) p.emplace_back(q.nominal);
+    for (const BoxCoordinate& q : problem.box.coordinates()) p.emplace_back(q.nominal);
     return p;
   }();
-  const ParameterBox nominalBox = ParameterBox::point(p0);
+  const IntervalParameters nominalBox = pointParameters(p0);
   const auto nominalTube = proveTube(system, nominalBox, u0);
   for (std::size_t a = 0; a < leaves.size() && nominalTube; ++a)
     if (common(leaves[a].box, nominalPoint) && followsBranch(*nominalTube, tubeOf(leaves[a]))) {
@@ -186,7 +175,7 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
       if (linked[b]) continue;
       const auto shared = common(leaves[a].box, leaves[b].box);
       if (!shared) continue;
-      const ParameterBox q = ParameterBox::point(parametersOf(problem, *shared).mid());
+      const IntervalParameters q = pointParameters(midpoint(parametersOf(problem, *shared)));
       if (slicesNest(tubeOf(leaves[a]), tubeOf(leaves[b]), q) || [&] {
             const auto at = proveWithin(system, tubeOf(leaves[a]), q);
             return at && followsBranch(*at, tubeOf(leaves[b]));

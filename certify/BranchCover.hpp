@@ -30,10 +30,9 @@ inline const BranchTube& tubeOf(const SearchCell& c) {
   return static_cast<const TubeProof&>(*c.proof).tube;
 }
 
-// Search coordinates (the box's uncertain parameters, UncertaintyBox order) and the parameters of
-// the square system.
-ParameterBox parametersOf(const ExtremaProblem& problem, const std::vector<Interval>& box);
-std::vector<Interval> searchBoxOf(const UncertaintyBox& box);
+// The square system's parameters over a sub-box of the problem's box (its coordinates in
+// intervals): the box's own map, the other parameters at their nominal values.
+IntervalParameters parametersOf(const ExtremaProblem& problem, const std::vector<Interval>& box);
 
 struct CoverOptions {
   int maxDepth = 24;

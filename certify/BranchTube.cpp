@@ -6,19 +6,19 @@
 
 namespace cdpr {
 
-std::vector<Interval> tubeCoordinates(const ParameterBox& P) {
+std::vector<Interval> tubeCoordinates(const IntervalParameters& P) {
   std::vector<Interval> p(P.L0.begin(), P.L0.end());
   for (const Interval& E : P.E) p.push_back(1.0 / E);
   return p;
 }
 
-std::vector<Interval> BranchTube::offsets(const ParameterBox& Q) const {
+std::vector<Interval> BranchTube::offsets(const IntervalParameters& Q) const {
   std::vector<Interval> d = tubeCoordinates(Q);
   for (std::size_t k = 0; k < d.size(); ++k) d[k] = d[k] - center[k];
   return d;
 }
 
-IntervalVector BranchTube::enclosure(const ParameterBox& Q) const {
+IntervalVector BranchTube::enclosure(const IntervalParameters& Q) const {
   const std::vector<Interval> d = offsets(Q);
   const int N = static_cast<int>(W.size());
   IntervalVector v(N);  // in the cables' frames
@@ -38,7 +38,7 @@ IntervalVector BranchTube::enclosure(const ParameterBox& Q) const {
 }
 
 Eigen::VectorXd BranchTube::predict(const CableParameters& p) const {
-  const std::vector<Interval> d = offsets(ParameterBox::point(p));
+  const std::vector<Interval> d = offsets(pointParameters(p));
   Eigen::VectorXd dp(d.size());
   for (std::size_t k = 0; k < d.size(); ++k) dp[static_cast<int>(k)] = d[k].mid();
   return uTilde + frames.T * (S * dp);
@@ -67,7 +67,7 @@ IntervalMatrix contraction(const BranchTube& t, const std::vector<Interval>& d) 
 
 }  // namespace
 
-std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterBox& P,
+std::optional<BranchTube> proveTube(const SquareSystem& system, const IntervalParameters& P,
                                     const Eigen::VectorXd& uTilde, std::string* why) {
   auto fail = [&](const std::string& reason) -> std::optional<BranchTube> {
     if (why) *why = reason;
@@ -80,19 +80,19 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
   // The centre: mid P's lengths, and the compliances of mid P's moduli, as doubles; the model is
   // evaluated there with E = 1 / kappa~ enclosed.
   const int n = system.cableCount();
-  const CableParameters mid = P.mid();
+  const CableParameters mid = midpoint(P);
   t.center.assign(mid.L0.begin(), mid.L0.end());
   for (double E : mid.E) t.center.push_back(1.0 / E);
-  ParameterBox Pc = ParameterBox::point(mid);
+  IntervalParameters Pc = pointParameters(mid);
   for (int i = 0; i < n; ++i) Pc.E[i] = 1.0 / Interval(t.center[n + i]);
 
   // Everything below in the cables' frames: rows R H, unknowns v with u = u~ + T v.
-  t.frames = CableFrames::at(system, uTilde, Pc.mid());
+  t.frames = CableFrames::at(system, uTilde, midpoint(Pc));
   const Eigen::MatrixXd& T = t.frames.T;
   const Eigen::MatrixXd& R = t.frames.R;
   Eigen::VectorXd h;
   Eigen::MatrixXd J, Jp;
-  system.linearize(uTilde, Pc.mid(), h, J, &Jp);
+  system.linearize(uTilde, midpoint(Pc), h, J, &Jp);
   for (int i = 0; i < n; ++i) Jp.col(n + i) *= -mid.E[i] * mid.E[i];  // dH/dkappa = -E^2 dH/dE
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(R * J * T);
   if (!(lu.rcond() > 1e-15)) return fail("the Jacobian H_u is singular at the box's centre");
@@ -242,7 +242,7 @@ std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterB
 }
 
 bool followsBranch(const BranchTube& inner, const BranchTube& outer) {
-  const ParameterBox at = ParameterBox::point(inner.box.mid());
+  const IntervalParameters at = pointParameters(midpoint(inner.box));
   const IntervalVector slice = outer.enclosure(at), own = inner.enclosure(at);
   for (std::size_t j = 0; j < slice.size(); ++j)
     if (!slice[j].contains(own[j])) return false;
@@ -250,16 +250,16 @@ bool followsBranch(const BranchTube& inner, const BranchTube& outer) {
 }
 
 std::optional<BranchTube> proveWithin(const SquareSystem& system, const BranchTube& outer,
-                                      const ParameterBox& Q) {
-  const ParameterBox at = ParameterBox::point(Q.mid());
-  Eigen::VectorXd u = outer.predict(at.mid());
-  if (!solveDirectKinematics(system, at.mid(), u).converged) return std::nullopt;
+                                      const IntervalParameters& Q) {
+  const IntervalParameters at = pointParameters(midpoint(Q));
+  Eigen::VectorXd u = outer.predict(midpoint(at));
+  if (!solveDirectKinematics(system, midpoint(at), u).converged) return std::nullopt;
   auto tube = proveTube(system, Q, u);
   if (!tube || !followsBranch(*tube, outer)) return std::nullopt;
   return tube;
 }
 
-std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& t, const ParameterBox& Q) {
+std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& t, const IntervalParameters& Q) {
   const int N = static_cast<int>(t.W.size()), np = static_cast<int>(t.S.cols());
   const std::vector<Interval> d = t.offsets(Q);
   const IntervalMatrix M = contraction(t, d);

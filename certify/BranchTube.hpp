@@ -26,10 +26,10 @@ namespace cdpr {
 // The tube's parameter coordinates, in H_p's column order: L0_1..L0_n [m], then the compliances
 // kappa_i = 1/E_i [1/Pa], in which a cable's equations are linear (so the tube's tangent is
 // nearly exact along them and their second derivatives carry no interval width).
-std::vector<Interval> tubeCoordinates(const ParameterBox& P);
+std::vector<Interval> tubeCoordinates(const IntervalParameters& P);
 
 struct BranchTube {
-  ParameterBox box;            // P
+  IntervalParameters box;            // P
   std::vector<double> center;  // p~ in tube coordinates (L0, kappa)
   Eigen::VectorXd uTilde;      // solution at p~ (scaled unknowns)
   // The proof is made in the cables' frames: u = u~ + T (S (p - p~) + w), rows R H.
@@ -46,9 +46,9 @@ struct BranchTube {
   std::vector<IntervalMatrix> CdHp;  // C d(H_p)/du_j
 
   // The offsets Q - p~ of a sub-box, in tube coordinates.
-  std::vector<Interval> offsets(const ParameterBox& Q) const;
+  std::vector<Interval> offsets(const IntervalParameters& Q) const;
   // Encloses u(p) for every p in the sub-box Q of P.
-  IntervalVector enclosure(const ParameterBox& Q) const;
+  IntervalVector enclosure(const IntervalParameters& Q) const;
   // The tangent's prediction of u at p (a point estimate).
   Eigen::VectorXd predict(const CableParameters& p) const;
 };
@@ -56,7 +56,7 @@ struct BranchTube {
 // Proves the tube over P around uTilde (a solution at mid P); nullopt when no remainder box tried
 // is proven, with the reason in *why if given: a cable that may go slack (its Fx not certainly
 // positive on the tube), a Krawczyk test that does not contract (box too wide), singular H_u.
-std::optional<BranchTube> proveTube(const SquareSystem& system, const ParameterBox& P,
+std::optional<BranchTube> proveTube(const SquareSystem& system, const IntervalParameters& P,
                                     const Eigen::VectorXd& uTilde, std::string* why = nullptr);
 
 // Whether the tube `inner` (over a sub-box of outer's) follows the same branch as `outer`: its
@@ -67,11 +67,11 @@ bool followsBranch(const BranchTube& inner, const BranchTube& outer);
 // solution at mid Q that Newton finds from outer's tangent prediction, kept only if it follows
 // outer's branch. nullopt when Newton, the proof or the link fails.
 std::optional<BranchTube> proveWithin(const SquareSystem& system, const BranchTube& outer,
-                                      const ParameterBox& Q);
+                                      const IntervalParameters& Q);
 
 // Encloses du/dp (N x 2n, scaled unknowns per parameter unit) over the sub-box Q of the tube's
 // box: the linear Krawczyk iteration Y = -C H_p + (I - C H_u) Y on the tube; nullopt if it
 // does not contract.
-std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& tube, const ParameterBox& Q);
+std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& tube, const IntervalParameters& Q);
 
 }  // namespace cdpr

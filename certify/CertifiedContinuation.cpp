@@ -17,8 +17,8 @@ bool inside(const IntervalVector& inner, const IntervalVector& outer) {
 
 // The parameters on the segment [t0, t1] of the path: E is monotone in t (linear in 1/E) and
 // L0 linear, so the hull of the two ends holds them all.
-ParameterBox segment(const CableParameters& a, const CableParameters& b) {
-  ParameterBox P;
+IntervalParameters segment(const CableParameters& a, const CableParameters& b) {
+  IntervalParameters P;
   for (std::size_t i = 0; i < a.L0.size(); ++i) {
     P.L0.push_back(hull(Interval(a.L0[i]), Interval(b.L0[i])));
     P.E.push_back(hull(Interval(a.E[i]), Interval(b.E[i])));
@@ -32,7 +32,7 @@ CertifiedPath certifiedContinuation(const SquareSystem& system, const Eigen::Vec
                                     const CableParameters& from, const CableParameters& to,
                                     double minimumStep) {
   CertifiedPath path;
-  const auto first = encloseSolutions(system, start, ParameterBox::point(from));
+  const auto first = encloseSolutions(system, start, pointParameters(from));
   if (!first) throw BranchLost("the start could not be proven to be a solution");
   IntervalVector here = first->enclosure;  // holds the branch's solution at t
   Eigen::VectorXd u = start;
@@ -46,18 +46,18 @@ CertifiedPath certifiedContinuation(const SquareSystem& system, const Eigen::Vec
     }
     const double tNew = t + step >= 1.0 ? 1.0 : t + step;
     const CableParameters p0 = interpolate(from, to, t), p1 = interpolate(from, to, tNew);
-    const ParameterBox P = segment(p0, p1);
+    const IntervalParameters P = segment(p0, p1);
     // Floating-point solutions at the segment's middle (the box's centre) and end.
-    const Eigen::VectorXd uMid = continueBranch(system, u, p0, P.mid());
+    const Eigen::VectorXd uMid = continueBranch(system, u, p0, midpoint(P));
     const auto proof = encloseSolutions(system, uMid, P);
     if (!proof || !inside(here, proof->box)) {
       ++path.rejected;
       dt = 0.5 * step;
       continue;
     }
-    const Eigen::VectorXd uEnd = continueBranch(system, uMid, P.mid(), p1);
+    const Eigen::VectorXd uEnd = continueBranch(system, uMid, midpoint(P), p1);
     // The solution at t_new in the proven box: tightly, if its own point proof lies in the box.
-    const auto atEnd = encloseSolutions(system, uEnd, ParameterBox::point(p1));
+    const auto atEnd = encloseSolutions(system, uEnd, pointParameters(p1));
     here = atEnd && inside(atEnd->enclosure, proof->box) ? atEnd->enclosure : proof->enclosure;
     u = uEnd;
     t = tNew;

@@ -18,19 +18,18 @@ class BranchQuantity : public SearchModel {
 
   std::optional<std::vector<Interval>> gradient(const SearchCell& cell) const override {
     const BranchTube& tube = tubeOf(cell);
-    const ParameterBox P = parametersOf(problem_, cell.box);
+    const IntervalParameters P = parametersOf(problem_, cell.box);
     const auto Y = sensitivityEnclosure(tube, P);
     if (!Y) return std::nullopt;
     const std::vector<Interval> full = quantityGradient(system_, q_, tube.enclosure(P), P, *Y);
     std::vector<Interval> g;
-    for (const auto& p : problem_.box.parameters())
-      g.push_back(full[(p.kind == ParameterKind::L0 ? 0 : system_.cableCount()) + p.cable]);
+    for (int j = 0; j < problem_.box.size(); ++j) g.push_back(full[problem_.box.column(j)]);
     return g;
   }
 
   Interval bound(const SearchCell& cell, const std::vector<Interval>* g) const override {
     const BranchTube& tube = tubeOf(cell);
-    const ParameterBox P = parametersOf(problem_, cell.box);
+    const IntervalParameters P = parametersOf(problem_, cell.box);
     const Interval direct = value(tube, P);
     if (!g) return direct;
     // Mean-value form about the centre: tight where the quantity is nearly affine.
@@ -43,7 +42,7 @@ class BranchQuantity : public SearchModel {
 
   Interval valueAt(const SearchCell& point) const override {
     const BranchTube& tube = tubeOf(point);
-    const ParameterBox P = parametersOf(problem_, point.box);
+    const IntervalParameters P = parametersOf(problem_, point.box);
     Interval v = value(tube, P);
     if (v.width() <= 0.25 * alpha_) return v;
     // The cell's remainder is too wide here: a tube of the point itself, on the same branch.
@@ -59,7 +58,7 @@ class BranchQuantity : public SearchModel {
   }
 
  private:
-  Interval value(const BranchTube& tube, const ParameterBox& P) const {
+  Interval value(const BranchTube& tube, const IntervalParameters& P) const {
     return quantityValue(system_, q_, tube.enclosure(P), P, problem_.nominal.configuration.pose);
   }
 
@@ -84,7 +83,7 @@ Certification certifyExtrema(const ExtremaProblem& problem, const std::vector<Ta
   result.alpha = options.alpha;
   result.tensionAlpha = options.tensionAlpha;
   result.cover = coverBranch(problem, system, options.cover);
-  const std::vector<Interval> root = searchBoxOf(problem.box);
+  const std::vector<Interval> root = problem.box.sides<Interval>();
 
   // Every target is its own search, run on every core.
   result.extrema.resize(targets.size());

@@ -4,17 +4,17 @@
 
 namespace cdpr {
 
-ParameterBox ParameterBox::point(const CableParameters& p) {
-  ParameterBox b;
+IntervalParameters pointParameters(const CableParameters& p) {
+  IntervalParameters b;
   b.L0.assign(p.L0.begin(), p.L0.end());
   b.E.assign(p.E.begin(), p.E.end());
   return b;
 }
 
-CableParameters ParameterBox::mid() const {
+CableParameters midpoint(const IntervalParameters& P) {
   CableParameters p;
-  for (const auto& x : L0) p.L0.push_back(x.mid());
-  for (const auto& x : E) p.E.push_back(x.mid());
+  for (const auto& x : P.L0) p.L0.push_back(x.mid());
+  for (const auto& x : P.E) p.E.push_back(x.mid());
   return p;
 }
 
@@ -29,7 +29,7 @@ Eigen::VectorXd midpoint(const IntervalVector& U) {
 }
 
 IntervalVector residualEnclosure(const SquareSystem& system, const IntervalVector& U,
-                                 const ParameterBox& P) {
+                                 const IntervalParameters& P) {
   IntervalVector H(system.size());
   if (system.dof() == 3)
     assembleResidual<3, Interval>(system, U.data(), P.L0.data(), P.E.data(), H.data());
@@ -39,7 +39,7 @@ IntervalVector residualEnclosure(const SquareSystem& system, const IntervalVecto
 }
 
 IntervalMatrix jacobianEnclosure(const SquareSystem& system, const IntervalVector& U,
-                                 const ParameterBox& P, IntervalMatrix* Hp) {
+                                 const IntervalParameters& P, IntervalMatrix* Hp) {
   const int N = system.size();
   IntervalMatrix Hu(N, N);
   IntervalVector H(N);

@@ -27,20 +27,18 @@ struct IntervalMatrix {
 };
 
 // One interval per cable parameter: L0 [m], E [Pa].
-struct ParameterBox {
-  std::vector<Interval> L0, E;
-  static ParameterBox point(const CableParameters& p);
-  CableParameters mid() const;
-};
+using IntervalParameters = CableParametersOf<Interval>;
+IntervalParameters pointParameters(const CableParameters& p);
+CableParameters midpoint(const IntervalParameters& P);
 
 IntervalVector pointBox(const Eigen::VectorXd& u);
 Eigen::VectorXd midpoint(const IntervalVector& U);
 
 // Encloses H(u; p) for all u in U, p in P.
 IntervalVector residualEnclosure(const SquareSystem& system, const IntervalVector& U,
-                                 const ParameterBox& P);
+                                 const IntervalParameters& P);
 // Encloses H_u (and, if Hp is given, H_p) over U x P.
 IntervalMatrix jacobianEnclosure(const SquareSystem& system, const IntervalVector& U,
-                                 const ParameterBox& P, IntervalMatrix* Hp = nullptr);
+                                 const IntervalParameters& P, IntervalMatrix* Hp = nullptr);
 
 }  // namespace cdpr

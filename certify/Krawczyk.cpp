@@ -7,14 +7,14 @@
 namespace cdpr {
 
 KrawczykResult krawczykTest(const SquareSystem& system, const IntervalVector& U,
-                            const ParameterBox& P) {
+                            const IntervalParameters& P) {
   const int N = system.size();
   KrawczykResult result;
   result.box = U;
   const Eigen::VectorXd center = midpoint(U);
   Eigen::VectorXd h;
   Eigen::MatrixXd J;
-  system.linearize(center, P.mid(), h, J);
+  system.linearize(center, midpoint(P), h, J);
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(J);
   if (!(lu.rcond() > 1e-15)) return result;
   const Eigen::MatrixXd C = lu.inverse();
@@ -43,12 +43,12 @@ KrawczykResult krawczykTest(const SquareSystem& system, const IntervalVector& U,
 
 std::optional<KrawczykResult> encloseSolutions(const SquareSystem& system,
                                                const Eigen::VectorXd& uStar,
-                                               const ParameterBox& P) {
+                                               const IntervalParameters& P) {
   const int N = system.size(), n = system.cableCount();
   // First radius: the change du = -H_u^-1 H_p dp over half the box, with a margin and a floor.
   Eigen::VectorXd h;
   Eigen::MatrixXd J, Jp;
-  system.linearize(uStar, P.mid(), h, J, &Jp);
+  system.linearize(uStar, midpoint(P), h, J, &Jp);
   const Eigen::MatrixXd S = -J.partialPivLu().solve(Jp);
   Eigen::VectorXd halfWidths(2 * n);
   for (int i = 0; i < n; ++i) {

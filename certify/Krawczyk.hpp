@@ -20,12 +20,12 @@ struct KrawczykResult {
 };
 
 KrawczykResult krawczykTest(const SquareSystem& system, const IntervalVector& U,
-                            const ParameterBox& P);
+                            const IntervalParameters& P);
 
 // A box around uStar (a solution at mid P, scaled) that Krawczyk proves for all of P, found by
 // epsilon-inflation from a first radius predicted by the sensitivity du/dp, then tightened by
 // applying Krawczyk to its own enclosure; nullopt when none of the boxes tried is proven.
 std::optional<KrawczykResult> encloseSolutions(const SquareSystem& system,
-                                               const Eigen::VectorXd& uStar, const ParameterBox& P);
+                                               const Eigen::VectorXd& uStar, const IntervalParameters& P);
 
 }  // namespace cdpr

@@ -36,7 +36,7 @@ void hullInto(Dual<T, K>& a, const Dual<T, K>& b) {
 }
 
 template <int Dof>
-SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U, const ParameterBox& P,
+SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U, const IntervalParameters& P,
                          bool withIrvine) {
   // Local variables of one cable, physical units: pose, Fx, Fz, L0, E.
   constexpr int K = Dof + 4;
@@ -118,7 +118,7 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U, const
 }  // namespace
 
 SecondDerivatives secondDerivatives(const SquareSystem& system, const IntervalVector& U,
-                                    const ParameterBox& P, bool withIrvine) {
+                                    const IntervalParameters& P, bool withIrvine) {
   return system.dof() == 3 ? second<3>(system, U, P, withIrvine)
                            : second<6>(system, U, P, withIrvine);
 }
@@ -137,7 +137,7 @@ IntervalMatrix timesRight(const IntervalMatrix& A, const Eigen::MatrixXd& T) {
 }
 
 SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const IntervalVector& U,
-                                            const ParameterBox& P, const CableFrames& frames,
+                                            const IntervalParameters& P, const CableFrames& frames,
                                             const TubeShape& shape) {
   const int n = sys.cableCount(), N = sys.size(), dof = sys.dof(), V = N + 2 * n;
   const double Fs = sys.scaling().force;
@@ -219,10 +219,10 @@ IntervalMatrix times(const Eigen::MatrixXd& C, const IntervalMatrix& A) {
 }
 
 IntervalMatrix contractionEnclosure(const SquareSystem& sys, const IntervalVector& U,
-                                    const ParameterBox& P, const Eigen::MatrixXd& C) {
+                                    const IntervalParameters& P, const Eigen::MatrixXd& C) {
   const int n = sys.cableCount(), N = sys.size(), V = N + 2 * n;
   const SecondDerivatives s = secondDerivatives(sys, U, P);
-  const ParameterBox Pc = ParameterBox::point(P.mid());
+  const IntervalParameters Pc = pointParameters(midpoint(P));
   IntervalVector Uc(N);
   for (int j = 0; j < N; ++j) Uc[j] = Interval(U[j].mid());
   // Offsets V_v - v~_v in the units of v (scaled unknowns, physical parameters).
@@ -246,7 +246,7 @@ IntervalMatrix contractionEnclosure(const SquareSystem& sys, const IntervalVecto
 }
 
 IntervalVector preconditionedResidual(const SquareSystem& system, const Eigen::VectorXd& uTilde,
-                                      const ParameterBox& P, const Eigen::MatrixXd& C) {
+                                      const IntervalParameters& P, const Eigen::MatrixXd& C) {
   const int N = system.size(), n = system.cableCount();
   const IntervalVector Ut = pointBox(uTilde);
   // Direct: C times the enclosure of H over P.
@@ -255,7 +255,7 @@ IntervalVector preconditionedResidual(const SquareSystem& system, const Eigen::V
   for (int i = 0; i < N; ++i)
     for (int j = 0; j < N; ++j) direct[i] += C(i, j) * H[j];
   // Centered in p: C H(u~, p~) + [C H_p(u~, P)] (P - p~).
-  const ParameterBox Pc = ParameterBox::point(P.mid());
+  const IntervalParameters Pc = pointParameters(midpoint(P));
   const IntervalVector Hc = residualEnclosure(system, Ut, Pc);
   IntervalMatrix Hp;
   jacobianEnclosure(system, Ut, P, &Hp);

@@ -22,7 +22,7 @@ struct SecondDerivatives {
   std::vector<IntervalMatrix> dHu, dHp;
 };
 SecondDerivatives secondDerivatives(const SquareSystem& system, const IntervalVector& U,
-                                    const ParameterBox& P, bool withIrvine = true);
+                                    const IntervalParameters& P, bool withIrvine = true);
 
 // The same in the cables' frames (CableFrames): rows R H, unknowns v with u = T v, and the cables'
 // compliances kappa_i = 1/E_i [1/Pa] in place of E_i (the cable is linear in them); U is the box
@@ -34,7 +34,7 @@ struct TubeShape {
   IntervalVector offsets;
 };
 SecondDerivatives secondDerivativesInFrames(const SquareSystem& system, const IntervalVector& U,
-                                            const ParameterBox& P, const CableFrames& frames,
+                                            const IntervalParameters& P, const CableFrames& frames,
                                             const TubeShape& shape);
 
 // C A for a point matrix C, rounded outward.
@@ -44,10 +44,10 @@ IntervalMatrix timesRight(const IntervalMatrix& A, const Eigen::MatrixXd& T);
 
 // I - C H_u(U, P); the centre is (mid U, mid P).
 IntervalMatrix contractionEnclosure(const SquareSystem& system, const IntervalVector& U,
-                                    const ParameterBox& P, const Eigen::MatrixXd& C);
+                                    const IntervalParameters& P, const Eigen::MatrixXd& C);
 
 // C H(u~, P) for the point u~.
 IntervalVector preconditionedResidual(const SquareSystem& system, const Eigen::VectorXd& uTilde,
-                                      const ParameterBox& P, const Eigen::MatrixXd& C);
+                                      const IntervalParameters& P, const Eigen::MatrixXd& C);
 
 }  // namespace cdpr

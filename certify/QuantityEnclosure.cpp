@@ -10,7 +10,7 @@ struct CableForces {
 };
 
 CableForces forcesOf(const SquareSystem& system, int i, const IntervalVector& U,
-                     const ParameterBox& P) {
+                     const IntervalParameters& P) {
   const double Fs = system.scaling().force;
   const int cx = system.dof() + 2 * i;
   const Interval Fx = U[cx] * Fs, Fz = U[cx + 1] * Fs;
@@ -20,7 +20,7 @@ CableForces forcesOf(const SquareSystem& system, int i, const IntervalVector& U,
 }  // namespace
 
 Interval quantityValue(const SquareSystem& system, const Quantity& q, const IntervalVector& U,
-                       const ParameterBox& P, const Eigen::VectorXd& nominalPose) {
+                       const IntervalParameters& P, const Eigen::VectorXd& nominalPose) {
   if (q.kind == QuantityKind::PoseError)
     return U[q.index] * system.columnScale(q.index) - nominalPose[q.index];
   const CableForces f = forcesOf(system, q.index, U, P);
@@ -29,7 +29,7 @@ Interval quantityValue(const SquareSystem& system, const Quantity& q, const Inte
 }
 
 std::vector<Interval> quantityGradient(const SquareSystem& system, const Quantity& q,
-                                       const IntervalVector& U, const ParameterBox& P,
+                                       const IntervalVector& U, const IntervalParameters& P,
                                        const IntervalMatrix& Y) {
   const int np = Y.cols;
   std::vector<Interval> g(np);

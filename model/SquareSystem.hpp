@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "model/CableParameters.hpp"
 #include "model/Robot.hpp"
 
 namespace cdpr {
@@ -20,11 +21,6 @@ struct Scaling {
   double force = 1.0;   // Fs [N]
 };
 
-// The cable parameters that the uncertainty can vary, one entry per cable.
-struct CableParameters {
-  std::vector<double> L0;  // unstretched lengths [m]
-  std::vector<double> E;   // Young moduli [Pa]
-};
 
 // Pose and cable forces at B (model.md: Fx_i > 0 horizontal, Fz_i vertical), physical units.
 struct Configuration {

@@ -5,11 +5,11 @@
 
 namespace cdpr {
 
-UncertaintyBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
+ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
   using Form = ParameterUncertainty::Form;
-  std::vector<UncertainParameter> params;
+  std::vector<BoxCoordinate> params;
   for (const auto& u : c.uncertainty) {
-    UncertainParameter q;
+    BoxCoordinate q;
     q.kind = u.kind;
     q.cable = u.cable;
     q.nominal = (u.kind == ParameterKind::E ? nominal.E : nominal.L0)[u.cable];
@@ -38,7 +38,7 @@ UncertaintyBox buildBox(const CaseDefinition& c, const CableParameters& nominal)
                            std::to_string(q.lower) + ")");
     if (q.lower < q.upper) params.push_back(q);  // a degenerate range is no uncertainty
   }
-  return UncertaintyBox(params);
+  return ParameterBox(params, c.robot.cableCount());
 }
 
 ExtremaProblem buildProblem(const CaseDefinition& c) {

@@ -9,7 +9,7 @@ namespace cdpr {
 
 // The box around a nominal solution; throws InputError (naming the case file and the field) when
 // a bound is not physical (a non-positive E or L0).
-UncertaintyBox buildBox(const CaseDefinition& c, const CableParameters& nominal);
+ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal);
 
 // The whole question. Throws ModelError when the nominal solution cannot be computed.
 ExtremaProblem buildProblem(const CaseDefinition& c);

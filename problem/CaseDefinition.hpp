@@ -11,7 +11,7 @@
 
 #include "model/Closure.hpp"
 #include "model/Robot.hpp"
-#include "problem/UncertaintyBox.hpp"
+#include "problem/ParameterBox.hpp"
 
 namespace cdpr {
 

@@ -4,14 +4,14 @@
 
 #include "kinematics/InverseKinematics.hpp"
 #include "model/Robot.hpp"
-#include "problem/UncertaintyBox.hpp"
+#include "problem/ParameterBox.hpp"
 
 namespace cdpr {
 
 struct ExtremaProblem {
   Robot robot;
   NominalSolution nominal;
-  UncertaintyBox box;
+  ParameterBox box;
   double alpha = 1e-6;  // [m] or [rad]
 };
 

@@ -14,7 +14,7 @@ void recheck(const ExtremaProblem& problem, const Quantity& quantity, ExtremumSo
     return;
   }
   for (int j = 0; j < problem.box.size(); ++j) {
-    const UncertainParameter& b = problem.box[j];
+    const BoxCoordinate& b = problem.box[j];
     const double slack = kBoxTolerance * (b.upper - b.lower);
     if (!(s.point[j] >= b.lower - slack && s.point[j] <= b.upper + slack)) {
       s.recheck = "parameter " + std::to_string(j + 1) + " is outside the box";

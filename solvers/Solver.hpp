@@ -74,7 +74,7 @@ struct ExtremumQuery {
   const ExtremaProblem* problem = nullptr;
   Quantity quantity;
   bool maximize = false;
-  Eigen::VectorXd start;  // box coordinates (UncertaintyBox order)
+  Eigen::VectorXd start;  // box coordinates (ParameterBox order)
   SolveLimits limits;
   OptionValues options;
 };

@@ -21,9 +21,9 @@ TEST_P(BranchTubes, EnclosesTheBranchAndItsSensitivities) {
   const ExtremaProblem p = test::problemOf(GetParam().name);
   const SquareSystem system(p.robot, p.nominal.scaling);
   const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
-  ParameterBox P = ParameterBox::point(p.nominal.parameters);
+  IntervalParameters P = pointParameters(p.nominal.parameters);
   for (auto& E : P.E) E = Interval((1 - GetParam().relativeWidth) * E.lo, E.lo);
-  const Eigen::VectorXd uMid = continueBranch(system, u0, p.nominal.parameters, P.mid());
+  const Eigen::VectorXd uMid = continueBranch(system, u0, p.nominal.parameters, midpoint(P));
   const auto tube = proveTube(system, P, uMid);
   ASSERT_TRUE(tube.has_value());
   const auto Y = sensitivityEnclosure(*tube, P);
@@ -38,7 +38,7 @@ TEST_P(BranchTubes, EnclosesTheBranchAndItsSensitivities) {
     for (int i = 0; i < n; ++i)
       q.E[i] = P.E[i].lo + std::uniform_real_distribution<double>(0, 1)(rng) * P.E[i].width();
     const Eigen::VectorXd u = continueBranch(system, u0, p.nominal.parameters, q);
-    const IntervalVector slice = tube->enclosure(ParameterBox::point(q));
+    const IntervalVector slice = tube->enclosure(pointParameters(q));
     for (int j = 0; j < N; ++j) EXPECT_TRUE(slice[j].contains(u[j])) << s << " " << j;
     for (int i = 0; i < n; ++i) {
       const double h = 1e-4 * P.E[i].width();
@@ -63,9 +63,9 @@ TEST_P(BranchTubes, EnclosesTheBranchAndItsSensitivities) {
     }
 
   // A tube over a sub-box, around its own solution, follows the same branch.
-  ParameterBox Q = P;
+  IntervalParameters Q = P;
   for (auto& E : Q.E) E = Interval(E.mid(), E.hi);
-  const Eigen::VectorXd uQ = continueBranch(system, uMid, P.mid(), Q.mid());
+  const Eigen::VectorXd uQ = continueBranch(system, uMid, midpoint(P), midpoint(Q));
   const auto inner = proveTube(system, Q, uQ);
   ASSERT_TRUE(inner.has_value());
   EXPECT_TRUE(followsBranch(*inner, *tube));
@@ -87,7 +87,7 @@ TEST(BranchTube, RefusesABoxWhereTheLowerCablesMayGoSlack) {
   const ExtremaProblem p = test::problemOf("paper-aramid-1kg");
   const SquareSystem system(p.robot, p.nominal.scaling);
   const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
-  ParameterBox P = ParameterBox::point(p.nominal.parameters);
+  IntervalParameters P = pointParameters(p.nominal.parameters);
   for (int i : {2, 3}) P.L0[i] = Interval(P.L0[i].lo, P.L0[i].lo + 0.2);
   EXPECT_FALSE(proveTube(system, P, u0).has_value());
 }

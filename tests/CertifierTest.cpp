@@ -124,12 +124,12 @@ TEST(Certifier, ACableThatMayGoSlackIsNotCertified) {
   // every extremum is uncertified, with the slack cable named, and the side of the bound that
   // the unresolved part could change is open.
   ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
-  std::vector<UncertainParameter> params;
+  std::vector<BoxCoordinate> params;
   for (int i : {2, 3}) {
     const double L0 = p.nominal.parameters.L0[i];
     params.push_back({ParameterKind::L0, i, L0, L0 + 0.5, L0});
   }
-  p.box = UncertaintyBox(params);
+  p.box = ParameterBox(params, p.robot.cableCount());
   CertifyOptions options;
   options.alpha = 1e-6;
   options.cover.maxDepth = 6;

@@ -60,7 +60,7 @@ TEST(IntervalModel, JacobianEnclosureContainsPointJacobians) {
     const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
     IntervalVector U(u0.size());
     for (int j = 0; j < u0.size(); ++j) U[j] = Interval(u0[j] - 1e-4, u0[j] + 1e-4);
-    ParameterBox P = ParameterBox::point(p.nominal.parameters);
+    IntervalParameters P = pointParameters(p.nominal.parameters);
     for (auto& E : P.E) E = Interval(0.8 * E.lo, E.hi);
     IntervalMatrix Hp;
     const IntervalMatrix Hu = jacobianEnclosure(system, U, P, &Hp);

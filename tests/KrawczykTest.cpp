@@ -15,7 +15,7 @@ TEST(Krawczyk, ProvesAndEnclosesTheNominalSolution) {
     const ExtremaProblem p = test::problemOf(name);
     const SquareSystem system(p.robot, p.nominal.scaling);
     const Eigen::VectorXd u = system.toScaled(p.nominal.configuration);
-    const ParameterBox P = ParameterBox::point(p.nominal.parameters);
+    const IntervalParameters P = pointParameters(p.nominal.parameters);
     IntervalVector U(u.size());
     for (int j = 0; j < u.size(); ++j) U[j] = Interval(u[j] - 1e-6, u[j] + 1e-6);
     const KrawczykResult r = krawczykTest(system, U, P);
@@ -39,7 +39,7 @@ TEST(Krawczyk, RefusesABoxWithoutASolution) {
   const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
   const SquareSystem system(p.robot, p.nominal.scaling);
   const Eigen::VectorXd u = system.toScaled(p.nominal.configuration);
-  const ParameterBox P = ParameterBox::point(p.nominal.parameters);
+  const IntervalParameters P = pointParameters(p.nominal.parameters);
   // The same small box, moved 1 cm off the solution in x.
   IntervalVector U(u.size());
   for (int j = 0; j < u.size(); ++j) U[j] = Interval(u[j] - 1e-6, u[j] + 1e-6);
@@ -55,10 +55,10 @@ TEST(Krawczyk, EnclosesTheBranchOverAParameterBox) {
   // branch's tangent, goes further.)
   const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
   const SquareSystem system(p.robot, p.nominal.scaling);
-  ParameterBox P = ParameterBox::point(p.nominal.parameters);
+  IntervalParameters P = pointParameters(p.nominal.parameters);
   for (auto& E : P.E) E = Interval(4.975e6, 5e6);
   const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
-  const Eigen::VectorXd uMid = continueBranch(system, u0, p.nominal.parameters, P.mid());
+  const Eigen::VectorXd uMid = continueBranch(system, u0, p.nominal.parameters, midpoint(P));
   const auto r = encloseSolutions(system, uMid, P);
   ASSERT_TRUE(r.has_value());
   std::mt19937 rng(5);

@@ -117,8 +117,8 @@ TEST(VertexEnumeration, ExtremaDoNotDependOnThePathToTheVertex) {
 
 TEST(VertexEnumeration, RefusesABoxTooLargeToEnumerate) {
   ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
-  std::vector<UncertainParameter> many(kMaxVertexParameters + 1, p.box[0]);
-  p.box = UncertaintyBox(many);
+  std::vector<BoxCoordinate> many(kMaxVertexParameters + 1, p.box[0]);
+  p.box = ParameterBox(many, p.robot.cableCount());
   EXPECT_THROW(enumerateVertices(p), ModelError);
 }
 

@@ -7,7 +7,6 @@
 
 #include "model/ModelError.hpp"
 #include "solvers/formulations/BranchEvaluator.hpp"
-#include "solvers/formulations/UnitBox.hpp"
 
 namespace cdpr {
 
@@ -15,11 +14,11 @@ namespace {
 
 class ExtremumResidual : public ceres::CostFunction {
  public:
-  ExtremumResidual(BranchEvaluator& branch, const UnitBox& unit, double sign, double target,
+  ExtremumResidual(BranchEvaluator& branch, const ParameterBox& box, double sign, double target,
                    std::string& lost)
-      : branch_(branch), unit_(unit), sign_(sign), target_(target), lost_(lost) {
+      : branch_(branch), box_(box), sign_(sign), target_(target), lost_(lost) {
     set_num_residuals(1);
-    mutable_parameter_block_sizes()->push_back(unit.size());
+    mutable_parameter_block_sizes()->push_back(box.size());
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
@@ -27,20 +26,20 @@ class ExtremumResidual : public ceres::CostFunction {
     Eigen::VectorXd g;
     try {
       const double q =
-          branch_.value(unit_.point(parameters[0]), jacobians && jacobians[0] ? &g : nullptr);
+          branch_.value(box_.fromUnit(parameters[0]), jacobians && jacobians[0] ? &g : nullptr);
       residuals[0] = sign_ * q - target_;
     } catch (const ModelError& e) {
       lost_ = e.what();
       return false;  // Ceres treats the step as unsuccessful
     }
     if (jacobians && jacobians[0])
-      for (int j = 0; j < unit_.size(); ++j) jacobians[0][j] = sign_ * g[j] * unit_.width[j];
+      for (int j = 0; j < box_.size(); ++j) jacobians[0][j] = sign_ * g[j] * box_[j].width();
     return true;
   }
 
  private:
   BranchEvaluator& branch_;
-  const UnitBox& unit_;
+  const ParameterBox& box_;
   double sign_, target_;
   std::string& lost_;
 };
@@ -57,13 +56,13 @@ class CeresSolver : public ExtremumSolver {
 
 ExtremumSolution CeresSolver::solveOne(const ExtremumQuery& q) const {
   const ExtremaProblem& problem = *q.problem;
-  const UnitBox unit(problem.box);
-  const int np = unit.size();
+  const ParameterBox& box = problem.box;
+  const int np = box.size();
   const double sign = q.maximize ? -1.0 : 1.0;
   ExtremumSolution s;
   BranchEvaluator branch(problem, q.quantity, s.evaluations);
-  std::vector<double> x = unit.unit(q.start);
-  auto pointOf = [&] { return unit.point(x.data()); };
+  std::vector<double> x = box.toUnit(q.start);
+  auto pointOf = [&] { return box.fromUnit(x.data()); };
   // Rounds of a moving target: t one tangent reach below the current value, so that the
   // Gauss-Newton model (which aims at r = 0) is right about how far it can go; a round that
   // gains nothing ends the search.
@@ -85,10 +84,10 @@ ExtremumSolution CeresSolver::solveOne(const ExtremumQuery& q) const {
     Eigen::VectorXd g;
     const double current = sign * branch.value(pointOf(), &g);
     double reach = 0;
-    for (int j = 0; j < np; ++j) reach += std::abs(g[j]) * unit.width[j];
+    for (int j = 0; j < np; ++j) reach += std::abs(g[j]) * box[j].width();
     const double target = current - 4 * reach - 1e-12 * (1 + std::abs(current));
     ceres::Problem nlp;
-    nlp.AddResidualBlock(new ExtremumResidual(branch, unit, sign, target, lost), nullptr, x.data());
+    nlp.AddResidualBlock(new ExtremumResidual(branch, box, sign, target, lost), nullptr, x.data());
     for (int j = 0; j < np; ++j) {
       nlp.SetParameterLowerBound(x.data(), j, 0.0);
       nlp.SetParameterUpperBound(x.data(), j, 1.0);

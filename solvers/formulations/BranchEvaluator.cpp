@@ -38,12 +38,8 @@ double BranchEvaluator::value(const Eigen::VectorXd& point, Eigen::VectorXd* gra
     system_.linearize(u_, p, h, Hu, &Hp);
     const Eigen::VectorXd lambda = Hu.transpose().partialPivLu().solve(du);
     const Eigen::VectorXd full = dp - Hp.transpose() * lambda;
-    const int n = system_.cableCount();
     gradient->resize(problem_.box.size());
-    for (int j = 0; j < problem_.box.size(); ++j) {
-      const UncertainParameter& b = problem_.box[j];
-      (*gradient)[j] = full[(b.kind == ParameterKind::L0 ? 0 : n) + b.cable];
-    }
+    for (int j = 0; j < problem_.box.size(); ++j) (*gradient)[j] = full[problem_.box.column(j)];
   }
   return q;
 }

@@ -14,13 +14,7 @@ FullSpaceProblem::FullSpaceProblem(const ExtremumQuery& query, ExtremumSolution&
       system_(problem_.robot, problem_.nominal.scaling),
       N_(system_.size()),
       np_(problem_.box.size()),
-      sign_(query.maximize ? -1.0 : 1.0),
-      unit_(problem_.box) {
-  for (int j = 0; j < np_; ++j) {
-    const UncertainParameter& b = problem_.box[j];
-    column_.push_back((b.kind == ParameterKind::L0 ? 0 : system_.cableCount()) + b.cable);
-  }
-}
+      sign_(query.maximize ? -1.0 : 1.0) {}
 
 void FullSpaceProblem::bounds(std::vector<double>& lower, std::vector<double>& upper) const {
   constexpr double inf = std::numeric_limits<double>::infinity();
@@ -39,14 +33,14 @@ std::vector<double> FullSpaceProblem::start() {
   const Eigen::VectorXd u0 = continueBranch(
       system_, system_.toScaled(problem_.nominal.configuration), problem_.nominal.parameters, p0);
   std::vector<double> x(u0.data(), u0.data() + N_);
-  const std::vector<double> y = unit_.unit(q_.start);
+  const std::vector<double> y = problem_.box.toUnit(q_.start);
   x.insert(x.end(), y.begin(), y.end());
   return x;
 }
 
 void FullSpaceProblem::split(const double* x, Eigen::VectorXd& u, CableParameters& p) const {
   u = Eigen::Map<const Eigen::VectorXd>(x, N_);
-  p = problem_.box.at(problem_.nominal.parameters, unit_.point(x + N_));
+  p = problem_.box.at(problem_.nominal.parameters, problem_.box.fromUnit(x + N_));
 }
 
 double FullSpaceProblem::objective(const double* x, double* gradient, bool valueWanted) {
@@ -59,7 +53,7 @@ double FullSpaceProblem::objective(const double* x, double* gradient, bool value
   if (gradient) {
     ++s_.evaluations.gradient;
     for (int j = 0; j < N_; ++j) gradient[j] = sign_ * du[j];
-    for (int j = 0; j < np_; ++j) gradient[N_ + j] = sign_ * dp[column_[j]] * unit_.width[j];
+    for (int j = 0; j < np_; ++j) gradient[N_ + j] = sign_ * dp[problem_.box.column(j)] * problem_.box[j].width();
   }
   return sign_ * v;
 }
@@ -83,17 +77,8 @@ void FullSpaceProblem::constraintJacobian(const double* x, double* jacobian) {
   const int cols = variables();
   for (int i = 0; i < N_; ++i) {
     for (int j = 0; j < N_; ++j) jacobian[i * cols + j] = Hu(i, j);
-    for (int j = 0; j < np_; ++j) jacobian[i * cols + N_ + j] = Hp(i, column_[j]) * unit_.width[j];
+    for (int j = 0; j < np_; ++j) jacobian[i * cols + N_ + j] = Hp(i, problem_.box.column(j)) * problem_.box[j].width();
   }
-}
-
-int FullSpaceProblem::boxVariable(ParameterKind kind, int cable, double& scale) const {
-  for (int j = 0; j < np_; ++j)
-    if (problem_.box[j].kind == kind && problem_.box[j].cable == cable) {
-      scale = unit_.width[j];
-      return N_ + j;
-    }
-  return -1;
 }
 
 Eigen::MatrixXd FullSpaceProblem::lagrangianHessian(const double* x, double sigma,
@@ -109,15 +94,20 @@ Eigen::MatrixXd FullSpaceProblem::lagrangianHessian(const double* x, double sigm
   Eigen::MatrixXd lagrangian = sign_ * sigma * objectiveHessian(u, p);
   std::vector<int> variable(K);
   std::vector<double> scale(K);
+  const int n = system_.cableCount();
   for (int c = 0; c < ch.cables; ++c) {
     for (int j = 0; j < K; ++j) {
       scale[j] = 1.0;
-      if (j < dof)
+      if (j < dof) {
         variable[j] = j;
-      else if (j < dof + 2)
+      } else if (j < dof + 2) {
         variable[j] = dof + 2 * c + (j - dof);
-      else
-        variable[j] = boxVariable(j == dof + 2 ? ParameterKind::L0 : ParameterKind::E, c, scale[j]);
+      } else {
+        const CableParameter kind = j == dof + 2 ? CableParameter::L0 : CableParameter::E;
+        const int b = problem_.box.coordinateOfColumn(parameterColumn(kind, c, n));
+        variable[j] = b < 0 ? -1 : N_ + b;
+        if (b >= 0) scale[j] = problem_.box[b].width();
+      }
     }
     for (int o = 0; o < ch.outputs; ++o) {
       const int e = c * ch.outputs + o;
@@ -138,8 +128,9 @@ Eigen::MatrixXd FullSpaceProblem::lagrangianHessian(const double* x, double sigm
 // T = |(Fx, Fv)|, (I - f f^T / T^2) / T in (Fx, Fv), Fv = Fz (- w L0 at A).
 Eigen::MatrixXd FullSpaceProblem::reduceToBox(const Eigen::MatrixXd& full) const {
   Eigen::MatrixXd r(N_ + np_, N_ + np_);
-  auto index = [&](int v) { return v < N_ ? v : N_ + column_[v - N_]; };
-  auto scale = [&](int v) { return v < N_ ? 1.0 : unit_.width[v - N_]; };
+  const ParameterBox& box = problem_.box;
+  auto index = [&](int v) { return v < N_ ? v : N_ + box.column(v - N_); };
+  auto scale = [&](int v) { return v < N_ ? 1.0 : box[v - N_].width(); };
   for (int a = 0; a < N_ + np_; ++a)
     for (int b = 0; b < N_ + np_; ++b) r(a, b) = full(index(a), index(b)) * scale(a) * scale(b);
   return r;
@@ -174,7 +165,7 @@ void FullSpaceProblem::finish(const double* x, ExtremumSolution& s) const {
   CableParameters p;
   split(x, u, p);
   s.u = u;
-  s.point = unit_.point(x + N_);
+  s.point = problem_.box.fromUnit(x + N_);
   s.value = quantityAt(system_, q_.quantity, u, p, problem_.nominal.configuration.pose);
 }
 

@@ -12,7 +12,6 @@
 
 #include "model/SquareSystem.hpp"
 #include "solvers/Solver.hpp"
-#include "solvers/formulations/UnitBox.hpp"
 
 namespace cdpr {
 
@@ -43,7 +42,6 @@ class FullSpaceProblem {
 
  private:
   void split(const double* x, Eigen::VectorXd& u, CableParameters& p) const;
-  int boxVariable(ParameterKind kind, int cable, double& scale) const;
   Eigen::MatrixXd objectiveHessian(const Eigen::VectorXd& u, const CableParameters& p) const;
   // From (u, L0_1..n, E_1..n) to the variables x.
   Eigen::MatrixXd reduceToBox(const Eigen::MatrixXd& full) const;
@@ -54,8 +52,6 @@ class FullSpaceProblem {
   SquareSystem system_;
   int N_, np_;
   double sign_;
-  UnitBox unit_;
-  std::vector<int> column_;  // H_p's column of each box coordinate
 };
 
 }  // namespace cdpr

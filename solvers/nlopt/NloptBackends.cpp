@@ -9,7 +9,6 @@
 #include "model/ModelError.hpp"
 #include "solvers/formulations/BranchEvaluator.hpp"
 #include "solvers/formulations/FullSpaceProblem.hpp"
-#include "solvers/formulations/UnitBox.hpp"
 
 namespace cdpr {
 
@@ -69,19 +68,19 @@ ExtremumSolution solveReduced(nlopt::algorithm algorithm, const ExtremumQuery& q
   const int np = problem.box.size();
   ExtremumSolution s;
   BranchEvaluator branch(problem, q.quantity, s.evaluations);
-  const UnitBox unit(problem.box);
+  const ParameterBox& box = problem.box;
   const double sign = q.maximize ? -1.0 : 1.0;  // NLopt minimises
   std::string lost;
   auto objective = [&](const std::vector<double>& x, std::vector<double>& grad) {
     Eigen::VectorXd g;
     double value = 0;
     try {
-      value = branch.value(unit.point(x.data()), grad.empty() ? nullptr : &g);
+      value = branch.value(box.fromUnit(x.data()), grad.empty() ? nullptr : &g);
     } catch (const ModelError& e) {
       lost = e.what();
       throw nlopt::forced_stop();
     }
-    for (std::size_t j = 0; j < grad.size(); ++j) grad[j] = sign * g[j] * unit.width[j];
+    for (std::size_t j = 0; j < grad.size(); ++j) grad[j] = sign * g[j] * box[static_cast<int>(j)].width();
     return sign * value;
   };
   using Objective = decltype(objective);
@@ -92,7 +91,7 @@ ExtremumSolution solveReduced(nlopt::algorithm algorithm, const ExtremumQuery& q
                            void* data) { return (*static_cast<Objective*>(data))(x, grad); },
                         &objective);
   configure(opt, q);
-  std::vector<double> x = unit.unit(q.start);
+  std::vector<double> x = box.toUnit(q.start);
   run(opt, x, s);
   if (!lost.empty()) {
     s.status = SolveStatus::Failed;
@@ -101,7 +100,7 @@ ExtremumSolution solveReduced(nlopt::algorithm algorithm, const ExtremumQuery& q
   }
   s.iterations = static_cast<int>(s.evaluations.objective);
   s.hasPoint = s.status != SolveStatus::Failed;
-  s.point = unit.point(x.data());
+  s.point = box.fromUnit(x.data());
   if (s.hasPoint) s.value = branch.value(s.point);
   return s;
 }

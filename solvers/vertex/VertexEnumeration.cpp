@@ -9,7 +9,7 @@ namespace cdpr {
 ExtremaResult enumerateVertices(const ExtremaProblem& problem,
                                 const VertexEnumerationOptions& options, ContinuationStats* stats) {
   const auto started = std::chrono::steady_clock::now();
-  const UncertaintyBox& box = problem.box;
+  const ParameterBox& box = problem.box;
   const int np = box.size();
   if (np > kMaxVertexParameters)
     throw ModelError("the box has " + std::to_string(np) + " parameters; vertex enumeration " +

@@ -1,0 +1,90 @@
+// The box P of uncertain parameters (model.md section 4): each coordinate is one cable's E or L0
+// between two bounds. It holds the one map between its coordinates and the model's parameters
+// (CableParameters, H_p's columns), for doubles at a point and intervals over a sub-box alike,
+// and the scaling of its coordinates to [0, 1] that the optimisation backends iterate on.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "model/CableParameters.hpp"
+
+namespace cdpr {
+
+enum class ParameterKind { E, L0 };
+
+const char* parameterKey(ParameterKind kind);  // "E" or "L0", as in case files and JSON
+
+struct BoxCoordinate {
+  ParameterKind kind = ParameterKind::E;
+  int cable = 0;     // 0-based
+  double lower = 0;  // [Pa] or [m]
+  double upper = 0;
+  double nominal = 0;  // the value of the nominal solution
+  double width() const { return upper - lower; }
+};
+
+class ParameterBox {
+ public:
+  ParameterBox() = default;
+  // cables: the robot's, which fixes the model's parameter vector.
+  ParameterBox(std::vector<BoxCoordinate> coordinates, int cables);
+
+  int size() const { return static_cast<int>(coordinates_.size()); }
+  const BoxCoordinate& operator[](int j) const { return coordinates_[j]; }
+  const std::vector<BoxCoordinate>& coordinates() const { return coordinates_; }
+
+  Eigen::VectorXd nominalPoint() const;
+  // The vertex of sign vector s (+1: upper bound, -1: lower bound).
+  Eigen::VectorXd vertex(const std::vector<int>& signs) const;
+  // The sign vector of a point that is a vertex (each coordinate within tolerance * width of a
+  // bound), else empty.
+  std::vector<int> signsAt(const Eigen::VectorXd& point, double tolerance = 0) const;
+  // The kinds present, in a fixed order (E before L0).
+  std::vector<ParameterKind> kinds() const;
+  // Every side as an S(lower, upper): the box in intervals.
+  template <typename S>
+  std::vector<S> sides() const;
+
+  // The map. The column of the model's parameter vector (H_p) that coordinate j moves, and the
+  // coordinate of a column (-1 when the box does not move it).
+  int column(int j) const { return columns_[j]; }
+  int coordinateOfColumn(int column) const;
+  // The model's parameters at a point of the box (doubles or intervals, any indexable point);
+  // the parameters the box does not hold stay at their nominal values.
+  template <typename S, typename Point>
+  CableParametersOf<S> at(const CableParameters& nominal, const Point& point) const;
+  CableParameters at(const CableParameters& nominal, const Eigen::VectorXd& point) const {
+    return at<double>(nominal, point);
+  }
+
+  // Scaled coordinates x in [0, 1]^n: p = lower + x * width (a point coordinate has width 0).
+  Eigen::VectorXd fromUnit(const double* x) const;
+  std::vector<double> toUnit(const Eigen::VectorXd& point) const;
+
+ private:
+  std::vector<BoxCoordinate> coordinates_;
+  std::vector<int> columns_;
+  int cables_ = 0;
+};
+
+template <typename S>
+std::vector<S> ParameterBox::sides() const {
+  std::vector<S> s;
+  for (const BoxCoordinate& c : coordinates_) s.emplace_back(c.lower, c.upper);
+  return s;
+}
+
+template <typename S, typename Point>
+CableParametersOf<S> ParameterBox::at(const CableParameters& nominal, const Point& point) const {
+  CableParametersOf<S> p{std::vector<S>(nominal.L0.begin(), nominal.L0.end()),
+                         std::vector<S>(nominal.E.begin(), nominal.E.end())};
+  for (int j = 0; j < size(); ++j) {
+    const BoxCoordinate& c = coordinates_[j];
+    (c.kind == ParameterKind::E ? p.E : p.L0)[c.cable] = point[j];
+  }
+  return p;
+}
+
+}  // namespace cdpr
