@@ -64,6 +64,7 @@ add_library(cdpr_certify
   certify/BranchTube.cpp
   certify/CableFrames.cpp
   certify/QuantityEnclosure.cpp
+  certify/Bisector.cpp
   certify/BranchAndBound.cpp
   certify/BranchCover.cpp
   certify/Certifier.cpp)

@@ -33,81 +33,83 @@ struct Queued {
   bool operator<(const Queued& o) const { return key < o.key; }
 };
 
-}  // namespace
+// One search: it maximises s q, s = +1 for a maximum and -1 for a minimum. Its phases: the
+// seeds, then for each cell taken from the queue (largest bound first) the cheap bound, the
+// monotone faces, the bound with derivatives and a point, the cut; last, what is left open.
+class Search {
+ public:
+  Search(const SearchModel& model, const Bisector& bisector, bool maximize,
+         const SearchOptions& options)
+      : model_(model), bisector_(bisector), maximize_(maximize), options_(options) {}
 
-SearchResult searchExtremum(const SearchModel& model, std::vector<SearchCell> cells,
-                            const std::vector<Interval>& rootBox, bool maximize,
-                            const SearchOptions& options,
-                            const std::vector<std::vector<double>>& seeds) {
-  const auto started = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  };
-  // The search maximises q or, for a minimum, -q.
-  auto signed_ = [&](const Interval& v) { return maximize ? v : -v; };
-
-  SearchResult r;
-  double bestLow = -kInf;    // a certified lower bound of max s q: s q at a point, from below
-  double accounted = -kInf;  // max of the upper bounds of every region already settled
-  auto consider = [&](const std::vector<double>& p, const Interval& v) {
-    if (v.lo > bestLow) {
-      bestLow = v.lo;
-      r.best = p;
-      r.bestValue = maximize ? v : -v;
+  SearchResult run(std::vector<SearchCell> cells, const std::vector<std::vector<double>>& seeds) {
+    for (const auto& p : seeds)
+      for (const SearchCell& c : cells)
+        if (holds(c.box, p)) {
+          evaluate(c, p);
+          break;
+        }
+    for (SearchCell& c : cells) queue_.push({std::move(c), kInf});
+    while (!queue_.empty() && withinLimits()) {
+      Queued item = queue_.top();
+      queue_.pop();
+      process(std::move(item));
     }
-  };
-  // Points already evaluated (a seed is often the corner that monotonicity leads to).
-  std::map<std::vector<double>, Interval> evaluated;
-  auto evaluate = [&](const SearchCell& within, const std::vector<double>& p) {
-    const auto known = evaluated.find(p);
-    if (known != evaluated.end()) return known->second;
+    return finish();
+  }
+
+ private:
+  Interval signed_(const Interval& v) const { return maximize_ ? v : -v; }
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  }
+
+  bool withinLimits() {
+    if (r_.stats.boxes >= options_.maxBoxes) {
+      r_.reason = "box limit (" + std::to_string(options_.maxBoxes) + ") reached";
+      return false;
+    }
+    if (elapsed() > options_.seconds) {
+      r_.reason = "time limit reached";
+      return false;
+    }
+    return true;
+  }
+
+  void consider(const std::vector<double>& p, const Interval& v) {
+    if (v.lo > bestLow_) {
+      bestLow_ = v.lo;
+      r_.best = p;
+      r_.bestValue = maximize_ ? v : -v;
+    }
+  }
+
+  // s q at a point of the cell, enclosed (each point once: a seed is often the corner that
+  // monotonicity leads to).
+  Interval evaluate(const SearchCell& within, const std::vector<double>& p) {
+    const auto known = evaluated_.find(p);
+    if (known != evaluated_.end()) return known->second;
     SearchCell point{pointOf(p), within.proof, within.depth};
-    ++r.stats.points;
-    const Interval v = signed_(model.valueAt(point));
+    ++r_.stats.points;
+    const Interval v = signed_(model_.valueAt(point));
     consider(p, v);
-    evaluated.emplace(p, v);
+    evaluated_.emplace(p, v);
     return v;
-  };
+  }
 
-  for (const auto& p : seeds)
-    for (const SearchCell& c : cells)
-      if (holds(c.box, p)) {
-        evaluate(c, p);
-        break;
-      }
+  // Settled: the region's bound is accounted for, nothing of it is searched further.
+  void settle(double bound, bool pruned) {
+    accounted_ = std::max(accounted_, bound);
+    if (pruned) ++r_.stats.pruned;
+  }
 
-  std::priority_queue<Queued> queue;
-  for (SearchCell& c : cells) queue.push({std::move(c), kInf});
-  std::vector<std::vector<Interval>> left;  // cells given up at the depth limit
-  double leftBound = -kInf;
-
-  while (!queue.empty()) {
-    if (r.stats.boxes >= options.maxBoxes) {
-      r.reason = "box limit (" + std::to_string(options.maxBoxes) + ") reached";
-      break;
-    }
-    if (elapsed() > options.seconds) {
-      r.reason = "time limit reached";
-      break;
-    }
-    Queued item = queue.top();
-    queue.pop();
-    ++r.stats.boxes;
-    SearchCell& cell = item.cell;
-    r.stats.maxDepth = std::max(r.stats.maxDepth, cell.depth);
-    // The cheap bound first: most cells of a cover never need their derivatives.
-    const double key = std::min(item.key, signed_(model.bound(cell, nullptr)).hi);
-    if (key <= bestLow + options.alpha) {
-      accounted = std::max(accounted, key);
-      ++r.stats.pruned;
-      continue;
-    }
-
-    // Monotonicity: a proven sign of ds q/dp_j puts the maximum on one face.
+  // A proven sign of ds q/dp_j puts the maximum on one face: the side becomes that face, as long
+  // as new signs are proven. Returns the last gradient enclosure (signed), if any.
+  std::optional<std::vector<Interval>> fixMonotoneSides(SearchCell& cell) {
     std::optional<std::vector<Interval>> g;
     for (;;) {
-      g = model.gradient(cell);
-      if (!g) break;
+      g = model_.gradient(cell);
+      if (!g) return g;
       for (Interval& x : *g) x = signed_(x);
       int fixed = 0;
       for (std::size_t j = 0; j < cell.box.size(); ++j) {
@@ -121,83 +123,99 @@ SearchResult searchExtremum(const SearchModel& model, std::vector<SearchCell> ce
           continue;
         ++fixed;
       }
-      r.stats.monotoneFixes += fixed;
-      if (fixed == 0) break;
+      r_.stats.monotoneFixes += fixed;
+      if (fixed == 0) return g;
     }
+  }
 
+  void process(Queued item) {
+    ++r_.stats.boxes;
+    SearchCell& cell = item.cell;
+    r_.stats.maxDepth = std::max(r_.stats.maxDepth, cell.depth);
+    // The cheap bound first: most cells of a cover never need their derivatives.
+    const double key = std::min(item.key, signed_(model_.bound(cell, nullptr)).hi);
+    if (key <= bestLow_ + options_.alpha) return settle(key, true);
+
+    const std::optional<std::vector<Interval>> g = fixMonotoneSides(cell);
+    // The best guess in the cell: the corner the derivatives point to, else the centre.
     std::vector<double> corner(cell.box.size());
     for (std::size_t j = 0; j < cell.box.size(); ++j)
       corner[j] = g && (*g)[j].mid() < 0 ? cell.box[j].lo : g ? cell.box[j].hi : cell.box[j].mid();
-    if (isPoint(cell.box)) {
-      accounted = std::max(accounted, evaluate(cell, corner).hi);
-      continue;
-    }
+    if (isPoint(cell.box)) return settle(evaluate(cell, corner).hi, false);
     std::vector<Interval> gUnsigned;
     if (g)
       for (const Interval& x : *g) gUnsigned.push_back(signed_(x));
-    const Interval b = signed_(model.bound(cell, g ? &gUnsigned : nullptr));
-    evaluate(cell, corner);  // the best guess in the cell: it may prune the cell itself
-    if (b.hi <= bestLow + options.alpha) {
-      accounted = std::max(accounted, b.hi);
-      ++r.stats.pruned;
-      continue;
+    const Interval b = signed_(model_.bound(cell, g ? &gUnsigned : nullptr));
+    evaluate(cell, corner);  // it may prune the cell itself
+    if (b.hi <= bestLow_ + options_.alpha) return settle(b.hi, true);
+    if (cell.depth >= options_.maxDepth) {
+      left_.push_back(cell.box);
+      leftBound_ = std::max(leftBound_, b.hi);
+      return;
     }
-    if (cell.depth >= options.maxDepth) {
-      left.push_back(cell.box);
-      leftBound = std::max(leftBound, b.hi);
-      continue;
-    }
-    // Bisect the side widest relative to the whole box.
-    int split = -1;
-    double widest = 0;
-    for (std::size_t j = 0; j < cell.box.size(); ++j) {
-      const double w = cell.box[j].width() / rootBox[j].width();
-      if (w > widest) {
-        widest = w;
-        split = static_cast<int>(j);
-      }
-    }
-    ++r.stats.bisections;
-    const double m = cell.box[split].mid();
-    for (const Interval& half :
-         {Interval(cell.box[split].lo, m), Interval(m, cell.box[split].hi)}) {
-      SearchCell child{cell.box, nullptr, cell.depth + 1};
-      child.box[split] = half;
-      child.proof = model.refine(child, cell);
-      queue.push({std::move(child), b.hi});
+    ++r_.stats.bisections;
+    const auto halves = bisector_.bisect(cell.box);
+    for (const std::vector<Interval>* half : {&halves.first, &halves.second}) {
+      SearchCell child{*half, nullptr, cell.depth + 1};
+      child.proof = model_.refine(child, cell);
+      queue_.push({std::move(child), b.hi});
     }
   }
 
   // Whatever is still queued or was given up is unresolved; its bounds still hold.
-  double open = leftBound;
-  r.unresolved = static_cast<long>(left.size() + queue.size());
-  auto widen = [&](const std::vector<Interval>& box) {
-    if (r.unresolvedHull.empty()) r.unresolvedHull = box;
-    for (std::size_t j = 0; j < box.size(); ++j)
-      r.unresolvedHull[j] = hull(r.unresolvedHull[j], box[j]);
-  };
-  for (const auto& box : left) widen(box);
-  while (!queue.empty()) {
-    open = std::max(open, queue.top().key);
-    widen(queue.top().cell.box);
-    queue.pop();
+  SearchResult finish() {
+    double open = leftBound_;
+    r_.unresolved = static_cast<long>(left_.size() + queue_.size());
+    auto widen = [&](const std::vector<Interval>& box) {
+      if (r_.unresolvedHull.empty()) r_.unresolvedHull = box;
+      for (std::size_t j = 0; j < box.size(); ++j)
+        r_.unresolvedHull[j] = hull(r_.unresolvedHull[j], box[j]);
+    };
+    for (const auto& box : left_) widen(box);
+    while (!queue_.empty()) {
+      open = std::max(open, queue_.top().key);
+      widen(queue_.top().cell.box);
+      queue_.pop();
+    }
+    const double upper = std::max(accounted_, open);
+    r_.stats.seconds = elapsed();
+    if (!(bestLow_ > -kInf)) {  // no point was certified: nothing is known
+      r_.lower = -kInf;
+      r_.upper = kInf;
+      if (r_.reason.empty()) r_.reason = "no point of the box was certified";
+      return r_;
+    }
+    r_.certified = r_.unresolved == 0 && upper - bestLow_ <= options_.alpha;
+    if (r_.unresolved > 0 && r_.reason.empty())
+      r_.reason = "depth limit (" + std::to_string(options_.maxDepth) + ") reached";
+    if (!r_.certified && r_.reason.empty()) r_.reason = "the bounds did not close to alpha";
+    r_.lower = maximize_ ? bestLow_ : -upper;
+    r_.upper = maximize_ ? upper : -bestLow_;
+    return r_;
   }
-  const double upper = std::max(accounted, open);
-  if (!(bestLow > -kInf)) {  // no point was certified: nothing is known
-    r.lower = -kInf;
-    r.upper = kInf;
-    r.reason = r.reason.empty() ? "no point of the box was certified" : r.reason;
-    r.stats.seconds = elapsed();
-    return r;
-  }
-  r.certified = r.unresolved == 0 && upper - bestLow <= options.alpha;
-  if (r.unresolved > 0 && r.reason.empty())
-    r.reason = "depth limit (" + std::to_string(options.maxDepth) + ") reached";
-  if (!r.certified && r.reason.empty()) r.reason = "the bounds did not close to alpha";
-  r.lower = maximize ? bestLow : -upper;
-  r.upper = maximize ? upper : -bestLow;
-  r.stats.seconds = elapsed();
-  return r;
+
+  const SearchModel& model_;
+  const Bisector& bisector_;
+  const bool maximize_;
+  const SearchOptions& options_;
+  const std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+
+  SearchResult r_;
+  double bestLow_ = -kInf;    // a certified lower bound of max s q: s q at a point, from below
+  double accounted_ = -kInf;  // max of the upper bounds of every region already settled
+  std::map<std::vector<double>, Interval> evaluated_;
+  std::priority_queue<Queued> queue_;
+  std::vector<std::vector<Interval>> left_;  // cells given up at the depth limit
+  double leftBound_ = -kInf;
+};
+
+}  // namespace
+
+SearchResult searchExtremum(const SearchModel& model, std::vector<SearchCell> cells,
+                            const Bisector& bisector, bool maximize,
+                            const SearchOptions& options,
+                            const std::vector<std::vector<double>>& seeds) {
+  return Search(model, bisector, maximize, options).run(std::move(cells), seeds);
 }
 
 }  // namespace cdpr

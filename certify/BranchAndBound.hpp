@@ -1,6 +1,6 @@
 // Branch and bound for the global maximum or minimum of one quantity over a box (model.md 4b):
 // monotonicity fixes a parameter on a face, pruning drops a box that cannot beat the best
-// certified point by more than alpha, bisection splits the rest along its widest (scaled) side.
+// certified point by more than alpha, bisection (Bisector.hpp) splits the rest.
 //
 // Written against SearchModel, so that the robot's branch (Certifier.cpp) and small synthetic
 // functions (the tests) go through the same search. Soundness rests on the model's enclosures:
@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "certify/Bisector.hpp"
 #include "interval/Interval.hpp"
 
 namespace cdpr {
@@ -72,9 +73,9 @@ struct SearchResult {
 };
 
 // seeds: points (for instance the vertex enumeration's candidates) evaluated first, in the first
-// cell that holds them. rootBox: the whole box, whose side widths scale the bisection.
+// cell that holds them. bisector: how a cell is cut.
 SearchResult searchExtremum(const SearchModel& model, std::vector<SearchCell> cells,
-                            const std::vector<Interval>& rootBox, bool maximize,
+                            const Bisector& bisector, bool maximize,
                             const SearchOptions& options,
                             const std::vector<std::vector<double>>& seeds = {});
 

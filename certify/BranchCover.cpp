@@ -61,108 +61,113 @@ std::string slackness(const SquareSystem& system, const ExtremaProblem& problem,
   return "";
 }
 
-}  // namespace
+// An unresolved box and why. The reason reported: a slack cable if any box met one (the user can
+// act on it), else the first.
+void giveUp(BranchCover& cover, const std::vector<Interval>& box, const std::string& why) {
+  const bool slack = why.find("slack") != std::string::npos;
+  if (cover.unresolved.empty() || (slack && cover.reason.find("slack") == std::string::npos))
+    cover.reason = why;
+  cover.unresolved.push_back(box);
+}
 
-BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& system,
-                        const CoverOptions& options) {
-  const auto started = std::chrono::steady_clock::now();
-  BranchCover cover;
-  const std::vector<Interval> root = problem.box.sides<Interval>();
-  const Eigen::VectorXd u0 = system.toScaled(problem.nominal.configuration);
-  const CableParameters& p0 = problem.nominal.parameters;
+// The cover's first phase: tubes tried on the whole box, then on the halves of every box whose
+// proof failed, a wave of boxes at a time on every core, until every box is proven or a limit
+// gives it up.
+class CoverWaves {
+ public:
+  CoverWaves(const ExtremaProblem& problem, const SquareSystem& system,
+             const CoverOptions& options, BranchCover& cover)
+      : problem_(problem),
+        system_(system),
+        options_(options),
+        cover_(cover),
+        bisector_(Bisector::inCompliance(problem.box)),
+        u0_(system.toScaled(problem.nominal.configuration)) {}
 
+  // The proven leaves, not yet linked to the nominal branch.
+  std::vector<SearchCell> run() {
+    std::deque<Pending> todo{{problem_.box.sides<Interval>(), 0}};
+    while (!todo.empty()) {
+      const std::vector<Pending> wave(todo.begin(), todo.end());
+      todo.clear();
+      std::vector<Attempt> results(wave.size());
+      parallelFor(wave.size(), [&](std::size_t k) { results[k] = attempt(wave[k]); });
+      cover_.tubesTried += static_cast<long>(wave.size());
+      for (std::size_t k = 0; k < wave.size(); ++k) settle(wave[k], results[k], todo);
+    }
+    return std::move(leaves_);
+  }
+
+ private:
   struct Pending {
     std::vector<Interval> box;
     int depth;
   };
-  std::deque<Pending> todo{{root, 0}};
-  std::vector<SearchCell> leaves;
-  // The reason reported: a slack cable if any box met one (the user can act on it), else the
-  // first.
-  auto giveUp = [&](const std::vector<Interval>& box, const std::string& why) {
-    const bool slack = why.find("slack") != std::string::npos;
-    if (cover.unresolved.empty() || (slack && cover.reason.find("slack") == std::string::npos))
-      cover.reason = why;
-    cover.unresolved.push_back(box);
-  };
-  // One tube per box, a wave of boxes at a time on every core; then, in order, each box is a
-  // leaf, given up or split.
   struct Attempt {
     std::optional<BranchTube> tube;
     std::string why;
   };
-  auto attempt = [&](const Pending& c) {
+
+  // One tube around the branch's solution at the box's centre.
+  Attempt attempt(const Pending& c) const {
     Attempt a;
-    const IntervalParameters P = parametersOf(problem, c.box);
+    const IntervalParameters P = parametersOf(problem_, c.box);
     try {
-      const Eigen::VectorXd u = continueBranch(system, u0, p0, midpoint(P));
-      a.tube = proveTube(system, P, u, &a.why);
-      if (!a.tube) a.why += slackness(system, problem, u);
+      const Eigen::VectorXd u =
+          continueBranch(system_, u0_, problem_.nominal.parameters, midpoint(P));
+      a.tube = proveTube(system_, P, u, &a.why);
+      if (!a.tube) a.why += slackness(system_, problem_, u);
     } catch (const ModelError& e) {
       a.why = std::string("the branch was lost: ") + e.what();
     }
     return a;
-  };
-  while (!todo.empty()) {
-    const std::vector<Pending> wave(todo.begin(), todo.end());
-    todo.clear();
-    std::vector<Attempt> results(wave.size());
-    parallelFor(wave.size(), [&](std::size_t k) { results[k] = attempt(wave[k]); });
-    cover.tubesTried += static_cast<long>(wave.size());
-    for (std::size_t k = 0; k < wave.size(); ++k) {
-      const Pending& c = wave[k];
-      cover.depth = std::max(cover.depth, c.depth);
-      if (results[k].tube) {
-        leaves.push_back(
-            {c.box, std::make_shared<TubeProof>(std::move(*results[k].tube)), c.depth});
-        continue;
-      }
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      const char* limit = c.depth >= options.maxDepth ? "depth limit"
-                          : cover.tubesTried + static_cast<long>(todo.size()) + 2 > options.maxBoxes
-                              ? "box budget"
-                          : elapsed > options.seconds ? "time limit"
-                                                      : nullptr;
-      if (limit) {
-        giveUp(c.box, std::string("no proof of the branch on part of the box (") + limit +
-                          " of the cover reached): " + results[k].why);
-        continue;
-      }
-      // The widest side relative to the whole box, a modulus measured and halved in its
-      // compliance 1/E: the tubes' own coordinate.
-      auto isModulus = [&](std::size_t j) {
-        return problem.box[static_cast<int>(j)].kind == ParameterKind::E;
-      };
-      auto share = [&](std::size_t j) {
-        const Interval& x = c.box[j];
-        const Interval& whole = root[j];
-        return isModulus(j) ? (1.0 / x.lo - 1.0 / x.hi) / (1.0 / whole.lo - 1.0 / whole.hi)
-                            : x.width() / whole.width();
-      };
-      int split = 0;
-      for (std::size_t j = 1; j < c.box.size(); ++j)
-        if (share(j) > share(split)) split = static_cast<int>(j);
-      const Interval& side = c.box[split];
-      const double m = isModulus(split) ? 2.0 / (1.0 / side.lo + 1.0 / side.hi) : side.mid();
-      Pending a = {c.box, c.depth + 1}, b = a;
-      a.box[split].hi = m;
-      b.box[split].lo = m;
-      todo.push_back(a);
-      todo.push_back(b);
-    }
   }
 
-  // Connection: from the nominal solution, then across shared faces.
+  // In the wave's order, each box is a leaf, given up at a limit, or cut in two.
+  void settle(const Pending& c, Attempt& result, std::deque<Pending>& todo) {
+    cover_.depth = std::max(cover_.depth, c.depth);
+    if (result.tube) {
+      leaves_.push_back({c.box, std::make_shared<TubeProof>(std::move(*result.tube)), c.depth});
+      return;
+    }
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    const char* limit = c.depth >= options_.maxDepth ? "depth limit"
+                        : cover_.tubesTried + static_cast<long>(todo.size()) + 2 > options_.maxBoxes
+                            ? "box budget"
+                        : elapsed > options_.seconds ? "time limit"
+                                                     : nullptr;
+    if (limit) {
+      giveUp(cover_, c.box,
+             std::string("no proof of the branch on part of the box (") + limit +
+                 " of the cover reached): " + result.why);
+      return;
+    }
+    auto [low, high] = bisector_.bisect(c.box);
+    todo.push_back({std::move(low), c.depth + 1});
+    todo.push_back({std::move(high), c.depth + 1});
+  }
+
+  const ExtremaProblem& problem_;
+  const SquareSystem& system_;
+  const CoverOptions& options_;
+  BranchCover& cover_;
+  const Bisector bisector_;
+  const Eigen::VectorXd u0_;
+  const std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  std::vector<SearchCell> leaves_;
+};
+
+// The cover's second phase: the leaves linked to the nominal solution, then across shared
+// faces; the linked ones are the cover's cells, the others unresolved.
+void linkToNominal(const ExtremaProblem& problem, const SquareSystem& system,
+                   std::vector<SearchCell> leaves, BranchCover& cover) {
   std::vector<char> linked(leaves.size(), 0);
   std::vector<std::size_t> frontier;
-  const std::vector<Interval> nominalPoint = [&] {
-    std::vector<Interval> p;
-    for (const BoxCoordinate& q : problem.box.coordinates()) p.emplace_back(q.nominal);
-    return p;
-  }();
-  const IntervalParameters nominalBox = pointParameters(p0);
-  const auto nominalTube = proveTube(system, nominalBox, u0);
+  std::vector<Interval> nominalPoint;
+  for (const BoxCoordinate& q : problem.box.coordinates()) nominalPoint.emplace_back(q.nominal);
+  const auto nominalTube = proveTube(system, pointParameters(problem.nominal.parameters),
+                                     system.toScaled(problem.nominal.configuration));
   for (std::size_t a = 0; a < leaves.size() && nominalTube; ++a)
     if (common(leaves[a].box, nominalPoint) && followsBranch(*nominalTube, tubeOf(leaves[a]))) {
       linked[a] = 1;
@@ -189,8 +194,18 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
     if (linked[a])
       cover.cells.push_back(std::move(leaves[a]));
     else
-      giveUp(leaves[a].box, "a proven part of the box is not linked to the nominal branch");
+      giveUp(cover, leaves[a].box, "a proven part of the box is not linked to the nominal branch");
   }
+}
+
+}  // namespace
+
+BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& system,
+                        const CoverOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  BranchCover cover;
+  std::vector<SearchCell> leaves = CoverWaves(problem, system, options, cover).run();
+  linkToNominal(problem, system, std::move(leaves), cover);
   cover.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return cover;
 }

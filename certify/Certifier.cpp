@@ -83,7 +83,7 @@ Certification certifyExtrema(const ExtremaProblem& problem, const std::vector<Ta
   result.alpha = options.alpha;
   result.tensionAlpha = options.tensionAlpha;
   result.cover = coverBranch(problem, system, options.cover);
-  const std::vector<Interval> root = problem.box.sides<Interval>();
+  const Bisector bisector = Bisector::linear(problem.box.sides<Interval>());
 
   // Every target is its own search, run on every core.
   result.extrema.resize(targets.size());
@@ -100,7 +100,7 @@ Certification certifyExtrema(const ExtremaProblem& problem, const std::vector<Ta
     CertifiedExtremum& x = result.extrema[j];
     x.quantity = q;
     x.maximize = maximize;
-    x.search = searchExtremum(model, result.cover.cells, root, maximize, search, seed);
+    x.search = searchExtremum(model, result.cover.cells, bisector, maximize, search, seed);
     x.certified = x.search.certified && result.cover.unresolved.empty();
     if (!result.cover.unresolved.empty()) {
       // Nothing is known where the branch is not enclosed: that side of the bound is open.
