@@ -65,180 +65,243 @@ IntervalMatrix contraction(const BranchTube& t, const std::vector<Interval>& d) 
   return M;
 }
 
-}  // namespace
+// The phases of one tube proof, each on the tube being built: its centre and tangent (point
+// quantities), the rigorous quantities at the centre, a first guess of the remainder, the slack
+// test of the tangent, then the Krawczyk test on remainders inflated a few times.
+class TubeProver {
+ public:
+  TubeProver(const SquareSystem& system, const IntervalParameters& P,
+             const Eigen::VectorXd& uTilde)
+      : system_(system), P_(P), N_(system.size()), np_(system.parameterCount()) {
+    t_.box = P;
+    t_.uTilde = uTilde;
+  }
 
-std::optional<BranchTube> proveTube(const SquareSystem& system, const IntervalParameters& P,
-                                    const Eigen::VectorXd& uTilde, std::string* why) {
-  auto fail = [&](const std::string& reason) -> std::optional<BranchTube> {
+  std::optional<BranchTube> prove(std::string* why) {
+    std::string reason;
+    if (centreAndTangent(reason)) {
+      pointEnclosures();
+      d_ = t_.offsets(P_);
+      guessRemainder();
+      if (tangentKeepsCablesPulling(reason) && contract(reason)) return std::move(t_);
+    }
     if (why) *why = reason;
     return std::nullopt;
-  };
-  const int N = system.size(), np = system.parameterCount();
-  BranchTube t;
-  t.box = P;
-  t.uTilde = uTilde;
+  }
+
+ private:
   // The centre: mid P's lengths, and the compliances of mid P's moduli, as doubles; the model is
-  // evaluated there with E = 1 / kappa~ enclosed.
-  const int n = system.cableCount();
-  const CableParameters mid = midpoint(P);
-  t.center.assign(mid.L0.begin(), mid.L0.end());
-  for (double E : mid.E) t.center.push_back(1.0 / E);
-  IntervalParameters Pc = pointParameters(mid);
-  for (int i = 0; i < n; ++i) Pc.E[i] = 1.0 / Interval(t.center[n + i]);
+  // evaluated there with E = 1 / kappa~ enclosed. Everything after it is in the cables' frames:
+  // rows R H, unknowns v with u = u~ + T v.
+  bool centreAndTangent(std::string& reason) {
+    const int n = system_.cableCount();
+    mid_ = midpoint(P_);
+    t_.center.assign(mid_.L0.begin(), mid_.L0.end());
+    for (double E : mid_.E) t_.center.push_back(1.0 / E);
+    Pc_ = pointParameters(mid_);
+    for (int i = 0; i < n; ++i) Pc_.E[i] = 1.0 / Interval(t_.center[n + i]);
 
-  // Everything below in the cables' frames: rows R H, unknowns v with u = u~ + T v.
-  t.frames = CableFrames::at(system, uTilde, midpoint(Pc));
-  const Eigen::MatrixXd& T = t.frames.T;
-  const Eigen::MatrixXd& R = t.frames.R;
-  Eigen::VectorXd h;
-  Eigen::MatrixXd J, Jp;
-  system.linearize(uTilde, midpoint(Pc), h, J, &Jp);
-  for (int i = 0; i < n; ++i) Jp.col(n + i) *= -mid.E[i] * mid.E[i];  // dH/dkappa = -E^2 dH/dE
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(R * J * T);
-  if (!(lu.rcond() > 1e-15)) return fail("the Jacobian H_u is singular at the box's centre");
-  t.C = lu.inverse();
-  t.S = -t.C * (R * Jp);
-
-  // Rigorous point quantities at (u~, p~).
-  const IntervalVector Ut = pointBox(uTilde);
-  IntervalMatrix Jc, Jpc;
-  Jc = timesRight(times(R, jacobianEnclosure(system, Ut, Pc, &Jpc)), T);
-  for (int i = 0; i < n; ++i) {
-    const Interval chain = -sqr(Pc.E[i]);
-    for (int r = 0; r < N; ++r) Jpc(r, n + i) = Jpc(r, n + i) * chain;
-  }
-  Jpc = times(R, Jpc);
-  t.identityMinusCJ = times(t.C, Jc);
-  for (int r = 0; r < N; ++r)
-    for (int c = 0; c < N; ++c)
-      t.identityMinusCJ(r, c) = Interval(r == c ? 1.0 : 0.0) - t.identityMinusCJ(r, c);
-  t.CJp = times(t.C, Jpc);
-  const IntervalVector H0 = residualEnclosure(system, Ut, Pc);
-  IntervalMatrix tangentResidual = Jpc;  // H_u S + H_p: zero but for rounding
-  for (int k = 0; k < np; ++k)
-    for (int r = 0; r < N; ++r)
-      for (int c = 0; c < N; ++c) tangentResidual(r, k) += Jc(r, c) * t.S(c, k);
-  const IntervalMatrix firstOrder = times(t.C, tangentResidual);
-  const Eigen::MatrixXd CR = t.C * R;  // a point matrix: C R H0 in one product
-  IntervalVector CH0(N);
-  for (int i = 0; i < N; ++i)
-    for (int j = 0; j < N; ++j) CH0[i] += CR(i, j) * H0[j];
-
-  const std::vector<Interval> d = t.offsets(P);
-  const std::vector<int> positive = system.positiveVariables();
-  // The first remainder: twice the Newton correction C H(u~ + S d, p~ + d) at the corners of the
-  // box (point evaluations, so a guess: the proof below decides).
-  std::vector<int> wide;
-  for (int k = 0; k < np; ++k)
-    if (!(d[k].lo == 0 && d[k].hi == 0)) wide.push_back(k);
-  const int corners = 1 << std::min<int>(static_cast<int>(wide.size()), kGuessCornerBits);
-  Eigen::VectorXd reach = Eigen::VectorXd::Zero(N);
-  for (int v = 0; v < corners; ++v) {
-    Eigen::VectorXd dv = Eigen::VectorXd::Zero(np);
-    for (std::size_t b = 0; b < wide.size(); ++b) {
-      const int k = wide[b];
-      const bool up = b < static_cast<std::size_t>(kGuessCornerBits) ? (v >> b & 1) : (v + b) & 1;
-      dv[k] = up ? d[k].hi : d[k].lo;
+    t_.frames = CableFrames::at(system_, t_.uTilde, midpoint(Pc_));
+    Eigen::VectorXd h;
+    Eigen::MatrixXd J, Jp;
+    system_.linearize(t_.uTilde, midpoint(Pc_), h, J, &Jp);
+    for (int i = 0; i < n; ++i) Jp.col(n + i) *= -mid_.E[i] * mid_.E[i];  // dH/dkappa = -E^2 dH/dE
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(t_.frames.R * J * t_.frames.T);
+    if (!(lu.rcond() > 1e-15)) {
+      reason = "the Jacobian H_u is singular at the box's centre";
+      return false;
     }
-    CableParameters q = mid;
+    t_.C = lu.inverse();
+    t_.S = -t_.C * (t_.frames.R * Jp);
+    return true;
+  }
+
+  // Rigorous point quantities at (u~, p~): I - C H_u, C H_p, the first-order residual of the
+  // tangent (zero but for rounding) and C H.
+  void pointEnclosures() {
+    const int n = system_.cableCount();
+    const Eigen::MatrixXd& T = t_.frames.T;
+    const Eigen::MatrixXd& R = t_.frames.R;
+    const IntervalVector Ut = pointBox(t_.uTilde);
+    IntervalMatrix Jc, Jpc;
+    Jc = timesRight(times(R, jacobianEnclosure(system_, Ut, Pc_, &Jpc)), T);
     for (int i = 0; i < n; ++i) {
-      q.L0[i] += dv[i];
-      q.E[i] = 1.0 / (t.center[n + i] + dv[n + i]);
+      const Interval chain = -sqr(Pc_.E[i]);
+      for (int r = 0; r < N_; ++r) Jpc(r, n + i) = Jpc(r, n + i) * chain;
     }
-    Eigen::VectorXd r;
-    system.residual(uTilde + T * (t.S * dv), q, r);
-    reach = reach.cwiseMax((CR * r).cwiseAbs());
+    Jpc = times(R, Jpc);
+    t_.identityMinusCJ = times(t_.C, Jc);
+    for (int r = 0; r < N_; ++r)
+      for (int c = 0; c < N_; ++c)
+        t_.identityMinusCJ(r, c) = Interval(r == c ? 1.0 : 0.0) - t_.identityMinusCJ(r, c);
+    t_.CJp = times(t_.C, Jpc);
+    const IntervalVector H0 = residualEnclosure(system_, Ut, Pc_);
+    IntervalMatrix tangentResidual = Jpc;  // H_u S + H_p
+    for (int k = 0; k < np_; ++k)
+      for (int r = 0; r < N_; ++r)
+        for (int c = 0; c < N_; ++c) tangentResidual(r, k) += Jc(r, c) * t_.S(c, k);
+    firstOrder_ = times(t_.C, tangentResidual);
+    CR_ = t_.C * R;  // a point matrix: C R H0 in one product
+    CH0_.assign(N_, Interval());
+    for (int i = 0; i < N_; ++i)
+      for (int j = 0; j < N_; ++j) CH0_[i] += CR_(i, j) * H0[j];
   }
-  t.W.assign(N, Interval(0.0));
-  for (int j = 0; j < N; ++j) {
-    const double r = 2.0 * reach[j] + 1e-13 * (1.0 + std::abs(uTilde[j]));
-    t.W[j] = Interval(-r, r);
+
+  // The first remainder: twice the Newton correction C H(u~ + S d, p~ + d) at the corners of the
+  // box (point evaluations, so a guess: the proof decides).
+  void guessRemainder() {
+    const int n = system_.cableCount();
+    std::vector<int> wide;
+    for (int k = 0; k < np_; ++k)
+      if (!(d_[k].lo == 0 && d_[k].hi == 0)) wide.push_back(k);
+    const int corners = 1 << std::min<int>(static_cast<int>(wide.size()), kGuessCornerBits);
+    Eigen::VectorXd reach = Eigen::VectorXd::Zero(N_);
+    for (int v = 0; v < corners; ++v) {
+      Eigen::VectorXd dv = Eigen::VectorXd::Zero(np_);
+      for (std::size_t b = 0; b < wide.size(); ++b) {
+        const int k = wide[b];
+        const bool up = b < static_cast<std::size_t>(kGuessCornerBits) ? (v >> b & 1) : (v + b) & 1;
+        dv[k] = up ? d_[k].hi : d_[k].lo;
+      }
+      CableParameters q = mid_;
+      for (int i = 0; i < n; ++i) {
+        q.L0[i] += dv[i];
+        q.E[i] = 1.0 / (t_.center[n + i] + dv[n + i]);
+      }
+      Eigen::VectorXd r;
+      system_.residual(t_.uTilde + t_.frames.T * (t_.S * dv), q, r);
+      reach = reach.cwiseMax((CR_ * r).cwiseAbs());
+    }
+    t_.W.assign(N_, Interval(0.0));
+    for (int j = 0; j < N_; ++j) {
+      const double r = 2.0 * reach[j] + 1e-13 * (1.0 + std::abs(t_.uTilde[j]));
+      t_.W[j] = Interval(-r, r);
+    }
   }
 
   // A cable whose force the branch's own tangent takes to Fx <= 0 on the box may go slack there:
   // the model (and any claim) ends where a cable stops pulling.
-  {
-    std::vector<Interval> tangentOnly = t.W;
-    t.W.assign(N, Interval(0.0));
-    const IntervalVector reachOfTangent = t.enclosure(P);
-    t.W = std::move(tangentOnly);
-    for (int j : positive)
-      if (!(reachOfTangent[j].lo > 0))
-        return fail("cable " + std::to_string((j - system.dof()) / 2 + 1) +
-                    " may go slack (its horizontal force may reach 0)");
+  bool tangentKeepsCablesPulling(std::string& reason) {
+    std::vector<Interval> remainder = t_.W;
+    t_.W.assign(N_, Interval(0.0));
+    const IntervalVector reachOfTangent = t_.enclosure(P_);
+    t_.W = std::move(remainder);
+    for (int j : system_.positiveVariables())
+      if (!(reachOfTangent[j].lo > 0)) {
+        reason = "cable " + std::to_string((j - system_.dof()) / 2 + 1) +
+                 " may go slack (its horizontal force may reach 0)";
+        return false;
+      }
+    return true;
   }
 
-  constexpr int kInflations = 3;
-  for (int attempt = 0; attempt < kInflations; ++attempt) {
-    const IntervalVector hull = t.enclosure(P);
-    for (int j : positive)
-      if (!(hull[j].lo > 0))
-        return fail("the Krawczyk test does not contract (the box is too wide)");
-    TubeShape shape{uTilde, IntervalVector(N)};
-    for (int j = 0; j < N; ++j) {
-      Interval x = t.W[j];
-      for (int k = 0; k < np; ++k) x += t.S(j, k) * d[k];
+  // The second derivatives over the tube's hull, contracted with C along the tangent.
+  SecondDerivatives curvature(const IntervalVector& hull) {
+    TubeShape shape{t_.uTilde, IntervalVector(N_)};
+    for (int j = 0; j < N_; ++j) {
+      Interval x = t_.W[j];
+      for (int k = 0; k < np_; ++k) x += t_.S(j, k) * d_[k];
       shape.offsets[j] = x;
     }
-    const SecondDerivatives sd = secondDerivativesInFrames(system, hull, P, t.frames, shape);
-    t.CDu.assign(np, IntervalMatrix());
-    t.CDp.assign(np, IntervalMatrix());
-    for (int k = 0; k < np; ++k) {
-      IntervalMatrix Du = sd.dHu[N + k], Dp = sd.dHp[N + k];
-      for (int j = 0; j < N; ++j) {
-        addScaled(Du, sd.dHu[j], t.S(j, k));
-        addScaled(Dp, sd.dHp[j], t.S(j, k));
+    SecondDerivatives sd = secondDerivativesInFrames(system_, hull, P_, t_.frames, shape);
+    t_.CDu.assign(np_, IntervalMatrix());
+    t_.CDp.assign(np_, IntervalMatrix());
+    for (int k = 0; k < np_; ++k) {
+      IntervalMatrix Du = sd.dHu[N_ + k], Dp = sd.dHp[N_ + k];
+      for (int j = 0; j < N_; ++j) {
+        addScaled(Du, sd.dHu[j], t_.S(j, k));
+        addScaled(Dp, sd.dHp[j], t_.S(j, k));
       }
-      t.CDu[k] = times(t.C, Du);
-      t.CDp[k] = times(t.C, Dp);
+      t_.CDu[k] = times(t_.C, Du);
+      t_.CDp[k] = times(t_.C, Dp);
     }
-    t.CdHu.resize(N);
-    for (int j = 0; j < N; ++j) t.CdHu[j] = times(t.C, sd.dHu[j]);
-    const IntervalMatrix M = contraction(t, d);
-    // Contraction in the remainder's own weights: once it is lost, a wider remainder (which
-    // only widens M) will not bring it back.
-    double q = 0;
-    for (int i = 0; i < N; ++i) {
-      double row = 0;
-      for (int j = 0; j < N; ++j) row += M(i, j).magnitude() * t.W[j].magnitude();
-      q = std::max(q, row / t.W[i].magnitude());
-    }
-    if (!(q < 1) && attempt > 0)
-      return fail("the Krawczyk test does not contract (the box is too wide)");
-
-    bool inside = true;
-    IntervalVector K(N);
-    for (int i = 0; i < N; ++i) {
-      // C G(0, P) = C H(u~ + S d, p~ + d): value, first order (rounding only), second order.
-      Interval cg = CH0[i];
-      for (int k = 0; k < np; ++k) cg += firstOrder(i, k) * d[k];
-      for (int k = 0; k < np; ++k) {
-        if (d[k].lo == 0 && d[k].hi == 0) continue;
-        for (int m = 0; m < np; ++m) {
-          if (d[m].lo == 0 && d[m].hi == 0) continue;
-          Interval g = t.CDp[m](i, k);
-          for (int c = 0; c < N; ++c) g += t.CDu[m](i, c) * t.S(c, k);
-          cg += 0.5 * g * (k == m ? sqr(d[k]) : d[k] * d[m]);
-        }
-      }
-      Interval k = -cg;
-      for (int j = 0; j < N; ++j) k += M(i, j) * t.W[j];
-      K[i] = k;
-      if (!t.W[i].containsInInterior(k)) inside = false;
-    }
-    if (inside) {
-      t.W = K;
-      // Only the sensitivities need these: made for proven tubes alone.
-      t.CdHp.resize(N);
-      for (int j = 0; j < N; ++j) t.CdHp[j] = times(t.C, sd.dHp[j]);
-      return t;
-    }
-    for (int i = 0; i < N; ++i) {
-      const double r = std::max(1.5 * K[i].magnitude(), 2.0 * t.W[i].magnitude());
-      t.W[i] = Interval(-r, r);
-    }
+    t_.CdHu.resize(N_);
+    for (int j = 0; j < N_; ++j) t_.CdHu[j] = times(t_.C, sd.dHu[j]);
+    return sd;
   }
-  return fail("the Krawczyk test does not contract (the box is too wide)");
+
+  // C G(0, P) = C H(u~ + S d, p~ + d) in row i: value, first order (rounding only), second order.
+  Interval tubeResidual(int i) const {
+    Interval cg = CH0_[i];
+    for (int k = 0; k < np_; ++k) cg += firstOrder_(i, k) * d_[k];
+    for (int k = 0; k < np_; ++k) {
+      if (d_[k].lo == 0 && d_[k].hi == 0) continue;
+      for (int m = 0; m < np_; ++m) {
+        if (d_[m].lo == 0 && d_[m].hi == 0) continue;
+        Interval g = t_.CDp[m](i, k);
+        for (int c = 0; c < N_; ++c) g += t_.CDu[m](i, c) * t_.S(c, k);
+        cg += 0.5 * g * (k == m ? sqr(d_[k]) : d_[k] * d_[m]);
+      }
+    }
+    return cg;
+  }
+
+  // The Krawczyk test on the remainder, inflated while it does not prove.
+  bool contract(std::string& reason) {
+    const std::string wide = "the Krawczyk test does not contract (the box is too wide)";
+    constexpr int kInflations = 3;
+    for (int attempt = 0; attempt < kInflations; ++attempt) {
+      const IntervalVector hull = t_.enclosure(P_);
+      for (int j : system_.positiveVariables())
+        if (!(hull[j].lo > 0)) {
+          reason = wide;
+          return false;
+        }
+      const SecondDerivatives sd = curvature(hull);
+      const IntervalMatrix M = contraction(t_, d_);
+      // Contraction in the remainder's own weights: once it is lost, a wider remainder (which
+      // only widens M) will not bring it back.
+      double q = 0;
+      for (int i = 0; i < N_; ++i) {
+        double row = 0;
+        for (int j = 0; j < N_; ++j) row += M(i, j).magnitude() * t_.W[j].magnitude();
+        q = std::max(q, row / t_.W[i].magnitude());
+      }
+      if (!(q < 1) && attempt > 0) {
+        reason = wide;
+        return false;
+      }
+      bool inside = true;
+      IntervalVector K(N_);
+      for (int i = 0; i < N_; ++i) {
+        Interval k = -tubeResidual(i);
+        for (int j = 0; j < N_; ++j) k += M(i, j) * t_.W[j];
+        K[i] = k;
+        if (!t_.W[i].containsInInterior(k)) inside = false;
+      }
+      if (inside) {
+        t_.W = K;
+        // Only the sensitivities need these: made for proven tubes alone.
+        t_.CdHp.resize(N_);
+        for (int j = 0; j < N_; ++j) t_.CdHp[j] = times(t_.C, sd.dHp[j]);
+        return true;
+      }
+      for (int i = 0; i < N_; ++i) {
+        const double r = std::max(1.5 * K[i].magnitude(), 2.0 * t_.W[i].magnitude());
+        t_.W[i] = Interval(-r, r);
+      }
+    }
+    reason = wide;
+    return false;
+  }
+
+  const SquareSystem& system_;
+  const IntervalParameters& P_;
+  const int N_, np_;
+  BranchTube t_;
+  CableParameters mid_;
+  IntervalParameters Pc_;
+  IntervalMatrix firstOrder_;
+  Eigen::MatrixXd CR_;
+  IntervalVector CH0_;
+  std::vector<Interval> d_;
+};
+
+}  // namespace
+
+std::optional<BranchTube> proveTube(const SquareSystem& system, const IntervalParameters& P,
+                                    const Eigen::VectorXd& uTilde, std::string* why) {
+  return TubeProver(system, P, uTilde).prove(why);
 }
 
 bool followsBranch(const BranchTube& inner, const BranchTube& outer) {

@@ -111,113 +111,144 @@ std::pair<int, double> slackest(const SquareSystem& system, const Eigen::VectorX
   return {worst, fx};
 }
 
+// One continuation: the path's state (u at t, the tangent there, the step planned) and its
+// phases: the tangent, then for each step the prediction, the Kantorovich test at it in the best
+// of the norm frames, and the corrector.
+class BranchFollower {
+ public:
+  BranchFollower(const SquareSystem& system, const Eigen::VectorXd& start,
+                 const CableParameters& from, const CableParameters& to,
+                 const ContinuationOptions& options)
+      : system_(system), from_(from), to_(to), options_(options), u_(start) {
+    dt_ = options.initialStep;
+  }
+
+  Eigen::VectorXd run(ContinuationStats* statsOut) {
+    computeTangent(from_);
+    // dt is the step planned; the last one is cut to what remains of the path.
+    while (t_ < 1.0) {
+      const double step = std::min(dt_, 1.0 - t_);
+      if (step < options_.minimumStep) throw stepTooSmall();
+      const std::string rejection = tryStep(step);
+      if (!rejection.empty()) {
+        lastRejection_ = rejection;
+        ++stats_.rejectedSteps;
+        dt_ = 0.5 * step;
+      }
+    }
+    stats_.lastStep = dt_;
+    if (statsOut) statsOut->add(stats_);
+    return u_;
+  }
+
+ private:
+  void computeTangent(const CableParameters& p) {
+    Eigen::VectorXd H;
+    Eigen::MatrixXd Hu, Hp;
+    system_.linearize(u_, p, H, Hu, &Hp);
+    lu_.compute(Hu);
+    if (!(lu_.rcond() > options_.newton.singularRcond))
+      throw BranchLost("the Jacobian is singular on the branch at t = " + std::to_string(t_));
+    tangent_ = -lu_.solve(Hp * parameterVelocity(from_, to_, p));
+  }
+
+  BranchLost stepTooSmall() const {
+    const auto [cable, fx] = slackest(system_, u_);
+    std::ostringstream s;
+    s << "the continuation step fell below " << options_.minimumStep << " at t = " << t_ << " ("
+      << lastRejection_ << "; smallest Fx: cable " << cable + 1 << ", "
+      << fx * system_.scaling().force << " N)";
+    return BranchLost(s.str());
+  }
+
+  // The Kantorovich test at the prediction u0 in each norm frame, the one that last passed
+  // first; the first that passes is kept (or the best). Any norm gives a valid test.
+  KantorovichTest kantorovich(const Eigen::VectorXd& u0, const CableParameters& p,
+                              const Eigen::VectorXd& H0, const Eigen::VectorXd& stepVector,
+                              NormFrame& frame) {
+    const Eigen::MatrixXd inverse = lu_.inverse();
+    const ContractedHessians hessians = contractHessians(system_.cableHessians(u0, p), inverse);
+    KantorovichTest test;
+    test.h = std::numeric_limits<double>::infinity();
+    const int frames = static_cast<int>(options_.frameFloors.size());
+    for (int f = 0; f < frames && !test.passed(); ++f) {
+      const int which = (preferredFrame_ + f) % frames;
+      NormFrame T = normFrame(system_, u0, stepVector, options_.frameFloors[which]);
+      const KantorovichTest trial =
+          kantorovichTest(T.toFrame(inverse), H0,
+                          options_.lipschitzSafety * newtonLipschitzEstimate(hessians, T));
+      if (trial.h < test.h) {
+        test = trial;
+        frame = std::move(T);
+        if (test.passed()) preferredFrame_ = which;
+      }
+    }
+    return test;
+  }
+
+  // One step of the given length: accepted (the state moves on) or the reason it was rejected.
+  std::string tryStep(double step) {
+    const double tNew = t_ + step >= 1.0 ? 1.0 : t_ + step;
+    const CableParameters p = interpolate(from_, to_, tNew);
+    const Eigen::VectorXd u0 = u_ + (tNew - t_) * tangent_;
+    if (slackest(system_, u0).second <= 0) return "the prediction makes a cable slack";
+    Eigen::VectorXd H0;
+    Eigen::MatrixXd J0;
+    system_.linearize(u0, p, H0, J0);
+    lu_.compute(J0);
+    if (!(lu_.rcond() > options_.newton.singularRcond))
+      return "singular Jacobian at the prediction";
+    NormFrame frame;
+    const KantorovichTest test =
+        kantorovich(u0, p, H0, Eigen::VectorXd((tNew - t_) * tangent_), frame);
+    if (!test.passed()) {
+      std::ostringstream s;
+      s << "Kantorovich test failed, h = " << test.h;
+      return s.str();
+    }
+    // Corrector: the chord method with H_u(u0), already factored; the Kantorovich theorem
+    // covers it as well as Newton's method. Newton takes over if it is slow.
+    Eigen::VectorXd candidate = u0;
+    if (!chordCorrector(system_, p, lu_, candidate, options_.newton, stats_)) {
+      const NewtonReport report = solveDirectKinematics(system_, p, candidate, options_.newton);
+      stats_.newtonIterations += report.iterations;
+      if (!report.converged) return "Newton did not converge: " + report.message;
+    }
+    if (frame.toFrame(Eigen::VectorXd(candidate - u0)).lpNorm<Eigen::Infinity>() >
+        test.existenceRadius() * (1 + 1e-6) + 1e-14)
+      return "Newton left the Kantorovich ball";
+    if (const auto [cable, fx] = slackest(system_, candidate); fx <= 0) {
+      throw BranchLost("cable " + std::to_string(cable + 1) +
+                       " goes slack at t = " + std::to_string(tNew) +
+                       " (Fx = " + std::to_string(fx * system_.scaling().force) + " N)");
+    }
+    u_ = candidate;
+    t_ = tNew;
+    ++stats_.acceptedSteps;
+    stats_.largestH = std::max(stats_.largestH, test.h);
+    if (step == dt_) dt_ *= 2.0;
+    if (t_ < 1.0) computeTangent(p);
+    return "";
+  }
+
+  const SquareSystem& system_;
+  const CableParameters& from_;
+  const CableParameters& to_;
+  const ContinuationOptions& options_;
+  Eigen::VectorXd u_, tangent_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  double t_ = 0, dt_ = 1;
+  int preferredFrame_ = 0;
+  std::string lastRejection_ = "no step was tried";
+  ContinuationStats stats_;
+};
+
 }  // namespace
 
 Eigen::VectorXd continueBranch(const SquareSystem& system, const Eigen::VectorXd& start,
                                const CableParameters& from, const CableParameters& to,
                                const ContinuationOptions& options, ContinuationStats* statsOut) {
-  ContinuationStats stats;
-  Eigen::VectorXd u = start, H, u0, H0, tangent;
-  Eigen::MatrixXd Hu, Hp, J0;
-  NormFrame frame;
-  int preferredFrame = 0;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
-  double t = 0, dt = options.initialStep;
-  std::string lastRejection = "no step was tried";
-
-  auto computeTangent = [&](const CableParameters& p) {
-    system.linearize(u, p, H, Hu, &Hp);
-    lu.compute(Hu);
-    if (!(lu.rcond() > options.newton.singularRcond))
-      throw BranchLost("the Jacobian is singular on the branch at t = " + std::to_string(t));
-    tangent = -lu.solve(Hp * parameterVelocity(from, to, p));
-  };
-  computeTangent(from);
-
-  // dt is the step planned; the last one is cut to what remains of the path.
-  while (t < 1.0) {
-    const double step = std::min(dt, 1.0 - t);
-    if (step < options.minimumStep) {
-      const auto [cable, fx] = slackest(system, u);
-      std::ostringstream s;
-      s << "the continuation step fell below " << options.minimumStep << " at t = " << t << " ("
-        << lastRejection << "; smallest Fx: cable " << cable + 1 << ", "
-        << fx * system.scaling().force << " N)";
-      throw BranchLost(s.str());
-    }
-    const double tNew = t + step >= 1.0 ? 1.0 : t + step;
-    const CableParameters p = interpolate(from, to, tNew);
-    u0 = u + (tNew - t) * tangent;
-    auto reject = [&](const std::string& why) {
-      lastRejection = why;
-      ++stats.rejectedSteps;
-      dt = 0.5 * step;
-    };
-    if (slackest(system, u0).second <= 0) {
-      reject("the prediction makes a cable slack");
-      continue;
-    }
-    system.linearize(u0, p, H0, J0);
-    lu.compute(J0);
-    if (!(lu.rcond() > options.newton.singularRcond)) {
-      reject("singular Jacobian at the prediction");
-      continue;
-    }
-    // Any norm gives a valid test: try the frames, the one that last passed first, and keep
-    // the first that passes (or the best).
-    const Eigen::MatrixXd inverse = lu.inverse();
-    const ContractedHessians hessians = contractHessians(system.cableHessians(u0, p), inverse);
-    KantorovichTest test;
-    test.h = std::numeric_limits<double>::infinity();
-    const int frames = static_cast<int>(options.frameFloors.size());
-    for (int f = 0; f < frames && !test.passed(); ++f) {
-      const int which = (preferredFrame + f) % frames;
-      NormFrame T = normFrame(system, u0, (tNew - t) * tangent, options.frameFloors[which]);
-      const KantorovichTest trial = kantorovichTest(
-          T.toFrame(inverse), H0, options.lipschitzSafety * newtonLipschitzEstimate(hessians, T));
-      if (trial.h < test.h) {
-        test = trial;
-        frame = std::move(T);
-        if (test.passed()) preferredFrame = which;
-      }
-    }
-    if (!test.passed()) {
-      std::ostringstream s;
-      s << "Kantorovich test failed, h = " << test.h;
-      reject(s.str());
-      continue;
-    }
-    // Corrector: the chord method with H_u(u0), already factored; the Kantorovich theorem
-    // covers it as well as Newton's method. Newton takes over if it is slow.
-    Eigen::VectorXd candidate = u0;
-    if (!chordCorrector(system, p, lu, candidate, options.newton, stats)) {
-      const NewtonReport report = solveDirectKinematics(system, p, candidate, options.newton);
-      stats.newtonIterations += report.iterations;
-      if (!report.converged) {
-        reject("Newton did not converge: " + report.message);
-        continue;
-      }
-    }
-    if (frame.toFrame(Eigen::VectorXd(candidate - u0)).lpNorm<Eigen::Infinity>() >
-        test.existenceRadius() * (1 + 1e-6) + 1e-14) {
-      reject("Newton left the Kantorovich ball");
-      continue;
-    }
-    if (const auto [cable, fx] = slackest(system, candidate); fx <= 0) {
-      throw BranchLost("cable " + std::to_string(cable + 1) +
-                       " goes slack at t = " + std::to_string(tNew) +
-                       " (Fx = " + std::to_string(fx * system.scaling().force) + " N)");
-    }
-    u = candidate;
-    t = tNew;
-    ++stats.acceptedSteps;
-    stats.largestH = std::max(stats.largestH, test.h);
-    if (step == dt) dt *= 2.0;
-    if (t < 1.0) computeTangent(p);
-  }
-  stats.lastStep = dt;
-  if (statsOut) statsOut->add(stats);
-  return u;
+  return BranchFollower(system, start, from, to, options).run(statsOut);
 }
 
 }  // namespace cdpr
