@@ -14,7 +14,11 @@ add_executable(cdpr_tests
   JacobianTest.cpp
   KinematicsTest.cpp
   VertexEnumerationTest.cpp
-  SpatialRobotTest.cpp)
+  SpatialRobotTest.cpp
+  ParameterBoxTest.cpp
+  SolverInterfaceTest.cpp
+  FormulationsTest.cpp
+  CaseFileTest.cpp)
 target_link_libraries(cdpr_tests PRIVATE cdpr_arena GTest::gtest_main)
 target_compile_definitions(cdpr_tests PRIVATE CDPR_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(cdpr_tests DISCOVERY_TIMEOUT 60)
@@ -29,3 +33,6 @@ add_test(NAME cli_commands
 add_test(NAME cli_bench
   COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound>
           python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench.py ${PROJECT_SOURCE_DIR}/data)
+# Layers that point down only: checked from the includes.
+add_test(NAME layers
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/layers.py ${PROJECT_SOURCE_DIR})

@@ -44,6 +44,27 @@ class ExtremumResidual : public ceres::CostFunction {
   std::string& lost_;
 };
 
+// Ceres's termination as the unified status.
+void setStatus(const ceres::Solver::Summary& summary, ExtremumSolution& s) {
+  switch (summary.termination_type) {
+    case ceres::CONVERGENCE:
+    case ceres::USER_SUCCESS:
+      s.status = SolveStatus::Converged;
+      break;
+    case ceres::NO_CONVERGENCE:
+      // Ceres says so for both of its limits; its message names which.
+      s.status = summary.message.find("time") != std::string::npos ? SolveStatus::TimeLimit
+                                                                   : SolveStatus::IterationLimit;
+      s.message = (s.status == SolveStatus::TimeLimit ? "time limit reached: "
+                                                      : "iteration limit reached: ") +
+                  summary.message;
+      break;
+    default:
+      s.status = SolveStatus::Failed;
+      s.message = summary.message;
+  }
+}
+
 class CeresSolver : public ExtremumSolver {
  public:
   CeresSolver()
@@ -115,26 +136,8 @@ ExtremumSolution CeresSolver::solveOne(const ExtremumQuery& q) const {
   if (outOfTime) {
     s.status = SolveStatus::TimeLimit;
     s.message = "time limit reached between rounds of the moving target";
-    s.hasPoint = true;
-    s.value = branch.value(s.point);
-    return s;
-  }
-  switch (summary.termination_type) {
-    case ceres::CONVERGENCE:
-    case ceres::USER_SUCCESS:
-      s.status = SolveStatus::Converged;
-      break;
-    case ceres::NO_CONVERGENCE:
-      // Ceres says so for both of its limits; its message names which.
-      s.status = summary.message.find("time") != std::string::npos ? SolveStatus::TimeLimit
-                                                                   : SolveStatus::IterationLimit;
-      s.message = (s.status == SolveStatus::TimeLimit ? "time limit reached: "
-                                                      : "iteration limit reached: ") +
-                  summary.message;
-      break;
-    default:
-      s.status = SolveStatus::Failed;
-      s.message = summary.message;
+  } else {
+    setStatus(summary, s);
   }
   s.hasPoint = s.status != SolveStatus::Failed;
   if (s.hasPoint) s.value = branch.value(s.point);

@@ -1,0 +1,87 @@
+// Case files as the file layer reads them, and the problem the problem layer builds from them.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "TestData.hpp"
+#include "io/SuiteFile.hpp"
+#include "problem/InputError.hpp"
+
+namespace cdpr {
+namespace {
+
+TEST(CaseFile, ReadsEveryField) {
+  const CaseDefinition c = loadCase(test::dataPath("cases/paper-nitrile-L0-0.01-1kg.json"));
+  EXPECT_EQ(c.robot.cableCount(), 4);
+  EXPECT_EQ(c.robot.cables[2].youngModulus, 5e6);
+  EXPECT_EQ(c.robot.mass, 1.0);
+  EXPECT_EQ(c.pose, Eigen::Vector3d(0.0, -0.2, 0.0));
+  ASSERT_EQ(c.closure.size(), 1u);
+  EXPECT_EQ(c.closure[0].cable, 0);
+  EXPECT_EQ(c.closure[0].kind, ClosureKind::Fz);
+  EXPECT_EQ(c.closure[0].value, -20.0);
+  ASSERT_EQ(c.uncertainty.size(), 4u);
+  EXPECT_EQ(c.uncertainty[3].kind, ParameterKind::L0);
+  EXPECT_EQ(c.uncertainty[3].form, ParameterUncertainty::Form::PlusMinus);
+  EXPECT_EQ(c.uncertainty[3].a, 0.01);
+  // The box the problem layer builds: L0 of model.md's table +- 1 cm.
+  const ExtremaProblem p = buildProblem(c);
+  ASSERT_EQ(p.box.size(), 4);
+  EXPECT_NEAR(p.box[0].nominal, 1.393880437, 1e-8);
+  EXPECT_NEAR(p.box[2].nominal, 1.152156067, 1e-8);
+  EXPECT_NEAR(p.box[0].upper - p.box[0].lower, 0.02, 1e-15);
+  EXPECT_EQ(p.box.column(0), 0);
+}
+
+class BadCase : public ::testing::Test {
+ protected:
+  // Writes a case to a temporary file (naming the shipped robot by its whole path) and loads it.
+  std::string messageOf(const std::string& text) {
+    const std::string file = (std::filesystem::temp_directory_path() /
+                              ("test-bad-case-" + std::to_string(::getpid()) + ".json"))
+                                 .string();
+    std::ofstream(file) << text;
+    std::string message;
+    try {
+      buildProblem(loadCase(file));
+    } catch (const InputError& e) {
+      message = e.what();
+    }
+    std::filesystem::remove(file);
+    return message;
+  }
+  const std::string head = "{\"robot\": \"" + test::dataPath("robots/planar4.json") +
+                           "\", \"pose\": {\"x\": 0, \"z\": -0.2},";
+};
+
+TEST_F(BadCase, NamesTheFileTheFieldAndTheProblem) {
+  std::string m = messageOf(head + R"("ik_closure": [{"cable": 1, "Fz": -20}], "colour": 1})");
+  EXPECT_NE(m.find("test-bad-case-"), std::string::npos) << m;
+  EXPECT_NE(m.find("colour"), std::string::npos) << m;
+  m = messageOf(head + R"("ik_closure": []})");
+  EXPECT_NE(m.find("closure needs 1 entries, found 0"), std::string::npos) << m;
+  m = messageOf(head + R"("ik_closure": [{"cable": 9, "Fz": -20}]})");
+  EXPECT_NE(m.find("cable"), std::string::npos) << m;
+  m = messageOf(
+      head +
+      R"("ik_closure": [{"cable": 1, "Fz": -20}], "uncertainty": {"E": {"relative": [-1.5, 0]}}})");
+  EXPECT_NE(m.find("above -1"), std::string::npos) << m;
+  // A bound that becomes unphysical only once the nominal lengths are known: the problem layer.
+  m = messageOf(
+      head +
+      R"("ik_closure": [{"cable": 1, "Fz": -20}], "uncertainty": {"L0": {"plus_minus": 5}}})");
+  EXPECT_NE(m.find("lower bound of L0 of cable 1 is not positive"), std::string::npos) << m;
+  EXPECT_NE(m.find("uncertainty.L0"), std::string::npos) << m;
+}
+
+TEST(SuiteFile, ReadsThePaperSuite) {
+  const Suite s = loadSuite(test::dataPath("suites/paper.json"));
+  EXPECT_EQ(s.name, "paper");
+  ASSERT_EQ(s.cases.size(), 9u);
+  EXPECT_EQ(s.cases[0].name, "paper-nitrile-1kg");
+}
+
+}  // namespace
+}  // namespace cdpr
