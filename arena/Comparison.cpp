@@ -64,8 +64,7 @@ ExtremaQuery queryFor(const Solver& backend, const ExtremaProblem& problem,
 }  // namespace
 
 Comparison compareBackends(const ExtremaProblem& problem, const ComparisonRequest& request) {
-  const std::vector<Target> targets =
-      extremaTargets(problem.robot, request.pose, request.tensions);
+  const std::vector<Target> targets = extremaTargets(problem.robot, request.pose, request.tensions);
   // The candidates, once: the reference's seeds, the starts of --start vertex, and the rows of
   // the candidate backend if it is compared.
   const Solver& candidates = candidateSolver();

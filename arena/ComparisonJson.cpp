@@ -30,8 +30,7 @@ nlohmann::ordered_json comparisonJson(const std::string& caseName, const Extrema
     j["message"] = !s.message.empty() ? s.message : s.feasible ? "" : s.recheck;
     results.push_back(j);
   }
-  const nlohmann::ordered_json certified =
-      certificationJson(caseName, problem, c.certification());
+  const nlohmann::ordered_json certified = certificationJson(caseName, problem, c.certification());
   return {{"case", caseName}, {"certified", certified["extrema"]}, {"results", results}};
 }
 

@@ -37,7 +37,8 @@ void Backend(benchmark::State& state, const Solver* backend, const std::string& 
   const Certification& certified = certifiedOf(caseName);
   ExtremaQuery query;
   query.problem = &p;
-  for (const CertifiedExtremum& e : certified.extrema) query.targets.push_back({e.quantity, e.maximize});
+  for (const CertifiedExtremum& e : certified.extrema)
+    query.targets.push_back({e.quantity, e.maximize});
   long globals = 0, evaluations = 0;
   for (auto _ : state) {
     const ExtremaAnswer answer = solveExtrema(*backend, query);
@@ -63,10 +64,9 @@ const bool registered = [] {
     if (!backend->available() || backend->capabilities().certified) continue;
     for (const char* material : {"nitrile", "nylon", "aramid"}) {
       const std::string caseName = std::string("paper-") + material + "-1kg";
-      benchmark::RegisterBenchmark(("Backend/" + backend->name() + "/" + material).c_str(),
-                                   [backend, caseName](benchmark::State& s) {
-                                     Backend(s, backend, caseName);
-                                   })
+      benchmark::RegisterBenchmark(
+          ("Backend/" + backend->name() + "/" + material).c_str(),
+          [backend, caseName](benchmark::State& s) { Backend(s, backend, caseName); })
           ->Unit(benchmark::kMillisecond);
     }
   }

@@ -1,4 +1,4 @@
-// Speed of the model and of the vertex enumeration (issue: nitrile 16 vertices < 1 ms, CoGiRo
+// Speed of the model and of the vertex enumeration (goals: nitrile 16 vertices < 1 ms, CoGiRo
 // 256 vertices < 50 ms on the 2-core machine). Run: build/benches/cdpr_benchmarks
 #include <benchmark/benchmark.h>
 

@@ -212,8 +212,7 @@ class Search {
 }  // namespace
 
 SearchResult searchExtremum(const SearchModel& model, std::vector<SearchCell> cells,
-                            const Bisector& bisector, bool maximize,
-                            const SearchOptions& options,
+                            const Bisector& bisector, bool maximize, const SearchOptions& options,
                             const std::vector<std::vector<double>>& seeds) {
   return Search(model, bisector, maximize, options).run(std::move(cells), seeds);
 }

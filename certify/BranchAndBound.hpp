@@ -75,8 +75,7 @@ struct SearchResult {
 // seeds: points (for instance the vertex enumeration's candidates) evaluated first, in the first
 // cell that holds them. bisector: how a cell is cut.
 SearchResult searchExtremum(const SearchModel& model, std::vector<SearchCell> cells,
-                            const Bisector& bisector, bool maximize,
-                            const SearchOptions& options,
+                            const Bisector& bisector, bool maximize, const SearchOptions& options,
                             const std::vector<std::vector<double>>& seeds = {});
 
 }  // namespace cdpr

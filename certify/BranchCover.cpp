@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <deque>
 
-#include "parallel/ParallelFor.hpp"
 #include "kinematics/Continuation.hpp"
+#include "parallel/ParallelFor.hpp"
 
 namespace cdpr {
 
@@ -75,8 +75,8 @@ void giveUp(BranchCover& cover, const std::vector<Interval>& box, const std::str
 // gives it up.
 class CoverWaves {
  public:
-  CoverWaves(const ExtremaProblem& problem, const SquareSystem& system,
-             const CoverOptions& options, BranchCover& cover)
+  CoverWaves(const ExtremaProblem& problem, const SquareSystem& system, const CoverOptions& options,
+             BranchCover& cover)
       : problem_(problem),
         system_(system),
         options_(options),

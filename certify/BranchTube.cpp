@@ -70,8 +70,7 @@ IntervalMatrix contraction(const BranchTube& t, const std::vector<Interval>& d) 
 // test of the tangent, then the Krawczyk test on remainders inflated a few times.
 class TubeProver {
  public:
-  TubeProver(const SquareSystem& system, const IntervalParameters& P,
-             const Eigen::VectorXd& uTilde)
+  TubeProver(const SquareSystem& system, const IntervalParameters& P, const Eigen::VectorXd& uTilde)
       : system_(system), P_(P), N_(system.size()), np_(system.parameterCount()) {
     t_.box = P;
     t_.uTilde = uTilde;
@@ -322,7 +321,8 @@ std::optional<BranchTube> proveWithin(const SquareSystem& system, const BranchTu
   return tube;
 }
 
-std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& t, const IntervalParameters& Q) {
+std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& t,
+                                                   const IntervalParameters& Q) {
   const int N = static_cast<int>(t.W.size()), np = static_cast<int>(t.S.cols());
   const std::vector<Interval> d = t.offsets(Q);
   const IntervalMatrix M = contraction(t, d);

@@ -29,7 +29,7 @@ namespace cdpr {
 std::vector<Interval> tubeCoordinates(const IntervalParameters& P);
 
 struct BranchTube {
-  IntervalParameters box;            // P
+  IntervalParameters box;      // P
   std::vector<double> center;  // p~ in tube coordinates (L0, kappa)
   Eigen::VectorXd uTilde;      // solution at p~ (scaled unknowns)
   // The proof is made in the cables' frames: u = u~ + T (S (p - p~) + w), rows R H.
@@ -72,6 +72,7 @@ std::optional<BranchTube> proveWithin(const SquareSystem& system, const BranchTu
 // Encloses du/dp (N x 2n, scaled unknowns per parameter unit) over the sub-box Q of the tube's
 // box: the linear Krawczyk iteration Y = -C H_p + (I - C H_u) Y on the tube; nullopt if it
 // does not contract.
-std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& tube, const IntervalParameters& Q);
+std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& tube,
+                                                   const IntervalParameters& Q);
 
 }  // namespace cdpr

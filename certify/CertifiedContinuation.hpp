@@ -1,4 +1,4 @@
-// Continuation that cannot jump branches (issue 3, item 3): every step's parameter segment gets
+// Continuation that cannot jump branches: every step's parameter segment gets
 // a box U_k that the parametric Krawczyk test proves to hold exactly one solution for every
 // parameter of the segment; consecutive boxes are linked by the proven enclosure of the solution
 // at their common parameter lying inside the next box, so (by uniqueness) the chain follows one

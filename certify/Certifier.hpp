@@ -16,8 +16,8 @@ namespace cdpr {
 struct CertifyOptions {
   double alpha = 1e-6;         // pose errors [m] or [rad]
   double tensionAlpha = 1e-3;  // tensions [N]
-  long maxBoxes = 20000;  // per extremum
-  double seconds = 120;   // per extremum
+  long maxBoxes = 20000;       // per extremum
+  double seconds = 120;        // per extremum
   CoverOptions cover;
 };
 

@@ -1,4 +1,4 @@
-// Tight interval enclosures of the Irvine cable over a box of its arguments (issue 3, item 2).
+// Tight interval enclosures of the Irvine cable over a box of its arguments.
 //
 // Evaluated term by term, the Irvine functions lose most of their interval's tightness to the
 // dependency problem: they are differences of nearly equal terms in which Fx, Fz and L0 appear

@@ -26,6 +26,7 @@ KrawczykResult krawczykTest(const SquareSystem& system, const IntervalVector& U,
 // epsilon-inflation from a first radius predicted by the sensitivity du/dp, then tightened by
 // applying Krawczyk to its own enclosure; nullopt when none of the boxes tried is proven.
 std::optional<KrawczykResult> encloseSolutions(const SquareSystem& system,
-                                               const Eigen::VectorXd& uStar, const IntervalParameters& P);
+                                               const Eigen::VectorXd& uStar,
+                                               const IntervalParameters& P);
 
 }  // namespace cdpr

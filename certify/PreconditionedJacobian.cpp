@@ -36,8 +36,8 @@ void hullInto(Dual<T, K>& a, const Dual<T, K>& b) {
 }
 
 template <int Dof>
-SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U, const IntervalParameters& P,
-                         bool withIrvine) {
+SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U,
+                         const IntervalParameters& P, bool withIrvine) {
   // Local variables of one cable, physical units: pose, Fx, Fz, L0, E.
   constexpr int K = Dof + 4;
   using D1 = Dual<Interval, K>;

@@ -23,7 +23,6 @@
 
 namespace cdpr {
 
-
 int reportFailure(bool json, const std::string& command, const std::string& message) {
   if (json)
     std::cout << nlohmann::ordered_json{{"command", command},
@@ -191,8 +190,8 @@ int runBench(const BenchRequest& r) {
       });
   std::cerr << "\r[" << std::string(30, '#') << "] " << total << "/" << total << " done"
             << std::string(40, ' ') << "\n";
-  std::cout << "wrote " << results << ", results.csv, report.md, profile.svg, gaps.svg in "
-            << r.out << "\n";
+  std::cout << "wrote " << results << ", results.csv, report.md, profile.svg, gaps.svg in " << r.out
+            << "\n";
   return 0;
 }
 
@@ -223,8 +222,12 @@ int runCable(double x, double z, double L0, double EA, double w, bool json) {
   return 0;
 }
 
-int runBackends() {
+int runBackends(bool namesOnly) {
   for (const Solver* b : allSolvers()) {
+    if (namesOnly) {
+      if (b->available()) std::cout << b->name() << "\n";
+      continue;
+    }
     const Capabilities& c = b->capabilities();
     std::string traits = c.certified ? "certified" : c.global ? "global" : "local";
     traits += c.derivatives ? ", derivatives" : ", derivative-free";

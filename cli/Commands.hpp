@@ -35,7 +35,7 @@ struct BenchRequest {
 };
 int runBench(const BenchRequest& request);
 int runCable(double x, double z, double L0, double EA, double w, bool json);
-int runBackends();
+int runBackends(bool namesOnly);
 
 // Says that a computation failed, on stdout, as JSON if asked; returns the exit status 1.
 int reportFailure(bool json, const std::string& command, const std::string& message);

@@ -103,8 +103,8 @@ void printComparison(const std::string& caseName, const Comparison& result) {
     if (judged) std::snprintf(gap, sizeof gap, "%.3g", row.gap);
     std::printf("%-14s %-12s %-4s %-11s %10s %10.3f %8ld  %s\n", row.backend.c_str(),
                 row.target.quantity.name.c_str(), row.target.maximize ? "max" : "min",
-                verdictName(row.verdict), gap,
-                1e3 * s.seconds, s.evaluations.objective + s.evaluations.branch,
+                verdictName(row.verdict), gap, 1e3 * s.seconds,
+                s.evaluations.objective + s.evaluations.branch,
                 (!s.message.empty() ? s.message
                  : s.feasible       ? ""
                                     : s.recheck)

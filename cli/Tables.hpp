@@ -3,11 +3,11 @@
 
 #include <string>
 
+#include "arena/Comparison.hpp"
 #include "certify/Certifier.hpp"
 #include "model/Robot.hpp"
 #include "model/SquareSystem.hpp"
 #include "problem/ExtremaProblem.hpp"
-#include "arena/Comparison.hpp"
 #include "problem/ExtremaResult.hpp"
 
 namespace cdpr {

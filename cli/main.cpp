@@ -12,7 +12,7 @@ namespace {
 
 // Everything the sub-commands read, filled by the parser.
 struct Arguments {
-  bool json = false;
+  bool json = false, namesOnly = false;
   std::string caseFile, backend = "vertex", compareBackends, compareQuantities = "pose";
   std::vector<std::string> at;
   std::optional<double> alpha;
@@ -72,13 +72,13 @@ std::vector<Command> extremaCommands(CLI::App& app, Arguments& a) {
                       "boxes per extremum before giving up (default 20000)");
   certify->add_option("--time-limit", c.seconds,
                       "seconds per extremum before giving up (default 120)");
-  return {{extrema,
-           [&a] { return cdpr::runExtrema(a.caseFile, a.backend, a.alpha, a.run, a.json); }},
-          {certify, [&a] {
-             a.certify.caseFile = a.caseFile;
-             a.certify.json = a.json;
-             return cdpr::runCertify(a.certify);
-           }}};
+  return {
+      {extrema, [&a] { return cdpr::runExtrema(a.caseFile, a.backend, a.alpha, a.run, a.json); }},
+      {certify, [&a] {
+         a.certify.caseFile = a.caseFile;
+         a.certify.json = a.json;
+         return cdpr::runCertify(a.certify);
+       }}};
 }
 
 std::vector<Command> arenaCommands(CLI::App& app, Arguments& a) {
@@ -95,6 +95,7 @@ std::vector<Command> arenaCommands(CLI::App& app, Arguments& a) {
   bench->add_flag("--resume", b.resume, "continue an interrupted run");
   addRun(bench, a);
   auto* backends = app.add_subcommand("backends", "the backends: what each is, and if built");
+  backends->add_flag("--names", a.namesOnly, "the names alone, one a line (for scripts)");
   return {{compare,
            [&a] {
              return cdpr::runCompare(a.caseFile, a.compareBackends, a.compareQuantities, a.run,
@@ -105,7 +106,7 @@ std::vector<Command> arenaCommands(CLI::App& app, Arguments& a) {
              a.bench.run = a.run;
              return cdpr::runBench(a.bench);
            }},
-          {backends, [] { return cdpr::runBackends(); }}};
+          {backends, [&a] { return cdpr::runBackends(a.namesOnly); }}};
 }
 
 }  // namespace

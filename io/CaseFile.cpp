@@ -2,10 +2,10 @@
 
 #include <filesystem>
 
-#include "problem/InputError.hpp"
 #include "io/JsonNode.hpp"
 #include "io/RobotFile.hpp"
 #include "problem/BuildProblem.hpp"
+#include "problem/InputError.hpp"
 
 namespace cdpr {
 

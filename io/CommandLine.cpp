@@ -100,8 +100,9 @@ void applyAt(const std::string& spec, int cables, CableParameters& p) {
 
 double positiveOption(double value, const std::string& option) {
   if (!(value > 0 && std::isfinite(value)))
-    throw InputError(option, "", option == "--time-limit" ? "must be a positive number of seconds"
-                                                          : "must be a positive number");
+    throw InputError(option, "",
+                     option == "--time-limit" ? "must be a positive number of seconds"
+                                              : "must be a positive number");
   return value;
 }
 

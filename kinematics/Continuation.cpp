@@ -174,9 +174,8 @@ class BranchFollower {
     for (int f = 0; f < frames && !test.passed(); ++f) {
       const int which = (preferredFrame_ + f) % frames;
       NormFrame T = normFrame(system_, u0, stepVector, options_.frameFloors[which]);
-      const KantorovichTest trial =
-          kantorovichTest(T.toFrame(inverse), H0,
-                          options_.lipschitzSafety * newtonLipschitzEstimate(hessians, T));
+      const KantorovichTest trial = kantorovichTest(
+          T.toFrame(inverse), H0, options_.lipschitzSafety * newtonLipschitzEstimate(hessians, T));
       if (trial.h < test.h) {
         test = trial;
         frame = std::move(T);

@@ -142,8 +142,9 @@ namespace cdpr {
 // compiling a second, looser definition of the interval model.
 template <typename T>
 CableEndPoint<T> cableEndPoint(const T& Fx, const T& Fz, const T& L0, const T& EA, const T& w) {
-  static_assert(std::is_same_v<decltype(baseScalar(Fx)), double>,
-                "interval cables need certify/IrvineEnclosure.hpp: include certify/IntervalSystem.hpp");
+  static_assert(
+      std::is_same_v<decltype(baseScalar(Fx)), double>,
+      "interval cables need certify/IrvineEnclosure.hpp: include certify/IntervalSystem.hpp");
   return irvineEndPoint(Fx, Fz, L0, EA, w);
 }
 

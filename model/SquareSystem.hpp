@@ -21,7 +21,6 @@ struct Scaling {
   double force = 1.0;   // Fs [N]
 };
 
-
 // Pose and cable forces at B (model.md: Fx_i > 0 horizontal, Fz_i vertical), physical units.
 struct Configuration {
   Eigen::VectorXd pose;

@@ -1,4 +1,4 @@
-"""Writes the benchmark suites of data/suites/ (issue 5): paper.json (every case of the paper's
+"""Writes the benchmark suites of data/suites/: paper.json (every case of the paper's
 example), workspace.json (poses spread over the planar robot's workspace, seeded, with E and L0
 uncertainties of several sizes, some near slack) and spatial.json (the 8-cable robot at several
 poses). Run from the repository root: python3 scripts/make_suites.py"""

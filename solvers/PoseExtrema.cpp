@@ -17,10 +17,10 @@ ExtremaResult poseExtremaOf(const Solver& backend, const ExtremaProblem& problem
     const ExtremumSolution& s = answer.solutions[t];
     if (!s.feasible || s.status != SolveStatus::Converged) {
       r.ok = false;
-      r.message = target.quantity.name + (target.maximize ? " max: " : " min: ") +
-                  (s.status != SolveStatus::Converged
-                       ? statusName(s.status) + std::string(": ") + s.message
-                       : s.recheck);
+      r.message =
+          target.quantity.name + (target.maximize ? " max: " : " min: ") +
+          (s.status != SolveStatus::Converged ? statusName(s.status) + std::string(": ") + s.message
+                                              : s.recheck);
     }
     const double value = backend.capabilities().exactValues ? s.value : s.checkedValue;
     CoordinateExtrema& e = r.extrema[target.quantity.index];

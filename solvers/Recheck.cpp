@@ -49,8 +49,7 @@ void recheck(const ExtremaProblem& problem, const Quantity& quantity, ExtremumSo
       return;
     }
   }
-  s.checkedValue =
-      quantityAt(system, quantity, branch, p, problem.nominal.configuration.pose);
+  s.checkedValue = quantityAt(system, quantity, branch, p, problem.nominal.configuration.pose);
   s.feasible = true;
 }
 

@@ -62,7 +62,7 @@ TEST_F(NitrileComparison, ClassificationAgreesWithTheCertifiedBounds) {
       EXPECT_GE(row.solution.checkedValue, ref->search.lower) << row.backend;
     // ...and "global" means within alpha of it.
     const double gap = row.target.maximize ? ref->search.upper - row.solution.checkedValue
-                                    : row.solution.checkedValue - ref->search.lower;
+                                           : row.solution.checkedValue - ref->search.lower;
     EXPECT_EQ(row.verdict == Verdict::Global, gap <= problem->alpha) << row.backend;
     // The local gradient methods and SLSQP reach the vertices from the nominal point.
     if (row.backend != "nlopt-direct") {

@@ -174,7 +174,8 @@ TEST(BranchAndBound, FindsAnInteriorMaximumThatTheVerticesMiss) {
     for (double y : {0.0, 1.0}) vertexBest = std::max(vertexBest, Paraboloid::value(x, y).mid());
   SearchOptions options;
   options.alpha = 1e-9;
-  const SearchResult r = searchExtremum(q, {{box, nullptr, 0}}, Bisector::linear(box), true, options, {{1.0, 1.0}});
+  const SearchResult r =
+      searchExtremum(q, {{box, nullptr, 0}}, Bisector::linear(box), true, options, {{1.0, 1.0}});
   ASSERT_TRUE(r.certified) << r.reason;
   EXPECT_LE(r.lower, exact);
   EXPECT_GE(r.upper, exact);
@@ -185,7 +186,8 @@ TEST(BranchAndBound, FindsAnInteriorMaximumThatTheVerticesMiss) {
   EXPECT_GT(r.stats.bisections, 0);
   EXPECT_GT(r.stats.pruned, 0);
   // And the minimum, on the boundary: monotone faces find it.
-  const SearchResult m = searchExtremum(q, {{box, nullptr, 0}}, Bisector::linear(box), false, options);
+  const SearchResult m =
+      searchExtremum(q, {{box, nullptr, 0}}, Bisector::linear(box), false, options);
   ASSERT_TRUE(m.certified) << m.reason;
   double vertexWorst = 1e300;
   for (double x : {0.0, 1.0})
@@ -200,7 +202,8 @@ TEST(BranchAndBound, ALimitLeavesAnHonestEnclosureUncertified) {
   SearchOptions options;
   options.alpha = 1e-12;
   options.maxBoxes = 5;
-  const SearchResult r = searchExtremum(q, {{box, nullptr, 0}}, Bisector::linear(box), true, options);
+  const SearchResult r =
+      searchExtremum(q, {{box, nullptr, 0}}, Bisector::linear(box), true, options);
   EXPECT_FALSE(r.certified);
   EXPECT_NE(r.reason.find("box limit"), std::string::npos) << r.reason;
   EXPECT_GT(r.unresolved, 0);

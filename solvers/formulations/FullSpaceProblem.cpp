@@ -53,7 +53,8 @@ double FullSpaceProblem::objective(const double* x, double* gradient, bool value
   if (gradient) {
     ++s_.evaluations.gradient;
     for (int j = 0; j < N_; ++j) gradient[j] = sign_ * du[j];
-    for (int j = 0; j < np_; ++j) gradient[N_ + j] = sign_ * dp[problem_.box.column(j)] * problem_.box[j].width();
+    for (int j = 0; j < np_; ++j)
+      gradient[N_ + j] = sign_ * dp[problem_.box.column(j)] * problem_.box[j].width();
   }
   return sign_ * v;
 }
@@ -77,7 +78,8 @@ void FullSpaceProblem::constraintJacobian(const double* x, double* jacobian) {
   const int cols = variables();
   for (int i = 0; i < N_; ++i) {
     for (int j = 0; j < N_; ++j) jacobian[i * cols + j] = Hu(i, j);
-    for (int j = 0; j < np_; ++j) jacobian[i * cols + N_ + j] = Hp(i, problem_.box.column(j)) * problem_.box[j].width();
+    for (int j = 0; j < np_; ++j)
+      jacobian[i * cols + N_ + j] = Hp(i, problem_.box.column(j)) * problem_.box[j].width();
   }
 }
 

@@ -144,14 +144,12 @@ std::mutex& ipoptMutex() {
 class IpoptSolver : public ExtremumSolver {
  public:
   IpoptSolver()
-      : ExtremumSolver("ipopt",
-                       "Ipopt interior point, full space (u and p, H = 0 as equality "
-                       "constraints), exact Hessian",
-                       localOptimiser(true),
-                       {{"tol"},
-                        {"acceptable_tol"},
-                        {"mu_init"},
-                        {"hessian", {"exact", "limited-memory"}}}) {}
+      : ExtremumSolver(
+            "ipopt",
+            "Ipopt interior point, full space (u and p, H = 0 as equality "
+            "constraints), exact Hessian",
+            localOptimiser(true),
+            {{"tol"}, {"acceptable_tol"}, {"mu_init"}, {"hessian", {"exact", "limited-memory"}}}) {}
   ExtremumSolution solveOne(const ExtremumQuery& q) const override;
 };
 

@@ -80,7 +80,8 @@ ExtremumSolution solveReduced(nlopt::algorithm algorithm, const ExtremumQuery& q
       lost = e.what();
       throw nlopt::forced_stop();
     }
-    for (std::size_t j = 0; j < grad.size(); ++j) grad[j] = sign * g[j] * box[static_cast<int>(j)].width();
+    for (std::size_t j = 0; j < grad.size(); ++j)
+      grad[j] = sign * g[j] * box[static_cast<int>(j)].width();
     return sign * value;
   };
   using Objective = decltype(objective);

@@ -9,14 +9,13 @@ namespace {
 class VertexSolver : public Solver {
  public:
   VertexSolver()
-      : Solver("vertex", "every vertex of the box by certified-step continuation (candidates)",
-               [] {
-                 Capabilities c;
-                 c.derivatives = true;
-                 c.poseOnly = true;
-                 c.exactValues = true;
-                 return c;
-               }()) {}
+      : Solver("vertex", "every vertex of the box by certified-step continuation (candidates)", [] {
+          Capabilities c;
+          c.derivatives = true;
+          c.poseOnly = true;
+          c.exactValues = true;
+          return c;
+        }()) {}
 
   ExtremaAnswer solve(const ExtremaQuery& query) const override {
     ExtremaAnswer answer;

@@ -18,6 +18,8 @@ check(all("[" in l and "]" in l for l in lines) and "[certified, derivatives]" i
       and "global" in lines[names.index("nlopt-direct")]
       and "not in this build" not in out,
       f"backends says what each one is, its capabilities, and that this build has it: {out!r}")
+code, out, _ = run("backends", "--names")
+check(code == 0 and out.split("\n")[:-1] == names, f"backends --names: one name a line: {out!r}")
 
 code, out, _ = run("ik", "--case", case("paper-nitrile-1kg"), "--json")
 ik = json.loads(out)
