@@ -1,9 +1,11 @@
 #include "certify/BranchCover.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <deque>
 
+#include "certify/CertifiedContinuation.hpp"
 #include "kinematics/Continuation.hpp"
 #include "parallel/ParallelFor.hpp"
 
@@ -26,46 +28,63 @@ std::optional<std::vector<Interval>> common(const std::vector<Interval>& a,
   return c;
 }
 
-// Two tubes follow the same solution at q when one's slice there lies in the other's: each
-// slice holds exactly one solution.
-bool slicesNest(const BranchTube& a, const BranchTube& b, const IntervalParameters& q) {
-  const IntervalVector sa = a.enclosure(q), sb = b.enclosure(q);
-  bool aInB = true, bInA = true;
-  for (std::size_t j = 0; j < sa.size(); ++j) {
-    aInB = aInB && sb[j].contains(sa[j]);
-    bInA = bInA && sa[j].contains(sb[j]);
-  }
-  return aInB || bInA;
-}
+// What a failed proof owes to a sagging cable: a cable whose horizontal force has fallen below
+// kSagFraction of its nominal value hangs on its own weight rather than pulls (its Fx stays
+// positive: sag-dominated is not slack), and the branch turns too fast there for a tube.
+constexpr double kSagFraction = 0.1;
 
-// What a failed proof owes to a cable going slack: a cable whose horizontal force at the box's
-// centre has fallen below kSlackFraction of its nominal value hangs rather than pulls, and the
-// sagging branch turns too fast for a proof.
-constexpr double kSlackFraction = 0.1;
-
-std::string slackness(const SquareSystem& system, const ExtremaProblem& problem,
-                      const Eigen::VectorXd& u) {
+// The slackest cable of a scaled solution, relative to its nominal force: index and share.
+std::pair<int, double> slackestShare(const SquareSystem& system, const ExtremaProblem& problem,
+                                     const Eigen::VectorXd& u) {
   const Configuration c = system.fromScaled(u);
   const auto& nominal = problem.nominal.configuration.forces;
-  for (int i = 0; i < system.cableCount(); ++i) {
-    const double share = c.forces(i, 0) / nominal(i, 0);
-    if (share < kSlackFraction) {
-      char text[160];
-      std::snprintf(text, sizeof text,
-                    "; cable %d goes slack there (its horizontal force falls to %.3g N, %.1f %% "
-                    "of nominal)",
-                    i + 1, c.forces(i, 0), 100 * share);
-      return text;
-    }
-  }
-  return "";
+  int worst = 0;
+  for (int i = 1; i < system.cableCount(); ++i)
+    if (c.forces(i, 0) / nominal(i, 0) < c.forces(worst, 0) / nominal(worst, 0)) worst = i;
+  return {worst, c.forces(worst, 0) / nominal(worst, 0)};
 }
 
-// An unresolved box and why. The reason reported: a slack cable if any box met one (the user can
-// act on it), else the first.
+std::string forceText(const char* what, int cable, double force, double share) {
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "; cable %d %s (its horizontal force falls to %.3g N, %.1f %% of nominal)",
+                cable + 1, what, force, 100 * share);
+  return text;
+}
+
+// Tells a slack cable from a box too wide for a tube, on the branch itself: at the box's centre
+// (the solution u) the slackest cable; where the tube's tangent took a cable's force to 0, the
+// branch at the corner where the tangent put it lowest, reached by continuation from the centre.
+std::string slackness(const SquareSystem& system, const ExtremaProblem& problem,
+                      const CableParameters& centre, const Eigen::VectorXd& u,
+                      const TubeFailure& failure) {
+  const auto [cable, share] = slackestShare(system, problem, u);
+  if (share < kSagFraction)
+    return forceText("sags at the box's centre", cable,
+                     share * problem.nominal.configuration.forces(cable, 0), share);
+  if (failure.cable < 0) return "";
+  const int i = failure.cable;
+  const double nominal = problem.nominal.configuration.forces(i, 0);
+  try {
+    const Eigen::VectorXd corner = continueBranch(system, u, centre, failure.lowestCorner);
+    const double fx = system.fromScaled(corner).forces(i, 0);
+    return forceText(fx / nominal < kSagFraction
+                         ? "sags at the corner where the tangent put it lowest"
+                         : "keeps pulling at the corner where the tangent put it lowest: the "
+                           "box is too wide",
+                     i, fx, fx / nominal);
+  } catch (const BranchLost& e) {
+    return "; the branch is lost towards that corner: " + std::string(e.what());
+  }
+}
+
+// An unresolved box and why. The reason reported: a sagging or slack cable if any box met one
+// (the user can act on it), else the first.
 void giveUp(BranchCover& cover, const std::vector<Interval>& box, const std::string& why) {
-  const bool slack = why.find("slack") != std::string::npos;
-  if (cover.unresolved.empty() || (slack && cover.reason.find("slack") == std::string::npos))
+  auto namesCable = [](const std::string& s) {
+    return s.find(" sags ") != std::string::npos || s.find("slack") != std::string::npos;
+  };
+  if (cover.unresolved.empty() || (namesCable(why) && !namesCable(cover.reason)))
     cover.reason = why;
   cover.unresolved.push_back(box);
 }
@@ -115,8 +134,9 @@ class CoverWaves {
     try {
       const Eigen::VectorXd u =
           continueBranch(system_, u0_, problem_.nominal.parameters, midpoint(P));
-      a.tube = proveTube(system_, P, u, &a.why);
-      if (!a.tube) a.why += slackness(system_, problem_, u);
+      TubeFailure failure;
+      a.tube = proveTube(system_, P, u, &failure);
+      if (!a.tube) a.why = failure.reason + slackness(system_, problem_, midpoint(P), u, failure);
     } catch (const ModelError& e) {
       a.why = std::string("the branch was lost: ") + e.what();
     }
@@ -158,6 +178,54 @@ class CoverWaves {
   std::vector<SearchCell> leaves_;
 };
 
+// When no proven leaf holds the nominal parameters (a box that does not contain them: worn
+// cables, a length offset), the branch is followed from the nominal solution by a continuation
+// whose every step is proven (CertifiedContinuation.hpp) to the point of the nearest leaf closest
+// to the nominal; the leaf is on the branch when the path's enclosure there lies where the leaf's
+// solution is unique.
+// Tries the nearest few leaves; returns the one linked.
+std::optional<std::size_t> linkByContinuation(const ExtremaProblem& problem,
+                                              const SquareSystem& system,
+                                              const std::vector<SearchCell>& leaves,
+                                              const std::vector<Interval>& nominalPoint) {
+  constexpr std::size_t kTried = 4;
+  const std::vector<Interval> root = problem.box.sides<Interval>();
+  // The nominal point clamped into a leaf, and its distance from the nominal (each side relative
+  // to the whole box's).
+  auto nearest = [&](const SearchCell& leaf, double& distance) {
+    Eigen::VectorXd p(static_cast<int>(leaf.box.size()));
+    distance = 0;
+    for (std::size_t j = 0; j < leaf.box.size(); ++j) {
+      const double x = nominalPoint[j].lo;
+      p[static_cast<int>(j)] = std::clamp(x, leaf.box[j].lo, leaf.box[j].hi);
+      const double scale = root[j].width() > 0 ? root[j].width() : 1.0;
+      distance = std::max(distance, std::abs(p[static_cast<int>(j)] - x) / scale);
+    }
+    return p;
+  };
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t a = 0; a < leaves.size(); ++a) {
+    double d = 0;
+    nearest(leaves[a], d);
+    order.push_back({d, a});
+  }
+  std::sort(order.begin(), order.end());
+  const CableParameters& p0 = problem.nominal.parameters;
+  for (std::size_t k = 0; k < std::min(kTried, order.size()); ++k) {
+    const SearchCell& leaf = leaves[order[k].second];
+    double d = 0;
+    const CableParameters target = problem.box.at(p0, nearest(leaf, d));
+    try {
+      const CertifiedPath path =
+          certifiedContinuation(system, system.toScaled(problem.nominal.configuration), p0, target);
+      if (boxWhereUnique(tubeOf(leaf), pointParameters(target), path.end)) return order[k].second;
+    } catch (const ModelError&) {
+      // No proven path to this leaf: try the next one.
+    }
+  }
+  return std::nullopt;
+}
+
 // The cover's second phase: the leaves linked to the nominal solution, then across shared
 // faces; the linked ones are the cover's cells, the others unresolved.
 void linkToNominal(const ExtremaProblem& problem, const SquareSystem& system,
@@ -173,6 +241,14 @@ void linkToNominal(const ExtremaProblem& problem, const SquareSystem& system,
       linked[a] = 1;
       frontier.push_back(a);
     }
+  if (frontier.empty()) {
+    const std::optional<std::size_t> reached =
+        linkByContinuation(problem, system, leaves, nominalPoint);
+    if (reached) {
+      linked[*reached] = 1;
+      frontier.push_back(*reached);
+    }
+  }
   while (!frontier.empty()) {
     const std::size_t a = frontier.back();
     frontier.pop_back();

@@ -1,6 +1,7 @@
 #include "certify/BranchTube.hpp"
 
 #include <Eigen/LU>
+#include <array>
 
 #include "kinematics/DirectKinematics.hpp"
 
@@ -76,15 +77,15 @@ class TubeProver {
     t_.uTilde = uTilde;
   }
 
-  std::optional<BranchTube> prove(std::string* why) {
-    std::string reason;
-    if (centreAndTangent(reason)) {
+  std::optional<BranchTube> prove(TubeFailure* failure) {
+    TubeFailure f;
+    if (centreAndTangent(f.reason)) {
       pointEnclosures();
       d_ = t_.offsets(P_);
       guessRemainder();
-      if (tangentKeepsCablesPulling(reason) && contract(reason)) return std::move(t_);
+      if (tangentKeepsCablesPulling(f) && contract(f.reason)) return std::move(t_);
     }
-    if (why) *why = reason;
+    if (failure) *failure = std::move(f);
     return std::nullopt;
   }
 
@@ -149,7 +150,6 @@ class TubeProver {
   // The first remainder: twice the Newton correction C H(u~ + S d, p~ + d) at the corners of the
   // box (point evaluations, so a guess: the proof decides).
   void guessRemainder() {
-    const int n = system_.cableCount();
     std::vector<int> wide;
     for (int k = 0; k < np_; ++k)
       if (!(d_[k].lo == 0 && d_[k].hi == 0)) wide.push_back(k);
@@ -162,11 +162,7 @@ class TubeProver {
         const bool up = b < static_cast<std::size_t>(kGuessCornerBits) ? (v >> b & 1) : (v + b) & 1;
         dv[k] = up ? d_[k].hi : d_[k].lo;
       }
-      CableParameters q = mid_;
-      for (int i = 0; i < n; ++i) {
-        q.L0[i] += dv[i];
-        q.E[i] = 1.0 / (t_.center[n + i] + dv[n + i]);
-      }
+      const CableParameters q = parametersAt(dv);
       Eigen::VectorXd r;
       system_.residual(t_.uTilde + t_.frames.T * (t_.S * dv), q, r);
       reach = reach.cwiseMax((CR_ * r).cwiseAbs());
@@ -178,19 +174,36 @@ class TubeProver {
     }
   }
 
-  // A cable whose force the branch's own tangent takes to Fx <= 0 on the box may go slack there:
-  // the model (and any claim) ends where a cable stops pulling.
-  bool tangentKeepsCablesPulling(std::string& reason) {
+  // The parameters at tube offsets dv from the centre (lengths, then compliances).
+  CableParameters parametersAt(const Eigen::VectorXd& dv) const {
+    const int n = system_.cableCount();
+    CableParameters q = mid_;
+    for (int i = 0; i < n; ++i) {
+      q.L0[i] += dv[i];
+      q.E[i] = 1.0 / (t_.center[n + i] + dv[n + i]);
+    }
+    return q;
+  }
+
+  // A tube whose own tangent takes a cable's force to Fx <= 0 on the box cannot hold it: the
+  // model (and any claim) ends where a cable stops pulling. Whether the cable does, the caller
+  // can tell at the corner where the tangent puts its force lowest.
+  bool tangentKeepsCablesPulling(TubeFailure& failure) {
     std::vector<Interval> remainder = t_.W;
     t_.W.assign(N_, Interval(0.0));
     const IntervalVector reachOfTangent = t_.enclosure(P_);
     t_.W = std::move(remainder);
-    for (int j : system_.positiveVariables())
-      if (!(reachOfTangent[j].lo > 0)) {
-        reason = "cable " + std::to_string((j - system_.dof()) / 2 + 1) +
-                 " may go slack (its horizontal force may reach 0)";
-        return false;
-      }
+    for (int j : system_.positiveVariables()) {
+      if (reachOfTangent[j].lo > 0) continue;
+      failure.cable = (j - system_.dof()) / 2;
+      failure.reason = "the tube's tangent takes the horizontal force of cable " +
+                       std::to_string(failure.cable + 1) + " to 0 on the box";
+      const Eigen::RowVectorXd slope = t_.frames.T.row(j) * t_.S;  // dFx_j / d(offsets)
+      Eigen::VectorXd dv(np_);
+      for (int k = 0; k < np_; ++k) dv[k] = slope[k] > 0 ? d_[k].lo : d_[k].hi;
+      failure.lowestCorner = parametersAt(dv);
+      return false;
+    }
     return true;
   }
 
@@ -269,6 +282,7 @@ class TubeProver {
         if (!t_.W[i].containsInInterior(k)) inside = false;
       }
       if (inside) {
+        t_.uniqueIn = t_.W;
         t_.W = K;
         // Only the sensitivities need these: made for proven tubes alone.
         t_.CdHp.resize(N_);
@@ -299,16 +313,93 @@ class TubeProver {
 }  // namespace
 
 std::optional<BranchTube> proveTube(const SquareSystem& system, const IntervalParameters& P,
-                                    const Eigen::VectorXd& uTilde, std::string* why) {
-  return TubeProver(system, P, uTilde).prove(why);
+                                    const Eigen::VectorXd& uTilde, TubeFailure* failure) {
+  return TubeProver(system, P, uTilde).prove(failure);
+}
+
+namespace {
+
+// The frame coordinates v of the tube at q: S d(q) + the remainder given.
+IntervalVector frameSlice(const BranchTube& t, const IntervalParameters& q,
+                          const IntervalVector& remainder) {
+  const std::vector<Interval> d = t.offsets(q);
+  IntervalVector v(remainder.size());
+  for (std::size_t j = 0; j < remainder.size(); ++j) {
+    Interval x = remainder[j];
+    for (int k = 0; k < t.S.cols(); ++k) x += t.S(static_cast<int>(j), k) * d[k];
+    v[j] = x;
+  }
+  return v;
+}
+
+// The inverse of a point 2x2 matrix, enclosed.
+std::array<Interval, 4> inverse2(const Eigen::Matrix2d& A) {
+  const Interval det = Interval(A(0, 0)) * A(1, 1) - Interval(A(0, 1)) * A(1, 0);
+  return {A(1, 1) / det, -A(0, 1) / det, -A(1, 0) / det, A(0, 0) / det};
+}
+
+// Whether frame coordinates v (of this tube, at q) lie where the tube's solution is unique:
+// v - [S d(q)] within uniqueIn (the exact S d(q) lies in its enclosure).
+bool withinUniqueness(const BranchTube& tube, const IntervalParameters& q,
+                      const IntervalVector& v) {
+  if (tube.uniqueIn.empty()) return false;
+  const IntervalVector sd = frameSlice(tube, q, IntervalVector(tube.W.size(), Interval(0.0)));
+  for (std::size_t j = 0; j < v.size(); ++j)
+    if (!tube.uniqueIn[j].contains(v[j] - sd[j])) return false;
+  return true;
+}
+
+int poseCount(const BranchTube& t) {
+  return static_cast<int>(t.W.size()) - 2 * static_cast<int>(t.frames.Q.size());
+}
+
+}  // namespace
+
+bool enclosedWhereUnique(const BranchTube& tube, const BranchTube& other,
+                         const IntervalParameters& q) {
+  // The other's solution set at q, u = u~o + To vo, in this tube's frame:
+  // v = T^-1 (u~o - u~) + (T^-1 To) vo, the product of the two rotations taken first (it is
+  // nearly the identity; applied one after the other, each would widen the box it rotates).
+  const IntervalVector vo = frameSlice(other, q, other.W);
+  const int dof = poseCount(tube);
+  IntervalVector v(vo.size());
+  for (int j = 0; j < dof; ++j) v[j] = (Interval(other.uTilde[j]) - tube.uTilde[j]) + vo[j];
+  for (std::size_t c = 0; c < tube.frames.Q.size(); ++c) {
+    const int r = dof + 2 * static_cast<int>(c);
+    const std::array<Interval, 4> inv = inverse2(tube.frames.Q[c]);
+    const Eigen::Matrix2d& Qo = other.frames.Q[c];
+    const Interval x0 = Interval(other.uTilde[r]) - tube.uTilde[r];
+    const Interval x1 = Interval(other.uTilde[r + 1]) - tube.uTilde[r + 1];
+    for (int i = 0; i < 2; ++i) {
+      const Interval& a = inv[2 * i];
+      const Interval& b = inv[2 * i + 1];
+      v[r + i] = (a * x0 + b * x1) + (a * Qo(0, 0) + b * Qo(1, 0)) * vo[r] +
+                 (a * Qo(0, 1) + b * Qo(1, 1)) * vo[r + 1];
+    }
+  }
+  return withinUniqueness(tube, q, v);
+}
+
+bool boxWhereUnique(const BranchTube& tube, const IntervalParameters& q, const IntervalVector& U) {
+  const int dof = poseCount(tube);
+  IntervalVector v(U.size());
+  for (int j = 0; j < dof; ++j) v[j] = U[j] - tube.uTilde[j];
+  for (std::size_t c = 0; c < tube.frames.Q.size(); ++c) {
+    const int r = dof + 2 * static_cast<int>(c);
+    const std::array<Interval, 4> inv = inverse2(tube.frames.Q[c]);
+    const Interval x0 = U[r] - tube.uTilde[r], x1 = U[r + 1] - tube.uTilde[r + 1];
+    v[r] = inv[0] * x0 + inv[1] * x1;
+    v[r + 1] = inv[2] * x0 + inv[3] * x1;
+  }
+  return withinUniqueness(tube, q, v);
+}
+
+bool slicesNest(const BranchTube& a, const BranchTube& b, const IntervalParameters& q) {
+  return enclosedWhereUnique(a, b, q) || enclosedWhereUnique(b, a, q);
 }
 
 bool followsBranch(const BranchTube& inner, const BranchTube& outer) {
-  const IntervalParameters at = pointParameters(midpoint(inner.box));
-  const IntervalVector slice = outer.enclosure(at), own = inner.enclosure(at);
-  for (std::size_t j = 0; j < slice.size(); ++j)
-    if (!slice[j].contains(own[j])) return false;
-  return true;
+  return slicesNest(inner, outer, pointParameters(midpoint(inner.box)));
 }
 
 std::optional<BranchTube> proveWithin(const SquareSystem& system, const BranchTube& outer,

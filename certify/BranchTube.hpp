@@ -35,7 +35,8 @@ struct BranchTube {
   // The proof is made in the cables' frames: u = u~ + T (S (p - p~) + w), rows R H.
   CableFrames frames;
   Eigen::MatrixXd S;  // tangent in the frames: N x 2n
-  IntervalVector W;   // proven remainder, in the frames
+  IntervalVector W;   // proven remainder, in the frames: every solution of the slice lies here
+  IntervalVector uniqueIn;  // the remainder box Krawczyk was applied to: one solution only there
   // What sensitivities over sub-boxes reuse (all in the frames, H_u meaning R H_u T):
   Eigen::MatrixXd C;                 // ~ H_u(u~, p~)^-1
   IntervalMatrix identityMinusCJ;    // I - C H_u(u~, p~)
@@ -53,14 +54,39 @@ struct BranchTube {
   Eigen::VectorXd predict(const CableParameters& p) const;
 };
 
-// Proves the tube over P around uTilde (a solution at mid P); nullopt when no remainder box tried
-// is proven, with the reason in *why if given: a cable that may go slack (its Fx not certainly
-// positive on the tube), a Krawczyk test that does not contract (box too wide), singular H_u.
-std::optional<BranchTube> proveTube(const SquareSystem& system, const IntervalParameters& P,
-                                    const Eigen::VectorXd& uTilde, std::string* why = nullptr);
+// Why a tube was not proven.
+struct TubeFailure {
+  std::string reason;
+  // When the tangent itself takes a cable's horizontal force to 0 on the box: that cable
+  // (0-based), and the corner of the box where the tangent makes its force lowest, where the
+  // caller can look at the branch to tell a slack cable from a box too wide for the tube.
+  int cable = -1;
+  CableParameters lowestCorner;
+};
 
-// Whether the tube `inner` (over a sub-box of outer's) follows the same branch as `outer`: its
-// proven slice at its centre lies in outer's slice there, whose solution is unique.
+// Proves the tube over P around uTilde (a solution at mid P); nullopt when no remainder box tried
+// is proven, with the reason in *failure if given: the tangent takes a cable's Fx to 0 on the box,
+// a Krawczyk test that does not contract (box too wide), singular H_u.
+std::optional<BranchTube> proveTube(const SquareSystem& system, const IntervalParameters& P,
+                                    const Eigen::VectorXd& uTilde, TubeFailure* failure = nullptr);
+
+// Whether the set S lies, at the point q of the tube's box, where the tube has proven its solution
+// unique (u~ + T (S d(q) + uniqueIn)): then the one solution in S, if any, is the tube's. S is
+// given in another tube's frame as that tube's enclosure at q, so that neither is widened to a
+// box in u first.
+bool enclosedWhereUnique(const BranchTube& tube, const BranchTube& other,
+                         const IntervalParameters& q);
+
+// Whether the box U (scaled unknowns) lies, at the point q of the tube's box, where the tube has
+// proven its solution unique.
+bool boxWhereUnique(const BranchTube& tube, const IntervalParameters& q, const IntervalVector& U);
+
+// Whether two tubes follow the same solution at the point q of both boxes: one's enclosure there
+// lies where the other's solution is unique.
+bool slicesNest(const BranchTube& a, const BranchTube& b, const IntervalParameters& q);
+
+// Whether the tube `inner` (over a sub-box of outer's, or a point) follows the same branch as
+// `outer`: their slices nest at inner's centre.
 bool followsBranch(const BranchTube& inner, const BranchTube& outer);
 
 // A tube over Q (a sub-box of outer's box, possibly a point) on outer's branch: around the

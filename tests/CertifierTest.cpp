@@ -118,11 +118,11 @@ TEST(Certifier, TensionsEncloseTheirValuesAtTheVertices) {
   }
 }
 
-TEST(Certifier, ACableThatMayGoSlackIsNotCertified) {
+TEST(Certifier, ASaggingCableIsNotCertifiedAndNamed) {
   // The lower cables of the nitrile robot up to 50 cm longer: their horizontal force falls from
-  // 9.8 N to 0.5 N, they hang rather than pull, and no proof closes there. No claim is made:
-  // every extremum is uncertified, with the slack cable named, and the side of the bound that
-  // the unresolved part could change is open.
+  // 9.8 N to 0.5 N, they hang on their weight rather than pull, and no proof closes there. No
+  // claim is made: every extremum is uncertified, with a sagging lower cable named, and the side
+  // of the bound that the unresolved part could change is open.
   ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
   std::vector<BoxCoordinate> params;
   for (int i : {2, 3}) {
@@ -137,7 +137,9 @@ TEST(Certifier, ACableThatMayGoSlackIsNotCertified) {
   EXPECT_FALSE(c.cover.unresolved.empty());
   for (const CertifiedExtremum& e : c.extrema) {
     EXPECT_FALSE(e.certified) << e.quantity.name;
-    EXPECT_NE(e.reason.find("goes slack"), std::string::npos) << e.reason;
+    EXPECT_TRUE(e.reason.find("cable 3 sags") != std::string::npos ||
+                e.reason.find("cable 4 sags") != std::string::npos)
+        << e.reason;
     EXPECT_TRUE(std::isinf(e.maximize ? e.search.upper : e.search.lower)) << e.quantity.name;
   }
 }
