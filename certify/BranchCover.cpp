@@ -111,7 +111,7 @@ class CoverWaves {
       todo.clear();
       std::vector<Attempt> results(wave.size());
       parallelFor(wave.size(), [&](std::size_t k) { results[k] = attempt(wave[k]); });
-      cover_.tubesTried += static_cast<long>(wave.size());
+      for (const Attempt& a : results) cover_.tubesTried += a.late ? 0 : 1;
       for (std::size_t k = 0; k < wave.size(); ++k) settle(wave[k], results[k], todo);
     }
     return std::move(leaves_);
@@ -125,11 +125,21 @@ class CoverWaves {
   struct Attempt {
     std::optional<BranchTube> tube;
     std::string why;
+    bool late = false;  // not tried: the cover's time was up
   };
+
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  }
 
   // One tube around the branch's solution at the box's centre.
   Attempt attempt(const Pending& c) const {
     Attempt a;
+    // The clock is read before every tube, so that a wave stops within one tube of the limit.
+    if (elapsed() > options_.seconds) {
+      a.late = true;
+      return a;
+    }
     const IntervalParameters P = parametersOf(problem_, c.box);
     try {
       const Eigen::VectorXd u =
@@ -150,13 +160,17 @@ class CoverWaves {
       leaves_.push_back({c.box, std::make_shared<TubeProof>(std::move(*result.tube)), c.depth});
       return;
     }
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    if (result.late) {
+      giveUp(cover_, c.box,
+             "no proof of the branch on part of the box (time limit of the cover "
+             "reached before it was tried)");
+      return;
+    }
     const char* limit = c.depth >= options_.maxDepth ? "depth limit"
                         : cover_.tubesTried + static_cast<long>(todo.size()) + 2 > options_.maxBoxes
                             ? "box budget"
-                        : elapsed > options_.seconds ? "time limit"
-                                                     : nullptr;
+                        : elapsed() > options_.seconds ? "time limit"
+                                                       : nullptr;
     if (limit) {
       giveUp(cover_, c.box,
              std::string("no proof of the branch on part of the box (") + limit +

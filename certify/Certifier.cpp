@@ -3,6 +3,7 @@
 #include <chrono>
 #include <limits>
 
+#include "kinematics/Continuation.hpp"
 #include "parallel/ParallelFor.hpp"
 
 namespace cdpr {
@@ -68,6 +69,23 @@ class BranchQuantity : public SearchModel {
   double alpha_;
 };
 
+double valueAtBest(const ExtremaProblem& problem, const SquareSystem& system, const Quantity& q,
+                   const SearchResult& s) {
+  if (s.best.empty()) return 0;
+  const Eigen::VectorXd point =
+      Eigen::Map<const Eigen::VectorXd>(s.best.data(), static_cast<int>(s.best.size()));
+  const CableParameters p = problem.box.at(problem.nominal.parameters, point);
+  try {
+    const Eigen::VectorXd u = continueBranch(system, system.toScaled(problem.nominal.configuration),
+                                             problem.nominal.parameters, p);
+    const double v = quantityAt(system, q, u, p, problem.nominal.configuration.pose);
+    if (s.bestValue.contains(v)) return v;
+  } catch (const ModelError&) {
+    // The floating-point path did not get there: the enclosure still holds.
+  }
+  return s.bestValue.mid();
+}
+
 std::vector<double> toVector(const Eigen::VectorXd& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
@@ -101,6 +119,7 @@ Certification certifyExtrema(const ExtremaProblem& problem, const std::vector<Ta
     x.quantity = q;
     x.maximize = maximize;
     x.search = searchExtremum(model, result.cover.cells, bisector, maximize, search, seed);
+    x.value = valueAtBest(problem, system, q, x.search);
     x.certified = x.search.certified && result.cover.unresolved.empty();
     if (!result.cover.unresolved.empty()) {
       // Nothing is known where the branch is not enclosed: that side of the bound is open.

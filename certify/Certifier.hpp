@@ -25,6 +25,9 @@ struct CertifiedExtremum {
   Quantity quantity;
   bool maximize = false;
   SearchResult search;  // lower, upper, best point (search coordinates), statistics
+  // The quantity at the best point on the branch, by continuation from the nominal (what `dk`
+  // gives there), when it lies in the proven enclosure there; else the enclosure's midpoint.
+  double value = 0;
   bool certified = false;
   std::string reason;
 };

@@ -153,6 +153,10 @@ int runCertify(const CertifyRequest& r) {
   ExtremaQuery query;
   query.run.limits.seconds = positiveOption(r.seconds, "--time-limit");
   query.run.options.setNumber("max_boxes", static_cast<double>(r.maxBoxes));
+  if (!(r.coverBoxes > 0)) throw InputError("--cover-boxes", "", "must be a positive integer");
+  query.run.options.setNumber("cover_boxes", static_cast<double>(r.coverBoxes));
+  query.run.options.setNumber("cover_seconds",
+                              positiveOption(r.coverSeconds, "--cover-time-limit"));
   if (r.tensionAlpha) query.run.options.setNumber("tension_alpha", *r.tensionAlpha);
   const CaseDefinition c = loadCase(r.caseFile);
   ExtremaProblem problem = buildProblem(c);

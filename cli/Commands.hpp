@@ -22,6 +22,8 @@ struct CertifyRequest {
   std::optional<double> alpha, tensionAlpha;
   std::string quantities = "pose";  // comma-separated: pose, tensions
   long maxBoxes = 20000;            // per extremum
+  long coverBoxes = 4096;           // tubes the cover may try
+  double coverSeconds = 60;         // the cover's time
   double seconds = 120;             // per extremum
   bool json = false;
 };

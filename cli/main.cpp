@@ -68,6 +68,10 @@ std::vector<Command> extremaCommands(CLI::App& app, Arguments& a) {
                       "accuracy of the tension extrema [N] (default 1e-3)");
   certify->add_option("--quantities", c.quantities,
                       "what to certify: pose, tensions or pose,tensions (default pose)");
+  certify->add_option("--cover-boxes", c.coverBoxes,
+                      "tubes the cover of the branch may try (default 4096)");
+  certify->add_option("--cover-time-limit", c.coverSeconds,
+                      "seconds the cover of the branch may take (default 60)");
   certify->add_option("--max-boxes", c.maxBoxes,
                       "boxes per extremum before giving up (default 20000)");
   certify->add_option("--time-limit", c.seconds,

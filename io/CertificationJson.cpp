@@ -18,7 +18,7 @@ nlohmann::ordered_json extremumJson(const ExtremaProblem& problem, const Certifi
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   if (!s.best.empty()) {
     const Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(s.best.data(), s.best.size());
-    j["value"] = s.bestValue.mid();
+    j["value"] = e.value;
     j["params"] = boxPointJson(problem, p);
     const std::vector<int> v = problem.box.signsAt(p);
     if (!v.empty()) j["vertex"] = v;

@@ -68,7 +68,7 @@ class CertifiedSolver : public Solver {
       if (s.hasPoint) {
         s.point = Eigen::Map<const Eigen::VectorXd>(e.search.best.data(),
                                                     static_cast<int>(e.search.best.size()));
-        s.value = e.search.bestValue.mid();
+        s.value = e.value;
       }
       answer.solutions.push_back(std::move(s));
     }

@@ -1,0 +1,121 @@
+// The cover of the robot's branch where it used to refuse without cause: boxes that do not
+// contain the nominal parameters (worn cables, a length offset), very thin boxes; the value it
+// reports at the best point against `dk` there; its budgets.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "TestData.hpp"
+#include "kinematics/Continuation.hpp"
+#include "solvers/vertex/VertexEnumeration.hpp"
+
+namespace cdpr {
+namespace {
+
+// The nitrile case with every cable's E in [(1 + lo) E, (1 + hi) E], or its L0 offset by
+// [lo, hi] m.
+ExtremaProblem withBox(ParameterKind kind, double lo, double hi) {
+  ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
+  std::vector<BoxCoordinate> box;
+  for (int i = 0; i < p.robot.cableCount(); ++i) {
+    const double n =
+        kind == ParameterKind::E ? p.nominal.parameters.E[i] : p.nominal.parameters.L0[i];
+    box.push_back(kind == ParameterKind::E ? BoxCoordinate{kind, i, (1 + lo) * n, (1 + hi) * n, n}
+                                           : BoxCoordinate{kind, i, n + lo, n + hi, n});
+  }
+  p.box = ParameterBox(box, p.robot.cableCount());
+  return p;
+}
+
+// Certified, at most alpha wide, holding the vertex enumeration's values (the extrema of these
+// boxes are at vertices) and the pose errors at random interior points (continuation).
+void expectCertifiedAndHolding(const ExtremaProblem& p, double alpha) {
+  CertifyOptions options;
+  options.alpha = alpha;
+  const Certification c = test::certify(p, options);
+  ASSERT_TRUE(c.cover.unresolved.empty()) << c.cover.reason;
+  const ExtremaResult vertices = enumerateVertices(p);
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  std::mt19937 rng(7);
+  std::vector<Eigen::VectorXd> errors;
+  for (int s = 0; s < 20; ++s) {
+    Eigen::VectorXd x(p.box.size());
+    for (int j = 0; j < x.size(); ++j)
+      x[j] = std::uniform_real_distribution<double>(p.box[j].lower, p.box[j].upper)(rng);
+    const CableParameters q = p.box.at(p.nominal.parameters, x);
+    const Eigen::VectorXd u =
+        continueBranch(system, system.toScaled(p.nominal.configuration), p.nominal.parameters, q);
+    errors.push_back(system.fromScaled(u).pose - p.nominal.configuration.pose);
+  }
+  for (const CertifiedExtremum& e : c.extrema) {
+    ASSERT_TRUE(e.certified) << e.quantity.name << ": " << e.reason;
+    EXPECT_LE(e.search.upper - e.search.lower, alpha) << e.quantity.name;
+    const int k = e.quantity.index;
+    const double v = e.maximize ? vertices.extrema[k].max.value : vertices.extrema[k].min.value;
+    EXPECT_GE(v, e.search.lower - 1e-12) << e.quantity.name;
+    EXPECT_LE(v, e.search.upper + 1e-12) << e.quantity.name;
+    for (const Eigen::VectorXd& d : errors) {
+      if (e.maximize)
+        EXPECT_LE(d[k], e.search.upper + 1e-12) << e.quantity.name;
+      else
+        EXPECT_GE(d[k], e.search.lower - 1e-12) << e.quantity.name;
+    }
+  }
+}
+
+TEST(Cover, WornCablesOutsideTheNominalAreCertified) {
+  // E in [0.8 E, 0.9 E]: the nominal parameters are not in the box.
+  expectCertifiedAndHolding(withBox(ParameterKind::E, -0.2, -0.1), 1e-5);
+}
+
+TEST(Cover, ALengthOffsetOutsideTheNominalIsCertified) {
+  expectCertifiedAndHolding(withBox(ParameterKind::L0, 0.002, 0.006), 1e-5);
+}
+
+TEST(Cover, VeryThinBoxesAreCertified) {
+  for (double width : {1e-6, 1e-7, 1e-8}) {
+    SCOPED_TRACE(width);
+    expectCertifiedAndHolding(withBox(ParameterKind::E, -width, 0.0), 1e-9);
+  }
+}
+
+TEST(Cover, TheValueAtTheBestPointIsTheBranchsThere) {
+  // The tension extrema of the aramid case: the reported value is what continuation (dk) gives
+  // at the reported parameters, inside the proven enclosure there.
+  const ExtremaProblem p = test::problemOf("paper-aramid-1kg");
+  CertifyOptions options;
+  options.alpha = p.alpha;
+  const Certification c = test::certify(p, options, false, true);
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  for (const CertifiedExtremum& e : c.extrema) {
+    ASSERT_TRUE(e.certified) << e.quantity.name << ": " << e.reason;
+    const Eigen::VectorXd x =
+        Eigen::Map<const Eigen::VectorXd>(e.search.best.data(), e.search.best.size());
+    const CableParameters q = p.box.at(p.nominal.parameters, x);
+    const Eigen::VectorXd u =
+        continueBranch(system, system.toScaled(p.nominal.configuration), p.nominal.parameters, q);
+    const double dk = quantityAt(system, e.quantity, u, q, p.nominal.configuration.pose);
+    EXPECT_NEAR(e.value, dk, 1e-9 * std::abs(dk)) << e.quantity.name;
+    EXPECT_TRUE(e.search.bestValue.contains(e.value)) << e.quantity.name;
+  }
+}
+
+TEST(Cover, KeepsItsBudgets) {
+  // Stiff cables, +-1 cm on every length: no tube holds; the cover stops at its budgets, within
+  // one tube of its time limit, and says which it reached.
+  const ExtremaProblem p = test::problemOf("paper-aramid-L0-0.01-100kg");
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  CoverOptions boxes;
+  boxes.maxBoxes = 64;
+  const BranchCover byBoxes = coverBranch(p, system, boxes);
+  EXPECT_LE(byBoxes.tubesTried, 64);
+  EXPECT_NE(byBoxes.reason.find("box budget"), std::string::npos) << byBoxes.reason;
+  CoverOptions time;
+  time.seconds = 0.2;
+  const BranchCover byTime = coverBranch(p, system, time);
+  EXPECT_LT(byTime.seconds, 0.2 + 0.5);  // a tube takes milliseconds; generous for slow builds
+  EXPECT_NE(byTime.reason.find("time limit"), std::string::npos) << byTime.reason;
+}
+
+}  // namespace
+}  // namespace cdpr
