@@ -88,7 +88,7 @@ target_link_libraries(cdpr_formulations PUBLIC cdpr_solvers)
 add_library(cdpr_solver_vertex solvers/vertex/VertexEnumeration.cpp solvers/vertex/VertexSolver.cpp)
 target_link_libraries(cdpr_solver_vertex PUBLIC cdpr_solvers)
 add_library(cdpr_solver_certified solvers/certified/CertifiedSolver.cpp)
-target_link_libraries(cdpr_solver_certified PUBLIC cdpr_solver_vertex)
+target_link_libraries(cdpr_solver_certified PUBLIC cdpr_solver_vertex cdpr_formulations)
 set(backends cdpr_solver_vertex cdpr_solver_certified)
 set(backend_definitions)
 

@@ -1,5 +1,7 @@
 #include "arena/Comparison.hpp"
 
+#include <algorithm>
+
 #include "solvers/Recheck.hpp"
 #include "solvers/registry/Registry.hpp"
 
@@ -66,17 +68,25 @@ ExtremaQuery queryFor(const Solver& backend, const ExtremaProblem& problem,
 Comparison compareBackends(const ExtremaProblem& problem, const ComparisonRequest& request) {
   const std::vector<Target> targets = extremaTargets(problem.robot, request.pose, request.tensions);
   // The candidates, once: the reference's seeds, the starts of --start vertex, and the rows of
-  // the candidate backend if it is compared.
+  // the candidate backend if it is compared. On a box too large for its 2^n vertices to be a
+  // cheap seed, they are made only when they are asked for; the reference then seeds itself.
   const Solver& candidates = candidateSolver();
+  const bool candidatesAsked = request.run.start.kind == StartRule::Kind::Vertex ||
+                               std::find(request.backends.begin(), request.backends.end(),
+                                         candidates.name()) != request.backends.end();
+  const bool useCandidates = candidatesAsked || problem.box.size() <= kSeedingParameters;
   std::vector<std::size_t> asked;
-  const ExtremaQuery candidateQuery =
-      queryFor(candidates, problem, targets, std::vector<Eigen::VectorXd>(targets.size()),
-               RunSettings{}, asked);
-  const ExtremaAnswer candidateAnswer = solveExtrema(candidates, candidateQuery);
+  ExtremaAnswer candidateAnswer;
   std::vector<Eigen::VectorXd> points(targets.size());
-  for (std::size_t k = 0; k < asked.size(); ++k) {
-    const ExtremumSolution& s = candidateAnswer.solutions[k];
-    if (s.hasPoint) points[asked[k]] = s.point;
+  if (useCandidates) {
+    const ExtremaQuery candidateQuery =
+        queryFor(candidates, problem, targets, std::vector<Eigen::VectorXd>(targets.size()),
+                 RunSettings{}, asked);
+    candidateAnswer = solveExtrema(candidates, candidateQuery);
+    for (std::size_t k = 0; k < asked.size(); ++k) {
+      const ExtremumSolution& s = candidateAnswer.solutions[k];
+      if (s.hasPoint) points[asked[k]] = s.point;
+    }
   }
 
   Comparison c;
@@ -85,7 +95,7 @@ Comparison compareBackends(const ExtremaProblem& problem, const ComparisonReques
   referenceQuery.problem = &problem;
   referenceQuery.targets = targets;
   referenceQuery.run = request.reference;
-  referenceQuery.candidates = points;
+  if (useCandidates) referenceQuery.candidates = points;
   c.reference = solveExtrema(reference, referenceQuery);
   const Certification& certified = c.certification();
 

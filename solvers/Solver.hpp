@@ -59,6 +59,10 @@ struct RunSettings {
   SolveLimits limits;
 };
 
+// Boxes of at most this many parameters are seeded with the vertex enumeration's candidates:
+// their 2^n vertices stay cheap (4096 continuations).
+constexpr int kSeedingParameters = 12;
+
 // Some extrema of one problem.
 struct ExtremaQuery {
   const ExtremaProblem* problem = nullptr;

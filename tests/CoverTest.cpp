@@ -119,3 +119,25 @@ TEST(Cover, KeepsItsBudgets) {
 
 }  // namespace
 }  // namespace cdpr
+
+namespace cdpr {
+namespace {
+
+TEST(Seeds, TheGradientsVertexIsTheVertexEnumerationsOnAMonotoneCase) {
+  // CoGiRo, every E in [0.8 E, E]: every pose coordinate is monotone in every modulus, so the
+  // vertex the gradient at the nominal points to is the enumeration's best of 256 vertices.
+  const ExtremaProblem p = test::problemOf("cogiro8-dyneema-E");
+  const std::vector<Target> targets = extremaTargets(p.robot, true, false);
+  const std::vector<Eigen::VectorXd> seeds = gradientSeeds(p, targets);
+  const ExtremaResult vertices = enumerateVertices(p);
+  ASSERT_EQ(seeds.size(), targets.size());
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const CoordinateExtrema& e = vertices.extrema[targets[t].quantity.index];
+    const ExtremumPoint& best = targets[t].maximize ? e.max : e.min;
+    EXPECT_EQ(p.box.signsAt(seeds[t]), best.vertex)
+        << targets[t].quantity.name << (targets[t].maximize ? " max" : " min");
+  }
+}
+
+}  // namespace
+}  // namespace cdpr

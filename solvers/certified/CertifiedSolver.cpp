@@ -1,5 +1,6 @@
 #include "solvers/certified/CertifiedSolver.hpp"
 
+#include "solvers/formulations/BranchEvaluator.hpp"
 #include "solvers/vertex/VertexEnumeration.hpp"
 
 namespace cdpr {
@@ -16,10 +17,30 @@ CertifyOptions certifyOptionsOf(const ExtremaProblem& problem, const RunSettings
   return o;
 }
 
+std::vector<Eigen::VectorXd> gradientSeeds(const ExtremaProblem& problem,
+                                           const std::vector<Target>& targets) {
+  std::vector<Eigen::VectorXd> seeds(targets.size());
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    Evaluations counts;
+    BranchEvaluator branch(problem, targets[t].quantity, counts);
+    Eigen::VectorXd g;
+    try {
+      branch.value(problem.box.nominalPoint(), &g);
+    } catch (const ModelError&) {
+      continue;  // no seed: the search finds its own points
+    }
+    std::vector<int> signs(problem.box.size());
+    for (int j = 0; j < problem.box.size(); ++j)
+      signs[j] = (g[j] >= 0) == targets[t].maximize ? 1 : -1;
+    seeds[t] = problem.box.vertex(signs);
+  }
+  return seeds;
+}
+
 std::vector<Eigen::VectorXd> vertexSeeds(const ExtremaProblem& problem,
                                          const std::vector<Target>& targets) {
   std::vector<Eigen::VectorXd> seeds(targets.size());
-  if (problem.box.size() > kSeedingParameters) return seeds;
+  if (problem.box.size() > kSeedingParameters) return gradientSeeds(problem, targets);
   ExtremaResult vertices;
   try {
     vertices = enumerateVertices(problem);
