@@ -4,7 +4,6 @@
 
 #include "io/JsonNode.hpp"
 #include "io/RobotFile.hpp"
-#include "problem/BuildProblem.hpp"
 #include "problem/InputError.hpp"
 
 namespace cdpr {
@@ -111,8 +110,6 @@ CaseDefinition loadCase(const std::string& file) {
   const nlohmann::json doc = JsonNode::parseFile(file);
   return readCase(JsonNode(doc, file), std::filesystem::path(file).stem().string());
 }
-
-ExtremaProblem loadProblem(const std::string& file) { return buildProblem(loadCase(file)); }
 
 CaseDefinition readCase(const JsonNode& root, const std::string& defaultName) {
   const std::string& file = root.file();

@@ -4,7 +4,6 @@
 #include <string>
 
 #include "problem/CaseDefinition.hpp"
-#include "problem/ExtremaProblem.hpp"
 
 namespace cdpr {
 
@@ -14,8 +13,6 @@ CaseDefinition loadCase(const std::string& file);
 // messages name it and the case's field path.
 class JsonNode;
 
-// A case file's whole question: loadCase, then buildProblem (problem/BuildProblem.hpp).
-ExtremaProblem loadProblem(const std::string& file);
 CaseDefinition readCase(const JsonNode& node, const std::string& defaultName);
 
 }  // namespace cdpr

@@ -15,7 +15,7 @@ inline std::string dataPath(const std::string& relative) {
 }
 
 inline ExtremaProblem problemOf(const std::string& caseName) {
-  return loadProblem(dataPath("cases/" + caseName + ".json"));
+  return buildProblem(loadCase(dataPath("cases/" + caseName + ".json")));
 }
 
 // The certified extrema of the pose errors (and tensions), seeded as the certified backend seeds
