@@ -78,6 +78,7 @@ class Search {
 
   void consider(const std::vector<double>& p, const Interval& v) {
     if (v.lo > bestLow_) {
+      r_.found = true;
       bestLow_ = v.lo;
       r_.best = p;
       r_.bestValue = maximize_ ? v : -v;

@@ -65,6 +65,7 @@ struct SearchResult {
   bool certified = false;
   std::string reason;                    // why not, when not certified
   double lower = 0, upper = 0;           // enclosure of the global extremum (+-inf when unbounded)
+  bool found = false;                    // a point was certified (best may be empty: a 0-d box)
   std::vector<double> best;              // the point of the best certified value
   Interval bestValue;                    // enclosure of q there
   long unresolved = 0;                   // cells left when a limit stopped the search

@@ -71,7 +71,7 @@ class BranchQuantity : public SearchModel {
 
 double valueAtBest(const ExtremaProblem& problem, const SquareSystem& system, const Quantity& q,
                    const SearchResult& s) {
-  if (s.best.empty()) return 0;
+  if (!s.found) return 0;
   const Eigen::VectorXd point =
       Eigen::Map<const Eigen::VectorXd>(s.best.data(), static_cast<int>(s.best.size()));
   const CableParameters p = problem.box.at(problem.nominal.parameters, point);

@@ -67,6 +67,16 @@ const char* kStatuses[] = {"global", "local", "infeasible", "failed", "unjudged"
 const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                           "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
+// A CSV field as RFC 4180 writes one: quoted, its quotes doubled, when it holds a comma, a quote
+// or a line break (always, when asked).
+std::string csvField(const std::string& text, bool quoted = false) {
+  quoted = quoted || text.find_first_of(",\"\r\n") != std::string::npos;
+  if (!quoted) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 }  // namespace
 
 std::string resultsCsv(const nlohmann::ordered_json& results) {
@@ -77,14 +87,13 @@ std::string resultsCsv(const nlohmann::ordered_json& results) {
     for (const auto& r : c["results"]) {
       const auto& ref =
           c["certified"][r["coordinate"].get<std::string>()][r["sense"].get<std::string>()];
-      std::string message = r["message"].get<std::string>();
-      std::replace(message.begin(), message.end(), '"', '\'');
-      out << results["suite"].get<std::string>() << ',' << c["case"].get<std::string>() << ','
-          << r["backend"].get<std::string>() << ',' << r["coordinate"].get<std::string>() << ','
-          << r["sense"].get<std::string>() << ',' << r["status"].get<std::string>() << ','
+      auto text = [](const nlohmann::ordered_json& j) { return csvField(j.get<std::string>()); };
+      out << text(results["suite"]) << ',' << text(c["case"]) << ',' << text(r["backend"]) << ','
+          << text(r["coordinate"]) << ',' << text(r["sense"]) << ',' << text(r["status"]) << ','
           << number(r["value"]) << ',' << number(r["gap"]) << ',' << number(r["time_s"]) << ','
           << r["iterations"].get<long>() << ',' << evaluationsOf(r) << ',' << number(ref["lower"])
-          << ',' << number(ref["upper"]) << ",\"" << message << "\"\n";
+          << ',' << number(ref["upper"]) << ',' << csvField(r["message"].get<std::string>(), true)
+          << '\n';
     }
   }
   return out.str();

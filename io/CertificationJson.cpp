@@ -16,7 +16,7 @@ nlohmann::ordered_json number(double x) {
 nlohmann::ordered_json extremumJson(const ExtremaProblem& problem, const CertifiedExtremum& e) {
   const SearchResult& s = e.search;
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  if (!s.best.empty()) {
+  if (s.found) {
     const Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(s.best.data(), s.best.size());
     j["value"] = e.value;
     j["params"] = boxPointJson(problem, p);

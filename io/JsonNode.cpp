@@ -1,6 +1,7 @@
 #include "io/JsonNode.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -12,6 +13,9 @@ JsonNode::JsonNode(const nlohmann::json& value, std::string file, std::string pa
     : value_(value), file_(std::move(file)), path_(std::move(path)) {}
 
 nlohmann::json JsonNode::parseFile(const std::string& file) {
+  std::error_code error;
+  if (std::filesystem::is_directory(file, error))
+    throw InputError(file, "", "is a directory, not a JSON file");
   std::ifstream in(file);
   if (!in) throw InputError(file, "", "cannot open the file");
   try {
@@ -22,6 +26,10 @@ nlohmann::json JsonNode::parseFile(const std::string& file) {
     throw InputError(file, "",
                      "invalid JSON (" + (colon == std::string::npos ? what : what.substr(colon)) +
                          "); NaN and infinity are not numbers in JSON");
+  } catch (const nlohmann::json::out_of_range&) {
+    throw InputError(file, "", "a number is too large to be represented (over 1.8e308)");
+  } catch (const std::ios_base::failure& e) {
+    throw InputError(file, "", std::string("cannot be read (") + e.what() + ")");
   }
 }
 

@@ -79,6 +79,19 @@ OptionValues Solver::parseOptions(const std::map<std::string, std::string>& give
 ExtremaAnswer ExtremumSolver::solve(const ExtremaQuery& query) const {
   const auto started = std::chrono::steady_clock::now();
   ExtremaAnswer answer;
+  if (query.problem->box.size() == 0) {
+    // No uncertain parameter: the nominal point is the whole box, and no optimiser is asked (a
+    // problem of no variables is an error to several of them).
+    for (std::size_t t = 0; t < query.targets.size(); ++t) {
+      ExtremumSolution s;
+      s.status = SolveStatus::Converged;
+      s.code = "empty box";
+      s.hasPoint = true;
+      s.point = Eigen::VectorXd(0);
+      answer.solutions.push_back(std::move(s));
+    }
+    return answer;
+  }
   for (std::size_t t = 0; t < query.targets.size(); ++t) {
     ExtremumQuery one;
     one.problem = query.problem;

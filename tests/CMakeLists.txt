@@ -37,3 +37,6 @@ add_test(NAME cli_bench
 # Layers that point down only: checked from the includes.
 add_test(NAME layers
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_hardening
+  COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound>
+          python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/hardening.py ${PROJECT_SOURCE_DIR}/data)

@@ -85,7 +85,7 @@ class CertifiedSolver : public Solver {
       s.iterations = static_cast<int>(e.search.stats.boxes);
       s.status = e.certified ? SolveStatus::Converged : SolveStatus::Failed;
       s.message = e.reason;
-      s.hasPoint = !e.search.best.empty();
+      s.hasPoint = e.search.found;
       if (s.hasPoint) {
         s.point = Eigen::Map<const Eigen::VectorXd>(e.search.best.data(),
                                                     static_cast<int>(e.search.best.size()));

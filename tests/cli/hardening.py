@@ -1,0 +1,63 @@
+"""Inputs that used to crash or mislead: a box with no uncertain parameter (every backend, the
+certifier), names that break CSV, a directory or an overflowing number where a file is read."""
+import csv
+import json
+import os
+
+from common import DATA, check, finish, load, run, temporary_directory, write_case
+
+nitrile = load("cases/paper-nitrile-1kg.json")
+BACKENDS = ["vertex", "certified", "ipopt", "nlopt-slsqp", "nlopt-lbfgs", "nlopt-mma",
+            "nlopt-cobyla", "nlopt-direct", "ceres"]
+
+with temporary_directory() as tmp:
+    # No uncertainty: the nominal point is the whole box; every error is exactly 0.
+    still = dict(nitrile, name="no-uncertainty")
+    still.pop("uncertainty")
+    path = write_case(tmp, "still", still)
+    for backend in BACKENDS:
+        code, out, err = run("extrema", "--case", path, "--backend", backend, "--json")
+        doc = json.loads(out) if out.strip() else {}
+        values = [doc["extrema"][k][s]["value"] for k in ("x", "z", "theta") for s in ("min", "max")] \
+            if doc.get("status") == "ok" else []
+        check(code == 0 and values == [0.0] * 6 and not err,
+              f"no uncertainty: {backend} answers 0 for every extremum (exit {code}) {err.strip()[:80]}")
+    code, out, _ = run("certify", "--case", path, "--json", "--quantities", "pose,tensions")
+    doc = json.loads(out)
+    pose = [doc["extrema"][k][s] for k in ("x", "z", "theta") for s in ("min", "max")]
+    check(code == 0 and all(e["certified"] and e["value"] == 0.0 and e["lower"] <= 0 <= e["upper"]
+                            for e in pose),
+          "no uncertainty: certify proves 0, with a value")
+    ik = json.loads(run("ik", "--case", path, "--json")[1])
+    tension = doc["extrema"]["tension_B_3"]["max"]
+    check(tension["certified"] and abs(tension["value"] - ik["tension_B"][2]) <= 1e-9 * ik["tension_B"][2],
+          "no uncertainty: the certified tension is the nominal one")
+    code, out, err = run("compare", "--case", path, "--json")
+    check(code == 0 and all(r["status"] == "global" for r in json.loads(out)["results"]),
+          f"no uncertainty: compare judges every backend global {err.strip()[:80]}")
+
+    # Names with a comma, a quote and a line break: results.csv stays one row a result.
+    odd = dict(nitrile, name='odd, "quoted"\nname')
+    suite = os.path.join(tmp, "suite.json")
+    with open(suite, "w") as f:
+        json.dump({"name": "a,b", "cases": [dict(odd, robot=os.path.join(DATA, "robots", "planar4.json"))]}, f)
+    out_dir = os.path.join(tmp, "bench")
+    code, _, _ = run("bench", "--suite", suite, "--out", out_dir, "--backends", "vertex")
+    rows = list(csv.DictReader(open(os.path.join(out_dir, "results.csv"), newline="")))
+    check(code == 0 and len(rows) == 6 and all(r["case"] == odd["name"] and r["suite"] == "a,b" and
+                                                r["backend"] == "vertex" for r in rows),
+          f"results.csv quotes names per RFC 4180 ({len(rows)} rows)")
+
+    # A directory, and a number too large for a double, where a case file is read.
+    code, out, err = run("ik", "--case", tmp)
+    check(code == 2 and not out and "is a directory" in err and err.count("\n") == 1,
+          f"a directory as --case: exit 2, one line: {err.strip()}")
+    huge = os.path.join(tmp, "huge.json")
+    with open(huge, "w") as f:
+        f.write(json.dumps(dict(nitrile, robot=os.path.join(DATA, "robots", "planar4.json"))).replace(
+            '"alpha": 1e-05', '"alpha": 1e400'))
+    code, out, err = run("certify", "--case", huge)
+    check(code == 2 and not out and "huge.json" in err and "too large" in err,
+          f"a number over 1.8e308: exit 2 naming the file: {err.strip()}")
+
+finish()
