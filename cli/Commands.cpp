@@ -1,5 +1,6 @@
 #include "cli/Commands.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -57,7 +58,7 @@ int runDirectKinematics(const std::string& caseFile, const std::vector<std::stri
   const ExtremaProblem problem = buildProblem(c);
   const auto& nominal = problem.nominal;
   CableParameters target = nominal.parameters;
-  for (const auto& spec : at) applyAt(spec, c.robot.cableCount(), target);
+  applyAt(at, c.robot.cableCount(), target);
 
   const SquareSystem system(problem.robot, nominal.scaling);
   const Eigen::VectorXd u =
@@ -92,7 +93,11 @@ std::vector<std::string> comparedByDefault() {
 std::vector<const Solver*> solversNamed(const std::vector<std::string>& names,
                                         const std::string& option) {
   std::vector<const Solver*> s;
-  for (const std::string& name : names) s.push_back(&solverNamed(name, option));
+  for (const std::string& name : names) {
+    if (std::count(names.begin(), names.end(), name) > 1)
+      throw InputError(option, "", "backend \"" + name + "\" is named twice");
+    s.push_back(&solverNamed(name, option));
+  }
   return s;
 }
 
@@ -103,6 +108,11 @@ int runExtrema(const std::string& caseFile, const std::string& backendName,
   const Solver& backend = solverNamed(backendName, "--backend");
   ExtremaQuery query;
   query.run = runSettings(run, {&backend});
+  if (query.run.start.kind != StartRule::Kind::Nominal && !backend.capabilities().usesStarts)
+    throw InputError("--start", "",
+                     "backend " + backendName +
+                         " does not start from a point (it answers every "
+                         "extremum at once)");
   if (alpha) positiveOption(*alpha, "--alpha");
   const CaseDefinition c = loadCase(caseFile);
   ExtremaProblem problem = buildProblem(c);

@@ -118,6 +118,7 @@ CaseDefinition readCase(const JsonNode& root, const std::string& defaultName) {
   CaseDefinition c;
   c.file = file;
   c.name = root.has("name") ? root["name"].string() : defaultName;
+  if (c.name.empty()) root["name"].fail("a case's name must not be empty");
   const JsonNode robotField = root["robot"];
   const std::filesystem::path robotPath =
       std::filesystem::path(file).parent_path() / robotField.string();

@@ -1,6 +1,7 @@
 #include "io/CommandLine.hpp"
 
 #include <cmath>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -77,25 +78,28 @@ QuantityChoice parseQuantities(const std::string& text) {
   return q;
 }
 
-void applyAt(const std::string& spec, int cables, CableParameters& p) {
-  const auto eq = spec.find('=');
-  const std::string kind = spec.substr(0, eq);
-  if (eq == std::string::npos || (kind != "E" && kind != "L0"))
-    throw InputError("--at", kind, "expected E=v1,...,vn or L0=v1,...,vn, found \"" + spec + "\"");
-  std::vector<double> values;
-  std::stringstream in(spec.substr(eq + 1));
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const std::optional<double> v = wholeNumber(item);
-    if (!v || !(*v > 0))
-      throw InputError("--at", kind, "\"" + item + "\" is not a positive number");
-    values.push_back(*v);
+void applyAt(const std::vector<std::string>& specs, int cables, CableParameters& p) {
+  std::set<std::string> seen;
+  for (const std::string& spec : specs) {
+    const auto eq = spec.find('=');
+    const std::string kind = spec.substr(0, eq);
+    if (eq == std::string::npos || (kind != "E" && kind != "L0"))
+      throw InputError("--at", kind,
+                       "expected E=v1,...,vn or L0=v1,...,vn, found \"" + spec + "\"");
+    if (!seen.insert(kind).second) throw InputError("--at", kind, "given twice");
+    std::vector<double> values;
+    for (const std::string& item : commaList(spec.substr(eq + 1), "--at")) {
+      const std::optional<double> v = wholeNumber(item);
+      if (!v || !(*v > 0))
+        throw InputError("--at", kind, "\"" + item + "\" is not a positive number");
+      values.push_back(*v);
+    }
+    if (static_cast<int>(values.size()) != cables)
+      throw InputError("--at", kind,
+                       "needs " + std::to_string(cables) + " values (one per cable), found " +
+                           std::to_string(values.size()));
+    (kind == "E" ? p.E : p.L0) = values;
   }
-  if (static_cast<int>(values.size()) != cables)
-    throw InputError("--at", kind,
-                     "needs " + std::to_string(cables) + " values (one per cable), found " +
-                         std::to_string(values.size()));
-  (kind == "E" ? p.E : p.L0) = values;
 }
 
 double positiveOption(double value, const std::string& option) {

@@ -34,8 +34,9 @@ struct QuantityChoice {
 };
 QuantityChoice parseQuantities(const std::string& text);
 
-// --at KIND=v1,...,vn (KIND E or L0, one positive value per cable) over the given parameters.
-void applyAt(const std::string& spec, int cables, CableParameters& p);
+// Every --at KIND=v1,...,vn (KIND E or L0, one positive value per cable, each kind once) over the
+// given parameters.
+void applyAt(const std::vector<std::string>& specs, int cables, CableParameters& p);
 
 // A positive finite number of an option (alpha, time limits).
 double positiveOption(double value, const std::string& option);

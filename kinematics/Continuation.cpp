@@ -148,7 +148,7 @@ class BranchFollower {
     system_.linearize(u_, p, H, Hu, &Hp);
     lu_.compute(Hu);
     if (!(lu_.rcond() > options_.newton.singularRcond))
-      throw BranchLost("the Jacobian is singular on the branch at t = " + std::to_string(t_));
+      throw BranchLost("the Jacobian is singular on the branch at t = " + messageNumber(t_));
     tangent_ = -lu_.solve(Hp * parameterVelocity(from_, to_, p));
   }
 
@@ -218,8 +218,8 @@ class BranchFollower {
       return "Newton left the Kantorovich ball";
     if (const auto [cable, fx] = slackest(system_, candidate); fx <= 0) {
       throw BranchLost("cable " + std::to_string(cable + 1) +
-                       " goes slack at t = " + std::to_string(tNew) +
-                       " (Fx = " + std::to_string(fx * system_.scaling().force) + " N)");
+                       " goes slack at t = " + messageNumber(tNew) +
+                       " (Fx = " + messageNumber(fx * system_.scaling().force) + " N)");
     }
     u_ = candidate;
     t_ = tNew;

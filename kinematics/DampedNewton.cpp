@@ -3,6 +3,8 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "model/ModelError.hpp"
+
 namespace cdpr {
 
 NewtonReport dampedNewton(const NewtonSystem& system, Eigen::VectorXd& u,
@@ -32,7 +34,7 @@ NewtonReport dampedNewton(const NewtonSystem& system, Eigen::VectorXd& u,
     }
     lu.compute(J);
     if (!(lu.rcond() > options.singularRcond)) {
-      report.message = "the Jacobian is singular (rcond " + std::to_string(lu.rcond()) + ")";
+      report.message = "the Jacobian is singular (rcond " + messageNumber(lu.rcond()) + ")";
       return report;
     }
     step = -lu.solve(H);
@@ -67,7 +69,7 @@ NewtonReport dampedNewton(const NewtonSystem& system, Eigen::VectorXd& u,
     if (alpha == 1.0 && step.lpNorm<Eigen::Infinity>() <= options.stepTolerance) {
       report.iterations = it + 1;
       report.converged = rTrial <= options.residualTolerance;
-      if (!report.converged) report.message = "stalled at residual " + std::to_string(rTrial);
+      if (!report.converged) report.message = "stalled at residual " + messageNumber(rTrial);
       return report;
     }
   }

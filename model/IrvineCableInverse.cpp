@@ -136,7 +136,7 @@ CableForces solveCableForces(double x, double z, double L0, double EA, double w)
   }
   const Guess g = forces(tau, phi);
   if (norm < 1e-12) return {g.Fx, g.Fz, kMaxIterations};
-  throw ModelError("no cable force with Fx > 0 found (residual " + std::to_string(norm) +
+  throw ModelError("no cable force with Fx > 0 found (residual " + messageNumber(norm) +
                    " of the length) for the " + describe(x, z, L0, EA, w));
 }
 

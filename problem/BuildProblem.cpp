@@ -1,6 +1,11 @@
 #include "problem/BuildProblem.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "kinematics/InverseKinematics.hpp"
+#include "model/IrvineCable.hpp"
+#include "model/ModelError.hpp"
 #include "problem/InputError.hpp"
 
 namespace cdpr {
@@ -35,17 +40,42 @@ ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
       throw InputError(c.file, u.field,
                        "the lower bound of " + std::string(parameterKey(u.kind)) + " of cable " +
                            std::to_string(u.cable + 1) + " is not positive (" +
-                           std::to_string(q.lower) + ")");
+                           messageNumber(q.lower) + ")");
     if (q.lower < q.upper) params.push_back(q);  // a degenerate range is no uncertainty
   }
   return ParameterBox(params, c.robot.cableCount());
 }
+
+namespace {
+
+// The elastic model's domain: no cable stretches beyond this strain (T / EA; 1000 %).
+constexpr double kLargestStrain = 10.0;
+
+// A nominal solution outside the model's domain is no solution: a tension that does not fit in
+// a double, or a strain no elastic cable survives (an absurd closure value leads there).
+void checkDomain(const CaseDefinition& c, const NominalSolution& n) {
+  for (int i = 0; i < c.robot.cableCount(); ++i) {
+    const double Fx = n.configuration.forces(i, 0), Fz = n.configuration.forces(i, 1);
+    const double L0 = n.parameters.L0[i], w = c.robot.weightPerLength(i);
+    const double T = std::max(tensionAtPlatform(Fx, Fz), tensionAtWinch(Fx, Fz, L0, w));
+    const double strain = T / c.robot.cables[i].stiffness();
+    if (std::isfinite(T) && std::isfinite(L0) && strain <= kLargestStrain) continue;
+    const std::string what = "the nominal solution stretches cable " + std::to_string(i + 1) +
+                             " beyond the elastic model (tension " + messageNumber(T) +
+                             " N, strain " + messageNumber(strain) + ")";
+    if (c.L0) throw ModelError(what);
+    throw InputError(c.file, "ik_closure", what + ": the closure asks too much");
+  }
+}
+
+}  // namespace
 
 ExtremaProblem buildProblem(const CaseDefinition& c) {
   ExtremaProblem p;
   p.robot = c.robot;
   p.nominal = c.L0 ? solveWithGivenLengths(c.robot, c.pose, *c.L0)
                    : solveInverseKinematics(c.robot, c.pose, c.closure);
+  checkDomain(c, p.nominal);
   p.box = buildBox(c, p.nominal.parameters);
   p.alpha = c.alpha;
   return p;

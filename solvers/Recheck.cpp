@@ -36,7 +36,7 @@ void recheck(const ExtremaProblem& problem, const Quantity& quantity, ExtremumSo
     system.residual(s.u, p, h);
     if (!(h.lpNorm<Eigen::Infinity>() <= kResidualTolerance)) {
       s.recheck = "the returned unknowns do not solve H = 0 (residual " +
-                  std::to_string(h.lpNorm<Eigen::Infinity>()) + ")";
+                  messageNumber(h.lpNorm<Eigen::Infinity>()) + ")";
       return;
     }
     for (int j : system.positiveVariables())

@@ -24,6 +24,7 @@ struct Capabilities {
   bool certified = false;    // proves its answer: the reference of compare and bench
   bool derivatives = false;  // uses the model's derivatives
   bool poseOnly = false;     // answers pose errors only, not tensions
+  bool usesStarts = false;   // starts from points (--start): the optimisers
   // Its values are the branch's own (the project's continuation or proof): reported as they are,
   // where another backend's value is replaced by the re-check's.
   bool exactValues = false;
@@ -33,6 +34,7 @@ struct Capabilities {
 inline Capabilities localOptimiser(bool usesDerivatives) {
   Capabilities c;
   c.derivatives = usesDerivatives;
+  c.usesStarts = true;
   return c;
 }
 

@@ -60,4 +60,36 @@ with temporary_directory() as tmp:
     check(code == 2 and not out and "huge.json" in err and "too large" in err,
           f"a number over 1.8e308: exit 2 naming the file: {err.strip()}")
 
+    # Bad input that used to pass or to say two lines: exit 2, one line naming the option or field.
+    case = os.path.join(DATA, "cases", "paper-nitrile-1kg.json")
+
+    def refused(what, args, *fragments):
+        code, out, err = run(*args)
+        check(code == 2 and not out and err.count("\n") == 1 and all(f in err for f in fragments),
+              f"{what}: exit {code}, {err.strip()[:120]!r}")
+
+    refused("--at with a trailing comma", ["dk", "--case", case, "--at", "E=4e6,4e6,4e6,4e6,"],
+            "--at", "empty item")
+    refused("--at E given twice", ["dk", "--case", case, "--at", "E=4e6,4e6,4e6,4e6",
+                                   "--at", "E=5e6,5e6,5e6,5e6"], "--at", "given twice")
+    refused("a backend named twice", ["compare", "--case", case, "--backends", "vertex,vertex"],
+            "--backends", "named twice")
+    refused("--start for a backend that does not start", ["extrema", "--case", case, "--backend",
+                                                          "vertex", "--start", "random:3"],
+            "--start", "vertex")
+    refused("a backend name with a line break", ["extrema", "--case", case, "--backend", "ab\ncd"],
+            "--backend", "ab\\ncd")
+    refused("--opt tol=-1 for ipopt", ["extrema", "--case", case, "--backend", "ipopt", "--opt",
+                                       "tol=-1"], "--opt", "positive")
+    unnamed = write_case(tmp, "unnamed", dict(nitrile, name=""))
+    refused("an empty case name", ["ik", "--case", unnamed], "unnamed.json", '"name"', "empty")
+    absurd = write_case(tmp, "absurd", dict(nitrile, ik_closure=[{"cable": 1, "Fz": -1e300}]))
+    refused("a closure no cable can carry", ["ik", "--case", absurd], "absurd.json",
+            '"ik_closure"', "beyond the elastic model")
+    short = write_case(tmp, "short", dict(nitrile, uncertainty={"L0": {"plus_minus": 5}}))
+    code, out, err = run("ik", "--case", short)
+    code, out, err = run("extrema", "--case", short)
+    check(code == 2 and "is not positive (-" in err and "000000" not in err,
+          f"numbers in messages have 6 digits: {err.strip()[:140]!r}")
+
 finish()
