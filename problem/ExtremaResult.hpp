@@ -22,6 +22,7 @@ struct ExtremaResult {
   std::string backend;
   bool ok = false;
   std::string message;                     // why, when not ok
+  bool limitReached = false;               // not ok because a time limit stopped it
   std::vector<CoordinateExtrema> extrema;  // one per pose coordinate, in pose order
   double seconds = 0;                      // wall time
   long evaluations = 0;                    // points of the box at which the branch was solved

@@ -1,7 +1,26 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs every test (GoogleTest and command-line) via ctest.
+#   --sanitize: the same in build-sanitize/, built with AddressSanitizer and UBSan (a -O1 build
+#   with frame pointers; third-party leaks suppressed as scripts/sanitizer-suppressions.txt says).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [ "${1:-}" = "--sanitize" ]; then
+  bash scripts/install-deps.sh
+  flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+  cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCDPR_BUILD_BENCHMARKS=OFF \
+    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+    > build-sanitize.log 2>&1 || { cat build-sanitize.log; exit 1; }
+  cmake --build build-sanitize -j "$(nproc)" >> build-sanitize.log 2>&1 ||
+    { tail -50 build-sanitize.log; exit 1; }
+  echo "sanitized build: ok (log in build-sanitize.log)"
+  export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitizer-suppressions.txt:print_suppressions=0"
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  export CDPR_SANITIZED=1
+  cd build-sanitize
+  ctest --output-on-failure -j "$(nproc)" --timeout 1200
+  exit
+fi
 bash scripts/build.sh
 cd build
 ctest --output-on-failure -j "$(nproc)" --timeout 600

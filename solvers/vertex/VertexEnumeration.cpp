@@ -68,7 +68,18 @@ ExtremaResult enumerateVertices(const ExtremaProblem& problem,
   record();
   // Gray code: between codes k-1 and k, the bit that flips is the lowest set bit of k.
   const unsigned long count = 1ul << np;
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
   for (unsigned long k = 1; k < count; ++k) {
+    if (elapsed() > options.seconds) {
+      result.message = std::to_string(k) + " of " + std::to_string(count) +
+                       " vertices visited in the limit of " + messageNumber(options.seconds) + " s";
+      result.limitReached = true;
+      result.seconds = elapsed();
+      if (stats) stats->add(moveStats);
+      return result;
+    }
     const int j = __builtin_ctzl(k);
     signs[j] = -signs[j];
     Eigen::VectorXd target = point;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "kinematics/Continuation.hpp"
@@ -24,10 +25,14 @@ constexpr int kMaxVertexParameters = 24;
 
 struct VertexEnumerationOptions {
   ContinuationOptions continuation;
+  // Wall time [s]: the clock is read at every vertex; past it the result is not ok, says so, and
+  // counts what was visited.
+  double seconds = std::numeric_limits<double>::infinity();
   std::function<void(const VertexSample&)> onVertex;  // called at each vertex, if set
 };
 
 // Throws BranchLost when a move cannot be followed, ModelError for a box too large to enumerate.
+// The time limit is no exception: a result that is not ok, with its message.
 ExtremaResult enumerateVertices(const ExtremaProblem& problem,
                                 const VertexEnumerationOptions& options = {},
                                 ContinuationStats* stats = nullptr);

@@ -1,5 +1,7 @@
 #include "solvers/vertex/VertexSolver.hpp"
 
+#include <chrono>
+
 #include "solvers/vertex/VertexEnumeration.hpp"
 
 namespace cdpr {
@@ -18,22 +20,26 @@ class VertexSolver : public Solver {
         }()) {}
 
   ExtremaAnswer solve(const ExtremaQuery& query) const override {
+    const auto started = std::chrono::steady_clock::now();
     ExtremaAnswer answer;
     ExtremaResult vertices;
-    std::string failure;
+    VertexEnumerationOptions options;
+    options.seconds = query.run.limits.seconds;
     try {
-      vertices = enumerateVertices(*query.problem);
+      vertices = enumerateVertices(*query.problem, options);
     } catch (const ModelError& e) {
-      failure = e.what();
+      vertices.message = e.what();
     }
-    answer.seconds = vertices.seconds;
+    answer.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     answer.evaluations = vertices.evaluations;
     for (const Target& t : query.targets) {
       ExtremumSolution s;
-      s.seconds = vertices.seconds;
+      s.seconds = answer.seconds;
       s.evaluations.branch = vertices.evaluations;
-      if (!failure.empty()) {
-        s.message = failure;
+      if (!vertices.ok) {
+        s.message = vertices.message;
+        if (vertices.limitReached) s.status = SolveStatus::TimeLimit;
       } else if (t.quantity.kind != QuantityKind::PoseError) {
         s.message = "the vertex enumeration answers pose errors only";
       } else {

@@ -92,4 +92,12 @@ with temporary_directory() as tmp:
     check(code == 2 and "is not positive (-" in err and "000000" not in err,
           f"numbers in messages have 6 digits: {err.strip()[:140]!r}")
 
+    # The vertex enumeration keeps the time limit, and says how far it got.
+    code, out, err = run("extrema", "--case", os.path.join(DATA, "cases", "cogiro8-dyneema-E.json"),
+                         "--time-limit", "0.005")
+    first = out.splitlines()[0] if out else ""
+    check(code == 1 and "time limit:" in out and "of 256 vertices visited" in out
+          and " 0 evaluations" not in first,
+          f"vertex enumeration stops at --time-limit: {out.strip()[-90:]!r}")
+
 finish()
