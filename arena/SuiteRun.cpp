@@ -64,6 +64,7 @@ std::string runSuite(const Suite& suite, const SuiteRunRequest& r, const SuitePr
         previous.value("backends", nlohmann::ordered_json()) != results["backends"])
       throw InputError(resultsFile, "",
                        "is not a run of this suite with these backends: cannot resume");
+    checkResultsDocument(previous, resultsFile);
     results = previous;
     for (const auto& c : results["cases"]) done.insert(c["case"].get<std::string>());
   }

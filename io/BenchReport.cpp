@@ -79,6 +79,64 @@ std::string csvField(const std::string& text, bool quoted = false) {
 
 }  // namespace
 
+void checkResultsDocument(const nlohmann::ordered_json& results, const std::string& file) {
+  using Json = nlohmann::ordered_json;
+  auto need = [&](const Json& j, const char* key, const std::string& where, auto isType,
+                  const char* type) -> const Json& {
+    const std::string field = where.empty() ? key : where + "." + key;
+    if (!j.is_object() || !j.contains(key))
+      throw InputError(file, field, "missing: this is no complete run to resume");
+    if (!isType(j.at(key))) throw InputError(file, field, std::string("expected ") + type);
+    return j.at(key);
+  };
+  const auto isString = [](const Json& j) { return j.is_string(); };
+  const auto isArray = [](const Json& j) { return j.is_array(); };
+  const auto isObject = [](const Json& j) { return j.is_object(); };
+  const auto isNumber = [](const Json& j) { return j.is_number(); };
+  const auto isNumberOrNull = [](const Json& j) { return j.is_number() || j.is_null(); };
+  const auto isInteger = [](const Json& j) { return j.is_number_integer(); };
+  const auto isBool = [](const Json& j) { return j.is_boolean(); };
+  need(results, "suite", "", isString, "a string");
+  for (const Json& b : need(results, "backends", "", isArray, "a list"))
+    if (!b.is_string()) throw InputError(file, "backends", "expected names");
+  const Json& cases = need(results, "cases", "", isArray, "a list");
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const std::string where = "cases[" + std::to_string(k) + "]";
+    const Json& c = cases[k];
+    need(c, "case", where, isString, "a string");
+    if (c.is_object() && c.contains("error")) need(c, "error", where, isString, "a string");
+    const Json& certified = need(c, "certified", where, isObject, "an object");
+    for (const auto& [name, senses] : certified.items())
+      for (const char* sense : {"min", "max"}) {
+        const std::string at = where + ".certified." + name;
+        const Json& e = need(senses, sense, at, isObject, "an object");
+        need(e, "certified", at + "." + sense, isBool, "true or false");
+        need(e, "lower", at + "." + sense, isNumberOrNull, "a number or null");
+        need(e, "upper", at + "." + sense, isNumberOrNull, "a number or null");
+      }
+    const Json& rows = need(c, "results", where, isArray, "a list");
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const std::string at = where + ".results[" + std::to_string(i) + "]";
+      const Json& r = rows[i];
+      for (const char* key : {"backend", "coordinate", "sense", "status", "message"})
+        need(r, key, at, isString, "a string");
+      need(r, "value", at, isNumberOrNull, "a number or null");
+      need(r, "gap", at, isNumberOrNull, "a number or null");
+      need(r, "time_s", at, isNumber, "a number");
+      need(r, "iterations", at, isInteger, "a whole number");
+      for (const auto& [key, value] : need(r, "evaluations", at, isObject, "an object").items())
+        if (!value.is_number_integer())
+          throw InputError(file, at + ".evaluations." + key, "expected a whole number");
+      const std::string coordinate = r.at("coordinate").get<std::string>();
+      const std::string sense = r.at("sense").get<std::string>();
+      if (!certified.contains(coordinate) || !certified.at(coordinate).contains(sense))
+        throw InputError(
+            file, at,
+            "its extremum " + coordinate + " " + sense + " is not in the case's certified extrema");
+    }
+  }
+}
+
 std::string resultsCsv(const nlohmann::ordered_json& results) {
   std::ostringstream out;
   out << "suite,case,backend,coordinate,sense,status,value,gap,time_s,iterations,evaluations,"

@@ -12,6 +12,11 @@ namespace cdpr {
 
 void writeFileAtomically(const std::string& path, const std::string& text);
 
+// Checks that a results document holds everything the writers below read, of the right types
+// (a results.json to resume may have been edited or cut); throws InputError naming the file and
+// the field otherwise.
+void checkResultsDocument(const nlohmann::ordered_json& results, const std::string& file);
+
 std::string resultsCsv(const nlohmann::ordered_json& results);
 std::string reportMarkdown(const nlohmann::ordered_json& results);
 std::string performanceProfileSvg(const nlohmann::ordered_json& results);

@@ -23,9 +23,11 @@ ExtremaResult poseExtremaOf(const Solver& backend, const ExtremaProblem& problem
                                               : s.recheck);
     }
     const double value = backend.capabilities().exactValues ? s.value : s.checkedValue;
-    CoordinateExtrema& e = r.extrema[target.quantity.index];
-    (target.maximize ? e.max : e.min) = {value, s.point,
-                                         problem.box.signsAt(s.point, kBoxTolerance)};
+    ExtremumPoint& reported = target.maximize ? r.extrema[target.quantity.index].max
+                                              : r.extrema[target.quantity.index].min;
+    reported.value = value;
+    reported.point = s.point;
+    reported.vertex = problem.box.signsAt(s.point, kBoxTolerance);
   }
   return r;
 }

@@ -48,6 +48,16 @@ with temporary_directory() as tmp:
                                                 r["backend"] == "vertex" for r in rows),
           f"results.csv quotes names per RFC 4180 ({len(rows)} rows)")
 
+    # A results.json to resume that lost a field: refused naming it, never read past.
+    with open(os.path.join(out_dir, "results.json")) as f:
+        doc = json.load(f)
+    del doc["cases"][0]["results"]
+    with open(os.path.join(out_dir, "results.json"), "w") as f:
+        json.dump(doc, f)
+    code, out, err = run("bench", "--suite", suite, "--out", out_dir, "--backends", "vertex", "--resume")
+    check(code == 2 and "results.json" in err and 'field "cases[0].results"' in err,
+          f"bench --resume of a cut results.json: exit 2 naming the field: {err.strip()[-120:]!r}")
+
     # A directory, and a number too large for a double, where a case file is read.
     code, out, err = run("ik", "--case", tmp)
     check(code == 2 and not out and "is a directory" in err and err.count("\n") == 1,
