@@ -11,7 +11,12 @@ namespace {
 struct Mpfr53 {
   mpfr_t x;
   Mpfr53() { mpfr_init2(x, 53); }
-  ~Mpfr53() { mpfr_clear(x); }
+  // MPFR caches constants (pi, for sin and cos) per thread and keeps them until told: the last
+  // number of a thread to go releases its thread's cache, so that worker threads leak nothing.
+  ~Mpfr53() {
+    mpfr_clear(x);
+    mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
+  }
 };
 
 using MpfrFunction = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t);

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs every test (GoogleTest and command-line) via ctest.
-#   --sanitize: the same in build-sanitize/, built with AddressSanitizer and UBSan (a -O1 build
-#   with frame pointers; third-party leaks suppressed as scripts/sanitizer-suppressions.txt says).
+#   --sanitize: the same in build-sanitize/, built with AddressSanitizer (leaks included) and
+#   UBSan, every report fatal; nothing is suppressed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${1:-}" = "--sanitize" ]; then
@@ -13,10 +13,8 @@ if [ "${1:-}" = "--sanitize" ]; then
   cmake --build build-sanitize -j "$(nproc)" >> build-sanitize.log 2>&1 ||
     { tail -50 build-sanitize.log; exit 1; }
   echo "sanitized build: ok (log in build-sanitize.log)"
-  export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitizer-suppressions.txt:print_suppressions=0"
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  export CDPR_SANITIZED=1
   cd build-sanitize
   ctest --output-on-failure -j "$(nproc)" --timeout 1200
   exit
