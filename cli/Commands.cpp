@@ -158,12 +158,16 @@ int runCertify(const CertifyRequest& r) {
   const QuantityChoice chosen = parseQuantities(r.quantities);
   if (r.alpha) positiveOption(*r.alpha, "--alpha");
   if (r.tensionAlpha) positiveOption(*r.tensionAlpha, "--tension-alpha");
-  if (!(r.maxBoxes > 0)) throw InputError("--max-boxes", "", "must be a positive integer");
+  // Budgets beyond 1e12 boxes are no budget at all (and would not survive the options' doubles).
+  constexpr long kLargestBudget = 1000000000000;
+  if (!(r.maxBoxes > 0 && r.maxBoxes <= kLargestBudget))
+    throw InputError("--max-boxes", "", "must be a whole number from 1 to 1e12");
   const Solver& certifier = referenceSolver();
   ExtremaQuery query;
   query.run.limits.seconds = positiveOption(r.seconds, "--time-limit");
   query.run.options.setNumber("max_boxes", static_cast<double>(r.maxBoxes));
-  if (!(r.coverBoxes > 0)) throw InputError("--cover-boxes", "", "must be a positive integer");
+  if (!(r.coverBoxes > 0 && r.coverBoxes <= kLargestBudget))
+    throw InputError("--cover-boxes", "", "must be a whole number from 1 to 1e12");
   query.run.options.setNumber("cover_boxes", static_cast<double>(r.coverBoxes));
   query.run.options.setNumber("cover_seconds",
                               positiveOption(r.coverSeconds, "--cover-time-limit"));

@@ -1,18 +1,29 @@
 #include "solvers/certified/CertifiedSolver.hpp"
 
+#include <algorithm>
+
 #include "solvers/formulations/BranchEvaluator.hpp"
 #include "solvers/vertex/VertexEnumeration.hpp"
 
 namespace cdpr {
 
+namespace {
+
+// A count given as an option value (a double): cut to what a long holds before it becomes one.
+long countOption(const OptionValues& options, const std::string& key, long fallback) {
+  constexpr double kLargest = 1e15;
+  return static_cast<long>(std::min(options.number(key, static_cast<double>(fallback)), kLargest));
+}
+
+}  // namespace
+
 CertifyOptions certifyOptionsOf(const ExtremaProblem& problem, const RunSettings& run) {
   CertifyOptions o;
   o.alpha = problem.alpha;
   o.tensionAlpha = run.options.number("tension_alpha", o.tensionAlpha);
-  o.maxBoxes = static_cast<long>(run.options.number("max_boxes", static_cast<double>(o.maxBoxes)));
+  o.maxBoxes = countOption(run.options, "max_boxes", o.maxBoxes);
   o.seconds = run.limits.seconds;
-  o.cover.maxBoxes =
-      static_cast<long>(run.options.number("cover_boxes", static_cast<double>(o.cover.maxBoxes)));
+  o.cover.maxBoxes = countOption(run.options, "cover_boxes", o.cover.maxBoxes);
   o.cover.seconds = run.options.number("cover_seconds", o.cover.seconds);
   return o;
 }

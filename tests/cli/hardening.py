@@ -91,6 +91,10 @@ with temporary_directory() as tmp:
             "--backend", "ab\\ncd")
     refused("--opt tol=-1 for ipopt", ["extrema", "--case", case, "--backend", "ipopt", "--opt",
                                        "tol=-1"], "--opt", "positive")
+    refused("a box budget beyond any use", ["certify", "--case", case, "--max-boxes",
+                                            "99999999999999999999"], "--max-boxes")
+    refused("a box budget beyond any use", ["certify", "--case", case, "--max-boxes",
+                                            "9223372036854775807"], "--max-boxes", "1e12")
     unnamed = write_case(tmp, "unnamed", dict(nitrile, name=""))
     refused("an empty case name", ["ik", "--case", unnamed], "unnamed.json", '"name"', "empty")
     absurd = write_case(tmp, "absurd", dict(nitrile, ik_closure=[{"cable": 1, "Fz": -1e300}]))
