@@ -52,7 +52,7 @@ auto baseScalar(const Dual<T, N>& x) {
 
 // What the templated model asks of a base scalar (see baseScalar) to choose between formulas
 // that are equal in exact arithmetic. A double decides by its value; an interval
-// (certify/Interval.hpp) only when the property holds for all its points, so that the formula
+// (interval/Interval.hpp) only when the property holds for all its points, so that the formula
 // chosen is valid on all of it.
 inline bool certainlyPositive(double x) { return x > 0; }
 inline bool certainlyNegative(double x) { return x < 0; }
@@ -65,7 +65,7 @@ inline bool enclosesErrors(double) { return false; }
 
 // A truncated series r(s) with |error| <= E, |error'| <= Ep, |error''| <= Epp: nothing to add in
 // floating point, where the caller keeps the error below rounding; intervals add it
-// (certify/Interval.hpp).
+// (interval/Interval.hpp).
 inline double withTruncationError(double r, double, double, double, double) { return r; }
 template <typename T, int N>
 Dual<T, N> withTruncationError(const Dual<T, N>& r, const Dual<T, N>&, double, double, double) {
