@@ -41,6 +41,10 @@ ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
                        "the lower bound of " + std::string(parameterKey(u.kind)) + " of cable " +
                            std::to_string(u.cable + 1) + " is not positive (" +
                            messageNumber(q.lower) + ")");
+    if (!std::isfinite(q.upper))
+      throw InputError(c.file, u.field,
+                       "the upper bound of " + std::string(parameterKey(u.kind)) + " of cable " +
+                           std::to_string(u.cable + 1) + " is not a finite number");
     if (q.lower < q.upper) params.push_back(q);  // a degenerate range is no uncertainty
   }
   return ParameterBox(params, c.robot.cableCount());

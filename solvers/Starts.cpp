@@ -16,9 +16,10 @@ StartRule parseStartRule(const std::string& text) {
   if (text.compare(0, prefix.size(), prefix) == 0) {
     const std::string n = text.substr(prefix.size());
     const std::optional<double> count = wholeNumber(n);
-    if (count && *count >= 1 && *count == std::floor(*count) && *count <= 1e6)
+    // Each start is a whole optimisation with its own time limit: 10000 of them is hours.
+    if (count && *count >= 1 && *count == std::floor(*count) && *count <= 10000)
       return {StartRule::Kind::Random, static_cast<int>(*count)};
-    throw std::invalid_argument("random:N needs a positive whole N, not \"" + n + "\"");
+    throw std::invalid_argument("random:N needs a whole N from 1 to 10000, not \"" + n + "\"");
   }
   throw std::invalid_argument("expected nominal, vertex or random:N, not \"" + text + "\"");
 }

@@ -95,6 +95,12 @@ with temporary_directory() as tmp:
                                             "99999999999999999999"], "--max-boxes")
     refused("a box budget beyond any use", ["certify", "--case", case, "--max-boxes",
                                             "9223372036854775807"], "--max-boxes", "1e12")
+    refused("more random starts than any run can take", ["extrema", "--case", case, "--backend",
+                                                         "ipopt", "--start", "random:1000000"],
+            "--start", "10000")
+    infinite = write_case(tmp, "infinite", dict(nitrile, uncertainty={"E": {"relative": [-0.2, 1e308]}}))
+    refused("a bound that overflows", ["certify", "--case", infinite], "infinite.json",
+            "uncertainty.E", "upper bound of E of cable 1 is not a finite number")
     unnamed = write_case(tmp, "unnamed", dict(nitrile, name=""))
     refused("an empty case name", ["ik", "--case", unnamed], "unnamed.json", '"name"', "empty")
     absurd = write_case(tmp, "absurd", dict(nitrile, ik_closure=[{"cable": 1, "Fz": -1e300}]))
