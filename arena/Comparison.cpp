@@ -65,6 +65,19 @@ ExtremaQuery queryFor(const Solver& backend, const ExtremaProblem& problem,
 
 }  // namespace
 
+Candidates candidatesFor(const ExtremaProblem& problem, const std::vector<Target>& targets,
+                         const RunSettings& run) {
+  Candidates k;
+  const Solver& candidates = candidateSolver();
+  const ExtremaQuery query = queryFor(candidates, problem, targets,
+                                      std::vector<Eigen::VectorXd>(targets.size()), run, k.asked);
+  k.answer = solveExtrema(candidates, query);
+  k.points.resize(targets.size());
+  for (std::size_t i = 0; i < k.asked.size(); ++i)
+    if (k.answer.solutions[i].hasPoint) k.points[k.asked[i]] = k.answer.solutions[i].point;
+  return k;
+}
+
 Comparison compareBackends(const ExtremaProblem& problem, const ComparisonRequest& request) {
   const std::vector<Target> targets = extremaTargets(problem.robot, request.pose, request.tensions);
   // The candidates, once: the reference's seeds, the starts of --start vertex, and the rows of
@@ -75,19 +88,11 @@ Comparison compareBackends(const ExtremaProblem& problem, const ComparisonReques
                                std::find(request.backends.begin(), request.backends.end(),
                                          candidates.name()) != request.backends.end();
   const bool useCandidates = candidatesAsked || problem.box.size() <= kSeedingParameters;
+  const Candidates made =
+      useCandidates ? candidatesFor(problem, targets, RunSettings{}) : Candidates{};
+  const std::vector<Eigen::VectorXd> points =
+      useCandidates ? made.points : std::vector<Eigen::VectorXd>(targets.size());
   std::vector<std::size_t> asked;
-  ExtremaAnswer candidateAnswer;
-  std::vector<Eigen::VectorXd> points(targets.size());
-  if (useCandidates) {
-    const ExtremaQuery candidateQuery =
-        queryFor(candidates, problem, targets, std::vector<Eigen::VectorXd>(targets.size()),
-                 RunSettings{}, asked);
-    candidateAnswer = solveExtrema(candidates, candidateQuery);
-    for (std::size_t k = 0; k < asked.size(); ++k) {
-      const ExtremumSolution& s = candidateAnswer.solutions[k];
-      if (s.hasPoint) points[asked[k]] = s.point;
-    }
-  }
 
   Comparison c;
   const Solver& reference = referenceSolver();
@@ -104,7 +109,7 @@ Comparison compareBackends(const ExtremaProblem& problem, const ComparisonReques
     if (!backend || backend->capabilities().certified) continue;
     const ExtremaQuery query = queryFor(*backend, problem, targets, points, request.run, asked);
     const ExtremaAnswer answer =
-        backend == &candidates ? candidateAnswer : solveExtrema(*backend, query);
+        backend == &candidates ? made.answer : solveExtrema(*backend, query);
     for (std::size_t k = 0; k < asked.size(); ++k) {
       ComparisonRow row;
       row.backend = name;

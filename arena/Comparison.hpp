@@ -39,6 +39,16 @@ struct ComparisonRequest {
   ComparisonRequest() { reference.limits.seconds = 120; }
 };
 
+// The candidate backend's (the vertex enumeration's) answer to the targets it takes, and its point
+// for each target (empty where it has none): the reference's seeds, the starts of --start vertex.
+struct Candidates {
+  ExtremaAnswer answer;            // to the targets it was asked, in order
+  std::vector<std::size_t> asked;  // the index of each of those among all targets
+  std::vector<Eigen::VectorXd> points;
+};
+Candidates candidatesFor(const ExtremaProblem& problem, const std::vector<Target>& targets,
+                         const RunSettings& run);
+
 // The verdict on one re-checked solution against the certified extremum.
 void judge(ComparisonRow& row, const CertifiedExtremum& reference, double alpha);
 

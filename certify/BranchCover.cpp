@@ -206,33 +206,34 @@ std::optional<std::size_t> linkByContinuation(const ExtremaProblem& problem,
   const std::vector<Interval> root = problem.box.sides<Interval>();
   // The nominal point clamped into a leaf, and its distance from the nominal (each side relative
   // to the whole box's).
-  auto nearest = [&](const SearchCell& leaf, double& distance) {
-    Eigen::VectorXd p(static_cast<int>(leaf.box.size()));
-    distance = 0;
-    for (std::size_t j = 0; j < leaf.box.size(); ++j) {
-      const double x = nominalPoint[j].lo;
-      p[static_cast<int>(j)] = std::clamp(x, leaf.box[j].lo, leaf.box[j].hi);
-      const double scale = root[j].width() > 0 ? root[j].width() : 1.0;
-      distance = std::max(distance, std::abs(p[static_cast<int>(j)] - x) / scale);
-    }
-    return p;
+  struct Nearest {
+    double distance;
+    std::size_t leaf;
+    Eigen::VectorXd point;
   };
-  std::vector<std::pair<double, std::size_t>> order;
+  std::vector<Nearest> order;
   for (std::size_t a = 0; a < leaves.size(); ++a) {
-    double d = 0;
-    nearest(leaves[a], d);
-    order.push_back({d, a});
+    const std::vector<Interval>& box = leaves[a].box;
+    Nearest n{0.0, a, Eigen::VectorXd(static_cast<int>(box.size()))};
+    for (std::size_t j = 0; j < box.size(); ++j) {
+      const double x = nominalPoint[j].lo;
+      n.point[static_cast<int>(j)] = std::clamp(x, box[j].lo, box[j].hi);
+      const double scale = root[j].width() > 0 ? root[j].width() : 1.0;
+      n.distance = std::max(n.distance, std::abs(n.point[static_cast<int>(j)] - x) / scale);
+    }
+    order.push_back(std::move(n));
   }
-  std::sort(order.begin(), order.end());
+  std::sort(order.begin(), order.end(), [](const Nearest& a, const Nearest& b) {
+    return a.distance < b.distance || (a.distance == b.distance && a.leaf < b.leaf);
+  });
   const CableParameters& p0 = problem.nominal.parameters;
   for (std::size_t k = 0; k < std::min(kTried, order.size()); ++k) {
-    const SearchCell& leaf = leaves[order[k].second];
-    double d = 0;
-    const CableParameters target = problem.box.at(p0, nearest(leaf, d));
+    const SearchCell& leaf = leaves[order[k].leaf];
+    const CableParameters target = problem.box.at(p0, order[k].point);
     try {
       const CertifiedPath path =
           certifiedContinuation(system, system.toScaled(problem.nominal.configuration), p0, target);
-      if (boxWhereUnique(tubeOf(leaf), pointParameters(target), path.end)) return order[k].second;
+      if (boxWhereUnique(tubeOf(leaf), pointParameters(target), path.end)) return order[k].leaf;
     } catch (const ModelError&) {
       // No proven path to this leaf: try the next one.
     }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "arena/Comparison.hpp"
 #include "arena/ComparisonJson.hpp"
 #include "arena/SuiteRun.hpp"
 #include "cli/Tables.hpp"
@@ -121,11 +122,10 @@ int runExtrema(const std::string& caseFile, const std::string& backendName,
   query.targets = extremaTargets(problem.robot, true, false);
   if (query.run.start.kind == StartRule::Kind::Vertex) {
     // The candidates of every target: the vertex enumeration's, which must succeed.
-    const ExtremaAnswer candidates = solveExtrema(candidateSolver(), query);
-    for (const ExtremumSolution& s : candidates.solutions) {
+    const Candidates candidates = candidatesFor(problem, query.targets, query.run);
+    for (const ExtremumSolution& s : candidates.answer.solutions)
       if (!s.hasPoint) throw ModelError("the vertex enumeration failed: " + s.message);
-      query.candidates.push_back(s.point);
-    }
+    query.candidates = candidates.points;
   }
   const ExtremaAnswer answer = solveExtrema(backend, query);
   const ExtremaResult result = poseExtremaOf(backend, problem, query, answer);

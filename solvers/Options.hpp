@@ -22,7 +22,6 @@ class OptionValues {
   std::string choice(const std::string& key, const std::string& fallback) const;
   void setNumber(const std::string& key, double value) { numbers_[key] = value; }
   void setChoice(const std::string& key, const std::string& value) { choices_[key] = value; }
-  bool empty() const { return numbers_.empty() && choices_.empty(); }
 
  private:
   std::map<std::string, double> numbers_;
