@@ -62,6 +62,8 @@ add_library(cdpr_certify
   certify/PreconditionedJacobian.cpp
   certify/CertifiedContinuation.cpp
   certify/BranchTube.cpp
+  certify/PoseStiffness.cpp
+  certify/PoseCell.cpp
   certify/CableFrames.cpp
   certify/QuantityEnclosure.cpp
   certify/Bisector.cpp

@@ -1,15 +1,21 @@
 // How far from a contraction the Krawczyk matrix I - C J is over sub-boxes of a case's box, for
 // the two formulations of the branch: unknowns u = (pose, forces), J = H_u, measured as the
-// certifier proves it today (in every cable's frame, CableFrames); and the pose alone with every cable's forces eliminated (each cable's forces
-// follow from its end point), J = the stiffness matrix G_X = H_X - H_F (H_cable,F)^-1 H_cable,X.
-// Point samples on the branch (continuation), C the inverse at the sub-box's centre: a lower
-// bound of what an interval enclosure of I - C J can reach, to choose a formulation by.
+// certifier proves it today (in every cable's frame, CableFrames); and the pose alone with every
+// cable's forces eliminated (each cable's forces follow from its end point), J = the stiffness
+// matrix G_X = H_X - H_F (H_cable,F)^-1 H_cable,X. Point samples on the branch (continuation), C
+// the inverse at the sub-box's centre: a lower bound of what an interval enclosure of I - C J can
+// reach, to choose a formulation by. Then the two proofs themselves on the sub-box around the
+// centre: the tube in the cables' frames (BranchTube) and the pose-only cell (PoseCell), whether
+// each proves and in how long.
 //   cdpr_conditioning CASE.json [FRACTION ...]   (sub-boxes of that fraction of every side)
 #include <Eigen/Dense>
+#include <chrono>
 #include <cstdio>
 #include <random>
 
+#include "certify/BranchCover.hpp"
 #include "certify/CableFrames.hpp"
+#include "certify/PoseCell.hpp"
 #include "io/CaseFile.hpp"
 #include "kinematics/Continuation.hpp"
 #include "problem/BuildProblem.hpp"
@@ -74,8 +80,24 @@ void probe(const ExtremaProblem& p, double fraction, int samples) {
       fxHigh = std::max(fxHigh, fx);
     }
   }
-  std::printf("%-8g %12.3g %12.3g %14.3g %14.3g %6d\n", fraction, full, pose, fxLow, fxHigh,
-              reached);
+  std::printf("%-8g %12.3g %12.3g %14.3g %14.3g %6d", fraction, full, pose, fxLow, fxHigh, reached);
+
+  std::vector<Interval> box;
+  for (int j = 0; j < p.box.size(); ++j) {
+    const double c = 0.5 * (p.box[j].lower + p.box[j].upper), h = 0.5 * fraction * p.box[j].width();
+    box.emplace_back(c - h, c + h);
+  }
+  const IntervalParameters P = parametersOf(p, box);
+  auto timed = [](auto prove) {
+    const auto started = std::chrono::steady_clock::now();
+    const bool proven = prove();
+    const double ms =
+        1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::printf(" %8s %7.2f", proven ? "proven" : "no", ms);
+  };
+  timed([&] { return proveTube(system, P, uc).has_value(); });
+  timed([&] { return provePoseCell(system, P, uc).has_value(); });
+  std::printf("\n");
 }
 
 }  // namespace
@@ -87,8 +109,8 @@ int main(int argc, char** argv) {
   }
   try {
     const ExtremaProblem p = buildProblem(loadCase(argv[1]));
-    std::printf("%-8s %12s %12s %14s %14s %6s\n", "fraction", "frames", "pose only", "min Fx [N]",
-                "max Fx [N]", "points");
+    std::printf("%-8s %12s %12s %14s %14s %6s %8s %7s %8s %7s\n", "fraction", "frames", "pose only",
+                "min Fx [N]", "max Fx [N]", "points", "tube", "[ms]", "pose", "[ms]");
     std::vector<double> fractions;
     for (int a = 2; a < argc; ++a) fractions.push_back(std::atof(argv[a]));
     if (fractions.empty()) fractions = {1.0, 0.3, 0.1, 0.03};

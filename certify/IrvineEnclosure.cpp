@@ -221,42 +221,50 @@ IrvineSecondOrder encloseIrvineSecondOrder(const Interval& Fx, const Interval& F
   return e;
 }
 
-RotatedHessians rotatedIrvineHessians(const Interval& Fx, const Interval& Fz, const Interval& L0,
-                                      const Interval& compliance, double w, const double Q[2][2]) {
-  RotatedHessians h;
-  if (!certainlyPositive(Fx)) {
-    for (auto& o : h)
-      for (auto& row : o) row.fill(Interval::entire());
-    return h;
-  }
-  using D = Dual<Interval, 4>;
-  D fx(Fx), fz(Fz);
-  fx.d = {Interval(Q[0][0]), Interval(Q[0][1]), Interval(0.0), Interval(0.0)};
-  fz.d = {Interval(Q[1][0]), Interval(Q[1][1]), Interval(0.0), Interval(0.0)};
-  const D l0 = D::variable(L0, 2), f = D::variable(compliance, 3);
-  const D wL0 = w * l0;
-  const D H = wL0 / fx, C = (fz - 0.5 * wL0) / fx, B = (fz - wL0) / fx;
-  const D k = l0 / fx;
+namespace {
+
+// The mean of a series over the slopes, for intervals (value) or first-order duals (chained).
+Interval meanOfSeries(const SlopeSeries& t, const Interval& C, const Interval& H) {
+  return meanValue(slopeFunction(t, C), H);
+}
+template <int K>
+Dual<Interval, K> meanOfSeries(const SlopeSeries& t, const Dual<Interval, K>& C,
+                               const Dual<Interval, K>& H) {
+  return meanOf(slopeFunction(t, C.v), C, H);
+}
+
+// The derivatives of the two rotated outputs Q^T (x, z) with respect to (a, n, L0, f), from the
+// mean forms with the rotated integrands. For intervals fx, fz are the force box; for duals they
+// carry the rotation in their derivatives (so that the duals' derivatives are the Hessians).
+// ratio encloses Fz / Fx, on which every slope depends.
+template <typename T>
+std::array<std::array<T, 4>, 2> rotatedGradientForms(const T& fx, const T& fz, const T& ratio,
+                                                     const T& l0, const T& f, double w,
+                                                     const double Q[2][2]) {
+  const T wL0 = w * l0;
+  const T H = wL0 / fx, C = ratio - 0.5 * H, B = ratio - H;
+  const T k = l0 / fx;
   // Q^T (s, -1): the rotated direction of the cable's flexibility at slope s.
   const double a1 = Q[0][0], a2 = Q[1][0], n1 = Q[0][1], n2 = Q[1][1];
   const Interval qaa = sqr(Interval(a1)) + sqr(Interval(a2));
   const Interval qan = Interval(a1) * n1 + Interval(a2) * n2;
   const Interval qnn = sqr(Interval(n1)) + sqr(Interval(n2));
   // The three flexibility integrands share (1 + s^2)^-3/2: its series once, times each factor.
-  const Interval S = slopesHull(C.v, H.v);
-  const SlopeSeries base = seriesOf([](const auto& s) { return invHypotCubed(s); }, C.v, S);
+  const Interval Cv = baseScalar(C);
+  const Interval S = slopesHull(Cv, baseScalar(H));
+  const SlopeSeries base = seriesOf([](const auto& s) { return invHypotCubed(s); }, Cv, S);
   auto flexibility = [&](auto factor) {
-    return meanOf(slopeFunction(seriesOf(factor, C.v, S) * base, C.v), C, H);
+    return meanOfSeries(seriesOf(factor, Cv, S) * base, C, H);
   };
-  std::array<D, 4> g[2];
-  g[0][0] = l0 * f * D(qaa) + k * flexibility([=](const auto& s) {
+  std::array<std::array<T, 4>, 2> g;
+  g[0][0] = l0 * f * T(qaa) + k * flexibility([=](const auto& s) {
                                 const auto wa = a1 * s - a2;
                                 return wa * wa;
                               });
-  g[0][1] = l0 * f * D(qan) +
+  g[0][1] = l0 * f * T(qan) +
             k * flexibility([=](const auto& s) { return (a1 * s - a2) * (n1 * s - n2); });
   g[1][0] = g[0][1];
-  g[1][1] = l0 * f * D(qnn) + k * flexibility([=](const auto& s) {
+  g[1][1] = l0 * f * T(qnn) + k * flexibility([=](const auto& s) {
                                 const auto wn = n1 * s - n2;
                                 return wn * wn;
                               });
@@ -267,6 +275,56 @@ RotatedHessians rotatedIrvineHessians(const Interval& Fx, const Interval& Fz, co
               range([=](const auto& s) { return (c1 + c2 * s) * invHypot(s); }, B);
     g[p][3] = l0 * (c1 * fx + c2 * (fz - 0.5 * wL0));  // linear in the compliance
   }
+  return g;
+}
+
+}  // namespace
+
+RotatedForceBox rotatedForceBox(const Interval& a, const Interval& n, const double Q[2][2]) {
+  RotatedForceBox box{Q[0][0] * a + Q[0][1] * n, Q[1][0] * a + Q[1][1] * n, Interval()};
+  box.ratio = box.Fz / box.Fx;
+  // Fz / Fx = (q10 + q11 t) / (q00 + q01 t) for t = n / a: a Moebius map of t, monotone where its
+  // denominator keeps a sign, so that a force box long along the chord (a wide, n narrow) keeps
+  // its direction narrow.
+  if (!certainlyPositive(a)) return box;
+  const Interval t = n / a;
+  if (!certainlyPositive(Q[0][0] + Q[0][1] * t)) return box;
+  auto at = [&](double x) {
+    return (Q[1][0] + Q[1][1] * Interval(x)) / (Q[0][0] + Q[0][1] * Interval(x));
+  };
+  const bool increasing = Q[0][0] * Q[1][1] - Q[0][1] * Q[1][0] > 0;
+  const Interval lo = at(increasing ? t.lo : t.hi), hi = at(increasing ? t.hi : t.lo);
+  box.ratio = intersect(box.ratio, Interval(lo.lo, hi.hi));
+  return box;
+}
+
+RotatedGradient rotatedIrvineGradient(const RotatedForceBox& F, const Interval& L0,
+                                      const Interval& compliance, double w, const double Q[2][2]) {
+  RotatedGradient g;
+  if (!certainlyPositive(F.Fx)) {
+    for (auto& row : g) row.fill(Interval::entire());
+    return g;
+  }
+  return rotatedGradientForms(F.Fx, F.Fz, F.ratio, L0, compliance, w, Q);
+}
+
+RotatedHessians rotatedIrvineHessians(const RotatedForceBox& F, const Interval& L0,
+                                      const Interval& compliance, double w, const double Q[2][2]) {
+  const Interval &Fx = F.Fx, &Fz = F.Fz;
+  RotatedHessians h;
+  if (!certainlyPositive(Fx)) {
+    for (auto& o : h)
+      for (auto& row : o) row.fill(Interval::entire());
+    return h;
+  }
+  using D = Dual<Interval, 4>;
+  D fx(Fx), fz(Fz);
+  fx.d = {Interval(Q[0][0]), Interval(Q[0][1]), Interval(0.0), Interval(0.0)};
+  fz.d = {Interval(Q[1][0]), Interval(Q[1][1]), Interval(0.0), Interval(0.0)};
+  D ratio = fz / fx;
+  ratio.v = intersect(ratio.v, F.ratio);
+  const auto g =
+      rotatedGradientForms(fx, fz, ratio, D::variable(L0, 2), D::variable(compliance, 3), w, Q);
   for (int p = 0; p < 2; ++p)
     for (int m = 0; m < 4; ++m)
       for (int n = 0; n < 4; ++n) h[p][m][n] = g[p][m].d[n];

@@ -47,12 +47,26 @@ IrvineSecondOrder encloseIrvineSecondOrder(const Interval& Fx, const Interval& F
                                            const Interval& L0, const Interval& EA, double w);
 
 // The cable in a rotated frame: forces (a, n) with (Fx, Fz) = Q (a, n), end point Q^T (x, z).
+// Its force box: the axis hull, and Fz / Fx enclosed, on which every slope depends (from the
+// rotated box, a force box long along the chord keeps its direction narrow).
+struct RotatedForceBox {
+  Interval Fx, Fz, ratio;
+};
+RotatedForceBox rotatedForceBox(const Interval& a, const Interval& n, const double Q[2][2]);
+
 // Hessians of the two rotated outputs with respect to (a, n, L0, f) over the box, f = 1/EA the
 // axial compliance [1/N] (in which the cable is linear), [output][m][n], from the mean forms with
 // the rotated integrands: the small along-chord flexibility of a stiff cable is then a mean of a
 // small function, not a difference of large ones.
 using RotatedHessians = std::array<std::array<std::array<Interval, 4>, 4>, 2>;
-RotatedHessians rotatedIrvineHessians(const Interval& Fx, const Interval& Fz, const Interval& L0,
+RotatedHessians rotatedIrvineHessians(const RotatedForceBox& F, const Interval& L0,
+                                      const Interval& compliance, double w, const double Q[2][2]);
+
+// The same rotated outputs' first derivatives over the box, [output][argument]: the cable's
+// flexibility in its own frame (a stiff cable's small along-chord entry as a mean of a small
+// function) and its rates in length and compliance.
+using RotatedGradient = std::array<std::array<Interval, 4>, 2>;
+RotatedGradient rotatedIrvineGradient(const RotatedForceBox& F, const Interval& L0,
                                       const Interval& compliance, double w, const double Q[2][2]);
 
 // The largest width of the box's arguments relative to their magnitude: it chooses the form.

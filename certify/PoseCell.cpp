@@ -1,0 +1,592 @@
+#include "certify/PoseCell.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+
+#include "certify/PoseStiffness.hpp"
+
+namespace cdpr {
+
+namespace {
+
+constexpr int kGuessCornerBits = 8;
+
+Interval symmetric(double r) { return Interval(-r, r); }
+
+// x~ + A d + B w + (extra), rows of point matrices times interval vectors.
+IntervalVector affine(const Eigen::VectorXd& centre, const Eigen::MatrixXd& A,
+                      const std::vector<Interval>& d) {
+  IntervalVector v(static_cast<std::size_t>(centre.size()));
+  for (int r = 0; r < centre.size(); ++r) {
+    Interval x = Interval(centre[r]);
+    for (int k = 0; k < A.cols(); ++k)
+      if (!exactlyZero(d[k]) && A(r, k) != 0) x += A(r, k) * d[k];
+    v[r] = x;
+  }
+  return v;
+}
+
+void addTimes(IntervalVector& v, const Eigen::MatrixXd& A, const IntervalVector& w) {
+  for (int r = 0; r < A.rows(); ++r)
+    for (int k = 0; k < A.cols(); ++k)
+      if (A(r, k) != 0) v[r] += A(r, k) * w[k];
+}
+
+// A cable's rotated forces A + S d + T w + y.
+std::array<Interval, 2> rotatedForces(const PoseCell::Cable& c, const std::vector<Interval>& d,
+                                      const IntervalVector& w, const IntervalVector& y) {
+  IntervalVector an = affine(c.A, c.S, d);
+  addTimes(an, c.T, w);
+  return {an[0] + y[0], an[1] + y[1]};
+}
+
+std::array<Interval, 2> axisForces(const Eigen::Matrix2d& Q, const std::array<Interval, 2>& an) {
+  return {Q(0, 0) * an[0] + Q(0, 1) * an[1], Q(1, 0) * an[0] + Q(1, 1) * an[1]};
+}
+
+// The cable's own chord frame at forces F: (1, c)/r and (-c, 1)/r for the mean slope c.
+Eigen::Matrix2d chordFrame(const Eigen::Vector2d& F, double w, double L0) {
+  const double slope = (F[1] - 0.5 * w * L0) / F[0];
+  const double r = std::sqrt(1 + slope * slope);
+  Eigen::Matrix2d Q;
+  Q << 1 / r, -slope / r, slope / r, 1 / r;
+  return Q;
+}
+
+Eigen::Matrix2d midpoint2(const Interval M[2][2]) {
+  Eigen::Matrix2d A;
+  for (int p = 0; p < 2; ++p)
+    for (int m = 0; m < 2; ++m) A(p, m) = M[p][m].mid();
+  return A;
+}
+
+bool insideInterior(const IntervalVector& inner, const IntervalVector& outer) {
+  for (std::size_t j = 0; j < inner.size(); ++j)
+    if (!outer[j].containsInInterior(inner[j])) return false;
+  return true;
+}
+
+IntervalVector inflated(const IntervalVector& K, const IntervalVector& W) {
+  IntervalVector r(W.size());
+  for (std::size_t j = 0; j < W.size(); ++j)
+    r[j] = symmetric(std::max(1.5 * K[j].magnitude(), 2.0 * W[j].magnitude()));
+  return r;
+}
+
+class PoseProver {
+ public:
+  PoseProver(const SquareSystem& system, const IntervalParameters& P, const Eigen::VectorXd& u)
+      : system_(system),
+        robot_(system.robot()),
+        P_(P),
+        n_(system.cableCount()),
+        dof_(system.dof()),
+        u_(u) {
+    c_.box = P;
+    for (const Interval& E : P.E) kappa_.push_back(1.0 / E);
+  }
+
+  std::optional<PoseCell> prove(TubeFailure* failure) {
+    std::string why;
+    if (centre(why)) {
+      d_ = c_.offsets(P_);
+      guess();
+      if (contract(why)) return std::move(c_);
+    }
+    if (failure) *failure = TubeFailure{why, failingCable_, {}};
+    return std::nullopt;
+  }
+
+ private:
+  // The centre's solution, tangent, frames and preconditioners, in doubles.
+  bool centre(std::string& why) {
+    c_.center = midpoint(P_);
+    const Configuration conf = system_.fromScaled(u_);
+    c_.X = conf.pose;
+    Eigen::VectorXd h;
+    Eigen::MatrixXd J, Jp;
+    system_.linearize(u_, c_.center, h, J, &Jp);
+    lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(J);
+    if (!(lu_.rcond() > 1e-15)) {
+      why = "the Jacobian H_u is singular at the box's centre";
+      return false;
+    }
+    for (int i = 0; i < n_; ++i) Jp.col(n_ + i) *= -c_.center.E[i] * c_.center.E[i];  // d/dkappa
+    const Eigen::MatrixXd tangent = -lu_.solve(Jp);  // scaled unknowns per unit of (L0, kappa)
+    c_.coordinates.assign(c_.center.L0.begin(), c_.center.L0.end());
+    for (double E : c_.center.E) c_.coordinates.push_back(1.0 / E);
+    c_.S.resize(dof_, 2 * n_);
+    for (int j = 0; j < dof_; ++j) c_.S.row(j) = tangent.row(j) * system_.columnScale(j);
+    const double Fs = system_.scaling().force;
+    const IntervalVector X = pointBox(c_.X);
+    std::vector<CableGeometry> geometry;
+    std::vector<RotatedCable> rotated;
+    for (int i = 0; i < n_; ++i) {
+      PoseCell::Cable cable;
+      const Eigen::Vector2d F = conf.forces.row(i).transpose();
+      cable.Q = chordFrame(F, robot_.weightPerLength(i), c_.center.L0[i]);
+      cable.A = cable.Q.transpose() * F;
+      cable.S = cable.Q.transpose() * tangent.middleRows(dof_ + 2 * i, 2) * Fs;
+      const auto Fc = axisForces(cable.Q, {Interval(cable.A[0]), Interval(cable.A[1])});
+      geometry.push_back(cableGeometry(robot_, i, X, Fc[0], Fc[1]));
+      rotated.push_back(rotatedCable(robot_, i, cable.A[0], cable.A[1], c_.center.L0[i],
+                                     c_.coordinates[n_ + i], cable.Q));
+      if (!rotated.back().valid) {
+        why = "the flexibility of cable " + std::to_string(i + 1) + " is not proven positive";
+        return false;
+      }
+      cableC_.push_back(midpoint2(rotated.back().D).inverse());
+      frames_.push_back(cable.Q);
+      c_.cables.push_back(std::move(cable));
+    }
+    const PoseStiffness s = poseStiffness(geometry, rotated, frames_);
+    Eigen::MatrixXd GX(dof_, dof_);
+    for (int r = 0; r < dof_; ++r)
+      for (int k = 0; k < dof_; ++k) GX(r, k) = s.GX(r, k).mid();
+    const Eigen::PartialPivLU<Eigen::MatrixXd> g(GX);
+    if (!(g.rcond() > 1e-15)) {
+      why = "the robot's stiffness is singular at the box's centre";
+      return false;
+    }
+    c_.C = g.inverse();
+    firstOrder_ = times(c_.C, s.alongTangent(c_.S));
+    for (int i = 0; i < n_; ++i) {
+      Eigen::MatrixXd rate(2, dof_);
+      for (int r = 0; r < 2; ++r)
+        for (int k = 0; k < dof_; ++k) rate(r, k) = s.forceRate[i](r, k).mid();
+      c_.cables[i].T = c_.cables[i].Q.transpose() * rate;
+    }
+    return true;
+  }
+
+  // First remainders: twice the Newton correction of the tangent's prediction at the corners
+  // (a guess: the proof decides).
+  void guess() {
+    std::vector<int> wide;
+    for (int k = 0; k < 2 * n_; ++k)
+      if (!exactlyZero(d_[k])) wide.push_back(k);
+    const int corners = 1 << std::min<int>(static_cast<int>(wide.size()), kGuessCornerBits);
+    const double Fs = system_.scaling().force;
+    Eigen::VectorXd poseReach = Eigen::VectorXd::Zero(dof_);
+    std::vector<Eigen::Vector2d> cableReach(n_, Eigen::Vector2d::Zero());
+    for (int v = 0; v < corners; ++v) {
+      Eigen::VectorXd dv = Eigen::VectorXd::Zero(2 * n_);
+      for (std::size_t b = 0; b < wide.size(); ++b) {
+        const int k = wide[b];
+        const bool up = b < static_cast<std::size_t>(kGuessCornerBits) ? (v >> b & 1) : (v + b) & 1;
+        dv[k] = up ? d_[k].hi : d_[k].lo;
+      }
+      CableParameters q = c_.center;
+      for (int i = 0; i < n_; ++i) {
+        q.L0[i] += dv[i];
+        q.E[i] = 1.0 / (c_.coordinates[n_ + i] + dv[n_ + i]);
+      }
+      const Eigen::VectorXd predicted = c_.predict(system_, q);
+      Eigen::VectorXd r;
+      system_.residual(predicted, q, r);
+      const Eigen::VectorXd step = lu_.solve(r);
+      Eigen::VectorXd dX(dof_);
+      for (int j = 0; j < dof_; ++j) dX[j] = step[j] * system_.columnScale(j);
+      poseReach = poseReach.cwiseMax(dX.cwiseAbs());
+      for (int i = 0; i < n_; ++i) {
+        const Eigen::Vector2d dF = step.segment(dof_ + 2 * i, 2) * Fs;
+        const PoseCell::Cable& c = c_.cables[i];
+        cableReach[i] = cableReach[i].cwiseMax((c.Q.transpose() * dF - c.T * dX).cwiseAbs());
+      }
+    }
+    c_.W.resize(dof_);
+    for (int j = 0; j < dof_; ++j)
+      c_.W[j] = symmetric(2 * poseReach[j] + 1e-13 * (1 + std::abs(c_.X[j])));
+    remainders_.resize(n_);
+    for (int i = 0; i < n_; ++i) {
+      const double scale = 1e-12 * (1 + c_.cables[i].A.norm());
+      remainders_[i] = {symmetric(2 * cableReach[i][0] + scale),
+                        symmetric(2 * cableReach[i][1] + scale)};
+    }
+  }
+
+  std::array<Interval, 2> forceHull(int i, const std::vector<Interval>& d, const IntervalVector& w,
+                                    const IntervalVector& y) const {
+    return rotatedForces(c_.cables[i], d, w, y);
+  }
+
+  // The cable's Krawczyk test on its rotated remainder R, for every offset in d and every pose
+  // remainder in w, the poses in Xhull. Returns the enclosure, or nullopt.
+  std::optional<IntervalVector> cableTest(int i, const std::vector<Interval>& d,
+                                          const IntervalVector& w, const IntervalVector& Xhull,
+                                          const IntervalVector& R) const {
+    const PoseCell::Cable& c = c_.cables[i];
+    const auto an = forceHull(i, d, w, R);
+    const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q);
+    if (!rc.valid) return std::nullopt;
+    const auto F = axisForces(c.Q, an);
+    const CableGeometry g = cableGeometry(robot_, i, Xhull, F[0], F[1]);
+    // rho = Q^T (e(F; L0, E A) - (h, v)(X)) at the centre, then its centred form in (d, w).
+    const Interval EA = robot_.cables[i].area() / Interval(c_.coordinates[n_ + i]);
+    const auto F0 = axisForces(c.Q, {Interval(c.A[0]), Interval(c.A[1])});
+    const CableEndPoint<Interval> e = cableEndPoint(F0[0], F0[1], Interval(c_.center.L0[i]), EA,
+                                                    Interval(robot_.weightPerLength(i)));
+    const CableGeometry g0 = cableGeometry(robot_, i, pointBox(c_.X), F0[0], F0[1]);
+    const Interval ex = e.x - g0.h, ez = e.z - g0.v;
+    IntervalVector r(2);
+    for (int p = 0; p < 2; ++p) r[p] = c.Q(0, p) * ex + c.Q(1, p) * ez;
+    const IntervalMatrix QtJ = times(c.Q.transpose(), g.J);
+    IntervalMatrix D(2, 2);
+    for (int p = 0; p < 2; ++p)
+      for (int m = 0; m < 2; ++m) D(p, m) = rc.D[p][m];
+    // The slope of rho along the tangent: D Q^T S_i - Q^T J S + the cable's own parameters.
+    const IntervalMatrix Md = product(D, pointMatrix(c.S));
+    const IntervalMatrix QtJS = timesRight(QtJ, c_.S);
+    const IntervalMatrix Mw = product(D, pointMatrix(c.T));
+    for (int p = 0; p < 2; ++p) {
+      for (int k = 0; k < 2 * n_; ++k) {
+        if (exactlyZero(d[k])) continue;
+        Interval slope = Md(p, k) - QtJS(p, k);
+        if (k == i) slope += rc.dL0[p];
+        if (k == n_ + i) slope += rc.dKappa[p];
+        r[p] += slope * d[k];
+      }
+      for (int k = 0; k < dof_; ++k) r[p] += (Mw(p, k) - QtJ(p, k)) * w[k];
+    }
+    const Eigen::Matrix2d& C = cableC_[i];
+    IntervalVector K(2);
+    for (int p = 0; p < 2; ++p) {
+      Interval k = -(C(p, 0) * r[0] + C(p, 1) * r[1]);
+      for (int m = 0; m < 2; ++m) {
+        Interval a = Interval(p == m ? 1.0 : 0.0) - (C(p, 0) * D(0, m) + C(p, 1) * D(1, m));
+        k += a * R[m];
+      }
+      K[p] = k;
+    }
+    return K;
+  }
+
+  // Every cable's test, inflating its remainder a few times; the enclosures in Y.
+  bool provesCables(const std::vector<Interval>& d, const IntervalVector& w,
+                    const IntervalVector& Xhull, std::vector<IntervalVector>& R,
+                    std::vector<IntervalVector>& Y, std::string& why) {
+    constexpr int kInflations = 4;
+    Y.assign(n_, IntervalVector());
+    for (int i = 0; i < n_; ++i) {
+      for (int attempt = 0; attempt < kInflations && Y[i].empty(); ++attempt) {
+        const auto K = cableTest(i, d, w, Xhull, R[i]);
+        if (!K) break;
+        if (insideInterior(*K, R[i]))
+          Y[i] = *K;
+        else
+          R[i] = inflated(*K, R[i]);
+      }
+      if (Y[i].empty()) {
+        failingCable_ = i;
+        const auto F = axisForces(c_.cables[i].Q, forceHull(i, d, w, R[i]));
+        why = "the forces of cable " + std::to_string(i + 1) +
+              (certainlyPositive(F[0]) ? " are not proven on the box (it is too wide)"
+                                       : " reach Fx <= 0 on the box's slice");
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // The second-order term of the equilibrium along the tangent, over the slice's hull:
+  //   1/2 sum_kl g''_kl d_k d_l,  g(d) = G(X~ + S d, p~ + d),
+  // every cable's forces differentiated twice through its inverse (y' = K z, y'' = -K rho''),
+  // so that the remainder is the branch's own curvature rather than the widths of first
+  // derivatives over the hull.
+  IntervalVector curvature(const IntervalVector& Xhull,
+                           const std::vector<IntervalVector>& Y) const {
+    std::vector<int> wide;
+    for (int k = 0; k < 2 * n_; ++k)
+      if (!exactlyZero(d_[k])) wide.push_back(k);
+    IntervalVector total(dof_, Interval(0.0));
+    for (int i = 0; i < n_; ++i) {
+      const PoseCell::Cable& c = c_.cables[i];
+      const auto an = forceHull(i, d_, c_.W, Y[i]);
+      const auto F = axisForces(c.Q, an);
+      const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q);
+      const CableGeometry g = cableGeometry(robot_, i, Xhull, F[0], F[1]);
+      const std::vector<IntervalMatrix> Hg = cableGeometryHessians(robot_, i, Xhull, F[0], F[1]);
+      const double area = robot_.cables[i].area();
+      const double q[2][2] = {{c.Q(0, 0), c.Q(0, 1)}, {c.Q(1, 0), c.Q(1, 1)}};
+      RotatedHessians He = rotatedIrvineHessians(rotatedForceBox(an[0], an[1], q), P_.L0[i],
+                                                 kappa_[i] / area, robot_.weightPerLength(i), q);
+      for (auto& o : He)  // from the axial compliance f to kappa = A f
+        for (int m = 0; m < 4; ++m) {
+          o[m][3] = o[m][3] / area;
+          o[3][m] = o[3][m] / area;
+        }
+      // First derivatives along each parameter: rotated forces y'_k, axis forces F'_k.
+      const IntervalMatrix QtJ = times(c.Q.transpose(), g.J);
+      std::vector<std::array<Interval, 4>> v(2 * n_);  // (a', n', L0', kappa')
+      std::vector<std::array<Interval, 2>> Fp(2 * n_);
+      for (int k : wide) {
+        Interval z[2];
+        for (int p = 0; p < 2; ++p) {
+          z[p] = Interval(0.0);
+          for (int j = 0; j < dof_; ++j) z[p] += QtJ(p, j) * c_.S(j, k);
+          if (k == i) z[p] -= rc.dL0[p];
+          if (k == n_ + i) z[p] -= rc.dKappa[p];
+        }
+        const Interval y0 = rc.K[0][0] * z[0] + rc.K[0][1] * z[1];
+        const Interval y1 = rc.K[1][0] * z[0] + rc.K[1][1] * z[1];
+        v[k] = {y0, y1, Interval(k == i ? 1.0 : 0.0), Interval(k == n_ + i ? 1.0 : 0.0)};
+        Fp[k] = axisForces(c.Q, {y0, y1});
+      }
+      for (std::size_t a = 0; a < wide.size(); ++a)
+        for (std::size_t b = a; b < wide.size(); ++b) {
+          const int k = wide[a], l = wide[b];
+          // rho'' = Q^T (e'' - (h, v)'').
+          Interval geo[2];
+          for (int o = 0; o < 2; ++o) {
+            geo[o] = Interval(0.0);
+            for (int x = 0; x < dof_; ++x)
+              for (int y = 0; y < dof_; ++y) geo[o] += Hg[o](x, y) * (c_.S(x, k) * c_.S(y, l));
+          }
+          Interval rho[2];
+          for (int p = 0; p < 2; ++p) {
+            Interval e = Interval(0.0);
+            for (int m = 0; m < 4; ++m) {
+              if (exactlyZero(v[k][m])) continue;
+              for (int nn = 0; nn < 4; ++nn)
+                if (!exactlyZero(v[l][nn])) e += He[p][m][nn] * v[k][m] * v[l][nn];
+            }
+            rho[p] = e - (c.Q(0, p) * geo[0] + c.Q(1, p) * geo[1]);
+          }
+          const Interval y0 = -(rc.K[0][0] * rho[0] + rc.K[0][1] * rho[1]);
+          const Interval y1 = -(rc.K[1][0] * rho[0] + rc.K[1][1] * rho[1]);
+          const auto F2 = axisForces(c.Q, {y0, y1});
+          const Interval weight =
+              k == l ? 0.5 * sqr(d_[k]) : d_[k] * d_[l];  // both orders of a pair k != l
+          for (int o = 0; o < dof_; ++o) {
+            const IntervalMatrix& H = Hg[2 + o];
+            Interval w2 = g.wrenchF(o, 0) * F2[0] + g.wrenchF(o, 1) * F2[1];
+            for (int x = 0; x < dof_; ++x) {
+              for (int y = 0; y < dof_; ++y) w2 += H(x, y) * (c_.S(x, k) * c_.S(y, l));
+              for (int m = 0; m < 2; ++m)
+                w2 += H(x, dof_ + m) * (c_.S(x, k) * Fp[l][m] + c_.S(x, l) * Fp[k][m]);
+            }
+            total[o] += w2 * weight;
+          }
+        }
+    }
+    return total;
+  }
+
+  // The pose's Krawczyk test, inflating the remainder while it does not prove.
+  bool contract(std::string& why) {
+    constexpr int kInflations = 4;
+    const std::vector<Interval> zero(2 * n_, Interval(0.0));
+    const IntervalVector noPose(dof_, Interval(0.0));
+    const IntervalVector X0 = pointBox(c_.X);
+    for (int attempt = 0; attempt < kInflations; ++attempt) {
+      IntervalVector Xhull = affine(c_.X, c_.S, d_);
+      for (int j = 0; j < dof_; ++j) Xhull[j] += c_.W[j];
+      std::vector<IntervalVector> Y;
+      if (!provesCables(d_, c_.W, Xhull, remainders_, Y, why)) return false;
+      // The equilibrium at the centre, with the forces that solve the cables there.
+      std::vector<IntervalVector> R0(n_), Y0;
+      for (int i = 0; i < n_; ++i) {
+        const double r = 1e-9 * (1 + c_.cables[i].A.norm());
+        R0[i] = {symmetric(r), symmetric(r)};
+      }
+      if (!provesCables(zero, noPose, X0, R0, Y0, why)) return false;
+      IntervalVector G0 = appliedWrenchOf(robot_);
+      std::vector<CableGeometry> geometry;
+      std::vector<RotatedCable> rotated;
+      for (int i = 0; i < n_; ++i) {
+        const auto F0 = axisForces(frames_[i], forceHull(i, zero, noPose, Y0[i]));
+        const CableGeometry g0 = cableGeometry(robot_, i, X0, F0[0], F0[1]);
+        for (int k = 0; k < dof_; ++k) G0[k] += g0.wrench[k];
+        const auto an = forceHull(i, d_, c_.W, Y[i]);
+        const auto F = axisForces(frames_[i], an);
+        geometry.push_back(cableGeometry(robot_, i, Xhull, F[0], F[1]));
+        rotated.push_back(rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], frames_[i]));
+      }
+      const PoseStiffness s = poseStiffness(geometry, rotated, frames_);
+      // K = -C (G0 + (G_X S + G_p)(centre) d + curvature) + (I - C G_X) W.
+      const IntervalMatrix CGX = times(c_.C, s.GX);
+      const IntervalVector curved = curvature(Xhull, Y);
+      IntervalVector K(dof_);
+      for (int r = 0; r < dof_; ++r) {
+        Interval k = Interval(0.0);
+        for (int m = 0; m < dof_; ++m) k -= c_.C(r, m) * G0[m];
+        for (int j = 0; j < 2 * n_; ++j)
+          if (!exactlyZero(d_[j])) k -= firstOrder_(r, j) * d_[j];
+        for (int m = 0; m < dof_; ++m) k -= c_.C(r, m) * curved[m];
+        for (int m = 0; m < dof_; ++m) k += (Interval(r == m ? 1.0 : 0.0) - CGX(r, m)) * c_.W[m];
+        K[r] = k;
+      }
+      if (insideInterior(K, c_.W)) {
+        c_.uniqueIn = c_.W;
+        c_.W = K;
+        for (int i = 0; i < n_; ++i) c_.cables[i].Y = Y[i];
+        return true;
+      }
+      c_.W = inflated(K, c_.W);
+    }
+    why = "the pose's Krawczyk test does not contract (the box is too wide)";
+    return false;
+  }
+
+  const SquareSystem& system_;
+  const Robot& robot_;
+  const IntervalParameters& P_;
+  const int n_, dof_;
+  const Eigen::VectorXd u_;
+  PoseCell c_;
+  std::vector<Interval> d_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  std::vector<Eigen::Matrix2d> cableC_, frames_;
+  std::vector<IntervalVector> remainders_;
+  std::vector<Interval> kappa_;  // the compliances over P
+  IntervalMatrix firstOrder_;    // C (G_X S + G_p) at the centre: zero but for rounding
+  int failingCable_ = -1;
+};
+
+}  // namespace
+
+std::vector<Interval> PoseCell::offsets(const IntervalParameters& Q) const {
+  std::vector<Interval> d = tubeCoordinates(Q);
+  for (std::size_t k = 0; k < d.size(); ++k) d[k] = d[k] - coordinates[k];
+  return d;
+}
+
+IntervalVector PoseCell::pose(const IntervalParameters& Q) const {
+  IntervalVector x = affine(X, S, offsets(Q));
+  for (std::size_t j = 0; j < x.size(); ++j) x[j] += W[j];
+  return x;
+}
+
+std::vector<std::array<Interval, 2>> PoseCell::forces(const IntervalParameters& Q) const {
+  const std::vector<Interval> d = offsets(Q);
+  std::vector<std::array<Interval, 2>> f;
+  for (const Cable& c : cables) f.push_back(axisForces(c.Q, rotatedForces(c, d, W, c.Y)));
+  return f;
+}
+
+IntervalVector PoseCell::enclosure(const SquareSystem& system, const IntervalParameters& Q) const {
+  const IntervalVector x = pose(Q);
+  const auto f = forces(Q);
+  const int dof = system.dof();
+  const double Fs = system.scaling().force;
+  IntervalVector U(system.size());
+  for (int j = 0; j < dof; ++j) U[j] = x[j] / system.columnScale(j);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    U[dof + 2 * i] = f[i][0] / Fs;
+    U[dof + 2 * i + 1] = f[i][1] / Fs;
+  }
+  return U;
+}
+
+Eigen::VectorXd PoseCell::predict(const SquareSystem& system, const CableParameters& p) const {
+  const int n = static_cast<int>(cables.size()), dof = system.dof();
+  Eigen::VectorXd dp(2 * n);
+  for (int i = 0; i < n; ++i) {
+    dp[i] = p.L0[i] - coordinates[i];
+    dp[n + i] = 1.0 / p.E[i] - coordinates[n + i];
+  }
+  Eigen::VectorXd u(system.size());
+  const Eigen::VectorXd x = X + S * dp;
+  for (int j = 0; j < dof; ++j) u[j] = x[j] / system.columnScale(j);
+  for (int i = 0; i < n; ++i)
+    u.segment(dof + 2 * i, 2) =
+        cables[i].Q * (cables[i].A + cables[i].S * dp) / system.scaling().force;
+  return u;
+}
+
+bool PoseCell::uniqueAt(const SquareSystem& system, const IntervalParameters& q,
+                        const IntervalVector& U) const {
+  if (uniqueIn.empty()) return false;
+  const IntervalVector slice = affine(X, S, offsets(q));
+  for (int j = 0; j < system.dof(); ++j)
+    if (!uniqueIn[j].contains(U[j] * system.columnScale(j) - slice[j])) return false;
+  for (int j : system.positiveVariables())
+    if (!certainlyPositive(U[j])) return false;
+  return true;
+}
+
+std::optional<PoseCell> provePoseCell(const SquareSystem& system, const IntervalParameters& P,
+                                      const Eigen::VectorXd& uTilde, TubeFailure* failure) {
+  return PoseProver(system, P, uTilde).prove(failure);
+}
+
+std::optional<IntervalMatrix> poseSensitivity(const SquareSystem& system, const PoseCell& cell,
+                                              const IntervalParameters& Q) {
+  const Robot& robot = system.robot();
+  const int n = system.cableCount(), dof = system.dof(), N = system.size();
+  const IntervalVector x = cell.pose(Q);
+  const std::vector<Interval> d = cell.offsets(Q);
+  std::vector<CableGeometry> geometry;
+  std::vector<RotatedCable> rotated;
+  std::vector<Eigen::Matrix2d> frames;
+  for (int i = 0; i < n; ++i) {
+    const PoseCell::Cable& c = cell.cables[i];
+    const auto an = rotatedForces(c, d, cell.W, c.Y);
+    const auto f = axisForces(c.Q, an);
+    geometry.push_back(cableGeometry(robot, i, x, f[0], f[1]));
+    rotated.push_back(rotatedCable(robot, i, an[0], an[1], Q.L0[i], 1.0 / Q.E[i], c.Q));
+    if (!rotated.back().valid) return std::nullopt;
+    frames.push_back(cell.cables[i].Q);
+  }
+  const PoseStiffness s = poseStiffness(geometry, rotated, frames);
+  // Y = -C G_p + (I - C G_X) Y, from the tangent widened.
+  const IntervalMatrix CGX = times(cell.C, s.GX), CGp = times(cell.C, s.Gp);
+  IntervalMatrix Y(dof, 2 * n);
+  for (int j = 0; j < dof; ++j)
+    for (int k = 0; k < 2 * n; ++k) {
+      const double r = 0.1 * std::abs(cell.S(j, k)) + 1e-300;
+      Y(j, k) = Interval(cell.S(j, k) - r, cell.S(j, k) + r);
+    }
+  constexpr int kIterations = 30;
+  bool proven = false;
+  for (int it = 0; it < kIterations && !proven; ++it) {
+    IntervalMatrix next(dof, 2 * n);
+    proven = true;
+    for (int k = 0; k < 2 * n; ++k)
+      for (int r = 0; r < dof; ++r) {
+        Interval y = -CGp(r, k);
+        for (int m = 0; m < dof; ++m) y += (Interval(r == m ? 1.0 : 0.0) - CGX(r, m)) * Y(m, k);
+        next(r, k) = y;
+        if (!Y(r, k).containsInInterior(y)) proven = false;
+      }
+    if (proven) {
+      Y = next;
+      break;
+    }
+    for (std::size_t e = 0; e < Y.a.size(); ++e) {
+      const Interval h = hull(Y.a[e], next.a[e]);
+      const double m = h.mid(), r = 0.55 * h.width() + 1e-300;
+      Y.a[e] = Interval(m - r, m + r);
+    }
+  }
+  if (!proven) return std::nullopt;
+  // dF_i/dp = Q K (Q^T J dX/dp - (the cable's own rates in its columns)).
+  IntervalMatrix out(N, 2 * n);
+  for (int j = 0; j < dof; ++j)
+    for (int k = 0; k < 2 * n; ++k) out(j, k) = Y(j, k) / system.columnScale(j);
+  // Columns in E: dkappa/dE = -kappa^2 over Q.
+  std::vector<Interval> chain(n);
+  for (int i = 0; i < n; ++i) chain[i] = -sqr(1.0 / Q.E[i]);
+  const double Fs = system.scaling().force;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Matrix2d& Qi = frames[i];
+    const IntervalMatrix QtJY = product(times(Qi.transpose(), geometry[i].J), Y);
+    for (int k = 0; k < 2 * n; ++k) {
+      Interval z[2];
+      for (int p = 0; p < 2; ++p) {
+        z[p] = QtJY(p, k);
+        if (k == i) z[p] -= rotated[i].dL0[p];
+        if (k == n + i) z[p] -= rotated[i].dKappa[p];
+      }
+      Interval y[2];
+      for (int p = 0; p < 2; ++p) y[p] = rotated[i].K[p][0] * z[0] + rotated[i].K[p][1] * z[1];
+      for (int p = 0; p < 2; ++p)
+        out(dof + 2 * i + p, k) = (Qi(p, 0) * y[0] + Qi(p, 1) * y[1]) / Fs;
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    for (int r = 0; r < N; ++r) out(r, n + i) = out(r, n + i) * chain[i];
+  return out;
+}
+
+}  // namespace cdpr

@@ -1,0 +1,82 @@
+// The robot's branch over a box of parameters, proven in the pose alone: the cables' forces are
+// eliminated through each cable's inverse, so that the proof sees the robot's stiffness (a sum of
+// the cables' bounded, positive stiffnesses) instead of their flexibilities, which grow without
+// bound as a stiff cable passes from taut to sagging.
+//
+//   X(p) in X~ + S (p - p~) + W,   F_i(p) in Q_i (A_i + S_i (p - p~) + T_i W + Y_i),
+//
+// X the pose [m, rad], F_i = (Fx_i, Fz_i) [N] = Q_i (a, n) in the cable's chord frame Q_i,
+// p = (L0 [m], kappa = 1/E [1/Pa]) per cable (a cable is linear in its compliance), S and S_i the
+// branch's tangent at the box's centre p~, T_i the forces' rate in the pose there. Two levels of
+// parametric Krawczyk tests prove it:
+// - every cable: for every p in P and every offset w in W, exactly one force in its slice solves
+//   the cable's two equations (in its chord frame, where a stiff cable's flexibility is not a
+//   difference of large numbers); Y_i encloses it;
+// - the pose: with those forces, exactly one w in W solves the equilibrium, G(X; p) = 0, whose
+//   Jacobian is the stiffness G_X = sum_i (d wrench_i / dX + d wrench_i / dF_i K_i dq_i/dX),
+//   K_i = D_i^-1 the cable's stiffness over its slice.
+// Uniqueness needs no box in the forces: a cable's end point e(F) has the symmetric, positive
+// definite Jacobian D (the Irvine flexibility: L0/EA I plus a Gram matrix of the slopes), so e is
+// strictly monotone on Fx > 0 and the forces that put a cable's end at a point are unique. A
+// solution of the robot whose pose lies in the slice is therefore the proven one.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "certify/BranchTube.hpp"
+#include "certify/IntervalSystem.hpp"
+
+namespace cdpr {
+
+struct PoseCell {
+  IntervalParameters box;           // P
+  CableParameters center;           // mid P, where the branch was solved
+  std::vector<double> coordinates;  // p~ in (L0, kappa), kappa~ = 1 / E~
+  Eigen::VectorXd X;                // X~, the pose at p~ [m, rad]
+  Eigen::MatrixXd S;                // dX/dp at p~: dof x 2n, columns L0_1..L0_n, kappa_1..kappa_n
+  IntervalVector W;                 // proven remainder: every pose of the slice lies here
+  IntervalVector uniqueIn;          // the remainder Krawczyk was applied to
+  Eigen::MatrixXd C;                // ~ G_X(X~, p~)^-1
+  // Every cable's forces in its chord frame: (Fx, Fz) = Q (a, n),
+  //   (a, n)(p) in A + S (p - p~) + T W + Y.
+  struct Cable {
+    Eigen::Matrix2d Q;  // the chord frame at p~
+    Eigen::Vector2d A;  // (a, n) at p~ [N]
+    Eigen::MatrixXd S;  // d(a, n)/dp at p~: 2 x 2n
+    Eigen::MatrixXd T;  // d(a, n)/dX at p~: 2 x dof
+    IntervalVector Y;   // proven remainder (2)
+  };
+  std::vector<Cable> cables;
+
+  // p - p~ over the sub-box Q, in (L0, kappa).
+  std::vector<Interval> offsets(const IntervalParameters& Q) const;
+  // Encloses the pose [m, rad] and every cable's forces [N] for every p in the sub-box Q.
+  IntervalVector pose(const IntervalParameters& Q) const;
+  std::vector<std::array<Interval, 2>> forces(const IntervalParameters& Q) const;
+  // The same as scaled unknowns of the square system (SquareSystem's order).
+  IntervalVector enclosure(const SquareSystem& system, const IntervalParameters& Q) const;
+  // The tangent's prediction of the scaled unknowns at p.
+  Eigen::VectorXd predict(const SquareSystem& system, const CableParameters& p) const;
+  // Whether every solution in the scaled box U at the point q of the cell's box is the cell's:
+  // U's pose lies where the cell proved its pose unique and U's horizontal forces are positive.
+  bool uniqueAt(const SquareSystem& system, const IntervalParameters& q,
+                const IntervalVector& U) const;
+};
+
+// Proves the branch over P around uTilde (the scaled solution at mid P); nullopt with the
+// reason in *failure when a cable's or the pose's Krawczyk test does not contract, the slice
+// takes a cable's Fx to 0, or the stiffness is singular.
+std::optional<PoseCell> provePoseCell(const SquareSystem& system, const IntervalParameters& P,
+                                      const Eigen::VectorXd& uTilde,
+                                      TubeFailure* failure = nullptr);
+
+// Encloses du/dp (N x 2n, scaled unknowns per parameter unit, H_p's columns) over the sub-box Q
+// of the cell's box: the linear Krawczyk iteration on the pose's stiffness, the forces by their
+// cables' stiffnesses; nullopt if it does not contract.
+std::optional<IntervalMatrix> poseSensitivity(const SquareSystem& system, const PoseCell& cell,
+                                              const IntervalParameters& Q);
+
+}  // namespace cdpr

@@ -1,0 +1,196 @@
+#include "certify/PoseStiffness.hpp"
+
+#include "certify/PreconditionedJacobian.hpp"
+#include "model/CableTerms.hpp"
+
+namespace cdpr {
+
+namespace {
+
+template <int Dof>
+CableGeometry geometryOf(const Robot& robot, int i, const IntervalVector& X, const Interval& Fx,
+                         const Interval& Fz) {
+  // Local variables: the pose, then Fx and Fz.
+  using D = Dual<Interval, Dof + 2>;
+  D pose[Dof];
+  for (int j = 0; j < Dof; ++j) pose[j] = D::variable(X[j], j);
+  const auto placement = placePlatform<Dof>(robot, pose);
+  // With the cable's end point at 0 the residuals are minus the end point's geometry.
+  const CableEndPoint<D> origin{D(0.0), D(0.0)};
+  const auto t = cableTermsAround<Dof, D>(robot, i, placement, D::variable(Fx, Dof),
+                                          D::variable(Fz, Dof + 1), origin);
+  CableGeometry g;
+  g.h = -t.residualX.v;
+  g.v = -t.residualZ.v;
+  g.J = IntervalMatrix(2, Dof);
+  g.wrenchX = IntervalMatrix(Dof, Dof);
+  g.wrenchF = IntervalMatrix(Dof, 2);
+  g.wrench.resize(Dof);
+  for (int j = 0; j < Dof; ++j) {
+    g.J(0, j) = -t.residualX.d[j];
+    g.J(1, j) = -t.residualZ.d[j];
+  }
+  for (int k = 0; k < Dof; ++k) {
+    g.wrench[k] = t.wrench[k].v;
+    for (int j = 0; j < Dof; ++j) g.wrenchX(k, j) = t.wrench[k].d[j];
+    g.wrenchF(k, 0) = t.wrench[k].d[Dof];
+    g.wrenchF(k, 1) = t.wrench[k].d[Dof + 1];
+  }
+  return g;
+}
+
+template <int Dof>
+std::vector<IntervalMatrix> geometryHessiansOf(const Robot& robot, int i, const IntervalVector& X,
+                                               const Interval& Fx, const Interval& Fz) {
+  constexpr int K = Dof + 2;
+  using D1 = Dual<Interval, K>;
+  using D2 = Dual<D1, K>;
+  auto variable = [](const Interval& x, int k) {
+    D2 r(D1::variable(x, k));
+    r.d[k] = D1(Interval(1.0));
+    return r;
+  };
+  D2 pose[Dof];
+  for (int j = 0; j < Dof; ++j) pose[j] = variable(X[j], j);
+  const auto placement = placePlatform<Dof>(robot, pose);
+  const CableEndPoint<D2> origin{D2(0.0), D2(0.0)};
+  const auto t = cableTermsAround<Dof, D2>(robot, i, placement, variable(Fx, Dof),
+                                           variable(Fz, Dof + 1), origin);
+  std::vector<IntervalMatrix> h(2 + Dof, IntervalMatrix(K, K));
+  auto fill = [&](IntervalMatrix& m, const D2& y, double sign) {
+    for (int a = 0; a < K; ++a)
+      for (int b = 0; b < K; ++b) m(a, b) = sign * y.d[a].d[b];
+  };
+  fill(h[0], t.residualX, -1.0);
+  fill(h[1], t.residualZ, -1.0);
+  for (int k = 0; k < Dof; ++k) fill(h[2 + k], t.wrench[k], 1.0);
+  return h;
+}
+
+}  // namespace
+
+std::vector<IntervalMatrix> cableGeometryHessians(const Robot& robot, int i,
+                                                  const IntervalVector& X, const Interval& Fx,
+                                                  const Interval& Fz) {
+  return robot.dof() == 3 ? geometryHessiansOf<3>(robot, i, X, Fx, Fz)
+                          : geometryHessiansOf<6>(robot, i, X, Fx, Fz);
+}
+
+CableGeometry cableGeometry(const Robot& robot, int i, const IntervalVector& X, const Interval& Fx,
+                            const Interval& Fz) {
+  return robot.dof() == 3 ? geometryOf<3>(robot, i, X, Fx, Fz) : geometryOf<6>(robot, i, X, Fx, Fz);
+}
+
+RotatedCable rotatedCable(const Robot& robot, int i, const Interval& a, const Interval& n,
+                          const Interval& L0, const Interval& kappa, const Eigen::Matrix2d& Q) {
+  RotatedCable c;
+  if (!certainlyPositive(Q(0, 0) * a + Q(0, 1) * n)) return c;
+  const double q[2][2] = {{Q(0, 0), Q(0, 1)}, {Q(1, 0), Q(1, 1)}};
+  const double area = robot.cables[i].area();
+  const RotatedGradient g = rotatedIrvineGradient(rotatedForceBox(a, n, q), L0, kappa / area,
+                                                  robot.weightPerLength(i), q);
+  for (int p = 0; p < 2; ++p) {
+    for (int m = 0; m < 2; ++m) c.D[p][m] = g[p][m];
+    c.dL0[p] = g[p][2];
+    c.dKappa[p] = g[p][3] / area;  // the axial compliance is kappa / A
+  }
+  // D = [[along, b], [b, d]]: with s = along - b^2 / d (the Schur complement),
+  // K = [[1/s, -(b/d)/s], [-(b/d)/s, 1/d + (b/d)^2/s]].
+  const Interval& along = c.D[0][0];
+  const Interval b = intersect(c.D[0][1], c.D[1][0]);
+  const Interval& d = c.D[1][1];
+  if (!certainlyPositive(d)) return c;
+  const Interval ratio = b / d;
+  const Interval s = along - b * ratio;
+  if (!certainlyPositive(s)) return c;
+  c.K[0][0] = 1.0 / s;
+  c.K[0][1] = c.K[1][0] = -(ratio / s);
+  c.K[1][1] = 1.0 / d + sqr(ratio) / s;
+  c.valid = true;
+  return c;
+}
+
+IntervalVector appliedWrenchOf(const Robot& robot) {
+  if (robot.dof() == 3) {
+    const auto w = appliedWrench<3>(robot);
+    return IntervalVector(w.begin(), w.end());
+  }
+  const auto w = appliedWrench<6>(robot);
+  return IntervalVector(w.begin(), w.end());
+}
+
+IntervalMatrix product(const IntervalMatrix& A, const IntervalMatrix& B) {
+  IntervalMatrix P(A.rows, B.cols);
+  for (int c = 0; c < B.cols; ++c)
+    for (int k = 0; k < A.cols; ++k) {
+      const Interval& b = B(k, c);
+      if (exactlyZero(b)) continue;
+      for (int r = 0; r < A.rows; ++r) P(r, c) += A(r, k) * b;
+    }
+  return P;
+}
+
+IntervalMatrix pointMatrix(const Eigen::MatrixXd& A) {
+  IntervalMatrix M(static_cast<int>(A.rows()), static_cast<int>(A.cols()));
+  for (int c = 0; c < M.cols; ++c)
+    for (int r = 0; r < M.rows; ++r) M(r, c) = Interval(A(r, c));
+  return M;
+}
+
+PoseStiffness poseStiffness(const std::vector<CableGeometry>& geometry,
+                            const std::vector<RotatedCable>& cables,
+                            const std::vector<Eigen::Matrix2d>& frames) {
+  const int n = static_cast<int>(geometry.size()), dof = geometry.front().J.cols;
+  PoseStiffness s;
+  s.GX = IntervalMatrix(dof, dof);
+  s.Gp = IntervalMatrix(dof, 2 * n);
+  for (int i = 0; i < n; ++i) {
+    const CableGeometry& g = geometry[i];
+    const RotatedCable& c = cables[i];
+    IntervalMatrix K(2, 2);
+    for (int p = 0; p < 2; ++p)
+      for (int m = 0; m < 2; ++m) K(p, m) = c.K[p][m];
+    const IntervalMatrix A = timesRight(g.wrenchF, frames[i]);               // wrenchF Q
+    const IntervalMatrix B = product(K, times(frames[i].transpose(), g.J));  // K Q^T J
+    const IntervalMatrix AB = product(A, B);
+    for (std::size_t e = 0; e < s.GX.a.size(); ++e) s.GX.a[e] += g.wrenchX.a[e] + AB.a[e];
+    for (int k = 0; k < dof; ++k) {
+      Interval l = Interval(0.0), m = Interval(0.0);
+      for (int p = 0; p < 2; ++p) {
+        const Interval kl = -(K(p, 0) * c.dL0[0] + K(p, 1) * c.dL0[1]);
+        const Interval ke = -(K(p, 0) * c.dKappa[0] + K(p, 1) * c.dKappa[1]);
+        l += A(k, p) * kl;
+        m += A(k, p) * ke;
+      }
+      s.Gp(k, i) = l;
+      s.Gp(k, n + i) = m;
+    }
+    s.forceRate.push_back(times(frames[i], B));
+    PoseStiffness::Cable kept{g.wrenchX, A, K, times(frames[i].transpose(), g.J), {}, {}};
+    for (int p = 0; p < 2; ++p) {
+      kept.dL0[p] = c.dL0[p];
+      kept.dKappa[p] = c.dKappa[p];
+    }
+    s.cables.push_back(std::move(kept));
+  }
+  return s;
+}
+
+IntervalMatrix PoseStiffness::alongTangent(const Eigen::MatrixXd& S) const {
+  const int n = static_cast<int>(cables.size()), dof = static_cast<int>(S.rows());
+  IntervalMatrix M(dof, 2 * n);
+  for (int i = 0; i < n; ++i) {
+    const Cable& c = cables[i];
+    IntervalMatrix z = timesRight(c.QtJ, S);
+    for (int p = 0; p < 2; ++p) {
+      z(p, i) -= c.dL0[p];
+      z(p, n + i) -= c.dKappa[p];
+    }
+    const IntervalMatrix term = product(c.wrenchFQ, product(c.K, z));
+    const IntervalMatrix own = timesRight(c.wrenchX, S);
+    for (std::size_t e = 0; e < M.a.size(); ++e) M.a[e] += term.a[e] + own.a[e];
+  }
+  return M;
+}
+
+}  // namespace cdpr

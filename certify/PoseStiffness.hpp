@@ -1,0 +1,76 @@
+// What the pose-only proof (PoseCell.hpp) evaluates in intervals: each cable's geometry and
+// wrench over a box of poses and forces, its flexibility and stiffness in its chord frame, and
+// the robot's stiffness with every cable's forces eliminated. Physical units: pose [m, rad],
+// forces [N], wrench [N, N m] about the centre of mass in CableTerms' component order.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "certify/IntervalSystem.hpp"
+
+namespace cdpr {
+
+// Cable i with the pose in X and its forces at B in (Fx, Fz).
+struct CableGeometry {
+  Interval h, v;           // its end point from the winch: horizontal distance, height [m]
+  IntervalMatrix J;        // 2 x dof: d(h, v)/dX
+  IntervalMatrix wrenchX;  // dof x dof: d(wrench)/dX at fixed forces
+  IntervalMatrix wrenchF;  // dof x 2: d(wrench)/d(Fx, Fz)
+  IntervalVector wrench;   // dof
+};
+CableGeometry cableGeometry(const Robot& robot, int i, const IntervalVector& X, const Interval& Fx,
+                            const Interval& Fz);
+
+// Second derivatives of cable i's end-point geometry and wrench with respect to (X, Fx, Fz) over
+// the boxes: (dof + 2) x (dof + 2) matrices for h, v, then each wrench component.
+std::vector<IntervalMatrix> cableGeometryHessians(const Robot& robot, int i,
+                                                  const IntervalVector& X, const Interval& Fx,
+                                                  const Interval& Fz);
+
+// Cable i over a box of its forces (a, n) in the chord frame Q ((Fx, Fz) = Q (a, n)) and of its
+// parameters:
+// the derivatives of its rotated end point Q^T e(F; L0, E A) with respect to (a, n) (the
+// flexibility D [m/N]), L0 [1] and the compliance kappa = 1/E [m Pa] (in which the cable is
+// linear), and the stiffness K = D^-1 [N/m] by the Schur
+// complement of D's large entry (no cancellation between its products). valid is false when a
+// force box reaches Fx <= 0 or D is not proven positive definite.
+struct RotatedCable {
+  bool valid = false;
+  Interval D[2][2], K[2][2];
+  Interval dL0[2], dKappa[2];
+};
+RotatedCable rotatedCable(const Robot& robot, int i, const Interval& a, const Interval& n,
+                          const Interval& L0, const Interval& kappa, const Eigen::Matrix2d& Q);
+
+// The robot's stiffness over boxes, with the forces eliminated:
+//   G_X = sum_i wrenchX_i + (wrenchF_i Q_i) K_i (Q_i^T J_i)              (dof x dof)
+//   G_p = sum_i (wrenchF_i Q_i) K_i (-dL0_i, -dKappa_i) in columns i, n + i   (dof x 2n)
+// and each cable's force rates: dF_i/dX = Q_i K_i Q_i^T J_i (2 x dof).
+struct PoseStiffness {
+  IntervalMatrix GX, Gp;
+  std::vector<IntervalMatrix> forceRate;
+  // G_X S + G_p for a point tangent S (dof x 2n), summed cable by cable as
+  //   sum_i wrenchX_i S + (wrenchF_i Q_i) K_i (Q_i^T J_i S - the cable's own rates):
+  // the product G_X S and G_p nearly cancel at the centre, and each cable's bracket is what
+  // stays of the cable's stretch along the tangent, so the intervals widen a small term only.
+  IntervalMatrix alongTangent(const Eigen::MatrixXd& S) const;
+
+  struct Cable {
+    IntervalMatrix wrenchX, wrenchFQ, K, QtJ;
+    Interval dL0[2], dKappa[2];
+  };
+  std::vector<Cable> cables;
+};
+PoseStiffness poseStiffness(const std::vector<CableGeometry>& geometry,
+                            const std::vector<RotatedCable>& cables,
+                            const std::vector<Eigen::Matrix2d>& frames);
+
+// The wrench that does not come from the cables (weight, external wrench), as points.
+IntervalVector appliedWrenchOf(const Robot& robot);
+
+// Interval matrix products, rounded outward.
+IntervalMatrix product(const IntervalMatrix& A, const IntervalMatrix& B);
+IntervalMatrix pointMatrix(const Eigen::MatrixXd& A);
+
+}  // namespace cdpr

@@ -1,0 +1,141 @@
+// The pose-only proof of the branch (PoseCell): where it proves, its enclosures hold the branch
+// followed by continuation at random points of the box, its sensitivities hold du/dp there, and
+// it agrees with the tube about which solution is the branch; where the slice reaches a slack
+// force it refuses, naming the cable.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <random>
+
+#include "TestData.hpp"
+#include "certify/BranchCover.hpp"
+#include "certify/PoseCell.hpp"
+#include "kinematics/Continuation.hpp"
+
+namespace cdpr {
+namespace {
+
+// The sub-box of that fraction of every side around the box's centre.
+std::vector<Interval> centralBox(const ExtremaProblem& p, double fraction) {
+  std::vector<Interval> box;
+  for (int j = 0; j < p.box.size(); ++j) {
+    const double c = 0.5 * (p.box[j].lower + p.box[j].upper), h = 0.5 * fraction * p.box[j].width();
+    box.emplace_back(c - h, c + h);
+  }
+  return box;
+}
+
+struct Sub {
+  ExtremaProblem problem;
+  std::vector<Interval> box;
+  IntervalParameters P;
+  Eigen::VectorXd u;  // the branch at the sub-box's centre
+};
+
+Sub subBox(const std::string& name, double fraction) {
+  Sub s{test::problemOf(name), {}, {}, {}};
+  s.box = centralBox(s.problem, fraction);
+  s.P = parametersOf(s.problem, s.box);
+  const SquareSystem system(s.problem.robot, s.problem.nominal.scaling);
+  s.u = continueBranch(system, system.toScaled(s.problem.nominal.configuration),
+                       s.problem.nominal.parameters, midpoint(s.P));
+  return s;
+}
+
+// Random points of the sub-box (and its corners first), with the branch there.
+template <typename Check>
+void atPointsOf(const Sub& s, const SquareSystem& system, int count, Check check) {
+  std::mt19937 rng(11);
+  const int dims = static_cast<int>(s.box.size());
+  for (int k = 0; k < count; ++k) {
+    Eigen::VectorXd x(dims);
+    for (int j = 0; j < dims; ++j) {
+      const Interval& side = s.box[j];
+      x[j] = k < 2 ? (k == 0 ? side.lo : side.hi)
+                   : std::uniform_real_distribution<double>(side.lo, side.hi)(rng);
+    }
+    const CableParameters q = s.problem.box.at(s.problem.nominal.parameters, x);
+    const Eigen::VectorXd u = continueBranch(system, s.u, midpoint(s.P), q);
+    check(q, u);
+  }
+}
+
+TEST(PoseCell, ProvesAStiffLengthBoxTheTubeCannotAndHoldsTheBranch) {
+  // Aramid, 100 kg, L0 +-0.01 m (the paper's Table III): the central 1 % of the box.
+  const Sub s = subBox("paper-aramid-L0-0.01-100kg", 0.01);
+  const SquareSystem system(s.problem.robot, s.problem.nominal.scaling);
+  EXPECT_FALSE(proveTube(system, s.P, s.u).has_value());
+  const auto cell = provePoseCell(system, s.P, s.u);
+  ASSERT_TRUE(cell.has_value());
+  const IntervalVector U = cell->enclosure(system, s.P);
+  int held = 0;
+  const int n = system.cableCount();
+  std::vector<double> low(n, INFINITY), high(n, -INFINITY);
+  atPointsOf(s, system, 40, [&](const CableParameters& q, const Eigen::VectorXd& u) {
+    for (int i = 0; i < n; ++i) {
+      low[i] = std::min(low[i], u[system.dof() + 2 * i]);
+      high[i] = std::max(high[i], u[system.dof() + 2 * i]);
+    }
+    const IntervalParameters at = pointParameters(q);
+    const IntervalVector Uq = cell->enclosure(system, at);
+    for (int j = 0; j < system.size(); ++j) {
+      EXPECT_TRUE(Uq[j].contains(u[j])) << "unknown " << j;
+      EXPECT_TRUE(U[j].contains(u[j])) << "unknown " << j;
+    }
+    EXPECT_TRUE(cell->uniqueAt(system, at, pointBox(u)));
+    ++held;
+  });
+  EXPECT_EQ(held, 40);
+  // The forces change by ~1.7 kN per mm of length here (~190 N over these 0.2 mm): the
+  // enclosure of each Fx is at most 1.5 times the range the samples reach.
+  for (int i = 0; i < n; ++i) {
+    const Interval Fx = U[system.dof() + 2 * i];
+    EXPECT_GT(Fx.lo, 0);
+    EXPECT_LT(Fx.width(), 1.5 * (high[i] - low[i])) << "cable " << i + 1;
+  }
+}
+
+TEST(PoseCell, SensitivitiesHoldTheBranchsDerivativesAndTheTubeAgrees) {
+  // CoGiRo with E of every cable in [0.8 E, E]: the central 10 % (8 parameters, 6 pose unknowns).
+  const Sub s = subBox("cogiro8-dyneema-E", 0.1);
+  const SquareSystem system(s.problem.robot, s.problem.nominal.scaling);
+  const auto cell = provePoseCell(system, s.P, s.u);
+  ASSERT_TRUE(cell.has_value());
+  const auto Y = poseSensitivity(system, *cell, s.P);
+  ASSERT_TRUE(Y.has_value());
+  atPointsOf(s, system, 12, [&](const CableParameters& q, const Eigen::VectorXd& u) {
+    Eigen::VectorXd H;
+    Eigen::MatrixXd Hu, Hp;
+    system.linearize(u, q, H, Hu, &Hp);
+    const Eigen::MatrixXd dudp = -Hu.lu().solve(Hp);
+    for (int r = 0; r < system.size(); ++r)
+      for (int c = 0; c < system.parameterCount(); ++c) {
+        if (Y->operator()(r, c).isPoint()) continue;  // a parameter outside the box
+        const double tolerance = 1e-9 * (1 + std::abs(dudp(r, c)));
+        EXPECT_LE(Y->operator()(r, c).lo, dudp(r, c) + tolerance) << r << ", " << c;
+        EXPECT_GE(Y->operator()(r, c).hi, dudp(r, c) - tolerance) << r << ", " << c;
+      }
+    for (int j = 0; j < system.size(); ++j)
+      EXPECT_TRUE(cell->enclosure(system, pointParameters(q))[j].contains(u[j]));
+  });
+  // Both proofs hold the same solution: the tube's enclosure at the centre lies where the
+  // cell's pose is unique.
+  const auto tube = proveTube(system, s.P, s.u);
+  ASSERT_TRUE(tube.has_value());
+  const IntervalParameters centre = pointParameters(midpoint(s.P));
+  EXPECT_TRUE(cell->uniqueAt(system, centre, tube->enclosure(centre)));
+}
+
+TEST(PoseCell, RefusesWhereTheSliceTakesACableSlackAndNamesIt) {
+  // The whole aramid +-0.01 m box: the tangent takes the lower cables from ~2000 N to below 0.
+  const Sub s = subBox("paper-aramid-L0-0.01-100kg", 1.0);
+  const SquareSystem system(s.problem.robot, s.problem.nominal.scaling);
+  TubeFailure failure;
+  EXPECT_FALSE(provePoseCell(system, s.P, s.u, &failure).has_value());
+  EXPECT_GE(failure.cable, 0);
+  EXPECT_NE(failure.reason.find("cable " + std::to_string(failure.cable + 1)), std::string::npos)
+      << failure.reason;
+}
+
+}  // namespace
+}  // namespace cdpr
