@@ -92,6 +92,7 @@ void applyAt(const std::vector<std::string>& specs, int cables, CableParameters&
       const std::optional<double> v = wholeNumber(item);
       if (!v || !(*v > 0))
         throw InputError("--at", kind, "\"" + item + "\" is not a positive number");
+      if (kind == "E" && !acceptedModulus(*v)) throw InputError("--at", kind, modulusProblem(*v));
       values.push_back(*v);
     }
     if (static_cast<int>(values.size()) != cables)

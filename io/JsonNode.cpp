@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "model/CableParameters.hpp"
 #include "problem/InputError.hpp"
 
 namespace cdpr {
@@ -106,6 +107,12 @@ double JsonNode::number() const {
 double JsonNode::positive() const {
   const double x = number();
   if (!(x > 0)) fail("must be positive, found " + value_.dump());
+  return x;
+}
+
+double JsonNode::modulus() const {
+  const double x = positive();
+  if (!acceptedModulus(x)) fail(modulusProblem(x));
   return x;
 }
 

@@ -40,6 +40,7 @@ class JsonNode {
   bool isObject() const { return value_.is_object(); }
   double number() const;       // finite
   double positive() const;     // finite and > 0
+  double modulus() const;      // a Young modulus the model accepts [Pa] (CableParameters.hpp)
   double nonNegative() const;  // finite and >= 0
   int integer(int min, int max) const;
   std::string string() const;

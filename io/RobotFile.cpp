@@ -34,7 +34,7 @@ void readCableData(const JsonNode& node, Robot& robot, bool requireAll) {
   const Field fields[] = {
       {"diameter", &CableProperties::diameter, &JsonNode::positive},
       {"linear_density", &CableProperties::linearDensity, &JsonNode::nonNegative},
-      {"E", &CableProperties::youngModulus, &JsonNode::positive}};
+      {"E", &CableProperties::youngModulus, &JsonNode::modulus}};
   for (const auto& f : fields) {
     const auto child = requireAll ? std::optional<JsonNode>(node[f.key]) : node.find(f.key);
     if (!child) continue;

@@ -2,9 +2,25 @@
 // on the scalar: doubles at a point, intervals over a box (certify/IntervalSystem.hpp).
 #pragma once
 
+#include <string>
 #include <vector>
 
+#include "model/ModelError.hpp"
+
 namespace cdpr {
+
+// The Young moduli the model accepts [Pa]: from soft elastomers (nitrile ~5e6) to beyond any
+// cable fibre (steel 2e11, carbon ~1e12), with margins of 1e3 on each side. Outside it a modulus
+// is an input error: 1e300 Pa or 1e-300 Pa reaches infinities deep in the model, which then
+// fail with a reason that has nothing to do with the input.
+constexpr double kSmallestModulus = 1e3;
+constexpr double kLargestModulus = 1e13;
+inline bool acceptedModulus(double E) { return E >= kSmallestModulus && E <= kLargestModulus; }
+// The problem with a modulus outside that range, for a message.
+inline std::string modulusProblem(double E) {
+  return "E = " + messageNumber(E) + " Pa is outside the moduli the model accepts (" +
+         messageNumber(kSmallestModulus) + " to " + messageNumber(kLargestModulus) + " Pa)";
+}
 
 template <typename S>
 struct CableParametersOf {

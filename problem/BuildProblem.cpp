@@ -45,6 +45,10 @@ ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
       throw InputError(c.file, u.field,
                        "the upper bound of " + std::string(parameterKey(u.kind)) + " of cable " +
                            std::to_string(u.cable + 1) + " is not a finite number");
+    if (u.kind == ParameterKind::E && !(acceptedModulus(q.lower) && acceptedModulus(q.upper)))
+      throw InputError(c.file, u.field,
+                       "cable " + std::to_string(u.cable + 1) + ": " +
+                           modulusProblem(acceptedModulus(q.lower) ? q.upper : q.lower));
     if (q.lower < q.upper) params.push_back(q);  // a degenerate range is no uncertainty
   }
   return ParameterBox(params, c.robot.cableCount());

@@ -101,6 +101,17 @@ with temporary_directory() as tmp:
     infinite = write_case(tmp, "infinite", dict(nitrile, uncertainty={"E": {"relative": [-0.2, 1e308]}}))
     refused("a bound that overflows", ["certify", "--case", infinite], "infinite.json",
             "uncertainty.E", "upper bound of E of cable 1 is not a finite number")
+    # Moduli no cable has: refused where they are given, not failing later for another reason.
+    huge = write_case(tmp, "huge", dict(nitrile, cables={"E": 1e300}))
+    refused("a modulus of 1e300 Pa", ["ik", "--case", huge], "huge.json", '"cables.E"',
+            "E = 1e+300 Pa is outside the moduli the model accepts (1000 to 1e+13 Pa)")
+    wide = write_case(tmp, "wide", dict(nitrile, uncertainty={"E": {"range": [1e-300, 5e6]}}))
+    refused("an E box down to 1e-300 Pa", ["extrema", "--case", wide], "wide.json",
+            "uncertainty.E", "cable 1: E = 1e-300 Pa is outside the moduli")
+    refused("dk at E = 1e-300 Pa", ["dk", "--case", case, "--at", "E=1e-300,5e6,5e6,5e6"],
+            "--at", "E = 1e-300 Pa is outside the moduli")
+    code, out, _ = run("dk", "--case", case, "--at", "E=1e3,5e6,5e6,1e13")
+    check(code in (0, 1) and "vertical" not in out, "dk at the ends of the accepted moduli runs")
     unnamed = write_case(tmp, "unnamed", dict(nitrile, name=""))
     refused("an empty case name", ["ik", "--case", unnamed], "unnamed.json", '"name"', "empty")
     absurd = write_case(tmp, "absurd", dict(nitrile, ik_closure=[{"cable": 1, "Fz": -1e300}]))
