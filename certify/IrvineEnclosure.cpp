@@ -236,11 +236,11 @@ Dual<Interval, K> meanOfSeries(const SlopeSeries& t, const Dual<Interval, K>& C,
 // The derivatives of the two rotated outputs Q^T (x, z) with respect to (a, n, L0, f), from the
 // mean forms with the rotated integrands. For intervals fx, fz are the force box; for duals they
 // carry the rotation in their derivatives (so that the duals' derivatives are the Hessians).
-// ratio encloses Fz / Fx, on which every slope depends.
+// ratio encloses Fz / Fx, on which every slope depends; rotated the forces (a, n) = Q^T (Fx, Fz).
 template <typename T>
-std::array<std::array<T, 4>, 2> rotatedGradientForms(const T& fx, const T& fz, const T& ratio,
-                                                     const T& l0, const T& f, double w,
-                                                     const double Q[2][2]) {
+std::array<std::array<T, 4>, 2> rotatedGradientForms(const T& fx, const T& ratio,
+                                                     const std::array<T, 2>& rotated, const T& l0,
+                                                     const T& f, double w, const double Q[2][2]) {
   const T wL0 = w * l0;
   const T H = wL0 / fx, C = ratio - 0.5 * H, B = ratio - H;
   const T k = l0 / fx;
@@ -271,9 +271,10 @@ std::array<std::array<T, 4>, 2> rotatedGradientForms(const T& fx, const T& fz, c
   const double q1[2] = {a1, n1}, q2[2] = {a2, n2};
   for (int p = 0; p < 2; ++p) {
     const double c1 = q1[p], c2 = q2[p];
-    g[p][2] = (c1 * fx + c2 * (fz - wL0)) * f +
+    // c1 Fx + c2 Fz is the rotated force itself: taken as given, not recombined from the axes.
+    g[p][2] = (rotated[p] - c2 * wL0) * f +
               range([=](const auto& s) { return (c1 + c2 * s) * invHypot(s); }, B);
-    g[p][3] = l0 * (c1 * fx + c2 * (fz - 0.5 * wL0));  // linear in the compliance
+    g[p][3] = l0 * (rotated[p] - (0.5 * c2) * wL0);  // linear in the compliance
   }
   return g;
 }
@@ -281,7 +282,7 @@ std::array<std::array<T, 4>, 2> rotatedGradientForms(const T& fx, const T& fz, c
 }  // namespace
 
 RotatedForceBox rotatedForceBox(const Interval& a, const Interval& n, const double Q[2][2]) {
-  RotatedForceBox box{Q[0][0] * a + Q[0][1] * n, Q[1][0] * a + Q[1][1] * n, Interval()};
+  RotatedForceBox box{Q[0][0] * a + Q[0][1] * n, Q[1][0] * a + Q[1][1] * n, Interval(), a, n};
   box.ratio = box.Fz / box.Fx;
   // Fz / Fx = (q10 + q11 t) / (q00 + q01 t) for t = n / a: a Moebius map of t, monotone where its
   // denominator keeps a sign, so that a force box long along the chord (a wide, n narrow) keeps
@@ -298,6 +299,10 @@ RotatedForceBox rotatedForceBox(const Interval& a, const Interval& n, const doub
   return box;
 }
 
+RotatedForceBox axisForceBox(const Interval& Fx, const Interval& Fz, const double Q[2][2]) {
+  return {Fx, Fz, Fz / Fx, Q[0][0] * Fx + Q[1][0] * Fz, Q[0][1] * Fx + Q[1][1] * Fz};
+}
+
 RotatedGradient rotatedIrvineGradient(const RotatedForceBox& F, const Interval& L0,
                                       const Interval& compliance, double w, const double Q[2][2]) {
   RotatedGradient g;
@@ -305,7 +310,7 @@ RotatedGradient rotatedIrvineGradient(const RotatedForceBox& F, const Interval& 
     for (auto& row : g) row.fill(Interval::entire());
     return g;
   }
-  return rotatedGradientForms(F.Fx, F.Fz, F.ratio, L0, compliance, w, Q);
+  return rotatedGradientForms(F.Fx, F.ratio, {F.a, F.n}, L0, compliance, w, Q);
 }
 
 RotatedHessians rotatedIrvineHessians(const RotatedForceBox& F, const Interval& L0,
@@ -321,10 +326,20 @@ RotatedHessians rotatedIrvineHessians(const RotatedForceBox& F, const Interval& 
   D fx(Fx), fz(Fz);
   fx.d = {Interval(Q[0][0]), Interval(Q[0][1]), Interval(0.0), Interval(0.0)};
   fz.d = {Interval(Q[1][0]), Interval(Q[1][1]), Interval(0.0), Interval(0.0)};
+  // d(Fz/Fx)/d(a, n) = det(Q) (-n, a) / Fx^2: the quotient rule's two nearly equal products
+  // written as one small one (n is small in the chord frame).
   D ratio = fz / fx;
   ratio.v = intersect(ratio.v, F.ratio);
+  const double det = Q[0][0] * Q[1][1] - Q[0][1] * Q[1][0];
+  const Interval Fx2 = sqr(Fx);
+  ratio.d[0] = intersect(ratio.d[0], -(det * F.n) / Fx2);
+  ratio.d[1] = intersect(ratio.d[1], (det * F.a) / Fx2);
+  const std::array<D, 2> rotated{D(F.a), D(F.n)};
+  std::array<D, 2> seeded = rotated;
+  seeded[0].d[0] = Interval(1.0);
+  seeded[1].d[1] = Interval(1.0);
   const auto g =
-      rotatedGradientForms(fx, fz, ratio, D::variable(L0, 2), D::variable(compliance, 3), w, Q);
+      rotatedGradientForms(fx, ratio, seeded, D::variable(L0, 2), D::variable(compliance, 3), w, Q);
   for (int p = 0; p < 2; ++p)
     for (int m = 0; m < 4; ++m)
       for (int n = 0; n < 4; ++n) h[p][m][n] = g[p][m].d[n];

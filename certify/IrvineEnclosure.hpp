@@ -51,8 +51,11 @@ IrvineSecondOrder encloseIrvineSecondOrder(const Interval& Fx, const Interval& F
 // rotated box, a force box long along the chord keeps its direction narrow).
 struct RotatedForceBox {
   Interval Fx, Fz, ratio;
+  Interval a, n;  // the rotated forces themselves
 };
 RotatedForceBox rotatedForceBox(const Interval& a, const Interval& n, const double Q[2][2]);
+// The same from an axis box (Fx, Fz): the rotated forces and the ratio recombined from it.
+RotatedForceBox axisForceBox(const Interval& Fx, const Interval& Fz, const double Q[2][2]);
 
 // Hessians of the two rotated outputs with respect to (a, n, L0, f) over the box, f = 1/EA the
 // axial compliance [1/N] (in which the cable is linear), [output][m][n], from the mean forms with

@@ -73,6 +73,65 @@ IntervalVector inflated(const IntervalVector& K, const IntervalVector& W) {
   return r;
 }
 
+// The cable's rotated Hessians with respect to (a, n, L0, kappa) over the rotated force box an.
+RotatedHessians hessiansInCompliance(const Robot& robot, int i, const std::array<Interval, 2>& an,
+                                     const Interval& L0, const Interval& kappa,
+                                     const Eigen::Matrix2d& Q) {
+  const double area = robot.cables[i].area();
+  const double q[2][2] = {{Q(0, 0), Q(0, 1)}, {Q(1, 0), Q(1, 1)}};
+  RotatedHessians He = rotatedIrvineHessians(rotatedForceBox(an[0], an[1], q), L0, kappa / area,
+                                             robot.weightPerLength(i), q);
+  for (auto& o : He)  // from the axial compliance f to kappa = A f
+    for (int m = 0; m < 4; ++m) {
+      o[m][3] = o[m][3] / area;
+      o[3][m] = o[3][m] / area;
+    }
+  return He;
+}
+
+// The second derivative of a cable's residual rho = Q^T (e(a, n, L0, kappa) - (h, v)(X)) along
+// two directions: vk, vl of the cable's own arguments, columns k, l of S for the pose.
+std::array<Interval, 2> residualSecondDerivative(const RotatedHessians& He,
+                                                 const std::vector<IntervalMatrix>& Hg,
+                                                 const Eigen::Matrix2d& Q,
+                                                 const std::array<Interval, 4>& vk,
+                                                 const std::array<Interval, 4>& vl,
+                                                 const Eigen::MatrixXd& S, int k, int l) {
+  const int dof = static_cast<int>(S.rows());
+  Interval geo[2];
+  for (int o = 0; o < 2; ++o) {
+    geo[o] = Interval(0.0);
+    for (int x = 0; x < dof; ++x)
+      for (int y = 0; y < dof; ++y) geo[o] += Hg[o](x, y) * (S(x, k) * S(y, l));
+  }
+  std::array<Interval, 2> rho;
+  for (int p = 0; p < 2; ++p) {
+    Interval e = Interval(0.0);
+    for (int m = 0; m < 4; ++m) {
+      if (exactlyZero(vk[m])) continue;
+      for (int n = 0; n < 4; ++n)
+        if (!exactlyZero(vl[n])) e += He[p][m][n] * vk[m] * vl[n];
+    }
+    rho[p] = e - (Q(0, p) * geo[0] + Q(1, p) * geo[1]);
+  }
+  return rho;
+}
+
+// 1/2 sum_kl v_kl d_k d_l over the pairs k <= l of the wide offsets, v given per pair.
+template <typename PairValue>
+IntervalVector quadraticForm(const std::vector<int>& wide, const std::vector<Interval>& d, int size,
+                             PairValue value) {
+  IntervalVector total(size, Interval(0.0));
+  for (std::size_t a = 0; a < wide.size(); ++a)
+    for (std::size_t b = a; b < wide.size(); ++b) {
+      const int k = wide[a], l = wide[b];
+      const Interval weight = k == l ? 0.5 * sqr(d[k]) : d[k] * d[l];  // both orders of k != l
+      const IntervalVector v = value(a, b);
+      for (int o = 0; o < size; ++o) total[o] += v[o] * weight;
+    }
+  return total;
+}
+
 class PoseProver {
  public:
   PoseProver(const SquareSystem& system, const IntervalParameters& P, const Eigen::VectorXd& u)
@@ -234,17 +293,14 @@ class PoseProver {
     IntervalMatrix D(2, 2);
     for (int p = 0; p < 2; ++p)
       for (int m = 0; m < 2; ++m) D(p, m) = rc.D[p][m];
-    // The slope of rho along the tangent: D Q^T S_i - Q^T J S + the cable's own parameters.
-    const IntervalMatrix Md = product(D, pointMatrix(c.S));
-    const IntervalMatrix QtJS = timesRight(QtJ, c_.S);
+    // In d to second order along the slice's centre line (its forms made once per cell), in w by
+    // the slope D T - Q^T J over the hull.
+    const bool alongCell = &d == &d_;
     const IntervalMatrix Mw = product(D, pointMatrix(c.T));
     for (int p = 0; p < 2; ++p) {
-      for (int k = 0; k < 2 * n_; ++k) {
-        if (exactlyZero(d[k])) continue;
-        Interval slope = Md(p, k) - QtJS(p, k);
-        if (k == i) slope += rc.dL0[p];
-        if (k == n_ + i) slope += rc.dKappa[p];
-        r[p] += slope * d[k];
+      if (alongCell) {
+        for (int k : wide_) r[p] += centreSlope_[i](p, k) * d[k];
+        r[p] += secondOrder_[i][p];
       }
       for (int k = 0; k < dof_; ++k) r[p] += (Mw(p, k) - QtJ(p, k)) * w[k];
     }
@@ -259,6 +315,61 @@ class PoseProver {
       K[p] = k;
     }
     return K;
+  }
+
+  // rho's slope along the tangent, D S' - Q^T J S + the cable's own rates (2 x 2n).
+  IntervalMatrix tangentSlope(int i, const RotatedCable& rc, const CableGeometry& g) const {
+    const PoseCell::Cable& c = c_.cables[i];
+    IntervalMatrix D(2, 2);
+    for (int p = 0; p < 2; ++p)
+      for (int m = 0; m < 2; ++m) D(p, m) = rc.D[p][m];
+    IntervalMatrix M = product(D, pointMatrix(c.S));
+    const IntervalMatrix QtJS = timesRight(times(c.Q.transpose(), g.J), c_.S);
+    for (int p = 0; p < 2; ++p) {
+      for (int k = 0; k < 2 * n_; ++k) M(p, k) -= QtJS(p, k);
+      M(p, i) += rc.dL0[p];
+      M(p, n_ + i) += rc.dKappa[p];
+    }
+    return M;
+  }
+
+  // Every cable's residual on the slice's centre line (w = 0) to second order in d, once per
+  // cell: rho(A + S' d, X~ + S d, p~ + d) in rho~ + rho_d(p~) d + 1/2 sum_kl rho''_kl d_k d_l,
+  // the second derivatives over the centre line's hull (the point tangent: no remainder in it).
+  // The first-order form over the hull instead multiplies the slope's width, which the large
+  // force rates of a stiff cable make wide, by d.
+  void prepareCableForms() {
+    wide_.clear();
+    for (int k = 0; k < 2 * n_; ++k)
+      if (!exactlyZero(d_[k])) wide_.push_back(k);
+    const IntervalVector noPose(dof_, Interval(0.0)), noRemainder(2, Interval(0.0));
+    const IntervalVector Xt = affine(c_.X, c_.S, d_), X0 = pointBox(c_.X);
+    centreSlope_.clear();
+    secondOrder_.clear();
+    for (int i = 0; i < n_; ++i) {
+      const PoseCell::Cable& c = c_.cables[i];
+      const auto a0 =
+          rotatedForces(c, std::vector<Interval>(2 * n_, Interval(0.0)), noPose, noRemainder);
+      const auto F0 = axisForces(c.Q, a0);
+      const RotatedCable rc0 = rotatedCable(robot_, i, a0[0], a0[1], Interval(c_.center.L0[i]),
+                                            Interval(c_.coordinates[n_ + i]), c.Q);
+      centreSlope_.push_back(tangentSlope(i, rc0, cableGeometry(robot_, i, X0, F0[0], F0[1])));
+      const auto an = rotatedForces(c, d_, noPose, noRemainder);
+      const auto F = axisForces(c.Q, an);
+      const RotatedHessians He = hessiansInCompliance(robot_, i, an, P_.L0[i], kappa_[i], c.Q);
+      const std::vector<IntervalMatrix> Hg = cableGeometryHessians(robot_, i, Xt, F[0], F[1]);
+      auto direction = [&](int k) {
+        return std::array<Interval, 4>{Interval(c.S(0, k)), Interval(c.S(1, k)),
+                                       Interval(k == i ? 1.0 : 0.0),
+                                       Interval(k == n_ + i ? 1.0 : 0.0)};
+      };
+      secondOrder_.push_back(quadraticForm(wide_, d_, 2, [&](std::size_t a, std::size_t b) {
+        const int k = wide_[a], l = wide_[b];
+        const auto rho =
+            residualSecondDerivative(He, Hg, c.Q, direction(k), direction(l), c_.S, k, l);
+        return IntervalVector{rho[0], rho[1]};
+      }));
+    }
   }
 
   // Every cable's test, inflating its remainder a few times; the enclosures in Y.
@@ -298,23 +409,20 @@ class PoseProver {
     std::vector<int> wide;
     for (int k = 0; k < 2 * n_; ++k)
       if (!exactlyZero(d_[k])) wide.push_back(k);
-    IntervalVector total(dof_, Interval(0.0));
+    // g''_kl summed over the cables before it meets d_k d_l: the cables' terms cancel (the
+    // equilibrium bends little where each cable's forces bend a lot), the product of an interval
+    // of either sign with d_k d_l would not.
+    const std::size_t m = wide.size();
+    std::vector<IntervalVector> pair(m * m, IntervalVector(dof_, Interval(0.0)));
+    const IntervalVector noPose(dof_, Interval(0.0));
     for (int i = 0; i < n_; ++i) {
       const PoseCell::Cable& c = c_.cables[i];
-      const auto an = forceHull(i, d_, c_.W, Y[i]);
+      const auto an = forceHull(i, d_, noPose, Y[i]);
       const auto F = axisForces(c.Q, an);
       const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q);
       const CableGeometry g = cableGeometry(robot_, i, Xhull, F[0], F[1]);
       const std::vector<IntervalMatrix> Hg = cableGeometryHessians(robot_, i, Xhull, F[0], F[1]);
-      const double area = robot_.cables[i].area();
-      const double q[2][2] = {{c.Q(0, 0), c.Q(0, 1)}, {c.Q(1, 0), c.Q(1, 1)}};
-      RotatedHessians He = rotatedIrvineHessians(rotatedForceBox(an[0], an[1], q), P_.L0[i],
-                                                 kappa_[i] / area, robot_.weightPerLength(i), q);
-      for (auto& o : He)  // from the axial compliance f to kappa = A f
-        for (int m = 0; m < 4; ++m) {
-          o[m][3] = o[m][3] / area;
-          o[3][m] = o[3][m] / area;
-        }
+      const RotatedHessians He = hessiansInCompliance(robot_, i, an, P_.L0[i], kappa_[i], c.Q);
       // First derivatives along each parameter: rotated forces y'_k, axis forces F'_k.
       const IntervalMatrix QtJ = times(c.Q.transpose(), g.J);
       std::vector<std::array<Interval, 4>> v(2 * n_);  // (a', n', L0', kappa')
@@ -335,28 +443,10 @@ class PoseProver {
       for (std::size_t a = 0; a < wide.size(); ++a)
         for (std::size_t b = a; b < wide.size(); ++b) {
           const int k = wide[a], l = wide[b];
-          // rho'' = Q^T (e'' - (h, v)'').
-          Interval geo[2];
-          for (int o = 0; o < 2; ++o) {
-            geo[o] = Interval(0.0);
-            for (int x = 0; x < dof_; ++x)
-              for (int y = 0; y < dof_; ++y) geo[o] += Hg[o](x, y) * (c_.S(x, k) * c_.S(y, l));
-          }
-          Interval rho[2];
-          for (int p = 0; p < 2; ++p) {
-            Interval e = Interval(0.0);
-            for (int m = 0; m < 4; ++m) {
-              if (exactlyZero(v[k][m])) continue;
-              for (int nn = 0; nn < 4; ++nn)
-                if (!exactlyZero(v[l][nn])) e += He[p][m][nn] * v[k][m] * v[l][nn];
-            }
-            rho[p] = e - (c.Q(0, p) * geo[0] + c.Q(1, p) * geo[1]);
-          }
+          const auto rho = residualSecondDerivative(He, Hg, c.Q, v[k], v[l], c_.S, k, l);
           const Interval y0 = -(rc.K[0][0] * rho[0] + rc.K[0][1] * rho[1]);
           const Interval y1 = -(rc.K[1][0] * rho[0] + rc.K[1][1] * rho[1]);
           const auto F2 = axisForces(c.Q, {y0, y1});
-          const Interval weight =
-              k == l ? 0.5 * sqr(d_[k]) : d_[k] * d_[l];  // both orders of a pair k != l
           for (int o = 0; o < dof_; ++o) {
             const IntervalMatrix& H = Hg[2 + o];
             Interval w2 = g.wrenchF(o, 0) * F2[0] + g.wrenchF(o, 1) * F2[1];
@@ -365,11 +455,12 @@ class PoseProver {
               for (int m = 0; m < 2; ++m)
                 w2 += H(x, dof_ + m) * (c_.S(x, k) * Fp[l][m] + c_.S(x, l) * Fp[k][m]);
             }
-            total[o] += w2 * weight;
+            pair[a * m + b][o] += w2;
           }
         }
     }
-    return total;
+    return quadraticForm(wide, d_, dof_,
+                         [&](std::size_t a, std::size_t b) { return pair[a * m + b]; });
   }
 
   // The pose's Krawczyk test, inflating the remainder while it does not prove.
@@ -378,6 +469,13 @@ class PoseProver {
     const std::vector<Interval> zero(2 * n_, Interval(0.0));
     const IntervalVector noPose(dof_, Interval(0.0));
     const IntervalVector X0 = pointBox(c_.X);
+    prepareCableForms();
+    // The curvature is needed on the tangent's segments only, X~ + t S d, where the pose has no
+    // remainder: its own cable proofs there, once, so that it does not grow with W.
+    const IntervalVector Xtangent = affine(c_.X, c_.S, d_);
+    std::vector<IntervalVector> tangentRemainders = remainders_, Yt;
+    if (!provesCables(d_, noPose, Xtangent, tangentRemainders, Yt, why)) return false;
+    const IntervalVector curved = curvature(Xtangent, Yt);
     for (int attempt = 0; attempt < kInflations; ++attempt) {
       IntervalVector Xhull = affine(c_.X, c_.S, d_);
       for (int j = 0; j < dof_; ++j) Xhull[j] += c_.W[j];
@@ -405,7 +503,6 @@ class PoseProver {
       const PoseStiffness s = poseStiffness(geometry, rotated, frames_);
       // K = -C (G0 + (G_X S + G_p)(centre) d + curvature) + (I - C G_X) W.
       const IntervalMatrix CGX = times(c_.C, s.GX);
-      const IntervalVector curved = curvature(Xhull, Y);
       IntervalVector K(dof_);
       for (int r = 0; r < dof_; ++r) {
         Interval k = Interval(0.0);
@@ -438,8 +535,11 @@ class PoseProver {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   std::vector<Eigen::Matrix2d> cableC_, frames_;
   std::vector<IntervalVector> remainders_;
-  std::vector<Interval> kappa_;  // the compliances over P
-  IntervalMatrix firstOrder_;    // C (G_X S + G_p) at the centre: zero but for rounding
+  std::vector<Interval> kappa_;              // the compliances over P
+  IntervalMatrix firstOrder_;                // C (G_X S + G_p) at the centre: zero but for rounding
+  std::vector<int> wide_;                    // the offsets that are not points
+  std::vector<IntervalMatrix> centreSlope_;  // every cable's tangentSlope at the centre
+  std::vector<IntervalVector> secondOrder_;  // every cable's second-order term over the cell
   int failingCable_ = -1;
 };
 

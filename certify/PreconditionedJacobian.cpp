@@ -167,7 +167,7 @@ SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const Inter
     RotatedHessians h{};
     bool first = true;
     auto add = [&](const Interval& Fx, const Interval& Fz) {
-      const RotatedHessians hp = rotatedIrvineHessians({Fx, Fz, Fz / Fx}, P.L0[i], f, w, Q);
+      const RotatedHessians hp = rotatedIrvineHessians(axisForceBox(Fx, Fz, Q), P.L0[i], f, w, Q);
       for (int o = 0; o < 2; ++o)
         for (int m = 0; m < 4; ++m)
           for (int q = 0; q < 4; ++q)
