@@ -64,6 +64,7 @@ add_library(cdpr_certify
   certify/BranchTube.cpp
   certify/PoseStiffness.cpp
   certify/PoseCell.cpp
+  certify/BranchProof.cpp
   certify/CableFrames.cpp
   certify/QuantityEnclosure.cpp
   certify/Bisector.cpp

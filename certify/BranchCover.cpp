@@ -123,7 +123,7 @@ class CoverWaves {
     int depth;
   };
   struct Attempt {
-    std::optional<BranchTube> tube;
+    std::shared_ptr<const BranchProof> proof;
     std::string why;
     bool late = false;  // not tried: the cover's time was up
   };
@@ -145,8 +145,8 @@ class CoverWaves {
       const Eigen::VectorXd u =
           continueBranch(system_, u0_, problem_.nominal.parameters, midpoint(P));
       TubeFailure failure;
-      a.tube = proveTube(system_, P, u, &failure);
-      if (!a.tube) a.why = failure.reason + slackness(system_, problem_, midpoint(P), u, failure);
+      a.proof = proveBranch(system_, P, u, &failure);
+      if (!a.proof) a.why = failure.reason + slackness(system_, problem_, midpoint(P), u, failure);
     } catch (const ModelError& e) {
       a.why = std::string("the branch was lost: ") + e.what();
     }
@@ -156,8 +156,8 @@ class CoverWaves {
   // In the wave's order, each box is a leaf, given up at a limit, or cut in two.
   void settle(const Pending& c, Attempt& result, std::deque<Pending>& todo) {
     cover_.depth = std::max(cover_.depth, c.depth);
-    if (result.tube) {
-      leaves_.push_back({c.box, std::make_shared<TubeProof>(std::move(*result.tube)), c.depth});
+    if (result.proof) {
+      leaves_.push_back({c.box, std::move(result.proof), c.depth});
       return;
     }
     if (result.late) {
@@ -233,7 +233,7 @@ std::optional<std::size_t> linkByContinuation(const ExtremaProblem& problem,
     try {
       const CertifiedPath path =
           certifiedContinuation(system, system.toScaled(problem.nominal.configuration), p0, target);
-      if (boxWhereUnique(tubeOf(leaf), pointParameters(target), path.end)) return order[k].leaf;
+      if (proofOf(leaf).uniqueAt(system, pointParameters(target), path.end)) return order[k].leaf;
     } catch (const ModelError&) {
       // No proven path to this leaf: try the next one.
     }
@@ -249,10 +249,11 @@ void linkToNominal(const ExtremaProblem& problem, const SquareSystem& system,
   std::vector<std::size_t> frontier;
   std::vector<Interval> nominalPoint;
   for (const BoxCoordinate& q : problem.box.coordinates()) nominalPoint.emplace_back(q.nominal);
-  const auto nominalTube = proveTube(system, pointParameters(problem.nominal.parameters),
-                                     system.toScaled(problem.nominal.configuration));
-  for (std::size_t a = 0; a < leaves.size() && nominalTube; ++a)
-    if (common(leaves[a].box, nominalPoint) && followsBranch(*nominalTube, tubeOf(leaves[a]))) {
+  const auto nominal = proveBranch(system, pointParameters(problem.nominal.parameters),
+                                   system.toScaled(problem.nominal.configuration));
+  for (std::size_t a = 0; a < leaves.size() && nominal; ++a)
+    if (common(leaves[a].box, nominalPoint) &&
+        followsBranch(system, *nominal, proofOf(leaves[a]))) {
       linked[a] = 1;
       frontier.push_back(a);
     }
@@ -272,9 +273,9 @@ void linkToNominal(const ExtremaProblem& problem, const SquareSystem& system,
       const auto shared = common(leaves[a].box, leaves[b].box);
       if (!shared) continue;
       const IntervalParameters q = pointParameters(midpoint(parametersOf(problem, *shared)));
-      if (slicesNest(tubeOf(leaves[a]), tubeOf(leaves[b]), q) || [&] {
-            const auto at = proveWithin(system, tubeOf(leaves[a]), q);
-            return at && followsBranch(*at, tubeOf(leaves[b]));
+      if (sameBranchAt(system, proofOf(leaves[a]), proofOf(leaves[b]), q) || [&] {
+            const auto at = proveWithin(system, proofOf(leaves[a]), q);
+            return at && followsBranch(system, *at, proofOf(leaves[b]));
           }()) {
         linked[b] = 1;
         frontier.push_back(b);
@@ -282,10 +283,12 @@ void linkToNominal(const ExtremaProblem& problem, const SquareSystem& system,
     }
   }
   for (std::size_t a = 0; a < leaves.size(); ++a) {
-    if (linked[a])
+    if (linked[a]) {
+      cover.poseCells += dynamic_cast<const PoseProof*>(leaves[a].proof.get()) ? 1 : 0;
       cover.cells.push_back(std::move(leaves[a]));
-    else
+    } else {
       giveUp(cover, leaves[a].box, "a proven part of the box is not linked to the nominal branch");
+    }
   }
 }
 

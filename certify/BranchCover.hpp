@@ -2,7 +2,8 @@
 // connected to the nominal solution (model.md 4: the real pose is the branch reached from the
 // nominal one, not any other solution of H = 0).
 //
-// Cover: a tube is tried on the box; where it fails, the box is bisected along its widest side
+// Cover: a proof (BranchProof: a tube, else a pose-only cell) is tried on the box; where it
+// fails, the box is bisected along its widest side
 // (relative to the whole box) down to a depth limit. Connection: the leaf holding the nominal
 // parameters is linked when the nominal solution's own proven enclosure lies in the leaf's slice
 // there; two leaves sharing a face are linked when the proven solution at the centre of the
@@ -15,20 +16,10 @@
 #include <vector>
 
 #include "certify/BranchAndBound.hpp"
-#include "certify/BranchTube.hpp"
+#include "certify/BranchProof.hpp"
 #include "problem/ExtremaProblem.hpp"
 
 namespace cdpr {
-
-struct TubeProof : CellProof {
-  explicit TubeProof(BranchTube t) : tube(std::move(t)) {}
-  BranchTube tube;
-};
-
-// The tube of a cell of the robot's cover.
-inline const BranchTube& tubeOf(const SearchCell& c) {
-  return static_cast<const TubeProof&>(*c.proof).tube;
-}
 
 // The square system's parameters over a sub-box of the problem's box (its coordinates in
 // intervals): the box's own map, the other parameters at their nominal values.
@@ -44,7 +35,8 @@ struct BranchCover {
   std::vector<SearchCell> cells;                  // proven and connected
   std::vector<std::vector<Interval>> unresolved;  // everything else
   std::string reason;                             // why the first unresolved box is
-  long tubesTried = 0;
+  long tubesTried = 0;                            // boxes a proof was tried on
+  long poseCells = 0;  // cells proven in the pose alone (the others are tubes)
   int depth = 0;
   double seconds = 0;
 };

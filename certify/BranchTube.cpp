@@ -3,8 +3,6 @@
 #include <Eigen/LU>
 #include <array>
 
-#include "kinematics/DirectKinematics.hpp"
-
 namespace cdpr {
 
 std::vector<Interval> tubeCoordinates(const IntervalParameters& P) {
@@ -400,16 +398,6 @@ bool slicesNest(const BranchTube& a, const BranchTube& b, const IntervalParamete
 
 bool followsBranch(const BranchTube& inner, const BranchTube& outer) {
   return slicesNest(inner, outer, pointParameters(midpoint(inner.box)));
-}
-
-std::optional<BranchTube> proveWithin(const SquareSystem& system, const BranchTube& outer,
-                                      const IntervalParameters& Q) {
-  const IntervalParameters at = pointParameters(midpoint(Q));
-  Eigen::VectorXd u = outer.predict(midpoint(at));
-  if (!solveDirectKinematics(system, midpoint(at), u).converged) return std::nullopt;
-  auto tube = proveTube(system, Q, u);
-  if (!tube || !followsBranch(*tube, outer)) return std::nullopt;
-  return tube;
 }
 
 std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& t,

@@ -89,12 +89,6 @@ bool slicesNest(const BranchTube& a, const BranchTube& b, const IntervalParamete
 // `outer`: their slices nest at inner's centre.
 bool followsBranch(const BranchTube& inner, const BranchTube& outer);
 
-// A tube over Q (a sub-box of outer's box, possibly a point) on outer's branch: around the
-// solution at mid Q that Newton finds from outer's tangent prediction, kept only if it follows
-// outer's branch. nullopt when Newton, the proof or the link fails.
-std::optional<BranchTube> proveWithin(const SquareSystem& system, const BranchTube& outer,
-                                      const IntervalParameters& Q);
-
 // Encloses du/dp (N x 2n, scaled unknowns per parameter unit) over the sub-box Q of the tube's
 // box: the linear Krawczyk iteration Y = -C H_p + (I - C H_u) Y on the tube; nullopt if it
 // does not contract.

@@ -18,49 +18,51 @@ class BranchQuantity : public SearchModel {
       : problem_(problem), system_(system), q_(std::move(q)), alpha_(alpha) {}
 
   std::optional<std::vector<Interval>> gradient(const SearchCell& cell) const override {
-    const BranchTube& tube = tubeOf(cell);
+    const BranchProof& proof = proofOf(cell);
     const IntervalParameters P = parametersOf(problem_, cell.box);
-    const auto Y = sensitivityEnclosure(tube, P);
+    const auto Y = proof.sensitivity(system_, P);
     if (!Y) return std::nullopt;
-    const std::vector<Interval> full = quantityGradient(system_, q_, tube.enclosure(P), P, *Y);
+    const std::vector<Interval> full =
+        quantityGradient(system_, q_, proof.enclosure(system_, P), P, *Y);
     std::vector<Interval> g;
     for (int j = 0; j < problem_.box.size(); ++j) g.push_back(full[problem_.box.column(j)]);
     return g;
   }
 
   Interval bound(const SearchCell& cell, const std::vector<Interval>* g) const override {
-    const BranchTube& tube = tubeOf(cell);
+    const BranchProof& proof = proofOf(cell);
     const IntervalParameters P = parametersOf(problem_, cell.box);
-    const Interval direct = value(tube, P);
+    const Interval direct = value(proof, P);
     if (!g) return direct;
     // Mean-value form about the centre: tight where the quantity is nearly affine.
     std::vector<Interval> centre;
     for (const Interval& x : cell.box) centre.emplace_back(x.mid());
-    Interval mv = value(tube, parametersOf(problem_, centre));
+    Interval mv = value(proof, parametersOf(problem_, centre));
     for (std::size_t j = 0; j < cell.box.size(); ++j) mv += (*g)[j] * (cell.box[j] - centre[j]);
     return intersect(direct, mv);
   }
 
   Interval valueAt(const SearchCell& point) const override {
-    const BranchTube& tube = tubeOf(point);
+    const BranchProof& proof = proofOf(point);
     const IntervalParameters P = parametersOf(problem_, point.box);
-    Interval v = value(tube, P);
+    Interval v = value(proof, P);
     if (v.width() <= 0.25 * alpha_) return v;
-    // The cell's remainder is too wide here: a tube of the point itself, on the same branch.
-    if (const auto thin = proveWithin(system_, tube, P)) v = intersect(v, value(*thin, P));
+    // The cell's remainder is too wide here: a proof of the point itself, on the same branch.
+    if (const auto thin = proveWithin(system_, proof, P)) v = intersect(v, value(*thin, P));
     return v;
   }
 
   std::shared_ptr<const CellProof> refine(const SearchCell& child,
                                           const SearchCell& parent) const override {
-    const auto tube = proveWithin(system_, tubeOf(parent), parametersOf(problem_, child.box));
-    if (!tube) return parent.proof;
-    return std::make_shared<TubeProof>(std::move(*tube));
+    auto proof = proveWithin(system_, proofOf(parent), parametersOf(problem_, child.box));
+    if (!proof) return parent.proof;
+    return proof;
   }
 
  private:
-  Interval value(const BranchTube& tube, const IntervalParameters& P) const {
-    return quantityValue(system_, q_, tube.enclosure(P), P, problem_.nominal.configuration.pose);
+  Interval value(const BranchProof& proof, const IntervalParameters& P) const {
+    return quantityValue(system_, q_, proof.enclosure(system_, P), P,
+                         problem_.nominal.configuration.pose);
   }
 
   const ExtremaProblem& problem_;

@@ -238,11 +238,15 @@ Dual<Interval, K> meanOfSeries(const SlopeSeries& t, const Dual<Interval, K>& C,
 // carry the rotation in their derivatives (so that the duals' derivatives are the Hessians).
 // ratio encloses Fz / Fx, on which every slope depends; rotated the forces (a, n) = Q^T (Fx, Fz).
 template <typename T>
-std::array<std::array<T, 4>, 2> rotatedGradientForms(const T& fx, const T& ratio,
+std::array<std::array<T, 4>, 2> rotatedGradientForms(const T& fx, const T& fz, const T& ratio,
                                                      const std::array<T, 2>& rotated, const T& l0,
                                                      const T& f, double w, const double Q[2][2]) {
+  // Every quantity both from the ratio and the rotated forces and from the axis forces, and the
+  // two enclosures intersected: neither is always the tighter.
   const T wL0 = w * l0;
-  const T H = wL0 / fx, C = ratio - 0.5 * H, B = ratio - H;
+  const T H = wL0 / fx;
+  const T C = intersect(ratio - 0.5 * H, (fz - 0.5 * wL0) / fx);
+  const T B = intersect(ratio - H, (fz - wL0) / fx);
   const T k = l0 / fx;
   // Q^T (s, -1): the rotated direction of the cable's flexibility at slope s.
   const double a1 = Q[0][0], a2 = Q[1][0], n1 = Q[0][1], n2 = Q[1][1];
@@ -272,9 +276,10 @@ std::array<std::array<T, 4>, 2> rotatedGradientForms(const T& fx, const T& ratio
   for (int p = 0; p < 2; ++p) {
     const double c1 = q1[p], c2 = q2[p];
     // c1 Fx + c2 Fz is the rotated force itself: taken as given, not recombined from the axes.
-    g[p][2] = (rotated[p] - c2 * wL0) * f +
+    const T force = intersect(rotated[p], c1 * fx + c2 * fz);
+    g[p][2] = (force - c2 * wL0) * f +
               range([=](const auto& s) { return (c1 + c2 * s) * invHypot(s); }, B);
-    g[p][3] = l0 * (rotated[p] - (0.5 * c2) * wL0);  // linear in the compliance
+    g[p][3] = l0 * (force - (0.5 * c2) * wL0);  // linear in the compliance
   }
   return g;
 }
@@ -310,7 +315,7 @@ RotatedGradient rotatedIrvineGradient(const RotatedForceBox& F, const Interval& 
     for (auto& row : g) row.fill(Interval::entire());
     return g;
   }
-  return rotatedGradientForms(F.Fx, F.ratio, {F.a, F.n}, L0, compliance, w, Q);
+  return rotatedGradientForms(F.Fx, F.Fz, F.ratio, {F.a, F.n}, L0, compliance, w, Q);
 }
 
 RotatedHessians rotatedIrvineHessians(const RotatedForceBox& F, const Interval& L0,
@@ -338,8 +343,8 @@ RotatedHessians rotatedIrvineHessians(const RotatedForceBox& F, const Interval& 
   std::array<D, 2> seeded = rotated;
   seeded[0].d[0] = Interval(1.0);
   seeded[1].d[1] = Interval(1.0);
-  const auto g =
-      rotatedGradientForms(fx, ratio, seeded, D::variable(L0, 2), D::variable(compliance, 3), w, Q);
+  const auto g = rotatedGradientForms(fx, fz, ratio, seeded, D::variable(L0, 2),
+                                      D::variable(compliance, 3), w, Q);
   for (int p = 0; p < 2; ++p)
     for (int m = 0; m < 4; ++m)
       for (int n = 0; n < 4; ++n) h[p][m][n] = g[p][m].d[n];

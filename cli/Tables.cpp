@@ -72,9 +72,9 @@ void printCertification(const std::string& caseName, const ExtremaProblem& probl
                         const Certification& result) {
   std::printf(
       "case %s, certified extrema: %d uncertain parameters; branch covered by %zu proven "
-      "tubes (%ld tried, depth %d) in %.3f s; total %.3f s\n",
-      caseName.c_str(), problem.box.size(), result.cover.cells.size(), result.cover.tubesTried,
-      result.cover.depth, result.cover.seconds, result.seconds);
+      "cells (%ld pose-only; %ld tried, depth %d) in %.3f s; total %.3f s\n",
+      caseName.c_str(), problem.box.size(), result.cover.cells.size(), result.cover.poseCells,
+      result.cover.tubesTried, result.cover.depth, result.cover.seconds, result.seconds);
   if (!result.cover.unresolved.empty())
     std::printf("UNRESOLVED: %zu boxes: %s\n", result.cover.unresolved.size(),
                 result.cover.reason.c_str());

@@ -67,6 +67,7 @@ nlohmann::ordered_json certificationJson(const std::string& caseName, const Extr
           {"cover",
            {{"cells", result.cover.cells.size()},
             {"tubes_tried", result.cover.tubesTried},
+            {"pose_cells", result.cover.poseCells},
             {"depth", result.cover.depth},
             {"time_s", result.cover.seconds},
             {"unresolved", unresolved},

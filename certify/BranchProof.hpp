@@ -1,0 +1,86 @@
+// A proof of the robot's branch over a box of parameters, whichever formulation made it: the tube
+// in the unknowns u = (pose, forces) in the cables' frames (BranchTube), or the pose-only cell
+// with the forces eliminated (PoseCell), which proves stiff cables with length errors where the
+// tube cannot. The cover, its links and the search see this interface only.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+
+#include "certify/BranchAndBound.hpp"
+#include "certify/BranchTube.hpp"
+#include "certify/PoseCell.hpp"
+
+namespace cdpr {
+
+class BranchProof : public CellProof {
+ public:
+  virtual const IntervalParameters& box() const = 0;
+  // Encloses u (scaled unknowns) for every p in the sub-box Q of box().
+  virtual IntervalVector enclosure(const SquareSystem& system,
+                                   const IntervalParameters& Q) const = 0;
+  // Encloses du/dp over Q (scaled unknowns per parameter unit, H_p's columns); nullopt if not.
+  virtual std::optional<IntervalMatrix> sensitivity(const SquareSystem& system,
+                                                    const IntervalParameters& Q) const = 0;
+  // Whether every solution in the scaled box U at the point q of box() is this proof's.
+  virtual bool uniqueAt(const SquareSystem& system, const IntervalParameters& q,
+                        const IntervalVector& U) const = 0;
+  // A point estimate of u at p.
+  virtual Eigen::VectorXd predict(const SquareSystem& system, const CableParameters& p) const = 0;
+};
+
+class TubeProof : public BranchProof {
+ public:
+  explicit TubeProof(BranchTube t) : tube(std::move(t)) {}
+  const IntervalParameters& box() const override { return tube.box; }
+  IntervalVector enclosure(const SquareSystem&, const IntervalParameters& Q) const override;
+  std::optional<IntervalMatrix> sensitivity(const SquareSystem&,
+                                            const IntervalParameters& Q) const override;
+  bool uniqueAt(const SquareSystem&, const IntervalParameters& q,
+                const IntervalVector& U) const override;
+  Eigen::VectorXd predict(const SquareSystem&, const CableParameters& p) const override;
+  BranchTube tube;
+};
+
+class PoseProof : public BranchProof {
+ public:
+  explicit PoseProof(PoseCell c) : cell(std::move(c)) {}
+  const IntervalParameters& box() const override { return cell.box; }
+  IntervalVector enclosure(const SquareSystem& system, const IntervalParameters& Q) const override;
+  std::optional<IntervalMatrix> sensitivity(const SquareSystem& system,
+                                            const IntervalParameters& Q) const override;
+  bool uniqueAt(const SquareSystem& system, const IntervalParameters& q,
+                const IntervalVector& U) const override;
+  Eigen::VectorXd predict(const SquareSystem& system, const CableParameters& p) const override;
+  PoseCell cell;
+};
+
+// The proof of a cell of the robot's cover.
+inline const BranchProof& proofOf(const SearchCell& c) {
+  return static_cast<const BranchProof&>(*c.proof);
+}
+
+// The branch over P around u (the scaled solution at mid P): the tube first (where both prove,
+// it is the tighter), the pose-only cell where the tube does not and the box has length
+// uncertainty on stiff cables (strain below 1 % at the centre). nullptr when neither proves, with
+// the tube's reason in *failure (it names the cable whose force the tangent takes to 0).
+std::shared_ptr<const BranchProof> proveBranch(const SquareSystem& system,
+                                               const IntervalParameters& P,
+                                               const Eigen::VectorXd& u,
+                                               TubeFailure* failure = nullptr);
+
+// Whether two proofs follow the same solution at the point q of both boxes: one's enclosure there
+// lies where the other's solution is unique.
+bool sameBranchAt(const SquareSystem& system, const BranchProof& a, const BranchProof& b,
+                  const IntervalParameters& q);
+
+// Whether `inner` (over a sub-box of outer's, or a point) follows outer's branch, at its centre.
+bool followsBranch(const SquareSystem& system, const BranchProof& inner, const BranchProof& outer);
+
+// A proof over Q (a sub-box of outer's box, possibly a point) on outer's branch: around the
+// solution at mid Q that Newton finds from outer's prediction, kept only if it follows outer.
+std::shared_ptr<const BranchProof> proveWithin(const SquareSystem& system, const BranchProof& outer,
+                                               const IntervalParameters& Q);
+
+}  // namespace cdpr
