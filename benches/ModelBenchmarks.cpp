@@ -3,8 +3,10 @@
 #include <benchmark/benchmark.h>
 
 #include "TestData.hpp"
+#include "certify/BranchCover.hpp"
 #include "certify/BranchTube.hpp"
 #include "certify/Krawczyk.hpp"
+#include "certify/PoseCell.hpp"
 #include "kinematics/Continuation.hpp"
 #include "kinematics/DirectKinematics.hpp"
 #include "model/IrvineCable.hpp"
@@ -121,6 +123,42 @@ void BranchTubeProof(benchmark::State& state, const char* name, double r) {
 BENCHMARK_CAPTURE(BranchTubeProof, nitrile2pct, "paper-nitrile-1kg", 0.02)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BranchTubeProof, aramid5pct, "paper-aramid-1kg", 0.05)
+    ->Unit(benchmark::kMillisecond);
+
+// The two proofs of the branch over the central part (that fraction of every side) of a case's
+// length box, and the pose-only cell's du/dp: where both prove, and where only the cell does.
+void CentralBoxProof(benchmark::State& state, const char* name, double fraction, bool poseOnly) {
+  const ExtremaProblem p = problemOf(name);
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  std::vector<Interval> box;
+  for (int j = 0; j < p.box.size(); ++j) {
+    const double c = 0.5 * (p.box[j].lower + p.box[j].upper), h = 0.5 * fraction * p.box[j].width();
+    box.emplace_back(c - h, c + h);
+  }
+  const IntervalParameters P = parametersOf(p, box);
+  const Eigen::VectorXd u = continueBranch(system, system.toScaled(p.nominal.configuration),
+                                           p.nominal.parameters, midpoint(P));
+  for (auto _ : state) {
+    if (poseOnly) {
+      const auto cell = provePoseCell(system, P, u);
+      if (!cell) state.SkipWithError("not proven");
+      const auto Y = poseSensitivity(system, *cell, P);
+      if (!Y) state.SkipWithError("sensitivity not proven");
+      benchmark::DoNotOptimize(Y);
+    } else {
+      const auto tube = proveTube(system, P, u);
+      if (!tube) state.SkipWithError("not proven");
+      benchmark::DoNotOptimize(tube);
+    }
+  }
+}
+BENCHMARK_CAPTURE(CentralBoxProof, cogiroL0tube10pct, "cogiro8-dyneema-L0-2mm", 0.1, false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(CentralBoxProof, cogiroL0pose10pct, "cogiro8-dyneema-L0-2mm", 0.1, true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(CentralBoxProof, cogiroL0pose30pct, "cogiro8-dyneema-L0-2mm", 0.3, true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(CentralBoxProof, aramidL0pose1pct, "paper-aramid-L0-0.01-100kg", 0.01, true)
     ->Unit(benchmark::kMillisecond);
 
 // The certified extrema of every pose coordinate (6 for the planar cases): cover, searches and

@@ -28,11 +28,14 @@ ExtremaProblem withBox(ParameterKind kind, double lo, double hi) {
 }
 
 // Certified, at most alpha wide, holding the vertex enumeration's values (the extrema of these
-// boxes are at vertices) and the pose errors at random interior points (continuation).
-void expectCertifiedAndHolding(const ExtremaProblem& p, double alpha) {
+// boxes are at vertices) and the pose errors at random interior points (continuation); the
+// certification in *out if given.
+void expectCertifiedAndHolding(const ExtremaProblem& p, double alpha,
+                               Certification* out = nullptr) {
   CertifyOptions options;
   options.alpha = alpha;
   const Certification c = test::certify(p, options);
+  if (out) *out = c;
   ASSERT_TRUE(c.cover.unresolved.empty()) << c.cover.reason;
   const ExtremaResult vertices = enumerateVertices(p);
   const SquareSystem system(p.robot, p.nominal.scaling);
@@ -70,6 +73,15 @@ TEST(Cover, WornCablesOutsideTheNominalAreCertified) {
 
 TEST(Cover, ALengthOffsetOutsideTheNominalIsCertified) {
   expectCertifiedAndHolding(withBox(ParameterKind::L0, 0.002, 0.006), 1e-5);
+}
+
+TEST(Cover, StiffCablesWithLengthErrorsAreCertifiedInThePose) {
+  // CoGiRo, every L0 +-1 mm: a tube proves boxes of +-0.2 mm of every length, a pose-only cell
+  // boxes of +-0.6 mm (measured by cdpr_conditioning on the +-2 mm box).
+  Certification c;
+  expectCertifiedAndHolding(test::problemOf("cogiro8-dyneema-L0-1mm"), 1e-9, &c);
+  EXPECT_GT(c.cover.poseCells, 0);
+  EXPECT_LT(c.cover.tubesTried, 200);
 }
 
 TEST(Cover, VeryThinBoxesAreCertified) {
