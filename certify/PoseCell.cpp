@@ -13,7 +13,7 @@ constexpr int kGuessCornerBits = 8;
 
 Interval symmetric(double r) { return Interval(-r, r); }
 
-// x~ + A d + B w + (extra), rows of point matrices times interval vectors.
+// centre + A d, a point matrix times an interval vector (the point offsets skipped).
 IntervalVector affine(const Eigen::VectorXd& centre, const Eigen::MatrixXd& A,
                       const std::vector<Interval>& d) {
   IntervalVector v(static_cast<std::size_t>(centre.size()));
@@ -117,7 +117,8 @@ std::array<Interval, 2> residualSecondDerivative(const RotatedHessians& He,
   return rho;
 }
 
-// 1/2 sum_kl v_kl d_k d_l over the pairs k <= l of the wide offsets, v given per pair.
+// 1/2 sum_kl v_kl d_k d_l over the wide offsets, from the pairs k <= l (value(a, b) gives v for
+// the pair of wide offsets a <= b; a pair k != l stands for both its orders).
 template <typename PairValue>
 IntervalVector quadraticForm(const std::vector<int>& wide, const std::vector<Interval>& d, int size,
                              PairValue value) {
@@ -149,6 +150,9 @@ class PoseProver {
     std::string why;
     if (centre(why)) {
       d_ = c_.offsets(P_);
+      zero_.assign(d_.size(), Interval(0.0));
+      for (int k = 0; k < 2 * n_; ++k)
+        if (!exactlyZero(d_[k])) wide_.push_back(k);
       guess();
       if (contract(why)) return std::move(c_);
     }
@@ -221,9 +225,7 @@ class PoseProver {
   // First remainders: twice the Newton correction of the tangent's prediction at the corners
   // (a guess: the proof decides).
   void guess() {
-    std::vector<int> wide;
-    for (int k = 0; k < 2 * n_; ++k)
-      if (!exactlyZero(d_[k])) wide.push_back(k);
+    const std::vector<int>& wide = wide_;
     const int corners = 1 << std::min<int>(static_cast<int>(wide.size()), kGuessCornerBits);
     const double Fs = system_.scaling().force;
     Eigen::VectorXd poseReach = Eigen::VectorXd::Zero(dof_);
@@ -269,12 +271,16 @@ class PoseProver {
     return rotatedForces(c_.cables[i], d, w, y);
   }
 
-  // The cable's Krawczyk test on its rotated remainder R, for every offset in d and every pose
-  // remainder in w, the poses in Xhull. Returns the enclosure, or nullopt.
-  std::optional<IntervalVector> cableTest(int i, const std::vector<Interval>& d,
-                                          const IntervalVector& w, const IntervalVector& Xhull,
+  // The parameter offsets a cable test covers: the whole cell, or its centre alone.
+  enum class Span { Cell, Centre };
+
+  // The cable's Krawczyk test on its rotated remainder R, for every offset of the span and every
+  // pose remainder in w, the poses in Xhull. Returns the enclosure, or nullopt.
+  std::optional<IntervalVector> cableTest(int i, Span span, const IntervalVector& w,
+                                          const IntervalVector& Xhull,
                                           const IntervalVector& R) const {
     const PoseCell::Cable& c = c_.cables[i];
+    const std::vector<Interval>& d = span == Span::Cell ? d_ : zero_;
     const auto an = forceHull(i, d, w, R);
     const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q);
     if (!rc.valid) return std::nullopt;
@@ -295,10 +301,9 @@ class PoseProver {
       for (int m = 0; m < 2; ++m) D(p, m) = rc.D[p][m];
     // In d to second order along the slice's centre line (its forms made once per cell), in w by
     // the slope D T - Q^T J over the hull.
-    const bool alongCell = &d == &d_;
     const IntervalMatrix Mw = product(D, pointMatrix(c.T));
     for (int p = 0; p < 2; ++p) {
-      if (alongCell) {
+      if (span == Span::Cell) {
         for (int k : wide_) r[p] += centreSlope_[i](p, k) * d[k];
         r[p] += secondOrder_[i][p];
       }
@@ -339,9 +344,6 @@ class PoseProver {
   // The first-order form over the hull instead multiplies the slope's width, which the large
   // force rates of a stiff cable make wide, by d.
   void prepareCableForms() {
-    wide_.clear();
-    for (int k = 0; k < 2 * n_; ++k)
-      if (!exactlyZero(d_[k])) wide_.push_back(k);
     const IntervalVector noPose(dof_, Interval(0.0)), noRemainder(2, Interval(0.0));
     const IntervalVector Xt = affine(c_.X, c_.S, d_), X0 = pointBox(c_.X);
     centreSlope_.clear();
@@ -373,14 +375,14 @@ class PoseProver {
   }
 
   // Every cable's test, inflating its remainder a few times; the enclosures in Y.
-  bool provesCables(const std::vector<Interval>& d, const IntervalVector& w,
-                    const IntervalVector& Xhull, std::vector<IntervalVector>& R,
-                    std::vector<IntervalVector>& Y, std::string& why) {
+  bool provesCables(Span span, const IntervalVector& w, const IntervalVector& Xhull,
+                    std::vector<IntervalVector>& R, std::vector<IntervalVector>& Y,
+                    std::string& why) {
     constexpr int kInflations = 4;
     Y.assign(n_, IntervalVector());
     for (int i = 0; i < n_; ++i) {
       for (int attempt = 0; attempt < kInflations && Y[i].empty(); ++attempt) {
-        const auto K = cableTest(i, d, w, Xhull, R[i]);
+        const auto K = cableTest(i, span, w, Xhull, R[i]);
         if (!K) break;
         if (insideInterior(*K, R[i]))
           Y[i] = *K;
@@ -389,7 +391,8 @@ class PoseProver {
       }
       if (Y[i].empty()) {
         failingCable_ = i;
-        const auto F = axisForces(c_.cables[i].Q, forceHull(i, d, w, R[i]));
+        const auto F =
+            axisForces(c_.cables[i].Q, forceHull(i, span == Span::Cell ? d_ : zero_, w, R[i]));
         why = "the forces of cable " + std::to_string(i + 1) +
               (certainlyPositive(F[0]) ? " are not proven on the box (it is too wide)"
                                        : " reach Fx <= 0 on the box's slice");
@@ -406,9 +409,7 @@ class PoseProver {
   // derivatives over the hull.
   IntervalVector curvature(const IntervalVector& Xhull,
                            const std::vector<IntervalVector>& Y) const {
-    std::vector<int> wide;
-    for (int k = 0; k < 2 * n_; ++k)
-      if (!exactlyZero(d_[k])) wide.push_back(k);
+    const std::vector<int>& wide = wide_;
     // g''_kl summed over the cables before it meets d_k d_l: the cables' terms cancel (the
     // equilibrium bends little where each cable's forces bend a lot), the product of an interval
     // of either sign with d_k d_l would not.
@@ -466,7 +467,6 @@ class PoseProver {
   // The pose's Krawczyk test, inflating the remainder while it does not prove.
   bool contract(std::string& why) {
     constexpr int kInflations = 4;
-    const std::vector<Interval> zero(2 * n_, Interval(0.0));
     const IntervalVector noPose(dof_, Interval(0.0));
     const IntervalVector X0 = pointBox(c_.X);
     prepareCableForms();
@@ -474,25 +474,25 @@ class PoseProver {
     // remainder: its own cable proofs there, once, so that it does not grow with W.
     const IntervalVector Xtangent = affine(c_.X, c_.S, d_);
     std::vector<IntervalVector> tangentRemainders = remainders_, Yt;
-    if (!provesCables(d_, noPose, Xtangent, tangentRemainders, Yt, why)) return false;
+    if (!provesCables(Span::Cell, noPose, Xtangent, tangentRemainders, Yt, why)) return false;
     const IntervalVector curved = curvature(Xtangent, Yt);
     for (int attempt = 0; attempt < kInflations; ++attempt) {
       IntervalVector Xhull = affine(c_.X, c_.S, d_);
       for (int j = 0; j < dof_; ++j) Xhull[j] += c_.W[j];
       std::vector<IntervalVector> Y;
-      if (!provesCables(d_, c_.W, Xhull, remainders_, Y, why)) return false;
+      if (!provesCables(Span::Cell, c_.W, Xhull, remainders_, Y, why)) return false;
       // The equilibrium at the centre, with the forces that solve the cables there.
       std::vector<IntervalVector> R0(n_), Y0;
       for (int i = 0; i < n_; ++i) {
         const double r = 1e-9 * (1 + c_.cables[i].A.norm());
         R0[i] = {symmetric(r), symmetric(r)};
       }
-      if (!provesCables(zero, noPose, X0, R0, Y0, why)) return false;
+      if (!provesCables(Span::Centre, noPose, X0, R0, Y0, why)) return false;
       IntervalVector G0 = appliedWrenchOf(robot_);
       std::vector<CableGeometry> geometry;
       std::vector<RotatedCable> rotated;
       for (int i = 0; i < n_; ++i) {
-        const auto F0 = axisForces(frames_[i], forceHull(i, zero, noPose, Y0[i]));
+        const auto F0 = axisForces(frames_[i], forceHull(i, zero_, noPose, Y0[i]));
         const CableGeometry g0 = cableGeometry(robot_, i, X0, F0[0], F0[1]);
         for (int k = 0; k < dof_; ++k) G0[k] += g0.wrench[k];
         const auto an = forceHull(i, d_, c_.W, Y[i]);
@@ -531,7 +531,8 @@ class PoseProver {
   const int n_, dof_;
   const Eigen::VectorXd u_;
   PoseCell c_;
-  std::vector<Interval> d_;
+  std::vector<Interval> d_;     // the cell's offsets p - p~
+  std::vector<Interval> zero_;  // the centre's
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   std::vector<Eigen::Matrix2d> cableC_, frames_;
   std::vector<IntervalVector> remainders_;
