@@ -13,6 +13,13 @@ add_compile_options(-Wall -Wextra -fno-fast-math -ffp-contract=off)
 
 option(CDPR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CDPR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The libFuzzer targets (fuzz/), clang only: every library then carries the fuzzer's coverage and
+# the address and undefined-behaviour sanitizers (scripts/run-fuzz.sh builds and runs them).
+option(CDPR_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
+if(CDPR_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -148,4 +155,10 @@ if(CDPR_BUILD_TESTS)
 endif()
 if(CDPR_BUILD_BENCHMARKS)
   add_subdirectory(benches)
+endif()
+
+if(CDPR_BUILD_FUZZERS)
+  add_executable(cdpr_fuzz_inputs fuzz/FuzzInputs.cpp)
+  target_link_libraries(cdpr_fuzz_inputs PRIVATE cdpr_io)
+  target_link_options(cdpr_fuzz_inputs PRIVATE -fsanitize=fuzzer)
 endif()

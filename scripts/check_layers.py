@@ -28,7 +28,7 @@ LAYERS = [
     ["solvers/registry"],
     ["io"],
     ["arena"],
-    ["cli"],
+    ["cli", "fuzz"],
 ]
 SKIPPED = {"tests", "benches", "build", "scripts", "data", "docs", ".git", ".ci"}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev libceres-dev
   libgtest-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev libmpfr-dev libboost-dev
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -52,7 +52,10 @@ Solver::Solver(std::string name, std::string description, Capabilities capabilit
 
 OptionValues Solver::parseOptions(const std::map<std::string, std::string>& given) const {
   OptionValues values;
-  for (const auto& [key, value] : given) {
+  for (const auto& entry : given) {
+    // Named references, not structured bindings: a lambda may not capture those before C++20.
+    const std::string& key = entry.first;
+    const std::string& value = entry.second;
     const auto spec = std::find_if(options_.begin(), options_.end(),
                                    [&](const OptionSpec& o) { return o.name == key; });
     if (spec == options_.end())
