@@ -71,6 +71,8 @@ add_library(cdpr_certify
   certify/BranchTube.cpp
   certify/PoseStiffness.cpp
   certify/PoseCell.cpp
+  certify/PoseCellForms.cpp
+  certify/PoseCellProver.cpp
   certify/BranchProof.cpp
   certify/CableFrames.cpp
   certify/QuantityEnclosure.cpp

@@ -1,0 +1,107 @@
+#include "certify/PoseCellForms.hpp"
+
+#include <cmath>
+
+namespace cdpr {
+
+Interval symmetric(double r) { return Interval(-r, r); }
+
+IntervalVector affine(const Eigen::VectorXd& centre, const Eigen::MatrixXd& A,
+                      const std::vector<Interval>& d) {
+  IntervalVector v(static_cast<std::size_t>(centre.size()));
+  for (int r = 0; r < centre.size(); ++r) {
+    Interval x = Interval(centre[r]);
+    for (int k = 0; k < A.cols(); ++k)
+      if (!exactlyZero(d[k]) && A(r, k) != 0) x += A(r, k) * d[k];
+    v[r] = x;
+  }
+  return v;
+}
+
+void addTimes(IntervalVector& v, const Eigen::MatrixXd& A, const IntervalVector& w) {
+  for (int r = 0; r < A.rows(); ++r)
+    for (int k = 0; k < A.cols(); ++k)
+      if (A(r, k) != 0) v[r] += A(r, k) * w[k];
+}
+
+std::array<Interval, 2> rotatedForces(const PoseCell::Cable& c, const std::vector<Interval>& d,
+                                      const IntervalVector& w, const IntervalVector& y) {
+  IntervalVector an = affine(c.A, c.S, d);
+  addTimes(an, c.T, w);
+  return {an[0] + y[0], an[1] + y[1]};
+}
+
+std::array<Interval, 2> axisForces(const Eigen::Matrix2d& Q, const std::array<Interval, 2>& an) {
+  return {Q(0, 0) * an[0] + Q(0, 1) * an[1], Q(1, 0) * an[0] + Q(1, 1) * an[1]};
+}
+
+Eigen::Matrix2d chordFrame(const Eigen::Vector2d& F, double w, double L0) {
+  const double slope = (F[1] - 0.5 * w * L0) / F[0];
+  const double r = std::sqrt(1 + slope * slope);
+  Eigen::Matrix2d Q;
+  Q << 1 / r, -slope / r, slope / r, 1 / r;
+  return Q;
+}
+
+Eigen::Matrix2d midpoint2(const Interval M[2][2]) {
+  Eigen::Matrix2d A;
+  for (int p = 0; p < 2; ++p)
+    for (int m = 0; m < 2; ++m) A(p, m) = M[p][m].mid();
+  return A;
+}
+
+bool insideInterior(const IntervalVector& inner, const IntervalVector& outer) {
+  for (std::size_t j = 0; j < inner.size(); ++j)
+    if (!outer[j].containsInInterior(inner[j])) return false;
+  return true;
+}
+
+IntervalVector inflated(const IntervalVector& K, const IntervalVector& W) {
+  IntervalVector r(W.size());
+  for (std::size_t j = 0; j < W.size(); ++j)
+    r[j] = symmetric(std::max(1.5 * K[j].magnitude(), 2.0 * W[j].magnitude()));
+  return r;
+}
+
+RotatedHessians hessiansInCompliance(const Robot& robot, int i, const std::array<Interval, 2>& an,
+                                     const Interval& L0, const Interval& kappa,
+                                     const Eigen::Matrix2d& Q) {
+  const double area = robot.cables[i].area();
+  const double q[2][2] = {{Q(0, 0), Q(0, 1)}, {Q(1, 0), Q(1, 1)}};
+  RotatedHessians He = rotatedIrvineHessians(rotatedForceBox(an[0], an[1], q), L0, kappa / area,
+                                             robot.weightPerLength(i), q);
+  for (auto& o : He)  // from the axial compliance f to kappa = A f
+    for (int m = 0; m < 4; ++m) {
+      o[m][3] = o[m][3] / area;
+      o[3][m] = o[3][m] / area;
+    }
+  return He;
+}
+
+std::array<Interval, 2> residualSecondDerivative(const RotatedHessians& He,
+                                                 const std::vector<IntervalMatrix>& Hg,
+                                                 const Eigen::Matrix2d& Q,
+                                                 const std::array<Interval, 4>& vk,
+                                                 const std::array<Interval, 4>& vl,
+                                                 const Eigen::MatrixXd& S, int k, int l) {
+  const int dof = static_cast<int>(S.rows());
+  Interval geo[2];
+  for (int o = 0; o < 2; ++o) {
+    geo[o] = Interval(0.0);
+    for (int x = 0; x < dof; ++x)
+      for (int y = 0; y < dof; ++y) geo[o] += Hg[o](x, y) * (S(x, k) * S(y, l));
+  }
+  std::array<Interval, 2> rho;
+  for (int p = 0; p < 2; ++p) {
+    Interval e = Interval(0.0);
+    for (int m = 0; m < 4; ++m) {
+      if (exactlyZero(vk[m])) continue;
+      for (int n = 0; n < 4; ++n)
+        if (!exactlyZero(vl[n])) e += He[p][m][n] * vk[m] * vl[n];
+    }
+    rho[p] = e - (Q(0, p) * geo[0] + Q(1, p) * geo[1]);
+  }
+  return rho;
+}
+
+}  // namespace cdpr

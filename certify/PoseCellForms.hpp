@@ -1,0 +1,66 @@
+// What the pose-only proof's two halves share (PoseCell.cpp: the cell's enclosures and
+// sensitivities; PoseCellProver.cpp: the proof): interval helpers, a cable's forces in its chord
+// frame, and its residual's second derivatives. An internal header of certify/.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "certify/IntervalSystem.hpp"
+#include "certify/PoseCell.hpp"
+
+namespace cdpr {
+
+Interval symmetric(double r);
+
+// centre + A d, a point matrix times an interval vector (the point offsets skipped).
+IntervalVector affine(const Eigen::VectorXd& centre, const Eigen::MatrixXd& A,
+                      const std::vector<Interval>& d);
+// v += A w.
+void addTimes(IntervalVector& v, const Eigen::MatrixXd& A, const IntervalVector& w);
+
+// A cable's rotated forces A + S d + T w + y, and the same in the axes, Q (a, n).
+std::array<Interval, 2> rotatedForces(const PoseCell::Cable& c, const std::vector<Interval>& d,
+                                      const IntervalVector& w, const IntervalVector& y);
+std::array<Interval, 2> axisForces(const Eigen::Matrix2d& Q, const std::array<Interval, 2>& an);
+
+// The cable's own chord frame at forces F: (1, c)/r and (-c, 1)/r for the mean slope c.
+Eigen::Matrix2d chordFrame(const Eigen::Vector2d& F, double w, double L0);
+
+Eigen::Matrix2d midpoint2(const Interval M[2][2]);
+bool insideInterior(const IntervalVector& inner, const IntervalVector& outer);
+// The next remainder tried after a Krawczyk image K of W that is not inside W.
+IntervalVector inflated(const IntervalVector& K, const IntervalVector& W);
+
+// The cable's rotated Hessians with respect to (a, n, L0, kappa) over the rotated force box an.
+RotatedHessians hessiansInCompliance(const Robot& robot, int i, const std::array<Interval, 2>& an,
+                                     const Interval& L0, const Interval& kappa,
+                                     const Eigen::Matrix2d& Q);
+
+// The second derivative of a cable's residual rho = Q^T (e(a, n, L0, kappa) - (h, v)(X)) along
+// two directions: vk, vl of the cable's own arguments, columns k, l of S for the pose.
+std::array<Interval, 2> residualSecondDerivative(const RotatedHessians& He,
+                                                 const std::vector<IntervalMatrix>& Hg,
+                                                 const Eigen::Matrix2d& Q,
+                                                 const std::array<Interval, 4>& vk,
+                                                 const std::array<Interval, 4>& vl,
+                                                 const Eigen::MatrixXd& S, int k, int l);
+
+// 1/2 sum_kl v_kl d_k d_l over the wide offsets, from the pairs k <= l (value(a, b) gives v for
+// the pair of wide offsets a <= b; a pair k != l stands for both its orders).
+template <typename PairValue>
+IntervalVector quadraticForm(const std::vector<int>& wide, const std::vector<Interval>& d, int size,
+                             PairValue value) {
+  IntervalVector total(size, Interval(0.0));
+  for (std::size_t a = 0; a < wide.size(); ++a)
+    for (std::size_t b = a; b < wide.size(); ++b) {
+      const int k = wide[a], l = wide[b];
+      const Interval weight = k == l ? 0.5 * sqr(d[k]) : d[k] * d[l];  // both orders of k != l
+      const IntervalVector v = value(a, b);
+      for (int o = 0; o < size; ++o) total[o] += v[o] * weight;
+    }
+  return total;
+}
+
+}  // namespace cdpr
