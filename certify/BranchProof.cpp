@@ -70,9 +70,10 @@ bool poseCellWorthTrying(const SquareSystem& system, const IntervalParameters& P
 std::shared_ptr<const BranchProof> proveBranch(const SquareSystem& system,
                                                const IntervalParameters& P,
                                                const Eigen::VectorXd& u, TubeFailure* failure) {
-  if (auto tube = proveTube(system, P, u, failure)) return std::make_shared<TubeProof>(*tube);
+  if (auto tube = proveTube(system, P, u, failure))
+    return std::make_shared<TubeProof>(std::move(*tube));
   if (!poseCellWorthTrying(system, P, u)) return nullptr;
-  if (auto cell = provePoseCell(system, P, u)) return std::make_shared<PoseProof>(*cell);
+  if (auto cell = provePoseCell(system, P, u)) return std::make_shared<PoseProof>(std::move(*cell));
   return nullptr;
 }
 
