@@ -174,18 +174,30 @@ std::string reportMarkdown(const nlohmann::ordered_json& results) {
       }
   // Extrema the certificate puts off the box's vertices: where vertex enumeration is not enough.
   std::vector<std::string> interior, uncertified;
+  std::ostringstream why;  // every case not fully certified: how many extrema, and the reasons
   for (const auto& c : results["cases"]) {
     if (c.contains("error"))
       uncertified.push_back(c["case"].get<std::string>() + " (" + c["error"].get<std::string>() +
                             ")");
-    bool any = false;
+    long missed = 0, total = 0;
+    std::vector<std::string> reasons;
     for (const auto& [name, senses] : c["certified"].items())
       for (const auto& [sense, e] : senses.items()) {
+        ++total;
         if (e["certified"].get<bool>() && !e.contains("vertex"))
           interior.push_back(c["case"].get<std::string>() + " " + sense + " " + name);
-        any = any || !e["certified"].get<bool>();
+        if (e["certified"].get<bool>()) continue;
+        ++missed;
+        const std::string reason = e.value("reason", std::string());
+        if (std::find(reasons.begin(), reasons.end(), reason) == reasons.end())
+          reasons.push_back(reason);
       }
-    if (any) uncertified.push_back(c["case"].get<std::string>());
+    if (missed == 0) continue;
+    uncertified.push_back(c["case"].get<std::string>());
+    why << "- " << c["case"].get<std::string>() << ": " << missed << " of " << total
+        << " extrema not certified:";
+    for (const std::string& r : reasons) why << (r == reasons.front() ? " " : "; ") << r;
+    why << "\n";
   }
   out << "Certified: " << certified << " of " << extrema << " extrema. Certified extrema not at a "
       << "vertex of the box: " << interior.size();
@@ -193,6 +205,7 @@ std::string reportMarkdown(const nlohmann::ordered_json& results) {
   out << (interior.empty() ? "" : ")") << ". Cases not fully certified: " << uncertified.size();
   for (const std::string& x : uncertified) out << (x == uncertified.front() ? " (" : ", ") << x;
   out << (uncertified.empty() ? "" : ")") << ".\n\n";
+  if (!why.str().empty()) out << "## Not certified, and why\n\n" << why.str() << "\n";
   out << "| backend | global | local | infeasible | failed | unjudged | median time | worst time "
          "| mean evaluations |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& b : backendsOf(results)) {

@@ -49,4 +49,16 @@ with temporary_directory() as tmp:
     code, stdout, stderr = run("bench", "--suite", suite_file, "--backends", "vertex", "--out", out, "--resume")
     check(code == 2 and "cannot resume" in stderr and stdout == "", "resuming with other backends is refused")
 
+    # A case the certificate does not complete: the report says which extrema, and why.
+    stiff = {"name": "stiff", "cases": [os.path.join(DATA, "cases", "paper-aramid-L0-0.01-100kg.json")]}
+    with open(suite_file, "w") as f:
+        json.dump(stiff, f)
+    out = os.path.join(tmp, "stiff")
+    code, _, stderr = run("bench", "--suite", suite_file, "--backends", "vertex", "--out", out)
+    report = open(os.path.join(out, "report.md")).read()
+    lines = [l for l in report.splitlines() if l.startswith("- paper-aramid-L0-0.01-100kg: ")]
+    check(code == 0 and "## Not certified, and why" in report and len(lines) == 1
+          and "6 of 6 extrema not certified: no proof of the branch" in lines[0] and " sags " in lines[0],
+          f"report.md gives the reason of an uncertified case: {lines[:1]!r}")
+
 finish()
