@@ -82,12 +82,7 @@ void probe(const ExtremaProblem& p, double fraction, int samples) {
   }
   std::printf("%-8g %12.3g %12.3g %14.3g %14.3g %6d", fraction, full, pose, fxLow, fxHigh, reached);
 
-  std::vector<Interval> box;
-  for (int j = 0; j < p.box.size(); ++j) {
-    const double c = 0.5 * (p.box[j].lower + p.box[j].upper), h = 0.5 * fraction * p.box[j].width();
-    box.emplace_back(c - h, c + h);
-  }
-  const IntervalParameters P = parametersOf(p, box);
+  const IntervalParameters P = parametersOf(p, p.box.centralSides<Interval>(fraction));
   auto timed = [](auto prove) {
     const auto started = std::chrono::steady_clock::now();
     const bool proven = prove();

@@ -130,12 +130,7 @@ BENCHMARK_CAPTURE(BranchTubeProof, aramid5pct, "paper-aramid-1kg", 0.05)
 void CentralBoxProof(benchmark::State& state, const char* name, double fraction, bool poseOnly) {
   const ExtremaProblem p = problemOf(name);
   const SquareSystem system(p.robot, p.nominal.scaling);
-  std::vector<Interval> box;
-  for (int j = 0; j < p.box.size(); ++j) {
-    const double c = 0.5 * (p.box[j].lower + p.box[j].upper), h = 0.5 * fraction * p.box[j].width();
-    box.emplace_back(c - h, c + h);
-  }
-  const IntervalParameters P = parametersOf(p, box);
+  const IntervalParameters P = parametersOf(p, p.box.centralSides<Interval>(fraction));
   const Eigen::VectorXd u = continueBranch(system, system.toScaled(p.nominal.configuration),
                                            p.nominal.parameters, midpoint(P));
   for (auto _ : state) {

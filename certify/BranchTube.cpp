@@ -3,12 +3,50 @@
 #include <Eigen/LU>
 #include <array>
 
+#include "certify/Krawczyk.hpp"
+
 namespace cdpr {
 
 std::vector<Interval> tubeCoordinates(const IntervalParameters& P) {
   std::vector<Interval> p(P.L0.begin(), P.L0.end());
   for (const Interval& E : P.E) p.push_back(1.0 / E);
   return p;
+}
+
+void toComplianceColumns(Eigen::MatrixXd& Hp, const CableParameters& p) {
+  const int n = static_cast<int>(p.E.size());
+  for (int i = 0; i < n; ++i) Hp.col(n + i) *= -p.E[i] * p.E[i];
+}
+
+void toModulusColumns(IntervalMatrix& Y, const IntervalParameters& Q) {
+  const int n = static_cast<int>(Q.E.size());
+  for (int i = 0; i < n; ++i) {
+    const Interval chain = -sqr(1.0 / Q.E[i]);
+    for (int j = 0; j < Y.rows; ++j) Y(j, n + i) = Y(j, n + i) * chain;
+  }
+}
+
+namespace {
+// Corners of the parameter box tried for the first remainder: 2^8 at most.
+constexpr int kGuessCornerBits = 8;
+}  // namespace
+
+std::vector<Eigen::VectorXd> remainderGuessCorners(const std::vector<Interval>& d) {
+  std::vector<int> wide;
+  for (std::size_t k = 0; k < d.size(); ++k)
+    if (!(d[k].lo == 0 && d[k].hi == 0)) wide.push_back(static_cast<int>(k));
+  const int corners = 1 << std::min<int>(static_cast<int>(wide.size()), kGuessCornerBits);
+  std::vector<Eigen::VectorXd> out;
+  for (int v = 0; v < corners; ++v) {
+    Eigen::VectorXd dv = Eigen::VectorXd::Zero(static_cast<int>(d.size()));
+    for (std::size_t b = 0; b < wide.size(); ++b) {
+      const int k = wide[b];
+      const bool up = b < static_cast<std::size_t>(kGuessCornerBits) ? (v >> b & 1) : (v + b) & 1;
+      dv[k] = up ? d[k].hi : d[k].lo;
+    }
+    out.push_back(std::move(dv));
+  }
+  return out;
 }
 
 std::vector<Interval> BranchTube::offsets(const IntervalParameters& Q) const {
@@ -44,9 +82,6 @@ Eigen::VectorXd BranchTube::predict(const CableParameters& p) const {
 }
 
 namespace {
-
-// Corners of the parameter box tried for the first remainder: 2^8 at most.
-constexpr int kGuessCornerBits = 8;
 
 // A + B c for interval matrices and an interval or a point c, accumulated into A.
 template <typename Scale>
@@ -103,7 +138,7 @@ class TubeProver {
     Eigen::VectorXd h;
     Eigen::MatrixXd J, Jp;
     system_.linearize(t_.uTilde, midpoint(Pc_), h, J, &Jp);
-    for (int i = 0; i < n; ++i) Jp.col(n + i) *= -mid_.E[i] * mid_.E[i];  // dH/dkappa = -E^2 dH/dE
+    toComplianceColumns(Jp, mid_);
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(t_.frames.R * J * t_.frames.T);
     if (!(lu.rcond() > 1e-15)) {
       reason = "the Jacobian H_u is singular at the box's centre";
@@ -148,18 +183,8 @@ class TubeProver {
   // The first remainder: twice the Newton correction C H(u~ + S d, p~ + d) at the corners of the
   // box (point evaluations, so a guess: the proof decides).
   void guessRemainder() {
-    std::vector<int> wide;
-    for (int k = 0; k < np_; ++k)
-      if (!(d_[k].lo == 0 && d_[k].hi == 0)) wide.push_back(k);
-    const int corners = 1 << std::min<int>(static_cast<int>(wide.size()), kGuessCornerBits);
     Eigen::VectorXd reach = Eigen::VectorXd::Zero(N_);
-    for (int v = 0; v < corners; ++v) {
-      Eigen::VectorXd dv = Eigen::VectorXd::Zero(np_);
-      for (std::size_t b = 0; b < wide.size(); ++b) {
-        const int k = wide[b];
-        const bool up = b < static_cast<std::size_t>(kGuessCornerBits) ? (v >> b & 1) : (v + b) & 1;
-        dv[k] = up ? d_[k].hi : d_[k].lo;
-      }
+    for (const Eigen::VectorXd& dv : remainderGuessCorners(d_)) {
       const CableParameters q = parametersAt(dv);
       Eigen::VectorXd r;
       system_.residual(t_.uTilde + t_.frames.T * (t_.S * dv), q, r);
@@ -409,40 +434,12 @@ std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& t,
   for (int k = 0; k < np; ++k) addScaled(CHp, t.CDp[k], d[k]);
   for (int j = 0; j < N; ++j) addScaled(CHp, t.CdHp[j], t.W[j]);
 
-  IntervalMatrix Y(N, np);
-  for (int j = 0; j < N; ++j)
-    for (int k = 0; k < np; ++k) {
-      const double r = 0.1 * std::abs(t.S(j, k)) + 1e-300;
-      Y(j, k) = Interval(t.S(j, k) - r, t.S(j, k) + r);
-    }
-  constexpr int kIterations = 30;
-  for (int it = 0; it < kIterations; ++it) {
-    IntervalMatrix next(N, np);
-    bool inside = true;
-    for (int k = 0; k < np; ++k)
-      for (int i = 0; i < N; ++i) {
-        Interval y = -CHp(i, k);
-        for (int j = 0; j < N; ++j) y += M(i, j) * Y(j, k);
-        next(i, k) = y;
-        if (!Y(i, k).containsInInterior(y)) inside = false;
-      }
-    if (inside) {
-      // du/dp = T dv/dq, and dkappa/dE = -kappa^2 over Q.
-      IntervalMatrix Y = times(t.frames.T, next);
-      const int n = np / 2;
-      for (int i = 0; i < n; ++i) {
-        const Interval chain = -sqr(1.0 / Q.E[i]);
-        for (int j = 0; j < N; ++j) Y(j, n + i) = Y(j, n + i) * chain;
-      }
-      return Y;
-    }
-    for (std::size_t e = 0; e < Y.a.size(); ++e) {
-      const Interval h = hull(Y.a[e], next.a[e]);
-      const double m = h.mid(), r = 0.55 * h.width() + 1e-300;
-      Y.a[e] = Interval(m - r, m + r);
-    }
-  }
-  return std::nullopt;
+  auto Y = linearKrawczyk(M, CHp, t.S);
+  if (!Y) return std::nullopt;
+  // du/dp = T dv/dq, in E columns.
+  IntervalMatrix dudp = times(t.frames.T, *Y);
+  toModulusColumns(dudp, Q);
+  return dudp;
 }
 
 }  // namespace cdpr

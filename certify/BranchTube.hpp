@@ -28,6 +28,16 @@ namespace cdpr {
 // nearly exact along them and their second derivatives carry no interval width).
 std::vector<Interval> tubeCoordinates(const IntervalParameters& P);
 
+// H_p's E columns (per Pa) turned into compliance columns: dH/dkappa = -E^2 dH/dE at the point p.
+void toComplianceColumns(Eigen::MatrixXd& Hp, const CableParameters& p);
+// A derivative's compliance columns (per unit of kappa) turned into E columns over the box Q:
+// d/dE = -kappa^2 d/dkappa.
+void toModulusColumns(IntervalMatrix& Y, const IntervalParameters& Q);
+
+// The corners of the offsets box d tried for a first remainder: every corner of its first 8
+// sides that are not points, the others alternating (at most 256 corners).
+std::vector<Eigen::VectorXd> remainderGuessCorners(const std::vector<Interval>& d);
+
 struct BranchTube {
   IntervalParameters box;      // P
   std::vector<double> center;  // p~ in tube coordinates (L0, kappa)

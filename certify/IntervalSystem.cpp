@@ -28,6 +28,13 @@ Eigen::VectorXd midpoint(const IntervalVector& U) {
   return m;
 }
 
+Eigen::MatrixXd midpoint(const IntervalMatrix& M) {
+  Eigen::MatrixXd m(M.rows, M.cols);
+  for (int c = 0; c < M.cols; ++c)
+    for (int r = 0; r < M.rows; ++r) m(r, c) = M(r, c).mid();
+  return m;
+}
+
 IntervalVector residualEnclosure(const SquareSystem& system, const IntervalVector& U,
                                  const IntervalParameters& P) {
   IntervalVector H(system.size());

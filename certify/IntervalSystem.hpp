@@ -33,6 +33,7 @@ CableParameters midpoint(const IntervalParameters& P);
 
 IntervalVector pointBox(const Eigen::VectorXd& u);
 Eigen::VectorXd midpoint(const IntervalVector& U);
+Eigen::MatrixXd midpoint(const IntervalMatrix& M);
 
 // Encloses H(u; p) for all u in U, p in P.
 IntervalVector residualEnclosure(const SquareSystem& system, const IntervalVector& U,

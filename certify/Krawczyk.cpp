@@ -83,4 +83,34 @@ std::optional<KrawczykResult> encloseSolutions(const SquareSystem& system,
   return std::nullopt;
 }
 
+std::optional<IntervalMatrix> linearKrawczyk(const IntervalMatrix& M, const IntervalMatrix& CB,
+                                             const Eigen::MatrixXd& guess) {
+  const int N = CB.rows, np = CB.cols;
+  IntervalMatrix Y(N, np);
+  for (int j = 0; j < N; ++j)
+    for (int k = 0; k < np; ++k) {
+      const double r = 0.1 * std::abs(guess(j, k)) + 1e-300;
+      Y(j, k) = Interval(guess(j, k) - r, guess(j, k) + r);
+    }
+  constexpr int kIterations = 30;
+  for (int it = 0; it < kIterations; ++it) {
+    IntervalMatrix next(N, np);
+    bool inside = true;
+    for (int k = 0; k < np; ++k)
+      for (int i = 0; i < N; ++i) {
+        Interval y = -CB(i, k);
+        for (int j = 0; j < N; ++j) y += M(i, j) * Y(j, k);
+        next(i, k) = y;
+        if (!Y(i, k).containsInInterior(y)) inside = false;
+      }
+    if (inside) return next;
+    for (std::size_t e = 0; e < Y.a.size(); ++e) {
+      const Interval h = hull(Y.a[e], next.a[e]);
+      const double m = h.mid(), r = 0.55 * h.width() + 1e-300;
+      Y.a[e] = Interval(m - r, m + r);
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace cdpr

@@ -29,4 +29,11 @@ std::optional<KrawczykResult> encloseSolutions(const SquareSystem& system,
                                                const Eigen::VectorXd& uStar,
                                                const IntervalParameters& P);
 
+// Encloses the solution Y of A Y = B for every A, B in their boxes, given as M = I - C A and
+// CB = C B (C a point preconditioner): the linear Krawczyk iteration Y <- -CB + M Y from
+// `guess` widened by 10 %, inflated while it does not map into its interior; nullopt when it
+// does not within 30 iterations. The sensitivities du/dp of the branch's proofs.
+std::optional<IntervalMatrix> linearKrawczyk(const IntervalMatrix& M, const IntervalMatrix& CB,
+                                             const Eigen::MatrixXd& guess);
+
 }  // namespace cdpr

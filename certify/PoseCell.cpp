@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "certify/Krawczyk.hpp"
 #include "certify/PoseCellForms.hpp"
 #include "certify/PoseStiffness.hpp"
 
@@ -86,63 +87,24 @@ std::optional<IntervalMatrix> poseSensitivity(const SquareSystem& system, const 
     frames.push_back(cell.cables[i].Q);
   }
   const PoseStiffness s = poseStiffness(geometry, rotated, frames);
-  // Y = -C G_p + (I - C G_X) Y, from the tangent widened.
-  const IntervalMatrix CGX = times(cell.C, s.GX), CGp = times(cell.C, s.Gp);
-  IntervalMatrix Y(dof, 2 * n);
-  for (int j = 0; j < dof; ++j)
-    for (int k = 0; k < 2 * n; ++k) {
-      const double r = 0.1 * std::abs(cell.S(j, k)) + 1e-300;
-      Y(j, k) = Interval(cell.S(j, k) - r, cell.S(j, k) + r);
-    }
-  constexpr int kIterations = 30;
-  bool proven = false;
-  for (int it = 0; it < kIterations && !proven; ++it) {
-    IntervalMatrix next(dof, 2 * n);
-    proven = true;
-    for (int k = 0; k < 2 * n; ++k)
-      for (int r = 0; r < dof; ++r) {
-        Interval y = -CGp(r, k);
-        for (int m = 0; m < dof; ++m) y += (Interval(r == m ? 1.0 : 0.0) - CGX(r, m)) * Y(m, k);
-        next(r, k) = y;
-        if (!Y(r, k).containsInInterior(y)) proven = false;
-      }
-    if (proven) {
-      Y = next;
-      break;
-    }
-    for (std::size_t e = 0; e < Y.a.size(); ++e) {
-      const Interval h = hull(Y.a[e], next.a[e]);
-      const double m = h.mid(), r = 0.55 * h.width() + 1e-300;
-      Y.a[e] = Interval(m - r, m + r);
-    }
-  }
-  if (!proven) return std::nullopt;
+  // dX/dp: G_X Y = -G_p, preconditioned by C.
+  IntervalMatrix M = times(cell.C, s.GX);
+  for (int r = 0; r < dof; ++r)
+    for (int m = 0; m < dof; ++m) M(r, m) = Interval(r == m ? 1.0 : 0.0) - M(r, m);
+  const auto solved = linearKrawczyk(M, times(cell.C, s.Gp), cell.S);
+  if (!solved) return std::nullopt;
+  const IntervalMatrix& Y = *solved;
   // dF_i/dp = Q K (Q^T J dX/dp - (the cable's own rates in its columns)).
   IntervalMatrix out(N, 2 * n);
   for (int j = 0; j < dof; ++j)
     for (int k = 0; k < 2 * n; ++k) out(j, k) = Y(j, k) / system.columnScale(j);
-  // Columns in E: dkappa/dE = -kappa^2 over Q.
-  std::vector<Interval> chain(n);
-  for (int i = 0; i < n; ++i) chain[i] = -sqr(1.0 / Q.E[i]);
   const double Fs = system.scaling().force;
   for (int i = 0; i < n; ++i) {
-    const Eigen::Matrix2d& Qi = frames[i];
-    const IntervalMatrix QtJY = product(times(Qi.transpose(), geometry[i].J), Y);
-    for (int k = 0; k < 2 * n; ++k) {
-      Interval z[2];
-      for (int p = 0; p < 2; ++p) {
-        z[p] = QtJY(p, k);
-        if (k == i) z[p] -= rotated[i].dL0[p];
-        if (k == n + i) z[p] -= rotated[i].dKappa[p];
-      }
-      Interval y[2];
-      for (int p = 0; p < 2; ++p) y[p] = rotated[i].K[p][0] * z[0] + rotated[i].K[p][1] * z[1];
-      for (int p = 0; p < 2; ++p)
-        out(dof + 2 * i + p, k) = (Qi(p, 0) * y[0] + Qi(p, 1) * y[1]) / Fs;
-    }
+    const IntervalMatrix dF = times(frames[i], s.cables[i].forceRates(Y));
+    for (int k = 0; k < 2 * n; ++k)
+      for (int p = 0; p < 2; ++p) out(dof + 2 * i + p, k) = dF(p, k) / Fs;
   }
-  for (int i = 0; i < n; ++i)
-    for (int r = 0; r < N; ++r) out(r, n + i) = out(r, n + i) * chain[i];
+  toModulusColumns(out, Q);
   return out;
 }
 

@@ -33,7 +33,6 @@ namespace cdpr {
 
 struct PoseCell {
   IntervalParameters box;           // P
-  CableParameters center;           // mid P, where the branch was solved
   std::vector<double> coordinates;  // p~ in (L0, kappa), kappa~ = 1 / E~
   Eigen::VectorXd X;                // X~, the pose at p~ [m, rad]
   Eigen::MatrixXd S;                // dX/dp at p~: dof x 2n, columns L0_1..L0_n, kappa_1..kappa_n

@@ -43,13 +43,6 @@ Eigen::Matrix2d chordFrame(const Eigen::Vector2d& F, double w, double L0) {
   return Q;
 }
 
-Eigen::Matrix2d midpoint2(const Interval M[2][2]) {
-  Eigen::Matrix2d A;
-  for (int p = 0; p < 2; ++p)
-    for (int m = 0; m < 2; ++m) A(p, m) = M[p][m].mid();
-  return A;
-}
-
 bool insideInterior(const IntervalVector& inner, const IntervalVector& outer) {
   for (std::size_t j = 0; j < inner.size(); ++j)
     if (!outer[j].containsInInterior(inner[j])) return false;

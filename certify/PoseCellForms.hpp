@@ -28,7 +28,6 @@ std::array<Interval, 2> axisForces(const Eigen::Matrix2d& Q, const std::array<In
 // The cable's own chord frame at forces F: (1, c)/r and (-c, 1)/r for the mean slope c.
 Eigen::Matrix2d chordFrame(const Eigen::Vector2d& F, double w, double L0);
 
-Eigen::Matrix2d midpoint2(const Interval M[2][2]);
 bool insideInterior(const IntervalVector& inner, const IntervalVector& outer);
 // The next remainder tried after a Krawczyk image K of W that is not inside W.
 IntervalVector inflated(const IntervalVector& K, const IntervalVector& W);

@@ -9,8 +9,6 @@ namespace cdpr {
 
 namespace {
 
-constexpr int kGuessCornerBits = 8;
-
 class PoseProver {
  public:
   PoseProver(const SquareSystem& system, const IntervalParameters& P, const Eigen::VectorXd& u)
@@ -19,7 +17,8 @@ class PoseProver {
         P_(P),
         n_(system.cableCount()),
         dof_(system.dof()),
-        u_(u) {
+        u_(u),
+        mid_(midpoint(P)) {
     c_.box = P;
     for (const Interval& E : P.E) kappa_.push_back(1.0 / E);
   }
@@ -41,21 +40,20 @@ class PoseProver {
  private:
   // The centre's solution, tangent, frames and preconditioners, in doubles.
   bool centre(std::string& why) {
-    c_.center = midpoint(P_);
     const Configuration conf = system_.fromScaled(u_);
     c_.X = conf.pose;
     Eigen::VectorXd h;
     Eigen::MatrixXd J, Jp;
-    system_.linearize(u_, c_.center, h, J, &Jp);
+    system_.linearize(u_, mid_, h, J, &Jp);
     lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(J);
     if (!(lu_.rcond() > 1e-15)) {
       why = "the Jacobian H_u is singular at the box's centre";
       return false;
     }
-    for (int i = 0; i < n_; ++i) Jp.col(n_ + i) *= -c_.center.E[i] * c_.center.E[i];  // d/dkappa
+    toComplianceColumns(Jp, mid_);
     const Eigen::MatrixXd tangent = -lu_.solve(Jp);  // scaled unknowns per unit of (L0, kappa)
-    c_.coordinates.assign(c_.center.L0.begin(), c_.center.L0.end());
-    for (double E : c_.center.E) c_.coordinates.push_back(1.0 / E);
+    c_.coordinates.assign(mid_.L0.begin(), mid_.L0.end());
+    for (double E : mid_.E) c_.coordinates.push_back(1.0 / E);
     c_.S.resize(dof_, 2 * n_);
     for (int j = 0; j < dof_; ++j) c_.S.row(j) = tangent.row(j) * system_.columnScale(j);
     const double Fs = system_.scaling().force;
@@ -65,57 +63,41 @@ class PoseProver {
     for (int i = 0; i < n_; ++i) {
       PoseCell::Cable cable;
       const Eigen::Vector2d F = conf.forces.row(i).transpose();
-      cable.Q = chordFrame(F, robot_.weightPerLength(i), c_.center.L0[i]);
+      cable.Q = chordFrame(F, robot_.weightPerLength(i), mid_.L0[i]);
       cable.A = cable.Q.transpose() * F;
       cable.S = cable.Q.transpose() * tangent.middleRows(dof_ + 2 * i, 2) * Fs;
       const auto Fc = axisForces(cable.Q, {Interval(cable.A[0]), Interval(cable.A[1])});
       geometry.push_back(cableGeometry(robot_, i, X, Fc[0], Fc[1]));
-      rotated.push_back(rotatedCable(robot_, i, cable.A[0], cable.A[1], c_.center.L0[i],
+      rotated.push_back(rotatedCable(robot_, i, cable.A[0], cable.A[1], mid_.L0[i],
                                      c_.coordinates[n_ + i], cable.Q));
       if (!rotated.back().valid) {
         why = "the flexibility of cable " + std::to_string(i + 1) + " is not proven positive";
         return false;
       }
-      cableC_.push_back(midpoint2(rotated.back().D).inverse());
+      cableC_.push_back(Eigen::Matrix2d(midpoint(rotated.back().D)).inverse());
       frames_.push_back(cable.Q);
       c_.cables.push_back(std::move(cable));
     }
     const PoseStiffness s = poseStiffness(geometry, rotated, frames_);
-    Eigen::MatrixXd GX(dof_, dof_);
-    for (int r = 0; r < dof_; ++r)
-      for (int k = 0; k < dof_; ++k) GX(r, k) = s.GX(r, k).mid();
-    const Eigen::PartialPivLU<Eigen::MatrixXd> g(GX);
+    const Eigen::PartialPivLU<Eigen::MatrixXd> g(midpoint(s.GX));
     if (!(g.rcond() > 1e-15)) {
       why = "the robot's stiffness is singular at the box's centre";
       return false;
     }
     c_.C = g.inverse();
     firstOrder_ = times(c_.C, s.alongTangent(c_.S));
-    for (int i = 0; i < n_; ++i) {
-      Eigen::MatrixXd rate(2, dof_);
-      for (int r = 0; r < 2; ++r)
-        for (int k = 0; k < dof_; ++k) rate(r, k) = s.forceRate[i](r, k).mid();
-      c_.cables[i].T = c_.cables[i].Q.transpose() * rate;
-    }
+    for (int i = 0; i < n_; ++i) c_.cables[i].T = midpoint(product(s.cables[i].K, s.cables[i].QtJ));
     return true;
   }
 
   // First remainders: twice the Newton correction of the tangent's prediction at the corners
   // (a guess: the proof decides).
   void guess() {
-    const std::vector<int>& wide = wide_;
-    const int corners = 1 << std::min<int>(static_cast<int>(wide.size()), kGuessCornerBits);
     const double Fs = system_.scaling().force;
     Eigen::VectorXd poseReach = Eigen::VectorXd::Zero(dof_);
     std::vector<Eigen::Vector2d> cableReach(n_, Eigen::Vector2d::Zero());
-    for (int v = 0; v < corners; ++v) {
-      Eigen::VectorXd dv = Eigen::VectorXd::Zero(2 * n_);
-      for (std::size_t b = 0; b < wide.size(); ++b) {
-        const int k = wide[b];
-        const bool up = b < static_cast<std::size_t>(kGuessCornerBits) ? (v >> b & 1) : (v + b) & 1;
-        dv[k] = up ? d_[k].hi : d_[k].lo;
-      }
-      CableParameters q = c_.center;
+    for (const Eigen::VectorXd& dv : remainderGuessCorners(d_)) {
+      CableParameters q = mid_;
       for (int i = 0; i < n_; ++i) {
         q.L0[i] += dv[i];
         q.E[i] = 1.0 / (c_.coordinates[n_ + i] + dv[n_ + i]);
@@ -144,11 +126,6 @@ class PoseProver {
     }
   }
 
-  std::array<Interval, 2> forceHull(int i, const std::vector<Interval>& d, const IntervalVector& w,
-                                    const IntervalVector& y) const {
-    return rotatedForces(c_.cables[i], d, w, y);
-  }
-
   // The parameter offsets a cable test covers: the whole cell, or its centre alone.
   enum class Span { Cell, Centre };
 
@@ -159,24 +136,15 @@ class PoseProver {
                                           const IntervalVector& R) const {
     const PoseCell::Cable& c = c_.cables[i];
     const std::vector<Interval>& d = span == Span::Cell ? d_ : zero_;
-    const auto an = forceHull(i, d, w, R);
+    const auto an = rotatedForces(c_.cables[i], d, w, R);
     const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q);
     if (!rc.valid) return std::nullopt;
     const auto F = axisForces(c.Q, an);
     const CableGeometry g = cableGeometry(robot_, i, Xhull, F[0], F[1]);
     // rho = Q^T (e(F; L0, E A) - (h, v)(X)) at the centre, then its centred form in (d, w).
-    const Interval EA = robot_.cables[i].area() / Interval(c_.coordinates[n_ + i]);
-    const auto F0 = axisForces(c.Q, {Interval(c.A[0]), Interval(c.A[1])});
-    const CableEndPoint<Interval> e = cableEndPoint(F0[0], F0[1], Interval(c_.center.L0[i]), EA,
-                                                    Interval(robot_.weightPerLength(i)));
-    const CableGeometry g0 = cableGeometry(robot_, i, pointBox(c_.X), F0[0], F0[1]);
-    const Interval ex = e.x - g0.h, ez = e.z - g0.v;
-    IntervalVector r(2);
-    for (int p = 0; p < 2; ++p) r[p] = c.Q(0, p) * ex + c.Q(1, p) * ez;
+    IntervalVector r = centreResidual_[i];
     const IntervalMatrix QtJ = times(c.Q.transpose(), g.J);
-    IntervalMatrix D(2, 2);
-    for (int p = 0; p < 2; ++p)
-      for (int m = 0; m < 2; ++m) D(p, m) = rc.D[p][m];
+    const IntervalMatrix& D = rc.D;
     // In d to second order along the slice's centre line (its forms made once per cell), in w by
     // the slope D T - Q^T J over the hull.
     const IntervalMatrix Mw = product(D, pointMatrix(c.T));
@@ -203,9 +171,7 @@ class PoseProver {
   // rho's slope along the tangent, D S' - Q^T J S + the cable's own rates (2 x 2n).
   IntervalMatrix tangentSlope(int i, const RotatedCable& rc, const CableGeometry& g) const {
     const PoseCell::Cable& c = c_.cables[i];
-    IntervalMatrix D(2, 2);
-    for (int p = 0; p < 2; ++p)
-      for (int m = 0; m < 2; ++m) D(p, m) = rc.D[p][m];
+    const IntervalMatrix& D = rc.D;
     IntervalMatrix M = product(D, pointMatrix(c.S));
     const IntervalMatrix QtJS = timesRight(times(c.Q.transpose(), g.J), c_.S);
     for (int p = 0; p < 2; ++p) {
@@ -224,16 +190,20 @@ class PoseProver {
   void prepareCableForms() {
     const IntervalVector noPose(dof_, Interval(0.0)), noRemainder(2, Interval(0.0));
     const IntervalVector Xt = affine(c_.X, c_.S, d_), X0 = pointBox(c_.X);
-    centreSlope_.clear();
-    secondOrder_.clear();
     for (int i = 0; i < n_; ++i) {
       const PoseCell::Cable& c = c_.cables[i];
       const auto a0 =
           rotatedForces(c, std::vector<Interval>(2 * n_, Interval(0.0)), noPose, noRemainder);
       const auto F0 = axisForces(c.Q, a0);
-      const RotatedCable rc0 = rotatedCable(robot_, i, a0[0], a0[1], Interval(c_.center.L0[i]),
+      const RotatedCable rc0 = rotatedCable(robot_, i, a0[0], a0[1], Interval(mid_.L0[i]),
                                             Interval(c_.coordinates[n_ + i]), c.Q);
-      centreSlope_.push_back(tangentSlope(i, rc0, cableGeometry(robot_, i, X0, F0[0], F0[1])));
+      const CableGeometry g0 = cableGeometry(robot_, i, X0, F0[0], F0[1]);
+      centreSlope_.push_back(tangentSlope(i, rc0, g0));
+      const Interval EA = robot_.cables[i].area() / Interval(c_.coordinates[n_ + i]);
+      const CableEndPoint<Interval> e = cableEndPoint(F0[0], F0[1], Interval(mid_.L0[i]), EA,
+                                                      Interval(robot_.weightPerLength(i)));
+      const Interval ex = e.x - g0.h, ez = e.z - g0.v;
+      centreResidual_.push_back({c.Q(0, 0) * ex + c.Q(1, 0) * ez, c.Q(0, 1) * ex + c.Q(1, 1) * ez});
       const auto an = rotatedForces(c, d_, noPose, noRemainder);
       const auto F = axisForces(c.Q, an);
       const RotatedHessians He = hessiansInCompliance(robot_, i, an, P_.L0[i], kappa_[i], c.Q);
@@ -269,8 +239,8 @@ class PoseProver {
       }
       if (Y[i].empty()) {
         failingCable_ = i;
-        const auto F =
-            axisForces(c_.cables[i].Q, forceHull(i, span == Span::Cell ? d_ : zero_, w, R[i]));
+        const auto F = axisForces(
+            c_.cables[i].Q, rotatedForces(c_.cables[i], span == Span::Cell ? d_ : zero_, w, R[i]));
         why = "the forces of cable " + std::to_string(i + 1) +
               (certainlyPositive(F[0]) ? " are not proven on the box (it is too wide)"
                                        : " reach Fx <= 0 on the box's slice");
@@ -294,28 +264,31 @@ class PoseProver {
     const std::size_t m = wide.size();
     std::vector<IntervalVector> pair(m * m, IntervalVector(dof_, Interval(0.0)));
     const IntervalVector noPose(dof_, Interval(0.0));
+    std::vector<std::array<Interval, 2>> forces;
+    std::vector<CableGeometry> geometry;
+    std::vector<RotatedCable> rotated;
+    for (int i = 0; i < n_; ++i) {
+      const auto an = rotatedForces(c_.cables[i], d_, noPose, Y[i]);
+      forces.push_back(an);
+      const auto F = axisForces(frames_[i], an);
+      geometry.push_back(cableGeometry(robot_, i, Xhull, F[0], F[1]));
+      rotated.push_back(rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], frames_[i]));
+    }
+    const PoseStiffness stiffness = poseStiffness(geometry, rotated, frames_);
     for (int i = 0; i < n_; ++i) {
       const PoseCell::Cable& c = c_.cables[i];
-      const auto an = forceHull(i, d_, noPose, Y[i]);
-      const auto F = axisForces(c.Q, an);
-      const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q);
-      const CableGeometry g = cableGeometry(robot_, i, Xhull, F[0], F[1]);
+      const CableGeometry& g = geometry[i];
+      const RotatedCable& rc = rotated[i];
+      const auto F = axisForces(c.Q, forces[i]);
       const std::vector<IntervalMatrix> Hg = cableGeometryHessians(robot_, i, Xhull, F[0], F[1]);
-      const RotatedHessians He = hessiansInCompliance(robot_, i, an, P_.L0[i], kappa_[i], c.Q);
+      const RotatedHessians He =
+          hessiansInCompliance(robot_, i, forces[i], P_.L0[i], kappa_[i], c.Q);
       // First derivatives along each parameter: rotated forces y'_k, axis forces F'_k.
-      const IntervalMatrix QtJ = times(c.Q.transpose(), g.J);
+      const IntervalMatrix rates = stiffness.cables[i].forceRates(c_.S);
       std::vector<std::array<Interval, 4>> v(2 * n_);  // (a', n', L0', kappa')
       std::vector<std::array<Interval, 2>> Fp(2 * n_);
       for (int k : wide) {
-        Interval z[2];
-        for (int p = 0; p < 2; ++p) {
-          z[p] = Interval(0.0);
-          for (int j = 0; j < dof_; ++j) z[p] += QtJ(p, j) * c_.S(j, k);
-          if (k == i) z[p] -= rc.dL0[p];
-          if (k == n_ + i) z[p] -= rc.dKappa[p];
-        }
-        const Interval y0 = rc.K[0][0] * z[0] + rc.K[0][1] * z[1];
-        const Interval y1 = rc.K[1][0] * z[0] + rc.K[1][1] * z[1];
+        const Interval y0 = rates(0, k), y1 = rates(1, k);
         v[k] = {y0, y1, Interval(k == i ? 1.0 : 0.0), Interval(k == n_ + i ? 1.0 : 0.0)};
         Fp[k] = axisForces(c.Q, {y0, y1});
       }
@@ -323,8 +296,8 @@ class PoseProver {
         for (std::size_t b = a; b < wide.size(); ++b) {
           const int k = wide[a], l = wide[b];
           const auto rho = residualSecondDerivative(He, Hg, c.Q, v[k], v[l], c_.S, k, l);
-          const Interval y0 = -(rc.K[0][0] * rho[0] + rc.K[0][1] * rho[1]);
-          const Interval y1 = -(rc.K[1][0] * rho[0] + rc.K[1][1] * rho[1]);
+          const Interval y0 = -(rc.K(0, 0) * rho[0] + rc.K(0, 1) * rho[1]);
+          const Interval y1 = -(rc.K(1, 0) * rho[0] + rc.K(1, 1) * rho[1]);
           const auto F2 = axisForces(c.Q, {y0, y1});
           for (int o = 0; o < dof_; ++o) {
             const IntervalMatrix& H = Hg[2 + o];
@@ -342,11 +315,28 @@ class PoseProver {
                          [&](std::size_t a, std::size_t b) { return pair[a * m + b]; });
   }
 
+  // The equilibrium at the centre, with the forces that solve the cables there.
+  bool centreEquilibrium(IntervalVector& G0, std::string& why) {
+    const IntervalVector noPose(dof_, Interval(0.0)), X0 = pointBox(c_.X);
+    std::vector<IntervalVector> R0(n_), Y0;
+    for (int i = 0; i < n_; ++i) {
+      const double r = 1e-9 * (1 + c_.cables[i].A.norm());
+      R0[i] = {symmetric(r), symmetric(r)};
+    }
+    if (!provesCables(Span::Centre, noPose, X0, R0, Y0, why)) return false;
+    G0 = appliedWrenchOf(robot_);
+    for (int i = 0; i < n_; ++i) {
+      const auto F0 = axisForces(frames_[i], rotatedForces(c_.cables[i], zero_, noPose, Y0[i]));
+      const CableGeometry g0 = cableGeometry(robot_, i, X0, F0[0], F0[1]);
+      for (int k = 0; k < dof_; ++k) G0[k] += g0.wrench[k];
+    }
+    return true;
+  }
+
   // The pose's Krawczyk test, inflating the remainder while it does not prove.
   bool contract(std::string& why) {
     constexpr int kInflations = 4;
     const IntervalVector noPose(dof_, Interval(0.0));
-    const IntervalVector X0 = pointBox(c_.X);
     prepareCableForms();
     // The curvature is needed on the tangent's segments only, X~ + t S d, where the pose has no
     // remainder: its own cable proofs there, once, so that it does not grow with W.
@@ -354,26 +344,17 @@ class PoseProver {
     std::vector<IntervalVector> tangentRemainders = remainders_, Yt;
     if (!provesCables(Span::Cell, noPose, Xtangent, tangentRemainders, Yt, why)) return false;
     const IntervalVector curved = curvature(Xtangent, Yt);
+    IntervalVector G0;
+    if (!centreEquilibrium(G0, why)) return false;
     for (int attempt = 0; attempt < kInflations; ++attempt) {
       IntervalVector Xhull = affine(c_.X, c_.S, d_);
       for (int j = 0; j < dof_; ++j) Xhull[j] += c_.W[j];
       std::vector<IntervalVector> Y;
       if (!provesCables(Span::Cell, c_.W, Xhull, remainders_, Y, why)) return false;
-      // The equilibrium at the centre, with the forces that solve the cables there.
-      std::vector<IntervalVector> R0(n_), Y0;
-      for (int i = 0; i < n_; ++i) {
-        const double r = 1e-9 * (1 + c_.cables[i].A.norm());
-        R0[i] = {symmetric(r), symmetric(r)};
-      }
-      if (!provesCables(Span::Centre, noPose, X0, R0, Y0, why)) return false;
-      IntervalVector G0 = appliedWrenchOf(robot_);
       std::vector<CableGeometry> geometry;
       std::vector<RotatedCable> rotated;
       for (int i = 0; i < n_; ++i) {
-        const auto F0 = axisForces(frames_[i], forceHull(i, zero_, noPose, Y0[i]));
-        const CableGeometry g0 = cableGeometry(robot_, i, X0, F0[0], F0[1]);
-        for (int k = 0; k < dof_; ++k) G0[k] += g0.wrench[k];
-        const auto an = forceHull(i, d_, c_.W, Y[i]);
+        const auto an = rotatedForces(c_.cables[i], d_, c_.W, Y[i]);
         const auto F = axisForces(frames_[i], an);
         geometry.push_back(cableGeometry(robot_, i, Xhull, F[0], F[1]));
         rotated.push_back(rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], frames_[i]));
@@ -408,17 +389,19 @@ class PoseProver {
   const IntervalParameters& P_;
   const int n_, dof_;
   const Eigen::VectorXd u_;
+  const CableParameters mid_;  // mid P, where the branch u_ was solved
   PoseCell c_;
   std::vector<Interval> d_;     // the cell's offsets p - p~
   std::vector<Interval> zero_;  // the centre's
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   std::vector<Eigen::Matrix2d> cableC_, frames_;
   std::vector<IntervalVector> remainders_;
-  std::vector<Interval> kappa_;              // the compliances over P
-  IntervalMatrix firstOrder_;                // C (G_X S + G_p) at the centre: zero but for rounding
-  std::vector<int> wide_;                    // the offsets that are not points
-  std::vector<IntervalMatrix> centreSlope_;  // every cable's tangentSlope at the centre
-  std::vector<IntervalVector> secondOrder_;  // every cable's second-order term over the cell
+  std::vector<Interval> kappa_;  // the compliances over P
+  IntervalMatrix firstOrder_;    // C (G_X S + G_p) at the centre: zero but for rounding
+  std::vector<int> wide_;        // the offsets that are not points
+  std::vector<IntervalVector> centreResidual_;  // every cable's rho at the centre
+  std::vector<IntervalMatrix> centreSlope_;     // every cable's tangentSlope at the centre
+  std::vector<IntervalVector> secondOrder_;     // every cable's second-order term over the cell
   int failingCable_ = -1;
 };
 

@@ -7,18 +7,24 @@ namespace cdpr {
 
 namespace {
 
+// Cable i's terms with its end point at the winch, in the local variables (pose, then Fx, Fz)
+// seeded by `variable`: the residuals are then minus the end point's geometry.
+template <int Dof, typename D, typename Seed>
+CableTerms<Dof, D> geometryTerms(const Robot& robot, int i, const IntervalVector& X,
+                                 const Interval& Fx, const Interval& Fz, Seed variable) {
+  D pose[Dof];
+  for (int j = 0; j < Dof; ++j) pose[j] = variable(X[j], j);
+  const auto placement = placePlatform<Dof>(robot, pose);
+  const CableEndPoint<D> origin{D(0.0), D(0.0)};
+  return cableTermsAround<Dof, D>(robot, i, placement, variable(Fx, Dof), variable(Fz, Dof + 1),
+                                  origin);
+}
+
 template <int Dof>
 CableGeometry geometryOf(const Robot& robot, int i, const IntervalVector& X, const Interval& Fx,
                          const Interval& Fz) {
-  // Local variables: the pose, then Fx and Fz.
   using D = Dual<Interval, Dof + 2>;
-  D pose[Dof];
-  for (int j = 0; j < Dof; ++j) pose[j] = D::variable(X[j], j);
-  const auto placement = placePlatform<Dof>(robot, pose);
-  // With the cable's end point at 0 the residuals are minus the end point's geometry.
-  const CableEndPoint<D> origin{D(0.0), D(0.0)};
-  const auto t = cableTermsAround<Dof, D>(robot, i, placement, D::variable(Fx, Dof),
-                                          D::variable(Fz, Dof + 1), origin);
+  const auto t = geometryTerms<Dof, D>(robot, i, X, Fx, Fz, &D::variable);
   CableGeometry g;
   g.h = -t.residualX.v;
   g.v = -t.residualZ.v;
@@ -50,12 +56,7 @@ std::vector<IntervalMatrix> geometryHessiansOf(const Robot& robot, int i, const 
     r.d[k] = D1(Interval(1.0));
     return r;
   };
-  D2 pose[Dof];
-  for (int j = 0; j < Dof; ++j) pose[j] = variable(X[j], j);
-  const auto placement = placePlatform<Dof>(robot, pose);
-  const CableEndPoint<D2> origin{D2(0.0), D2(0.0)};
-  const auto t = cableTermsAround<Dof, D2>(robot, i, placement, variable(Fx, Dof),
-                                           variable(Fz, Dof + 1), origin);
+  const auto t = geometryTerms<Dof, D2>(robot, i, X, Fx, Fz, variable);
   std::vector<IntervalMatrix> h(2 + Dof, IntervalMatrix(K, K));
   auto fill = [&](IntervalMatrix& m, const D2& y, double sign) {
     for (int a = 0; a < K; ++a)
@@ -90,22 +91,22 @@ RotatedCable rotatedCable(const Robot& robot, int i, const Interval& a, const In
   const RotatedGradient g = rotatedIrvineGradient(rotatedForceBox(a, n, q), L0, kappa / area,
                                                   robot.weightPerLength(i), q);
   for (int p = 0; p < 2; ++p) {
-    for (int m = 0; m < 2; ++m) c.D[p][m] = g[p][m];
+    for (int m = 0; m < 2; ++m) c.D(p, m) = g[p][m];
     c.dL0[p] = g[p][2];
     c.dKappa[p] = g[p][3] / area;  // the axial compliance is kappa / A
   }
   // D = [[along, b], [b, d]]: with s = along - b^2 / d (the Schur complement),
   // K = [[1/s, -(b/d)/s], [-(b/d)/s, 1/d + (b/d)^2/s]].
-  const Interval& along = c.D[0][0];
-  const Interval b = intersect(c.D[0][1], c.D[1][0]);
-  const Interval& d = c.D[1][1];
+  const Interval& along = c.D(0, 0);
+  const Interval b = intersect(c.D(0, 1), c.D(1, 0));
+  const Interval& d = c.D(1, 1);
   if (!certainlyPositive(d)) return c;
   const Interval ratio = b / d;
   const Interval s = along - b * ratio;
   if (!certainlyPositive(s)) return c;
-  c.K[0][0] = 1.0 / s;
-  c.K[0][1] = c.K[1][0] = -(ratio / s);
-  c.K[1][1] = 1.0 / d + sqr(ratio) / s;
+  c.K(0, 0) = 1.0 / s;
+  c.K(0, 1) = c.K(1, 0) = -(ratio / s);
+  c.K(1, 1) = 1.0 / d + sqr(ratio) / s;
   c.valid = true;
   return c;
 }
@@ -147,46 +148,52 @@ PoseStiffness poseStiffness(const std::vector<CableGeometry>& geometry,
   for (int i = 0; i < n; ++i) {
     const CableGeometry& g = geometry[i];
     const RotatedCable& c = cables[i];
-    IntervalMatrix K(2, 2);
-    for (int p = 0; p < 2; ++p)
-      for (int m = 0; m < 2; ++m) K(p, m) = c.K[p][m];
-    const IntervalMatrix A = timesRight(g.wrenchF, frames[i]);               // wrenchF Q
-    const IntervalMatrix B = product(K, times(frames[i].transpose(), g.J));  // K Q^T J
+    const IntervalMatrix& K = c.K;
+    const IntervalMatrix A = timesRight(g.wrenchF, frames[i]);  // wrenchF Q
+    const IntervalMatrix QtJ = times(frames[i].transpose(), g.J);
+    const IntervalMatrix B = product(K, QtJ);  // K Q^T J
     const IntervalMatrix AB = product(A, B);
     for (std::size_t e = 0; e < s.GX.a.size(); ++e) s.GX.a[e] += g.wrenchX.a[e] + AB.a[e];
-    for (int k = 0; k < dof; ++k) {
-      Interval l = Interval(0.0), m = Interval(0.0);
-      for (int p = 0; p < 2; ++p) {
-        const Interval kl = -(K(p, 0) * c.dL0[0] + K(p, 1) * c.dL0[1]);
-        const Interval ke = -(K(p, 0) * c.dKappa[0] + K(p, 1) * c.dKappa[1]);
-        l += A(k, p) * kl;
-        m += A(k, p) * ke;
-      }
-      s.Gp(k, i) = l;
-      s.Gp(k, n + i) = m;
-    }
-    s.forceRate.push_back(times(frames[i], B));
-    PoseStiffness::Cable kept{g.wrenchX, A, K, times(frames[i].transpose(), g.J), {}, {}};
+    PoseStiffness::Cable kept;
+    kept.index = i;
+    kept.wrenchX = g.wrenchX;
+    kept.wrenchFQ = A;
+    kept.K = K;
+    kept.QtJ = QtJ;
     for (int p = 0; p < 2; ++p) {
       kept.dL0[p] = c.dL0[p];
       kept.dKappa[p] = c.dKappa[p];
     }
+    // G_p: the cable's own rates alone (the pose held).
+    const IntervalMatrix own = product(A, kept.forceRates(Eigen::MatrixXd::Zero(dof, 2 * n)));
+    for (std::size_t e = 0; e < s.Gp.a.size(); ++e) s.Gp.a[e] += own.a[e];
     s.cables.push_back(std::move(kept));
   }
   return s;
 }
 
+IntervalMatrix PoseStiffness::Cable::stretchRates(IntervalMatrix z) const {
+  const int n = z.cols / 2;
+  for (int p = 0; p < 2; ++p) {
+    z(p, index) -= dL0[p];
+    z(p, n + index) -= dKappa[p];
+  }
+  return product(K, z);
+}
+
+IntervalMatrix PoseStiffness::Cable::forceRates(const Eigen::MatrixXd& dX) const {
+  return stretchRates(timesRight(QtJ, dX));
+}
+
+IntervalMatrix PoseStiffness::Cable::forceRates(const IntervalMatrix& dX) const {
+  return stretchRates(product(QtJ, dX));
+}
+
 IntervalMatrix PoseStiffness::alongTangent(const Eigen::MatrixXd& S) const {
   const int n = static_cast<int>(cables.size()), dof = static_cast<int>(S.rows());
   IntervalMatrix M(dof, 2 * n);
-  for (int i = 0; i < n; ++i) {
-    const Cable& c = cables[i];
-    IntervalMatrix z = timesRight(c.QtJ, S);
-    for (int p = 0; p < 2; ++p) {
-      z(p, i) -= c.dL0[p];
-      z(p, n + i) -= c.dKappa[p];
-    }
-    const IntervalMatrix term = product(c.wrenchFQ, product(c.K, z));
+  for (const Cable& c : cables) {
+    const IntervalMatrix term = product(c.wrenchFQ, c.forceRates(S));
     const IntervalMatrix own = timesRight(c.wrenchX, S);
     for (std::size_t e = 0; e < M.a.size(); ++e) M.a[e] += term.a[e] + own.a[e];
   }

@@ -37,7 +37,7 @@ std::vector<IntervalMatrix> cableGeometryHessians(const Robot& robot, int i,
 // force box reaches Fx <= 0 or D is not proven positive definite.
 struct RotatedCable {
   bool valid = false;
-  Interval D[2][2], K[2][2];
+  IntervalMatrix D{2, 2}, K{2, 2};
   Interval dL0[2], dKappa[2];
 };
 RotatedCable rotatedCable(const Robot& robot, int i, const Interval& a, const Interval& n,
@@ -46,10 +46,10 @@ RotatedCable rotatedCable(const Robot& robot, int i, const Interval& a, const In
 // The robot's stiffness over boxes, with the forces eliminated:
 //   G_X = sum_i wrenchX_i + (wrenchF_i Q_i) K_i (Q_i^T J_i)              (dof x dof)
 //   G_p = sum_i (wrenchF_i Q_i) K_i (-dL0_i, -dKappa_i) in columns i, n + i   (dof x 2n)
-// and each cable's force rates: dF_i/dX = Q_i K_i Q_i^T J_i (2 x dof).
+// and what each cable's force rates are made of (its rotated forces move by K_i Q_i^T J_i per
+// unit of pose).
 struct PoseStiffness {
   IntervalMatrix GX, Gp;
-  std::vector<IntervalMatrix> forceRate;
   // G_X S + G_p for a point tangent S (dof x 2n), summed cable by cable as
   //   sum_i wrenchX_i S + (wrenchF_i Q_i) K_i (Q_i^T J_i S - the cable's own rates):
   // the product G_X S and G_p nearly cancel at the centre, and each cable's bracket is what
@@ -57,8 +57,16 @@ struct PoseStiffness {
   IntervalMatrix alongTangent(const Eigen::MatrixXd& S) const;
 
   struct Cable {
+    int index = 0;  // i
     IntervalMatrix wrenchX, wrenchFQ, K, QtJ;
     Interval dL0[2], dKappa[2];
+    // The cable's rotated force rates along the parameters, K (Q^T J dX - its own rates in
+    // columns i, n + i), for the pose's rates dX (dof x 2n).
+    IntervalMatrix forceRates(const Eigen::MatrixXd& dX) const;
+    IntervalMatrix forceRates(const IntervalMatrix& dX) const;
+
+   private:
+    IntervalMatrix stretchRates(IntervalMatrix z) const;
   };
   std::vector<Cable> cables;
 };

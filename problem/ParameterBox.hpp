@@ -46,6 +46,9 @@ class ParameterBox {
   // Every side as an S(lower, upper): the box in intervals.
   template <typename S>
   std::vector<S> sides() const;
+  // The central part of the box: each side shrunk about its middle to that fraction of it.
+  template <typename S>
+  std::vector<S> centralSides(double fraction) const;
 
   // The map. The column of the model's parameter vector (H_p) that coordinate j moves, and the
   // coordinate of a column (-1 when the box does not move it).
@@ -73,6 +76,16 @@ template <typename S>
 std::vector<S> ParameterBox::sides() const {
   std::vector<S> s;
   for (const BoxCoordinate& c : coordinates_) s.emplace_back(c.lower, c.upper);
+  return s;
+}
+
+template <typename S>
+std::vector<S> ParameterBox::centralSides(double fraction) const {
+  std::vector<S> s;
+  for (const BoxCoordinate& c : coordinates_) {
+    const double middle = 0.5 * (c.lower + c.upper), half = 0.5 * fraction * (c.upper - c.lower);
+    s.emplace_back(middle - half, middle + half);
+  }
   return s;
 }
 

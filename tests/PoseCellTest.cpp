@@ -15,16 +15,6 @@
 namespace cdpr {
 namespace {
 
-// The sub-box of that fraction of every side around the box's centre.
-std::vector<Interval> centralBox(const ExtremaProblem& p, double fraction) {
-  std::vector<Interval> box;
-  for (int j = 0; j < p.box.size(); ++j) {
-    const double c = 0.5 * (p.box[j].lower + p.box[j].upper), h = 0.5 * fraction * p.box[j].width();
-    box.emplace_back(c - h, c + h);
-  }
-  return box;
-}
-
 struct Sub {
   ExtremaProblem problem;
   std::vector<Interval> box;
@@ -34,7 +24,7 @@ struct Sub {
 
 Sub subBox(const std::string& name, double fraction) {
   Sub s{test::problemOf(name), {}, {}, {}};
-  s.box = centralBox(s.problem, fraction);
+  s.box = s.problem.box.centralSides<Interval>(fraction);
   s.P = parametersOf(s.problem, s.box);
   const SquareSystem system(s.problem.robot, s.problem.nominal.scaling);
   s.u = continueBranch(system, system.toScaled(s.problem.nominal.configuration),
