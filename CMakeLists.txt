@@ -148,6 +148,7 @@ target_link_libraries(cdpr_arena PUBLIC cdpr_io)
 add_executable(cdprbound
   cli/main.cpp
   cli/Commands.cpp
+  cli/StopOnSignals.cpp
   cli/Tables.cpp)
 target_link_libraries(cdprbound PRIVATE cdpr_arena CLI11::CLI11)
 

@@ -10,6 +10,7 @@
 #include "model/ModelError.hpp"
 #include "problem/BuildProblem.hpp"
 #include "problem/InputError.hpp"
+#include "runtime/StopClock.hpp"
 
 namespace cdpr {
 
@@ -42,7 +43,7 @@ nlohmann::ordered_json runCase(const CaseDefinition& c, const ComparisonRequest&
 
 }  // namespace
 
-std::string runSuite(const Suite& suite, const SuiteRunRequest& r, const SuiteProgress& progress) {
+SuiteOutcome runSuite(const Suite& suite, const SuiteRunRequest& r, const SuiteProgress& progress) {
   ComparisonRequest request;
   request.backends = r.backends;
   request.run = r.run;
@@ -79,11 +80,14 @@ std::string runSuite(const Suite& suite, const SuiteRunRequest& r, const SuitePr
     const CaseDefinition& c = suite.cases[k];
     if (progress) progress(k, suite.cases.size(), c.name);
     if (done.count(c.name)) continue;
-    results["cases"].push_back(runCase(c, request));
+    nlohmann::ordered_json doc = runCase(c, request);
+    // A case cut by a stop holds the stop's failures, not its results: it is left to --resume.
+    if (stopRequested()) break;
+    results["cases"].push_back(std::move(doc));
     writeAll();
   }
   writeAll();
-  return resultsFile;
+  return {resultsFile, results["cases"].size(), stopRequested()};
 }
 
 }  // namespace cdpr

@@ -26,9 +26,15 @@ RunSettings suiteReferenceSettings();
 // Called before each case: its index (0-based), the count, its name.
 using SuiteProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;
 
-// Runs the suite; returns the path of results.json. Throws InputError when the output directory
-// cannot be made or the run to resume is not one of this suite with these backends.
-std::string runSuite(const Suite& suite, const SuiteRunRequest& request,
-                     const SuiteProgress& progress = {});
+struct SuiteOutcome {
+  std::string resultsFile;   // out/results.json
+  std::size_t written = 0;   // cases in it (resumed ones included)
+  bool interrupted = false;  // a stop was asked (StopClock.hpp): the case it cut is not written
+};
+
+// Runs the suite. Throws InputError when the output directory cannot be made or the run to
+// resume is not one of this suite with these backends.
+SuiteOutcome runSuite(const Suite& suite, const SuiteRunRequest& request,
+                      const SuiteProgress& progress = {});
 
 }  // namespace cdpr

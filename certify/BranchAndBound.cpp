@@ -1,9 +1,10 @@
 #include "certify/BranchAndBound.hpp"
 
-#include <chrono>
 #include <limits>
 #include <map>
 #include <queue>
+
+#include "runtime/StopClock.hpp"
 
 namespace cdpr {
 
@@ -60,17 +61,13 @@ class Search {
 
  private:
   Interval signed_(const Interval& v) const { return maximize_ ? v : -v; }
-  double elapsed() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-  }
-
   bool withinLimits() {
     if (r_.stats.boxes >= options_.maxBoxes) {
       r_.reason = "box limit (" + std::to_string(options_.maxBoxes) + ") reached";
       return false;
     }
-    if (elapsed() > options_.seconds) {
-      r_.reason = "time limit reached";
+    if (clock_.expired()) {
+      r_.reason = clock_.reached();
       return false;
     }
     return true;
@@ -179,7 +176,7 @@ class Search {
       queue_.pop();
     }
     const double upper = std::max(accounted_, open);
-    r_.stats.seconds = elapsed();
+    r_.stats.seconds = clock_.elapsed();
     if (!(bestLow_ > -kInf)) {  // no point was certified: nothing is known
       r_.lower = -kInf;
       r_.upper = kInf;
@@ -199,7 +196,7 @@ class Search {
   const Bisector& bisector_;
   const bool maximize_;
   const SearchOptions& options_;
-  const std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  const StopClock clock_{options_.seconds};
 
   SearchResult r_;
   double bestLow_ = -kInf;    // a certified lower bound of max s q: s q at a point, from below

@@ -1,13 +1,13 @@
 #include "certify/BranchCover.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <deque>
 
 #include "certify/CertifiedContinuation.hpp"
 #include "kinematics/Continuation.hpp"
 #include "parallel/ParallelFor.hpp"
+#include "runtime/StopClock.hpp"
 
 namespace cdpr {
 
@@ -128,15 +128,11 @@ class CoverWaves {
     bool late = false;  // not tried: the cover's time was up
   };
 
-  double elapsed() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-  }
-
   // One tube around the branch's solution at the box's centre.
   Attempt attempt(const Pending& c) const {
     Attempt a;
     // The clock is read before every tube, so that a wave stops within one tube of the limit.
-    if (elapsed() > options_.seconds) {
+    if (clock_.expired()) {
       a.late = true;
       return a;
     }
@@ -162,15 +158,15 @@ class CoverWaves {
     }
     if (result.late) {
       giveUp(cover_, c.box,
-             "no proof of the branch on part of the box (time limit of the cover "
-             "reached before it was tried)");
+             std::string("no proof of the branch on part of the box (") + clock_.why() +
+                 " of the cover reached before it was tried)");
       return;
     }
     const char* limit = c.depth >= options_.maxDepth ? "depth limit"
                         : cover_.tubesTried + static_cast<long>(todo.size()) + 2 > options_.maxBoxes
                             ? "box budget"
-                        : elapsed() > options_.seconds ? "time limit"
-                                                       : nullptr;
+                        : clock_.expired() ? clock_.why()
+                                           : nullptr;
     if (limit) {
       giveUp(cover_, c.box,
              std::string("no proof of the branch on part of the box (") + limit +
@@ -188,7 +184,7 @@ class CoverWaves {
   BranchCover& cover_;
   const Bisector bisector_;
   const Eigen::VectorXd u0_;
-  const std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  const StopClock clock_{options_.seconds};
   std::vector<SearchCell> leaves_;
 };
 
@@ -296,11 +292,11 @@ void linkToNominal(const ExtremaProblem& problem, const SquareSystem& system,
 
 BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& system,
                         const CoverOptions& options) {
-  const auto started = std::chrono::steady_clock::now();
+  const StopClock clock(options.seconds);
   BranchCover cover;
   std::vector<SearchCell> leaves = CoverWaves(problem, system, options, cover).run();
   linkToNominal(problem, system, std::move(leaves), cover);
-  cover.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  cover.seconds = clock.elapsed();
   return cover;
 }
 

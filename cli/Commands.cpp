@@ -8,6 +8,7 @@
 #include "arena/Comparison.hpp"
 #include "arena/ComparisonJson.hpp"
 #include "arena/SuiteRun.hpp"
+#include "cli/StopOnSignals.hpp"
 #include "cli/Tables.hpp"
 #include "io/CaseFile.hpp"
 #include "io/CertificationJson.hpp"
@@ -198,18 +199,23 @@ int runBench(const BenchRequest& r) {
   request.reference = suiteReferenceSettings();
   request.out = r.out;
   request.resume = r.resume;
-  std::size_t total = 0;
-  const std::string results =
+  const StopOnSignals stop;
+  const SuiteOutcome outcome =
       runSuite(suite, request, [&](std::size_t k, std::size_t count, const std::string& name) {
-        total = count;
         const int filled = static_cast<int>(30 * k / count);
         std::cerr << "\r[" << std::string(filled, '#') << std::string(30 - filled, '.') << "] "
                   << k + 1 << "/" << count << " " << name << std::string(20, ' ') << std::flush;
       });
+  const std::size_t total = suite.cases.size();
+  if (outcome.interrupted) {
+    std::cerr << "\ninterrupted: " << outcome.written << " of " << total << " cases written in "
+              << r.out << " (bench --resume continues)\n";
+    stop.endAsSignalled();
+  }
   std::cerr << "\r[" << std::string(30, '#') << "] " << total << "/" << total << " done"
             << std::string(40, ' ') << "\n";
-  std::cout << "wrote " << results << ", results.csv, report.md, profile.svg, gaps.svg in " << r.out
-            << "\n";
+  std::cout << "wrote " << outcome.resultsFile
+            << ", results.csv, report.md, profile.svg, gaps.svg in " << r.out << "\n";
   return 0;
 }
 

@@ -66,6 +66,11 @@ void printExtrema(const std::string& caseName, const ExtremaProblem& problem,
                 signs(e.min.vertex).c_str(), e.max.value, signs(e.max.vertex).c_str(),
                 static_cast<int>(k) < problem.robot.positionCount() ? "m" : "rad");
   }
+  for (std::size_t k = 0; k < result.extrema.size(); ++k)
+    for (const auto& [sense, e] :
+         {std::pair{"min", &result.extrema[k].min}, {"max", &result.extrema[k].max}})
+      if (!e->note.empty())
+        std::printf("note: %s %s: %s\n", names[k].c_str(), sense, e->note.c_str());
 }
 
 void printCertification(const std::string& caseName, const ExtremaProblem& problem,

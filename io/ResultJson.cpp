@@ -61,6 +61,7 @@ nlohmann::ordered_json extremaJson(const std::string& caseName, const ExtremaPro
   auto point = [&](const ExtremumPoint& e) {
     nlohmann::ordered_json j{{"value", e.value}, {"params", boxPointJson(problem, e.point)}};
     if (!e.vertex.empty()) j["vertex"] = e.vertex;
+    if (!e.note.empty()) j["note"] = e.note;
     return j;
   };
   nlohmann::ordered_json extrema = nlohmann::ordered_json::object();

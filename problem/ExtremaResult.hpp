@@ -12,6 +12,7 @@ struct ExtremumPoint {
   double value = 0;         // pose error [m] or [rad]
   Eigen::VectorXd point;    // box coordinates where it is reached
   std::vector<int> vertex;  // its sign vector when the point is a vertex of the box, else empty
+  std::string note;         // what cut the search short, when it was ("3 of 100 starts run: ...")
 };
 
 struct CoordinateExtrema {

@@ -17,7 +17,7 @@ import sys
 # Bottom first; folders in one entry are peers and must not include one another.
 LAYERS = [
     ["model"],
-    ["parallel", "interval"],
+    ["parallel", "interval", "runtime"],
     ["kinematics"],
     ["problem"],
     ["certify"],

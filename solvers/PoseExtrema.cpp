@@ -28,6 +28,7 @@ ExtremaResult poseExtremaOf(const Solver& backend, const ExtremaProblem& problem
     reported.value = value;
     reported.point = s.point;
     reported.vertex = problem.box.signsAt(s.point, kBoxTolerance);
+    if (s.feasible && s.status == SolveStatus::Converged) reported.note = s.message;
   }
   return r;
 }

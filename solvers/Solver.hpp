@@ -43,7 +43,7 @@ const char* statusName(SolveStatus s);
 
 struct SolveLimits {
   int iterations = 200;  // the backend's iterations (evaluations for derivative-free methods)
-  double seconds = 10;   // wall time per extremum (and per start)
+  double seconds = 10;   // wall time per extremum, all its starts together (Starts.hpp)
 };
 
 // Where an optimisation starts: the box's nominal point, the candidate of the query for that
@@ -95,7 +95,7 @@ struct Evaluations {
 struct ExtremumSolution {
   SolveStatus status = SolveStatus::Failed;
   std::string code;     // the backend's own return code
-  std::string message;  // why, when it failed
+  std::string message;  // why it failed, or what cut the search short of its starts
   bool hasPoint = false;
   Eigen::VectorXd point;  // box coordinates
   Eigen::VectorXd u;      // scaled unknowns, when the formulation carries them (full space)

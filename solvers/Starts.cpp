@@ -1,10 +1,12 @@
 #include "solvers/Starts.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
 #include "problem/TextNumber.hpp"
+#include "runtime/StopClock.hpp"
 #include "solvers/Recheck.hpp"
 
 namespace cdpr {
@@ -52,8 +54,14 @@ ExtremumSolution solveFromStarts(const ExtremumSolver& backend, ExtremumQuery qu
   bool have = false;
   Evaluations total;
   double seconds = 0;
+  const StopClock clock(query.limits.seconds);
+  std::size_t run = 0;
   for (const Eigen::VectorXd& start : starts) {
+    if (run > 0 && clock.expired()) break;
+    ++run;
     query.start = start;
+    // Positive always: a limit of 0 is no limit to some optimisers (NLopt).
+    query.limits.seconds = std::max(clock.remaining(), 1e-9);
     ExtremumSolution s = solveExtremum(backend, query);
     total.add(s.evaluations);
     seconds += s.seconds;
@@ -66,6 +74,13 @@ ExtremumSolution solveFromStarts(const ExtremumSolver& backend, ExtremumQuery qu
   }
   best.evaluations = total;
   best.seconds = seconds;
+  if (run < starts.size()) {
+    const std::string cut = std::to_string(run) + " of " + std::to_string(starts.size()) +
+                            " starts run: " + clock.why();
+    const bool usable = best.feasible && best.status != SolveStatus::Failed;
+    if (!usable) best.status = SolveStatus::TimeLimit;
+    best.message = best.message.empty() ? cut : cut + "; " + best.message;
+  }
   return best;
 }
 

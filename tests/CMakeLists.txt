@@ -25,19 +25,13 @@ target_link_libraries(cdpr_tests PRIVATE cdpr_arena GTest::gtest_main)
 target_compile_definitions(cdpr_tests PRIVATE CDPR_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(cdpr_tests DISCOVERY_TIMEOUT 60)
 
-# The command line as a user meets it: exit codes and one-line errors on bad input.
-add_test(NAME cli_bad_input
-  COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound>
-          python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.py ${PROJECT_SOURCE_DIR}/data)
-add_test(NAME cli_commands
-  COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound>
-          python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/commands.py ${PROJECT_SOURCE_DIR}/data)
-add_test(NAME cli_bench
-  COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound>
-          python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench.py ${PROJECT_SOURCE_DIR}/data)
+# The command line as a user meets it: exit codes and one-line errors on bad input, the
+# commands end to end, bench's files, hostile input, stops from outside.
+foreach(script bad_input commands bench hardening interrupt)
+  add_test(NAME cli_${script}
+    COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound>
+            python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.py ${PROJECT_SOURCE_DIR}/data)
+endforeach()
 # Layers that point down only: checked from the includes.
 add_test(NAME layers
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/layers.py ${PROJECT_SOURCE_DIR})
-add_test(NAME cli_hardening
-  COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound>
-          python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/hardening.py ${PROJECT_SOURCE_DIR}/data)

@@ -2,10 +2,10 @@
 
 #include <ceres/ceres.h>
 
-#include <chrono>
 #include <cmath>
 
 #include "model/ModelError.hpp"
+#include "runtime/StopClock.hpp"
 #include "solvers/formulations/BranchEvaluator.hpp"
 
 namespace cdpr {
@@ -65,6 +65,14 @@ void setStatus(const ceres::Solver::Summary& summary, ExtremumSolution& s) {
   }
 }
 
+// Ceres's own way out of a solve, when the run is interrupted from outside.
+class StopWhenAsked : public ceres::IterationCallback {
+ public:
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    return stopRequested() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  }
+};
+
 class CeresSolver : public ExtremumSolver {
  public:
   CeresSolver()
@@ -91,14 +99,12 @@ ExtremumSolution CeresSolver::solveOne(const ExtremumQuery& q) const {
   ceres::Solver::Summary summary;
   int iterations = 0;
   // One time limit for all the rounds: each gets what the earlier ones left.
-  const auto started = std::chrono::steady_clock::now();
+  const StopClock clock(q.limits.seconds);
   bool outOfTime = false;
   constexpr int kRounds = 12;
   for (int round = 0; round < kRounds; ++round) {
-    const double left =
-        q.limits.seconds -
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    if (!(left > 0)) {
+    const double left = clock.remaining();
+    if (clock.expired()) {
       outOfTime = true;
       break;
     }
@@ -120,7 +126,13 @@ ExtremumSolution CeresSolver::solveOne(const ExtremumQuery& q) const {
     options.gradient_tolerance = q.options.number("gradient_tolerance", 1e-14);
     options.parameter_tolerance = 1e-14;
     options.logging_type = ceres::SILENT;
+    StopWhenAsked stop;
+    options.callbacks.push_back(&stop);
     ceres::Solve(options, &nlp, &summary);
+    if (stopRequested()) {
+      outOfTime = true;
+      break;
+    }
     iterations += static_cast<int>(summary.iterations.size());
     if (!lost.empty() || summary.termination_type != ceres::CONVERGENCE) break;
     if (!(sign * branch.value(pointOf()) < current - 1e-15 * (1 + std::abs(current)))) break;
@@ -135,7 +147,8 @@ ExtremumSolution CeresSolver::solveOne(const ExtremumQuery& q) const {
   }
   if (outOfTime) {
     s.status = SolveStatus::TimeLimit;
-    s.message = "time limit reached between rounds of the moving target";
+    s.message =
+        stopRequested() ? "interrupted" : "time limit reached between rounds of the moving target";
   } else {
     setStatus(summary, s);
   }

@@ -2,10 +2,10 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
-#include <chrono>
 #include <cmath>
 #include <mutex>
 
+#include "runtime/StopClock.hpp"
 #include "solvers/formulations/FullSpaceProblem.hpp"
 
 namespace cdpr {
@@ -19,7 +19,7 @@ using Ipopt::Number;
 class ExtremumNlp : public Ipopt::TNLP {
  public:
   ExtremumNlp(const ExtremumQuery& q, ExtremumSolution& s)
-      : q_(q), s_(s), nlp_(q, s), started_(std::chrono::steady_clock::now()) {}
+      : q_(q), s_(s), nlp_(q, s), clock_(q.limits.seconds) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -97,9 +97,7 @@ class ExtremumNlp : public Ipopt::TNLP {
                              Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     s_.iterations = iter;
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-    timedOut_ = elapsed > q_.limits.seconds;
+    timedOut_ = clock_.expired();
     return !timedOut_;  // false stops Ipopt: its only way to a wall-time limit
   }
 
@@ -120,7 +118,7 @@ class ExtremumNlp : public Ipopt::TNLP {
         break;
       case Ipopt::USER_REQUESTED_STOP:
         s_.status = timedOut_ ? SolveStatus::TimeLimit : SolveStatus::Failed;
-        s_.message = timedOut_ ? "time limit reached" : "stopped";
+        s_.message = timedOut_ ? clock_.reached() : "stopped";
         break;
       default:
         s_.status = SolveStatus::Failed;
@@ -132,7 +130,7 @@ class ExtremumNlp : public Ipopt::TNLP {
   const ExtremumQuery& q_;
   ExtremumSolution& s_;
   FullSpaceProblem nlp_;
-  std::chrono::steady_clock::time_point started_;
+  const StopClock clock_;
   bool timedOut_ = false;
 };
 

@@ -1,12 +1,12 @@
 #include "solvers/nlopt/NloptBackends.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <nlopt.hpp>
 #include <stdexcept>
 
 #include "model/ModelError.hpp"
+#include "runtime/StopClock.hpp"
 #include "solvers/formulations/BranchEvaluator.hpp"
 #include "solvers/formulations/FullSpaceProblem.hpp"
 
@@ -19,6 +19,13 @@ void configure(nlopt::opt& opt, const ExtremumQuery& q) {
   opt.set_maxtime(q.limits.seconds);
   opt.set_xtol_rel(q.options.number("xtol_rel", 1e-10));
   opt.set_ftol_rel(q.options.number("ftol_rel", 1e-14));
+}
+
+// NLopt's own way out of an objective, when the run is interrupted from outside.
+void stopWhenAsked(ExtremumSolution& s) {
+  if (!stopRequested()) return;
+  s.message = "interrupted";
+  throw nlopt::forced_stop();
 }
 
 // Runs the optimiser and turns NLopt's result (a code or an exception) into the unified status;
@@ -72,6 +79,7 @@ ExtremumSolution solveReduced(nlopt::algorithm algorithm, const ExtremumQuery& q
   const double sign = q.maximize ? -1.0 : 1.0;  // NLopt minimises
   std::string lost;
   auto objective = [&](const std::vector<double>& x, std::vector<double>& grad) {
+    stopWhenAsked(s);
     Eigen::VectorXd g;
     double value = 0;
     try {
@@ -112,6 +120,7 @@ ExtremumSolution solveFullSpace(const ExtremumQuery& q) {
   FullSpaceProblem problem(q, s);
   const int n = problem.variables(), m = problem.constraints();
   auto objective = [&](const std::vector<double>& x, std::vector<double>& grad) {
+    stopWhenAsked(s);
     return problem.objective(x.data(), grad.empty() ? nullptr : grad.data());
   };
   auto constraints = [&](double* result, const double* x, double* grad) {

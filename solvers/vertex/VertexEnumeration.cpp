@@ -1,14 +1,13 @@
 #include "solvers/vertex/VertexEnumeration.hpp"
 
-#include <chrono>
-
 #include "model/SquareSystem.hpp"
+#include "runtime/StopClock.hpp"
 
 namespace cdpr {
 
 ExtremaResult enumerateVertices(const ExtremaProblem& problem,
                                 const VertexEnumerationOptions& options, ContinuationStats* stats) {
-  const auto started = std::chrono::steady_clock::now();
+  const StopClock clock(options.seconds);
   const ParameterBox& box = problem.box;
   const int np = box.size();
   if (np > kMaxVertexParameters)
@@ -41,12 +40,12 @@ ExtremaResult enumerateVertices(const ExtremaProblem& problem,
     if (result.extrema.empty()) {
       result.extrema.resize(sample.poseError.size());
       for (int k = 0; k < sample.poseError.size(); ++k)
-        result.extrema[k].min = result.extrema[k].max = {sample.poseError[k], point, signs};
+        result.extrema[k].min = result.extrema[k].max = {sample.poseError[k], point, signs, {}};
     }
     for (int k = 0; k < sample.poseError.size(); ++k) {
       auto& e = result.extrema[k];
-      if (sample.poseError[k] < e.min.value) e.min = {sample.poseError[k], point, signs};
-      if (sample.poseError[k] > e.max.value) e.max = {sample.poseError[k], point, signs};
+      if (sample.poseError[k] < e.min.value) e.min = {sample.poseError[k], point, signs, {}};
+      if (sample.poseError[k] > e.max.value) e.max = {sample.poseError[k], point, signs, {}};
     }
     if (options.onVertex) options.onVertex(sample);
   };
@@ -68,15 +67,14 @@ ExtremaResult enumerateVertices(const ExtremaProblem& problem,
   record();
   // Gray code: between codes k-1 and k, the bit that flips is the lowest set bit of k.
   const unsigned long count = 1ul << np;
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  };
   for (unsigned long k = 1; k < count; ++k) {
-    if (elapsed() > options.seconds) {
-      result.message = std::to_string(k) + " of " + std::to_string(count) +
-                       " vertices visited in the limit of " + messageNumber(options.seconds) + " s";
+    if (clock.expired()) {
+      result.message =
+          std::to_string(k) + " of " + std::to_string(count) + " vertices visited " +
+          (stopRequested() ? std::string("before the interruption")
+                           : "in the limit of " + messageNumber(options.seconds) + " s");
       result.limitReached = true;
-      result.seconds = elapsed();
+      result.seconds = clock.elapsed();
       if (stats) stats->add(moveStats);
       return result;
     }
@@ -89,8 +87,7 @@ ExtremaResult enumerateVertices(const ExtremaProblem& problem,
   }
   if (stats) stats->add(moveStats);
   result.ok = true;
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.seconds = clock.elapsed();
   return result;
 }
 

@@ -3,6 +3,8 @@ certifier), names that break CSV, a directory or an overflowing number where a f
 import csv
 import json
 import os
+import re
+import time
 
 from common import DATA, check, finish, load, run, temporary_directory, write_case
 
@@ -130,5 +132,17 @@ with temporary_directory() as tmp:
     check(code == 1 and "time limit:" in out and "of 256 vertices visited" in out
           and " 0 evaluations" not in first,
           f"vertex enumeration stops at --time-limit: {out.strip()[-90:]!r}")
+
+    # A multistart keeps one time limit per extremum over all its starts, and says how many ran.
+    started = time.monotonic()
+    code, out, err = run("extrema", "--case", os.path.join(DATA, "cases", "cogiro8-dyneema-E.json"),
+                         "--backend", "ipopt", "--start", "random:10000", "--time-limit", "0.2",
+                         "--json")
+    seconds = time.monotonic() - started
+    notes = [e[s].get("note", "") for e in json.loads(out)["extrema"].values() for s in ("min", "max")] \
+        if code == 0 else []
+    check(code == 0 and seconds < 12 * 0.2 * 3 + 10 and len(notes) == 12
+          and all(re.fullmatch(r"\d+ of 10000 starts run: time limit", n) for n in notes),
+          f"12 extrema of 10000 starts each end in {seconds:.1f} s, each noting its cut: {notes[:1]}")
 
 finish()
