@@ -166,8 +166,20 @@ NominalSolution solveInverseKinematics(const Robot& robot, const Eigen::VectorXd
         ik.linearize(x, H, J);
       },
       ik.positiveVariables()};
+  const Eigen::VectorXd start = v;
   sol.report = dampedNewton(newton, v);
-  if (!sol.report.converged) throw ModelError("inverse kinematics failed: " + sol.report.message);
+  if (!sol.report.converged) {
+    // The usual cause: a cable whose horizontal force the iterations drove towards 0 (the pose
+    // and closure leave it slack, or hanging on its own weight). Name the one that lost most of
+    // its rigid-cable start.
+    int weakest = 0;
+    for (int i = 1; i < n; ++i)
+      if (v[2 * i] / start[2 * i] < v[2 * weakest] / start[2 * weakest]) weakest = i;
+    throw ModelError("inverse kinematics failed: " + sol.report.message + "; cable " +
+                     std::to_string(weakest + 1) + "'s horizontal force went down to " +
+                     messageNumber(v[2 * weakest] * sol.scaling.force) +
+                     " N: it may be slack at this pose with this closure");
+  }
 
   sol.configuration.pose = pose;
   sol.configuration.forces.resize(n, 2);

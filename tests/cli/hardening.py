@@ -133,6 +133,15 @@ with temporary_directory() as tmp:
           and " 0 evaluations" not in first,
           f"vertex enumeration stops at --time-limit: {out.strip()[-90:]!r}")
 
+    # An inverse kinematics that fails names the cable whose horizontal force it drove towards 0:
+    # cable 3, whose Fx falls from 2.60 N at Fz_1 = -20 N to 1.23 N at -18 N (ik at those closures).
+    slack = write_case(tmp, "slack", dict(nitrile, cables={"E": 2.723e7}, platform_mass=2.4708,
+                                          pose={"x": -0.11957, "z": -0.26655, "theta": 0.0053},
+                                          ik_closure=[{"cable": 1, "Fz": -16.93}]))
+    code, out, err = run("ik", "--case", slack)
+    check(code == 1 and "cable 3's horizontal force went down to " in out and out.count("\n") == 1,
+          f"a failed inverse kinematics names the cable it found slack: {out.strip()[-120:]!r}")
+
     # A multistart keeps one time limit per extremum over all its starts, and says how many ran.
     started = time.monotonic()
     code, out, err = run("extrema", "--case", os.path.join(DATA, "cases", "cogiro8-dyneema-E.json"),
