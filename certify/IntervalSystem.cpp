@@ -39,9 +39,9 @@ IntervalVector residualEnclosure(const SquareSystem& system, const IntervalVecto
                                  const IntervalParameters& P) {
   IntervalVector H(system.size());
   if (system.dof() == 3)
-    assembleResidual<3, Interval>(system, U.data(), P.L0.data(), P.E.data(), H.data());
+    assembleResidual<3, Interval>(system, U.data(), P.L0.data(), P.E.data(), loadOf(P), H.data());
   else
-    assembleResidual<6, Interval>(system, U.data(), P.L0.data(), P.E.data(), H.data());
+    assembleResidual<6, Interval>(system, U.data(), P.L0.data(), P.E.data(), loadOf(P), H.data());
   return H;
 }
 
@@ -53,11 +53,11 @@ IntervalMatrix jacobianEnclosure(const SquareSystem& system, const IntervalVecto
   if (Hp) *Hp = IntervalMatrix(N, system.parameterCount());
   Interval* hp = Hp ? Hp->a.data() : nullptr;
   if (system.dof() == 3)
-    assembleLinearization<3, Interval>(system, U.data(), P.L0.data(), P.E.data(), H.data(),
-                                       Hu.a.data(), hp);
+    assembleLinearization<3, Interval>(system, U.data(), P.L0.data(), P.E.data(), loadOf(P),
+                                       H.data(), Hu.a.data(), hp);
   else
-    assembleLinearization<6, Interval>(system, U.data(), P.L0.data(), P.E.data(), H.data(),
-                                       Hu.a.data(), hp);
+    assembleLinearization<6, Interval>(system, U.data(), P.L0.data(), P.E.data(), loadOf(P),
+                                       H.data(), Hu.a.data(), hp);
   return Hu;
 }
 

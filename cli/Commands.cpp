@@ -60,7 +60,7 @@ int runDirectKinematics(const std::string& caseFile, const std::vector<std::stri
   const ExtremaProblem problem = buildProblem(c);
   const auto& nominal = problem.nominal;
   CableParameters target = nominal.parameters;
-  applyAt(at, c.robot.cableCount(), target);
+  applyAt(at, c.robot, target);
 
   const SquareSystem system(problem.robot, nominal.scaling);
   const Eigen::VectorXd u =

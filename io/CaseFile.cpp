@@ -53,15 +53,15 @@ std::vector<ClosureCondition> readClosure(const JsonNode& node, int cables) {
   return closure;
 }
 
-// One uncertainty object: {"relative": [lo, hi]} or {"range": [lo, hi]} for E;
-// {"plus_minus": d} or {"offset": [lo, hi]} for L0.
+// One uncertainty object: {"relative": [lo, hi]} or {"range": [lo, hi]} for E and the platform
+// mass; {"plus_minus": d} or {"offset": [lo, hi]} for L0.
 ParameterUncertainty readOne(const JsonNode& node, ParameterKind kind, int cable) {
   using Form = ParameterUncertainty::Form;
   ParameterUncertainty u;
   u.kind = kind;
   u.cable = cable;
   u.field = node.path();
-  if (kind == ParameterKind::E) {
+  if (kind == ParameterKind::E || kind == ParameterKind::PlatformMass) {
     node.allowOnly({"relative", "range"});
     if (node.has("relative") == node.has("range"))
       node.fail("give exactly one of \"relative\" and \"range\"");
@@ -69,8 +69,13 @@ ParameterUncertainty readOne(const JsonNode& node, ParameterKind kind, int cable
     const JsonNode r = node[relative ? "relative" : "range"];
     std::tie(u.a, u.b) = r.range();
     u.form = relative ? Form::Relative : Form::Range;
-    if (relative && !(1.0 + u.a > 0)) r.fail("a relative lower bound must be above -1");
-    if (!relative && !(u.a > 0)) r.fail("E bounds must be positive");
+    if (kind == ParameterKind::E) {
+      if (relative && !(1.0 + u.a > 0)) r.fail("a relative lower bound must be above -1");
+      if (!relative && !(u.a > 0)) r.fail("E bounds must be positive");
+    } else {
+      if (relative && !(1.0 + u.a >= 0)) r.fail("a relative lower bound must be -1 or above");
+      if (!relative && !(u.a >= 0)) r.fail("mass bounds must not be negative");
+    }
   } else {
     node.allowOnly({"plus_minus", "offset"});
     if (node.has("plus_minus") == node.has("offset"))
@@ -86,8 +91,28 @@ ParameterUncertainty readOne(const JsonNode& node, ParameterKind kind, int cable
   return u;
 }
 
-void readUncertainty(const JsonNode& node, int cables, std::vector<ParameterUncertainty>& out) {
-  node.allowOnly({"E", "L0"});
+// {"range": [[lo, hi], ...]}: one pair per component of the wrench (CableTerms::wrench order).
+void readWrench(const JsonNode& node, int dof, std::vector<ParameterUncertainty>& out) {
+  node.allowOnly({"range"});
+  const JsonNode pairs = node["range"];
+  pairs.size(dof, dof);
+  for (int k = 0; k < dof; ++k) {
+    ParameterUncertainty u;
+    u.kind = ParameterKind::ExternalWrench;
+    u.cable = k;
+    u.form = ParameterUncertainty::Form::Range;
+    const JsonNode pair = pairs[static_cast<std::size_t>(k)];
+    u.field = pair.path();
+    std::tie(u.a, u.b) = pair.range();
+    out.push_back(u);
+  }
+}
+
+// Kind by kind in a fixed order (E, L0, platform_mass, external_wrench): the parsed document does
+// not keep the order its keys were written in.
+void readUncertainty(const JsonNode& node, int cables, int dof,
+                     std::vector<ParameterUncertainty>& out) {
+  node.allowOnly({"E", "L0", "platform_mass", "external_wrench"});
   for (ParameterKind kind : {ParameterKind::E, ParameterKind::L0}) {
     const auto child = node.find(parameterKey(kind));
     if (!child) continue;
@@ -102,6 +127,9 @@ void readUncertainty(const JsonNode& node, int cables, std::vector<ParameterUnce
       for (int i = 0; i < cables; ++i) out.push_back(readOne(*child, kind, i));
     }
   }
+  if (auto mass = node.find("platform_mass"))
+    out.push_back(readOne(*mass, ParameterKind::PlatformMass, 0));
+  if (auto wrench = node.find("external_wrench")) readWrench(*wrench, dof, out);
 }
 
 }  // namespace
@@ -147,7 +175,7 @@ CaseDefinition readCase(const JsonNode& root, const std::string& defaultName) {
                      std::to_string(r) + " entries, found " + std::to_string(c.closure.size()));
     }
   }
-  if (auto u = root.find("uncertainty")) readUncertainty(*u, n, c.uncertainty);
+  if (auto u = root.find("uncertainty")) readUncertainty(*u, n, c.robot.dof(), c.uncertainty);
   if (auto a = root.find("alpha")) c.alpha = a->positive();
   return c;
 }

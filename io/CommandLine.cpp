@@ -78,28 +78,49 @@ QuantityChoice parseQuantities(const std::string& text) {
   return q;
 }
 
-void applyAt(const std::vector<std::string>& specs, int cables, CableParameters& p) {
+void applyAt(const std::vector<std::string>& specs, const Robot& robot, CableParameters& p) {
+  const int cables = robot.cableCount(), dof = robot.dof();
   std::set<std::string> seen;
   for (const std::string& spec : specs) {
     const auto eq = spec.find('=');
     const std::string kind = spec.substr(0, eq);
-    if (eq == std::string::npos || (kind != "E" && kind != "L0"))
+    const bool mass = kind == "platform_mass", wrench = kind == "external_wrench";
+    if (eq == std::string::npos || (kind != "E" && kind != "L0" && !mass && !wrench))
       throw InputError("--at", kind,
-                       "expected E=v1,...,vn or L0=v1,...,vn, found \"" + spec + "\"");
+                       "expected E=v1,...,vn, L0=v1,...,vn, platform_mass=m or "
+                       "external_wrench=w1,...,w" +
+                           std::to_string(dof) + ", found \"" + spec + "\"");
     if (!seen.insert(kind).second) throw InputError("--at", kind, "given twice");
     std::vector<double> values;
     for (const std::string& item : commaList(spec.substr(eq + 1), "--at")) {
       const std::optional<double> v = wholeNumber(item);
-      if (!v || !(*v > 0))
-        throw InputError("--at", kind, "\"" + item + "\" is not a positive number");
+      // Lengths and moduli are positive, a mass not negative, a wrench any finite number.
+      if (!v || !(wrench || (mass ? *v >= 0 : *v > 0)))
+        throw InputError("--at", kind,
+                         "\"" + item + "\" is not a " +
+                             (wrench ? "number"
+                              : mass ? "non-negative number"
+                                     : "positive number"));
       if (kind == "E" && !acceptedModulus(*v)) throw InputError("--at", kind, modulusProblem(*v));
       values.push_back(*v);
     }
-    if (static_cast<int>(values.size()) != cables)
+    const int count = mass ? 1 : wrench ? dof : cables;
+    if (static_cast<int>(values.size()) != count)
       throw InputError("--at", kind,
-                       "needs " + std::to_string(cables) + " values (one per cable), found " +
-                           std::to_string(values.size()));
-    (kind == "E" ? p.E : p.L0) = values;
+                       "needs " + std::to_string(count) +
+                           (mass     ? " value"
+                            : wrench ? " values (one per wrench component)"
+                                     : " values (one per cable)") +
+                           ", found " + std::to_string(values.size()));
+    if (mass || wrench) {
+      // The load is what the platform carries beyond the robot's own mass and wrench.
+      if (p.load.empty()) p.load.assign(kLoadMass + dof, 0.0);
+      if (mass) p.load[0] = values[0] - robot.mass;
+      for (int k = 0; wrench && k < dof; ++k)
+        p.load[kLoadMass + k] = values[k] - robot.externalWrenchComponent(k);
+    } else {
+      (kind == "E" ? p.E : p.L0) = values;
+    }
   }
 }
 

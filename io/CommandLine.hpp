@@ -34,9 +34,10 @@ struct QuantityChoice {
 };
 QuantityChoice parseQuantities(const std::string& text);
 
-// Every --at KIND=v1,...,vn (KIND E or L0, one positive value per cable, each kind once) over the
-// given parameters.
-void applyAt(const std::vector<std::string>& specs, int cables, CableParameters& p);
+// Every --at KIND=v1,...,vn over the given parameters, each kind once: E or L0 (one positive value
+// per cable), platform_mass (one, in kg) or external_wrench (one per component of the wrench, in
+// the order Fx, Fz, My planar or Fx, Fy, Fz, Mx, My, Mz spatial; N, N m).
+void applyAt(const std::vector<std::string>& specs, const Robot& robot, CableParameters& p);
 
 // A positive finite number of an option (alpha, time limits).
 double positiveOption(double value, const std::string& option);

@@ -33,8 +33,27 @@ nlohmann::ordered_json configurationJson(const Robot& robot, const Configuration
 nlohmann::ordered_json boxPointJson(const ExtremaProblem& problem, const Eigen::VectorXd& point) {
   const CableParameters p = problem.box.at(problem.nominal.parameters, point);
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (ParameterKind kind : problem.box.kinds())
-    j[parameterKey(kind)] = kind == ParameterKind::E ? p.E : p.L0;
+  const Robot& robot = problem.robot;
+  for (ParameterKind kind : problem.box.kinds()) {
+    switch (kind) {
+      case ParameterKind::E:
+        j["E"] = p.E;
+        break;
+      case ParameterKind::L0:
+        j["L0"] = p.L0;
+        break;
+      case ParameterKind::PlatformMass:  // the load is the change from the robot's own
+        j["platform_mass"] = {robot.mass + p.load[0]};
+        break;
+      case ParameterKind::ExternalWrench: {
+        std::vector<double> w;
+        for (int k = 0; k < robot.dof(); ++k)
+          w.push_back(robot.externalWrenchComponent(k) + p.load[kLoadMass + k]);
+        j["external_wrench"] = w;
+        break;
+      }
+    }
+  }
   return j;
 }
 

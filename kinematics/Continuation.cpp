@@ -1,6 +1,7 @@
 #include "kinematics/Continuation.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -17,6 +18,21 @@ void ContinuationStats::add(const ContinuationStats& o) {
   lastStep = o.lastStep;
 }
 
+namespace {
+
+// A load as a vector of loadCount entries (zero when there is none), for the path between two.
+Eigen::VectorXd loadVector(const CableParameters& p, int count) {
+  Eigen::VectorXd load = Eigen::VectorXd::Zero(count);
+  for (std::size_t k = 0; k < p.load.size(); ++k) load[k] = p.load[k];
+  return load;
+}
+
+int loadCountOf(const CableParameters& a, const CableParameters& b) {
+  return static_cast<int>(std::max(a.load.size(), b.load.size()));
+}
+
+}  // namespace
+
 CableParameters interpolate(const CableParameters& from, const CableParameters& to, double t) {
   if (t == 1.0) return to;
   CableParameters p = from;
@@ -24,20 +40,27 @@ CableParameters interpolate(const CableParameters& from, const CableParameters& 
     p.L0[i] = from.L0[i] + t * (to.L0[i] - from.L0[i]);
     p.E[i] = 1.0 / (1.0 / from.E[i] + t * (1.0 / to.E[i] - 1.0 / from.E[i]));
   }
+  if (const int m = loadCountOf(from, to)) {
+    const Eigen::VectorXd a = loadVector(from, m), b = loadVector(to, m);
+    p.load.resize(m);
+    for (int k = 0; k < m; ++k) p.load[k] = a[k] + t * (b[k] - a[k]);
+  }
   return p;
 }
 
 namespace {
 
-// dp/dt of the path at t, in the column order of H_p (L0 then E).
+// dp/dt of the path at t, in the column order of H_p (L0, E, then the load's when either end has
+// one).
 Eigen::VectorXd parameterVelocity(const CableParameters& from, const CableParameters& to,
                                   const CableParameters& at) {
-  const int n = static_cast<int>(from.L0.size());
-  Eigen::VectorXd dp(2 * n);
+  const int n = static_cast<int>(from.L0.size()), m = loadCountOf(from, to);
+  Eigen::VectorXd dp(2 * n + m);
   for (int i = 0; i < n; ++i) {
     dp[i] = to.L0[i] - from.L0[i];
     dp[n + i] = -at.E[i] * at.E[i] * (1.0 / to.E[i] - 1.0 / from.E[i]);
   }
+  if (m) dp.tail(m) = loadVector(to, m) - loadVector(from, m);
   return dp;
 }
 
@@ -145,7 +168,7 @@ class BranchFollower {
   void computeTangent(const CableParameters& p) {
     Eigen::VectorXd H;
     Eigen::MatrixXd Hu, Hp;
-    system_.linearize(u_, p, H, Hu, &Hp);
+    system_.linearize(u_, p, H, Hu, &Hp, loadCountOf(from_, to_) > 0);
     lu_.compute(Hu);
     if (!(lu_.rcond() > options_.newton.singularRcond))
       throw BranchLost("the Jacobian is singular on the branch at t = " + messageNumber(t_));

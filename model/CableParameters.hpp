@@ -1,5 +1,7 @@
-// The parameters of the model that an uncertainty box can vary, one entry per cable, templated
-// on the scalar: doubles at a point, intervals over a box (certify/IntervalSystem.hpp).
+// The parameters of the model that an uncertainty box can vary, templated on the scalar: doubles
+// at a point, intervals over a box (certify/IntervalSystem.hpp). Per cable its rest length and
+// modulus; for the platform a load beyond the robot's own (a change of its mass, an external
+// wrench), which enters the equilibrium alone.
 #pragma once
 
 #include <string>
@@ -26,13 +28,26 @@ template <typename S>
 struct CableParametersOf {
   std::vector<S> L0;  // unstretched lengths [m]
   std::vector<S> E;   // Young moduli [Pa]
+  // Empty (no load beyond the robot's), or kLoadMass plus dof entries: the platform's mass minus
+  // the robot's [kg] (its weight acts at G), then an external wrench at G beyond the robot's,
+  // world frame, in the component order of CableTerms::wrench [N], [N m].
+  std::vector<S> load;
 };
 using CableParameters = CableParametersOf<double>;
 
-// The kinds, in the column order of H_p (SquareSystem::linearize): L0_1..L0_n, then E_1..E_n.
+// The load as the model's assembly takes it: null when there is none.
+template <typename S>
+const S* loadOf(const CableParametersOf<S>& p) {
+  return p.load.empty() ? nullptr : p.load.data();
+}
+
+// The kinds, in the column order of H_p (SquareSystem::linearize): L0_1..L0_n, then E_1..E_n,
+// then (when asked for) the load: the mass change, then the wrench's components.
 enum class CableParameter { L0, E };
 constexpr int parameterColumn(CableParameter kind, int cable, int cables) {
   return (kind == CableParameter::L0 ? 0 : cables) + cable;
 }
+constexpr int kLoadMass = 1;  // load entries before the wrench's
+constexpr int loadColumn(int entry, int cables) { return 2 * cables + entry; }
 
 }  // namespace cdpr

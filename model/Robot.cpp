@@ -6,6 +6,12 @@ namespace cdpr {
 
 double CableProperties::area() const { return M_PI * diameter * diameter / 4.0; }
 
+double Robot::externalWrenchComponent(int k) const {
+  if (kind == RobotKind::Planar)
+    return k == 0 ? externalForce.x() : k == 1 ? externalForce.z() : externalMoment.y();
+  return k < 3 ? externalForce[k] : externalMoment[k - 3];
+}
+
 double Robot::characteristicLength() const {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const auto& a : winches) centroid += a;

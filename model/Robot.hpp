@@ -40,6 +40,9 @@ struct Robot {
   // the force components of a wrench: planar (x, z), spatial (x, y, z).
   int positionCount() const { return kind == RobotKind::Planar ? 2 : 3; }
   int redundancy() const { return cableCount() - dof(); }
+  // Component k of the external wrench, in the order of CableTerms::wrench (planar: Fx, Fz, My;
+  // spatial: Fx, Fy, Fz, Mx, My, Mz) [N], [N m].
+  double externalWrenchComponent(int k) const;
   // Weight per metre w = mu g of cable i [N/m].
   double weightPerLength(int i) const { return cables[i].linearDensity * gravity; }
   // Characteristic length [m]: the mean distance of the winches from their centroid.

@@ -55,17 +55,17 @@ void SquareSystem::residual(const Eigen::VectorXd& u, const CableParameters& p,
                             Eigen::VectorXd& H) const {
   H.resize(size());
   auto assemble = dof_ == 3 ? assembleResidual<3, double> : assembleResidual<6, double>;
-  assemble(*this, u.data(), p.L0.data(), p.E.data(), H.data());
+  assemble(*this, u.data(), p.L0.data(), p.E.data(), loadOf(p), H.data());
 }
 
 void SquareSystem::linearize(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H,
-                             Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp) const {
+                             Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp, bool withLoad) const {
   H.resize(size());
   Hu.setZero(size(), size());
-  if (Hp) Hp->setZero(size(), parameterCount());
+  if (Hp) Hp->setZero(size(), parameterCount() + (withLoad ? loadCount() : 0));
   auto assemble = dof_ == 3 ? assembleLinearization<3, double> : assembleLinearization<6, double>;
-  assemble(*this, u.data(), p.L0.data(), p.E.data(), H.data(), Hu.data(),
-           Hp ? Hp->data() : nullptr);
+  assemble(*this, u.data(), p.L0.data(), p.E.data(), loadOf(p), H.data(), Hu.data(),
+           Hp ? Hp->data() : nullptr, withLoad);
 }
 
 CableHessians SquareSystem::cableHessians(const Eigen::VectorXd& u, const CableParameters& p,

@@ -1,8 +1,9 @@
 // The assembly of H(u; p) and its Jacobians from the cables' terms, templated on the base
 // scalar S (double for SquareSystem, an interval type for certification), so that the scaling
 // and the layout are written once. Raw arrays: H has size() entries; Hu (size() x size()) and Hp
-// (size() x parameterCount(), columns L0_1..L0_n then E_1..E_n) are column-major and zeroed by
-// the caller; u is scaled, L0 [m] and E [Pa] are per cable.
+// (size() x parameterCount(), columns L0_1..L0_n then E_1..E_n, then with loadColumns the load's
+// columns) are column-major and zeroed by the caller; u is scaled, L0 [m] and E [Pa] are per
+// cable, load is null or CableParametersOf::load.
 #pragma once
 
 #include "model/CableTerms.hpp"
@@ -11,17 +12,28 @@
 
 namespace cdpr {
 
+// The applied wrench at G (the robot's weight and external wrench) with a load beyond them.
 template <int Dof, typename S>
-void assembleResidual(const SquareSystem& sys, const S* u, const S* L0, const S* E, S* H) {
+void appliedWithLoad(const Robot& robot, const S* load, S* wrench) {
+  const auto applied = appliedWrench<Dof>(robot);
+  for (int k = 0; k < Dof; ++k) wrench[k] = S(applied[k]);
+  if (!load) return;
+  constexpr int vertical = Dof == 3 ? 1 : 2;  // the force's z component
+  wrench[vertical] = wrench[vertical] - load[0] * robot.gravity;
+  for (int k = 0; k < Dof; ++k) wrench[k] = wrench[k] + load[kLoadMass + k];
+}
+
+template <int Dof, typename S>
+void assembleResidual(const SquareSystem& sys, const S* u, const S* L0, const S* E, const S* load,
+                      S* H) {
   const Robot& robot = sys.robot();
   const int n = sys.cableCount();
   const double Fs = sys.scaling().force, Ls = sys.scaling().length;
   S pose[Dof];
   for (int j = 0; j < Dof; ++j) pose[j] = u[j] * sys.columnScale(j);
   const auto placement = placePlatform<Dof>(robot, pose);
-  const auto applied = appliedWrench<Dof>(robot);
   S wrench[Dof];
-  for (int k = 0; k < Dof; ++k) wrench[k] = S(applied[k]);
+  appliedWithLoad<Dof>(robot, load, wrench);
   for (int i = 0; i < n; ++i) {
     const S Fx = u[Dof + 2 * i] * Fs, Fz = u[Dof + 2 * i + 1] * Fs;
     const auto t =
@@ -34,8 +46,8 @@ void assembleResidual(const SquareSystem& sys, const S* u, const S* L0, const S*
 }
 
 template <int Dof, typename S>
-void assembleLinearization(const SquareSystem& sys, const S* u, const S* L0, const S* E, S* H,
-                           S* Hu, S* Hp) {
+void assembleLinearization(const SquareSystem& sys, const S* u, const S* L0, const S* E,
+                           const S* load, S* H, S* Hu, S* Hp, bool loadColumns = false) {
   // Local variables of one cable: pose, Fx, Fz, L0, E.
   constexpr int K = Dof + 4;
   using D = Dual<S, K>;
@@ -45,8 +57,16 @@ void assembleLinearization(const SquareSystem& sys, const S* u, const S* L0, con
   D pose[Dof];
   for (int j = 0; j < Dof; ++j) pose[j] = D::variable(u[j] * sys.columnScale(j), j);
   const auto placement = placePlatform<Dof>(robot, pose);
-  const auto applied = appliedWrench<Dof>(robot);
-  for (int k = 0; k < Dof; ++k) H[2 * n + k] = S(applied[k]) / sys.rowScale(2 * n + k);
+  S applied[Dof];
+  appliedWithLoad<Dof>(robot, load, applied);
+  for (int k = 0; k < Dof; ++k) H[2 * n + k] = applied[k] / sys.rowScale(2 * n + k);
+  if (Hp && loadColumns) {  // the load enters the equilibrium rows alone, linearly
+    constexpr int vertical = Dof == 3 ? 1 : 2;
+    const int r = 2 * n + vertical;
+    Hp[r + loadColumn(0, n) * N] = S(-robot.gravity) / sys.rowScale(r);
+    for (int k = 0; k < Dof; ++k)
+      Hp[2 * n + k + loadColumn(kLoadMass + k, n) * N] = S(1.0) / sys.rowScale(2 * n + k);
+  }
   for (int i = 0; i < n; ++i) {
     const int cx = Dof + 2 * i, cz = cx + 1;
     const D Fx = D::variable(u[cx] * Fs, Dof);

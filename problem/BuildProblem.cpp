@@ -10,6 +10,33 @@
 
 namespace cdpr {
 
+namespace {
+
+double nominalValue(const CaseDefinition& c, const CableParameters& nominal,
+                    const ParameterUncertainty& u) {
+  switch (u.kind) {
+    case ParameterKind::E:
+      return nominal.E[u.cable];
+    case ParameterKind::L0:
+      return nominal.L0[u.cable];
+    case ParameterKind::PlatformMass:
+      return c.robot.mass;
+    case ParameterKind::ExternalWrench:
+      return c.robot.externalWrenchComponent(u.cable);
+  }
+  return 0;
+}
+
+// "L0 of cable 2", "the platform mass", "component 3 of the external wrench": for messages.
+std::string coordinateName(const ParameterUncertainty& u) {
+  if (u.kind == ParameterKind::PlatformMass) return "the platform mass";
+  if (u.kind == ParameterKind::ExternalWrench)
+    return "component " + std::to_string(u.cable + 1) + " of the external wrench";
+  return std::string(parameterKey(u.kind)) + " of cable " + std::to_string(u.cable + 1);
+}
+
+}  // namespace
+
 ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
   using Form = ParameterUncertainty::Form;
   std::vector<BoxCoordinate> params;
@@ -17,7 +44,7 @@ ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
     BoxCoordinate q;
     q.kind = u.kind;
     q.cable = u.cable;
-    q.nominal = (u.kind == ParameterKind::E ? nominal.E : nominal.L0)[u.cable];
+    q.nominal = nominalValue(c, nominal, u);
     switch (u.form) {
       case Form::Relative:
         q.lower = (1.0 + u.a) * q.nominal;
@@ -36,22 +63,25 @@ ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
         q.upper = q.nominal + u.b;
         break;
     }
-    if (!(q.lower > 0))
+    // Lengths and moduli are positive, a mass is not negative, a wrench is any finite number.
+    const bool signed_ = u.kind == ParameterKind::ExternalWrench;
+    const bool lowerOk = u.kind == ParameterKind::PlatformMass ? q.lower >= 0 : q.lower > 0;
+    if (!signed_ && !lowerOk)
       throw InputError(c.file, u.field,
-                       "the lower bound of " + std::string(parameterKey(u.kind)) + " of cable " +
-                           std::to_string(u.cable + 1) + " is not positive (" +
-                           messageNumber(q.lower) + ")");
-    if (!std::isfinite(q.upper))
+                       "the lower bound of " + coordinateName(u) + " is " +
+                           (u.kind == ParameterKind::PlatformMass ? "negative" : "not positive") +
+                           " (" + messageNumber(q.lower) + ")");
+    if (!std::isfinite(q.upper) || !std::isfinite(q.lower))
       throw InputError(c.file, u.field,
-                       "the upper bound of " + std::string(parameterKey(u.kind)) + " of cable " +
-                           std::to_string(u.cable + 1) + " is not a finite number");
+                       std::string(std::isfinite(q.lower) ? "the upper" : "the lower") +
+                           " bound of " + coordinateName(u) + " is not a finite number");
     if (u.kind == ParameterKind::E && !(acceptedModulus(q.lower) && acceptedModulus(q.upper)))
       throw InputError(c.file, u.field,
                        "cable " + std::to_string(u.cable + 1) + ": " +
                            modulusProblem(acceptedModulus(q.lower) ? q.upper : q.lower));
     if (q.lower < q.upper) params.push_back(q);  // a degenerate range is no uncertainty
   }
-  return ParameterBox(params, c.robot.cableCount());
+  return ParameterBox(params, c.robot.cableCount(), c.robot.dof());
 }
 
 namespace {

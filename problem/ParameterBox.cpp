@@ -4,13 +4,39 @@
 
 namespace cdpr {
 
-const char* parameterKey(ParameterKind kind) { return kind == ParameterKind::E ? "E" : "L0"; }
+const char* parameterKey(ParameterKind kind) {
+  switch (kind) {
+    case ParameterKind::E:
+      return "E";
+    case ParameterKind::L0:
+      return "L0";
+    case ParameterKind::PlatformMass:
+      return "platform_mass";
+    case ParameterKind::ExternalWrench:
+      return "external_wrench";
+  }
+  return "";
+}
 
-ParameterBox::ParameterBox(std::vector<BoxCoordinate> coordinates, int cables)
+ParameterBox::ParameterBox(std::vector<BoxCoordinate> coordinates, int cables, int dof)
     : coordinates_(std::move(coordinates)), cables_(cables) {
-  for (const BoxCoordinate& c : coordinates_)
-    columns_.push_back(parameterColumn(
-        c.kind == ParameterKind::E ? CableParameter::E : CableParameter::L0, c.cable, cables_));
+  for (const BoxCoordinate& c : coordinates_) {
+    switch (c.kind) {
+      case ParameterKind::E:
+        columns_.push_back(parameterColumn(CableParameter::E, c.cable, cables_));
+        break;
+      case ParameterKind::L0:
+        columns_.push_back(parameterColumn(CableParameter::L0, c.cable, cables_));
+        break;
+      case ParameterKind::PlatformMass:
+        columns_.push_back(loadColumn(0, cables_));
+        break;
+      case ParameterKind::ExternalWrench:
+        columns_.push_back(loadColumn(kLoadMass + c.cable, cables_));
+        break;
+    }
+    if (isLoad(c.kind)) loadSize_ = kLoadMass + dof;
+  }
 }
 
 Eigen::VectorXd ParameterBox::nominalPoint() const {
@@ -44,7 +70,8 @@ std::vector<int> ParameterBox::signsAt(const Eigen::VectorXd& point, double tole
 
 std::vector<ParameterKind> ParameterBox::kinds() const {
   std::vector<ParameterKind> k;
-  for (ParameterKind kind : {ParameterKind::E, ParameterKind::L0})
+  for (ParameterKind kind : {ParameterKind::E, ParameterKind::L0, ParameterKind::PlatformMass,
+                             ParameterKind::ExternalWrench})
     for (const BoxCoordinate& q : coordinates_)
       if (q.kind == kind) {
         k.push_back(kind);

@@ -1,7 +1,8 @@
-// The box P of uncertain parameters (model.md section 4): each coordinate is one cable's E or L0
-// between two bounds. It holds the one map between its coordinates and the model's parameters
-// (CableParameters, H_p's columns), for doubles at a point and intervals over a sub-box alike,
-// and the scaling of its coordinates to [0, 1] that the optimisation backends iterate on.
+// The box P of uncertain parameters (model.md section 4): each coordinate is one cable's E or L0,
+// the platform's mass or one component of an external wrench, between two bounds. It holds the one
+// map between its coordinates and the model's parameters (CableParameters, H_p's columns), for
+// doubles at a point and intervals over a sub-box alike, and the scaling of its coordinates to [0,
+// 1] that the optimisation backends iterate on.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,14 +13,19 @@
 
 namespace cdpr {
 
-enum class ParameterKind { E, L0 };
+enum class ParameterKind { E, L0, PlatformMass, ExternalWrench };
 
-const char* parameterKey(ParameterKind kind);  // "E" or "L0", as in case files and JSON
+// "E", "L0", "platform_mass", "external_wrench": as in case files and JSON.
+const char* parameterKey(ParameterKind kind);
+// Whether the kind is a load on the platform (CableParametersOf::load), not a cable's.
+inline bool isLoad(ParameterKind kind) {
+  return kind == ParameterKind::PlatformMass || kind == ParameterKind::ExternalWrench;
+}
 
 struct BoxCoordinate {
   ParameterKind kind = ParameterKind::E;
-  int cable = 0;     // 0-based
-  double lower = 0;  // [Pa] or [m]
+  int cable = 0;     // 0-based: the cable, or the wrench's component (CableTerms::wrench order)
+  double lower = 0;  // [Pa], [m], [kg], [N] or [N m]
   double upper = 0;
   double nominal = 0;  // the value of the nominal solution
   double width() const { return upper - lower; }
@@ -28,8 +34,8 @@ struct BoxCoordinate {
 class ParameterBox {
  public:
   ParameterBox() = default;
-  // cables: the robot's, which fixes the model's parameter vector.
-  ParameterBox(std::vector<BoxCoordinate> coordinates, int cables);
+  // cables and dof: the robot's, which fix the model's parameter vector.
+  ParameterBox(std::vector<BoxCoordinate> coordinates, int cables, int dof);
 
   int size() const { return static_cast<int>(coordinates_.size()); }
   const BoxCoordinate& operator[](int j) const { return coordinates_[j]; }
@@ -41,8 +47,10 @@ class ParameterBox {
   // The sign vector of a point that is a vertex (each coordinate within tolerance * width of a
   // bound), else empty.
   std::vector<int> signsAt(const Eigen::VectorXd& point, double tolerance = 0) const;
-  // The kinds present, in a fixed order (E before L0).
+  // The kinds present, in a fixed order (E, L0, platform mass, external wrench).
   std::vector<ParameterKind> kinds() const;
+  // Whether a coordinate is a load (the model's H_p then needs the load's columns).
+  bool hasLoad() const { return loadSize_ > 0; }
   // Every side as an S(lower, upper): the box in intervals.
   template <typename S>
   std::vector<S> sides() const;
@@ -55,7 +63,8 @@ class ParameterBox {
   int column(int j) const { return columns_[j]; }
   int coordinateOfColumn(int column) const;
   // The model's parameters at a point of the box (doubles or intervals, any indexable point);
-  // the parameters the box does not hold stay at their nominal values.
+  // the parameters the box does not hold stay at their nominal values. A load coordinate gives
+  // the load its offset from the coordinate's nominal value.
   template <typename S, typename Point>
   CableParametersOf<S> at(const CableParameters& nominal, const Point& point) const;
   CableParameters at(const CableParameters& nominal, const Eigen::VectorXd& point) const {
@@ -70,6 +79,7 @@ class ParameterBox {
   std::vector<BoxCoordinate> coordinates_;
   std::vector<int> columns_;
   int cables_ = 0;
+  int loadSize_ = 0;  // CableParametersOf::load's size at a point: 0, or kLoadMass + dof
 };
 
 template <typename S>
@@ -92,10 +102,25 @@ std::vector<S> ParameterBox::centralSides(double fraction) const {
 template <typename S, typename Point>
 CableParametersOf<S> ParameterBox::at(const CableParameters& nominal, const Point& point) const {
   CableParametersOf<S> p{std::vector<S>(nominal.L0.begin(), nominal.L0.end()),
-                         std::vector<S>(nominal.E.begin(), nominal.E.end())};
+                         std::vector<S>(nominal.E.begin(), nominal.E.end()),
+                         std::vector<S>(nominal.load.begin(), nominal.load.end())};
+  if (loadSize_ > 0 && p.load.empty()) p.load.assign(loadSize_, S(0.0));
   for (int j = 0; j < size(); ++j) {
     const BoxCoordinate& c = coordinates_[j];
-    (c.kind == ParameterKind::E ? p.E : p.L0)[c.cable] = point[j];
+    switch (c.kind) {
+      case ParameterKind::E:
+        p.E[c.cable] = point[j];
+        break;
+      case ParameterKind::L0:
+        p.L0[c.cable] = point[j];
+        break;
+      case ParameterKind::PlatformMass:
+        p.load[0] = point[j] - c.nominal;
+        break;
+      case ParameterKind::ExternalWrench:
+        p.load[kLoadMass + c.cable] = point[j] - c.nominal;
+        break;
+    }
   }
   return p;
 }

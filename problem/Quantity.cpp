@@ -48,7 +48,7 @@ double quantityAt(const SquareSystem& system, const Quantity& q, const Eigen::Ve
                   Eigen::VectorXd* dp) {
   const int N = system.size(), n = system.cableCount();
   if (du) *du = Eigen::VectorXd::Zero(N);
-  if (dp) *dp = Eigen::VectorXd::Zero(2 * n);
+  if (dp) *dp = Eigen::VectorXd::Zero(2 * n + static_cast<int>(p.load.size()));
   if (q.kind == QuantityKind::PoseError) {
     const double scale = system.columnScale(q.index);
     if (du) (*du)[q.index] = scale;

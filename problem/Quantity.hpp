@@ -34,7 +34,7 @@ std::vector<Target> targetsOf(const std::vector<Quantity>& quantities);
 std::vector<Target> extremaTargets(const Robot& robot, bool pose, bool tensions);
 
 // The quantity at the scaled unknowns u and parameters p, and its derivatives with respect to u
-// (scaled) and to p (L0_1..L0_n, E_1..E_n) when asked.
+// (scaled) and to p (L0_1..L0_n, E_1..E_n, then the load's entries when p has a load) when asked.
 double quantityAt(const SquareSystem& system, const Quantity& q, const Eigen::VectorXd& u,
                   const CableParameters& p, const Eigen::VectorXd& nominalPose,
                   Eigen::VectorXd* du = nullptr, Eigen::VectorXd* dp = nullptr);

@@ -129,7 +129,7 @@ TEST(Certifier, ASaggingCableIsNotCertifiedAndNamed) {
     const double L0 = p.nominal.parameters.L0[i];
     params.push_back({ParameterKind::L0, i, L0, L0 + 0.5, L0});
   }
-  p.box = ParameterBox(params, p.robot.cableCount());
+  p.box = ParameterBox(params, p.robot.cableCount(), p.robot.dof());
   CertifyOptions options;
   options.alpha = 1e-6;
   options.cover.maxDepth = 6;

@@ -23,7 +23,7 @@ ExtremaProblem withBox(ParameterKind kind, double lo, double hi) {
     box.push_back(kind == ParameterKind::E ? BoxCoordinate{kind, i, (1 + lo) * n, (1 + hi) * n, n}
                                            : BoxCoordinate{kind, i, n + lo, n + hi, n});
   }
-  p.box = ParameterBox(box, p.robot.cableCount());
+  p.box = ParameterBox(box, p.robot.cableCount(), p.robot.dof());
   return p;
 }
 

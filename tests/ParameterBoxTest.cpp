@@ -14,10 +14,10 @@ ParameterBox smallBox() {
   return ParameterBox({{ParameterKind::E, 1, 4e6, 5e6, 5e6},
                        {ParameterKind::L0, 0, 1.0, 1.2, 1.1},
                        {ParameterKind::L0, 3, 2.0, 2.0, 2.0}},
-                      4);
+                      4, 3);
 }
 
-CableParameters nominal() { return {{1.1, 1.5, 1.6, 2.0}, {5e6, 5e6, 5e6, 5e6}}; }
+CableParameters nominal() { return {{1.1, 1.5, 1.6, 2.0}, {5e6, 5e6, 5e6, 5e6}, {}}; }
 
 TEST(ParameterBox, MapsItsCoordinatesOntoTheModelParameters) {
   const ParameterBox box = smallBox();
@@ -100,7 +100,7 @@ TEST(Bisector, CutsTheWidestSideRelativeToTheRoot) {
 
 TEST(Bisector, MeasuresAndHalvesModuliInTheirCompliance) {
   const ParameterBox box(
-      {{ParameterKind::L0, 0, 1.0, 1.1, 1.0}, {ParameterKind::E, 0, 1e6, 4e6, 4e6}}, 1);
+      {{ParameterKind::L0, 0, 1.0, 1.1, 1.0}, {ParameterKind::E, 0, 1e6, 4e6, 4e6}}, 1, 3);
   const Bisector b = Bisector::inCompliance(box);
   // The modulus side [1e6, 2e6] is half of the root in 1/E (1e-6 - 5e-7 against 1e-6 - 2.5e-7 is
   // 2/3), more than the length side's 0.5.

@@ -118,7 +118,7 @@ TEST(VertexEnumeration, ExtremaDoNotDependOnThePathToTheVertex) {
 TEST(VertexEnumeration, RefusesABoxTooLargeToEnumerate) {
   ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
   std::vector<BoxCoordinate> many(kMaxVertexParameters + 1, p.box[0]);
-  p.box = ParameterBox(many, p.robot.cableCount());
+  p.box = ParameterBox(many, p.robot.cableCount(), p.robot.dof());
   EXPECT_THROW(enumerateVertices(p), ModelError);
 }
 

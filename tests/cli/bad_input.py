@@ -50,12 +50,27 @@ with temporary_directory() as tmp:
                                     ['"pose.y"', "unknown pose coordinate"]),
         "L0 bound not positive": (variant(lambda c: c.update(uncertainty={"L0": {"plus_minus": 2.0}})),
                                   ['"uncertainty.L0"', "not positive"]),
+        "a wrench range per component": (variant(lambda c: c.update(uncertainty={"external_wrench": {"range": [[-1, 1], [-1, 1]]}})),
+                                         ['"uncertainty.external_wrench.range"', "expected 3 entries"]),
+        "a negative mass": (variant(lambda c: c.update(uncertainty={"platform_mass": {"range": [-0.5, 1.0]}})),
+                            ['"uncertainty.platform_mass.range"', "mass bounds must not be negative"]),
+        "a mass relative below -1": (variant(lambda c: c.update(uncertainty={"platform_mass": {"relative": [-1.5, 0.0]}})),
+                                     ['"uncertainty.platform_mass.relative"', "-1 or above"]),
+        "an inverted wrench range": (variant(lambda c: c.update(uncertainty={"external_wrench": {"range": [[1, -1], [0, 0], [0, 0]]}})),
+                                     ['"uncertainty.external_wrench.range[0]"', "inverted"]),
     }
     for name, (case, fragments) in cases.items():
         path = write_case(tmp, name.replace(" ", "-"), case)
         for command in ("ik", "extrema"):
             expect_refused(f"{command}, {name}", [command, "--case", path],
                            os.path.basename(path), *fragments)
+
+    # --at for a load: the mass not negative, one wrench value per component.
+    nominal = os.path.join(DATA, "cases", "paper-nitrile-1kg.json")
+    expect_refused("dk --at a negative mass", ["dk", "--case", nominal, "--at", "platform_mass=-1"],
+                   "--at", "platform_mass", "not a non-negative number")
+    expect_refused("dk --at a wrench of 2 components", ["dk", "--case", nominal, "--at", "external_wrench=1,2"],
+                   "--at", "external_wrench", "needs 3 values (one per wrench component), found 2")
 
     # NaN is not JSON: the parser refuses it, naming the file and where.
     nan_path = os.path.join(tmp, "nan.json")

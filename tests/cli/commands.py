@@ -112,6 +112,31 @@ ms = json.loads(out) if out else {}
 check(code == 0 and ms["status"] == "ok" and close(ms["extrema"]["x"]["max"]["value"], 0.0303122, 1e-5),
       "extrema --backend nlopt-slsqp --start random:2")
 
+# A load on the platform (mass, external wrench) as uncertain parameters: the vertex enumeration
+# reports them by kind, dk --at reaches the same point, the certifier says it does not take them
+# yet, and compare leaves the backends unjudged rather than judging them against nothing.
+load_case = case("paper-nitrile-load")
+code, out, _ = run("extrema", "--case", load_case, "--json")
+lx = json.loads(out) if out else {}
+zmin = lx["extrema"]["z"]["min"] if code == 0 else {}
+check(code == 0 and zmin["params"].get("platform_mass") == [1.1] and len(zmin["params"].get("external_wrench", [])) == 3,
+      f"extrema over a load box names its parameters: {zmin.get('params')}")
+if zmin:
+    w = ",".join(repr(v) for v in zmin["params"]["external_wrench"])
+    code, out, _ = run("dk", "--case", load_case, "--at", "platform_mass=1.1", "--at", "external_wrench=" + w, "--json")
+    dk = json.loads(out) if out else {}
+    check(code == 0 and close(dk["pose_error"]["z"], zmin["value"], 1e-12),
+          f"dk --at platform_mass=...,external_wrench=... gives the vertex's z error: {dk.get('pose_error')}")
+code, out, _ = run("certify", "--case", load_case, "--json")
+lc = json.loads(out) if out else {}
+check(code == 1 and all(not e[s]["certified"] and "platform load" in e[s]["reason"]
+                        for e in lc["extrema"].values() for s in ("min", "max")),
+      "certify refuses a load box, saying its proofs do not take a load yet")
+code, out, _ = run("compare", "--case", load_case, "--backends", "vertex,ipopt", "--json")
+lcmp = json.loads(out) if out else {}
+check(code == 0 and all(r["status"] == "unjudged" for r in lcmp["results"]),
+      "compare over a load box: every backend unjudged")
+
 # Human-readable output is a table, not JSON.
 code, out, _ = run("extrema", "--case", case("paper-aramid-1kg"))
 check(code == 0 and "dtheta" in out and "(+1,-1,+1,-1)" in out, "extrema table")

@@ -1,0 +1,102 @@
+// A load on the platform as uncertain parameters (its mass, an external wrench): the vertex
+// enumeration against physical facts, the gradients the optimisers use against finite
+// differences, and the certifier's refusal while its proofs do not take a load.
+#include <gtest/gtest.h>
+
+#include "TestData.hpp"
+#include "kinematics/Continuation.hpp"
+#include "solvers/formulations/BranchEvaluator.hpp"
+#include "solvers/vertex/VertexEnumeration.hpp"
+
+namespace cdpr {
+namespace {
+
+constexpr double kGravity = 9.81;
+
+// The paper's robot (nitrile, 1 kg, symmetric nominal pose) with a box of load coordinates.
+ExtremaProblem withLoadBox(std::vector<BoxCoordinate> coordinates) {
+  ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
+  p.box = ParameterBox(std::move(coordinates), p.robot.cableCount(), p.robot.dof());
+  return p;
+}
+
+Eigen::VectorXd poseAt(const ExtremaProblem& p, const CableParameters& at) {
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const Eigen::VectorXd u =
+      continueBranch(system, system.toScaled(p.nominal.configuration), p.nominal.parameters, at);
+  return system.fromScaled(u).pose;
+}
+
+TEST(PlatformLoad, AMassChangeOnTheSymmetricRobotMovesThePlatformInZOnly) {
+  const ExtremaProblem p = withLoadBox({{ParameterKind::PlatformMass, 0, 0.9, 1.1, 1.0}});
+  const ExtremaResult r = enumerateVertices(p, {});
+  ASSERT_TRUE(r.ok) << r.message;
+  for (int k : {0, 2}) {
+    EXPECT_LT(std::abs(r.extrema[k].min.value), 1e-12);
+    EXPECT_LT(std::abs(r.extrema[k].max.value), 1e-12);
+  }
+  // Heavier goes down: the lowest z at the upper mass. By about its weight times the platform's
+  // vertical compliance, measured apart: the drop under a small downward force (1e-3 N).
+  EXPECT_EQ(r.extrema[1].min.vertex, std::vector<int>{1});
+  EXPECT_EQ(r.extrema[1].max.vertex, std::vector<int>{-1});
+  const ExtremaProblem pushed = withLoadBox({{ParameterKind::ExternalWrench, 1, -1.0, 1.0, 0.0}});
+  const double small = 1e-3;
+  const Eigen::VectorXd at = Eigen::VectorXd::Constant(1, -small);
+  const double compliance = (p.nominal.configuration.pose[1] -
+                             poseAt(pushed, pushed.box.at(p.nominal.parameters, at))[1]) /
+                            small;
+  EXPECT_GT(compliance, 0);
+  EXPECT_NEAR(r.extrema[1].min.value, -0.1 * kGravity * compliance,
+              0.01 * 0.1 * kGravity * compliance);
+  EXPECT_NEAR(r.extrema[1].max.value, 0.1 * kGravity * compliance,
+              0.01 * 0.1 * kGravity * compliance);
+}
+
+TEST(PlatformLoad, AnExtraMassIsADownwardForceOfItsWeight) {
+  // Two different parameters, one equilibrium: 0.1 kg more, or an external Fz = -0.1 g.
+  const ExtremaProblem p = withLoadBox({{ParameterKind::PlatformMass, 0, 0.9, 1.1, 1.0},
+                                        {ParameterKind::ExternalWrench, 1, -2.0, 2.0, 0.0}});
+  const Eigen::VectorXd heavier =
+      poseAt(p, p.box.at(p.nominal.parameters, Eigen::Vector2d(1.1, 0)));
+  const Eigen::VectorXd pushed =
+      poseAt(p, p.box.at(p.nominal.parameters, Eigen::Vector2d(1.0, -0.1 * kGravity)));
+  EXPECT_LT((heavier - pushed).lpNorm<Eigen::Infinity>(), 1e-12);
+  EXPECT_GT((heavier - p.nominal.configuration.pose).norm(), 1e-3);
+}
+
+TEST(PlatformLoad, GradientsInTheLoadMatchFiniteDifferences) {
+  const ExtremaProblem p = withLoadBox({{ParameterKind::PlatformMass, 0, 0.9, 1.1, 1.0},
+                                        {ParameterKind::ExternalWrench, 0, -1.0, 1.0, 0.0},
+                                        {ParameterKind::ExternalWrench, 2, -0.2, 0.2, 0.0}});
+  const Eigen::Vector3d at(1.05, 0.4, -0.1);
+  std::vector<Quantity> quantities = poseQuantities(p.robot);
+  for (const Quantity& q : tensionQuantities(p.robot)) quantities.push_back(q);
+  for (const Quantity& q : quantities) {
+    Evaluations counts;
+    BranchEvaluator branch(p, q, counts);
+    Eigen::VectorXd gradient;
+    branch.value(at, &gradient);
+    for (int j = 0; j < 3; ++j) {
+      const double h = 1e-6 * p.box[j].width();
+      Eigen::Vector3d up = at, down = at;
+      up[j] += h;
+      down[j] -= h;
+      const double fd = (branch.value(up) - branch.value(down)) / (2 * h);
+      EXPECT_NEAR(gradient[j], fd, 1e-6 * (1 + std::abs(fd))) << q.name << ", coordinate " << j;
+    }
+  }
+}
+
+TEST(PlatformLoad, TheCertifierRefusesALoadItsProofsDoNotTake) {
+  const ExtremaProblem p = withLoadBox({{ParameterKind::PlatformMass, 0, 0.9, 1.1, 1.0}});
+  const Certification c = test::certify(p, {});
+  ASSERT_EQ(c.extrema.size(), 6u);
+  for (const CertifiedExtremum& e : c.extrema) {
+    EXPECT_FALSE(e.certified);
+    EXPECT_NE(e.reason.find("platform load"), std::string::npos) << e.reason;
+    EXPECT_TRUE(std::isinf(e.search.lower) && std::isinf(e.search.upper));
+  }
+}
+
+}  // namespace
+}  // namespace cdpr
