@@ -53,6 +53,8 @@ constexpr double kStiffStrain = 0.01;
 // moduli alone the tube proves the wider boxes, and the cell's attempt is time lost).
 bool poseCellWorthTrying(const SquareSystem& system, const IntervalParameters& P,
                          const Eigen::VectorXd& u) {
+  // The pose cell's coordinates are the cables' (lengths and compliances) alone.
+  if (!P.load.empty()) return false;
   bool lengths = false;
   for (const Interval& L0 : P.L0) lengths = lengths || !L0.isPoint();
   if (!lengths) return false;

@@ -10,6 +10,7 @@ namespace cdpr {
 std::vector<Interval> tubeCoordinates(const IntervalParameters& P) {
   std::vector<Interval> p(P.L0.begin(), P.L0.end());
   for (const Interval& E : P.E) p.push_back(1.0 / E);
+  p.insert(p.end(), P.load.begin(), P.load.end());  // linear in the load: as it is
   return p;
 }
 
@@ -105,7 +106,10 @@ IntervalMatrix contraction(const BranchTube& t, const std::vector<Interval>& d) 
 class TubeProver {
  public:
   TubeProver(const SquareSystem& system, const IntervalParameters& P, const Eigen::VectorXd& uTilde)
-      : system_(system), P_(P), N_(system.size()), np_(system.parameterCount()) {
+      : system_(system),
+        P_(P),
+        N_(system.size()),
+        np_(system.parameterCount() + static_cast<int>(P.load.size())) {
     t_.box = P;
     t_.uTilde = uTilde;
   }
@@ -131,13 +135,14 @@ class TubeProver {
     mid_ = midpoint(P_);
     t_.center.assign(mid_.L0.begin(), mid_.L0.end());
     for (double E : mid_.E) t_.center.push_back(1.0 / E);
+    t_.center.insert(t_.center.end(), mid_.load.begin(), mid_.load.end());
     Pc_ = pointParameters(mid_);
     for (int i = 0; i < n; ++i) Pc_.E[i] = 1.0 / Interval(t_.center[n + i]);
 
     t_.frames = CableFrames::at(system_, t_.uTilde, midpoint(Pc_));
     Eigen::VectorXd h;
     Eigen::MatrixXd J, Jp;
-    system_.linearize(t_.uTilde, midpoint(Pc_), h, J, &Jp);
+    system_.linearize(t_.uTilde, midpoint(Pc_), h, J, &Jp, !mid_.load.empty());
     toComplianceColumns(Jp, mid_);
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(t_.frames.R * J * t_.frames.T);
     if (!(lu.rcond() > 1e-15)) {
@@ -197,7 +202,7 @@ class TubeProver {
     }
   }
 
-  // The parameters at tube offsets dv from the centre (lengths, then compliances).
+  // The parameters at tube offsets dv from the centre (lengths, compliances, then the load).
   CableParameters parametersAt(const Eigen::VectorXd& dv) const {
     const int n = system_.cableCount();
     CableParameters q = mid_;
@@ -205,6 +210,7 @@ class TubeProver {
       q.L0[i] += dv[i];
       q.E[i] = 1.0 / (t_.center[n + i] + dv[n + i]);
     }
+    for (std::size_t k = 0; k < q.load.size(); ++k) q.load[k] += dv[2 * n + static_cast<int>(k)];
     return q;
   }
 

@@ -92,38 +92,11 @@ std::vector<double> toVector(const Eigen::VectorXd& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
 
-// Every target refused with one reason, nothing enclosed: each side of every bound is open.
-Certification refusal(const ExtremaProblem& problem, const std::vector<Target>& targets,
-                      const CertifyOptions& options, const std::string& reason) {
-  Certification result;
-  result.alpha = options.alpha;
-  result.tensionAlpha = options.tensionAlpha;
-  result.cover.unresolved.push_back(problem.box.sides<Interval>());
-  result.cover.reason = reason;
-  for (const Target& t : targets) {
-    CertifiedExtremum x;
-    x.quantity = t.quantity;
-    x.maximize = t.maximize;
-    x.search.lower = -std::numeric_limits<double>::infinity();
-    x.search.upper = std::numeric_limits<double>::infinity();
-    x.search.reason = reason;
-    x.reason = reason;
-    result.extrema.push_back(std::move(x));
-  }
-  return result;
-}
-
 }  // namespace
 
 Certification certifyExtrema(const ExtremaProblem& problem, const std::vector<Target>& targets,
                              const CertifyOptions& options,
                              const std::vector<Eigen::VectorXd>& seeds) {
-  // The interval model has the load in its residual but not yet in its parameter Jacobian, which
-  // every proof of the branch differentiates: a proof without it would not be one.
-  if (problem.box.hasLoad())
-    return refusal(problem, targets, options,
-                   "the interval proofs do not yet take a platform load (platform_mass, "
-                   "external_wrench): the vertex enumeration and the optimisation backends do");
   const auto started = std::chrono::steady_clock::now();
   const SquareSystem system(problem.robot, problem.nominal.scaling);
   Certification result;

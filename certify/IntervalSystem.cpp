@@ -8,6 +8,7 @@ IntervalParameters pointParameters(const CableParameters& p) {
   IntervalParameters b;
   b.L0.assign(p.L0.begin(), p.L0.end());
   b.E.assign(p.E.begin(), p.E.end());
+  b.load.assign(p.load.begin(), p.load.end());
   return b;
 }
 
@@ -15,6 +16,7 @@ CableParameters midpoint(const IntervalParameters& P) {
   CableParameters p;
   for (const auto& x : P.L0) p.L0.push_back(x.mid());
   for (const auto& x : P.E) p.E.push_back(x.mid());
+  for (const auto& x : P.load) p.load.push_back(x.mid());
   return p;
 }
 
@@ -50,14 +52,15 @@ IntervalMatrix jacobianEnclosure(const SquareSystem& system, const IntervalVecto
   const int N = system.size();
   IntervalMatrix Hu(N, N);
   IntervalVector H(N);
-  if (Hp) *Hp = IntervalMatrix(N, system.parameterCount());
+  const bool load = !P.load.empty();
+  if (Hp) *Hp = IntervalMatrix(N, system.parameterCount() + (load ? system.loadCount() : 0));
   Interval* hp = Hp ? Hp->a.data() : nullptr;
   if (system.dof() == 3)
     assembleLinearization<3, Interval>(system, U.data(), P.L0.data(), P.E.data(), loadOf(P),
-                                       H.data(), Hu.a.data(), hp);
+                                       H.data(), Hu.a.data(), hp, load);
   else
     assembleLinearization<6, Interval>(system, U.data(), P.L0.data(), P.E.data(), loadOf(P),
-                                       H.data(), Hu.a.data(), hp);
+                                       H.data(), Hu.a.data(), hp, load);
   return Hu;
 }
 

@@ -48,13 +48,15 @@ std::optional<KrawczykResult> encloseSolutions(const SquareSystem& system,
   // First radius: the change du = -H_u^-1 H_p dp over half the box, with a margin and a floor.
   Eigen::VectorXd h;
   Eigen::MatrixXd J, Jp;
-  system.linearize(uStar, midpoint(P), h, J, &Jp);
+  system.linearize(uStar, midpoint(P), h, J, &Jp, !P.load.empty());
   const Eigen::MatrixXd S = -J.partialPivLu().solve(Jp);
-  Eigen::VectorXd halfWidths(2 * n);
+  Eigen::VectorXd halfWidths(Jp.cols());
   for (int i = 0; i < n; ++i) {
     halfWidths[i] = 0.5 * P.L0[i].width();
     halfWidths[n + i] = 0.5 * P.E[i].width();
   }
+  for (std::size_t k = 0; k < P.load.size(); ++k)
+    halfWidths[2 * n + static_cast<int>(k)] = 0.5 * P.load[k].width();
   Eigen::VectorXd radius = 1.5 * (S.cwiseAbs() * halfWidths);
   for (int j = 0; j < N; ++j) radius[j] = std::max(radius[j], 1e-12 * (1.0 + std::abs(uStar[j])));
 

@@ -43,12 +43,13 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U,
   using D1 = Dual<Interval, K>;
   using D2 = Dual<D1, K>;
   const Robot& robot = sys.robot();
-  const int n = sys.cableCount(), N = sys.size(), V = N + 2 * n;
+  const int n = sys.cableCount(), N = sys.size(), np = 2 * n + static_cast<int>(P.load.size()),
+            V = N + np;
   const double Fs = sys.scaling().force;
 
   SecondDerivatives s;
   s.dHu.assign(V, IntervalMatrix(N, N));
-  s.dHp.assign(V, IntervalMatrix(N, 2 * n));
+  s.dHp.assign(V, IntervalMatrix(N, np));
 
   auto seed = [](const Interval& x, int k) {
     D2 r(D1::variable(x, k));
@@ -139,15 +140,16 @@ IntervalMatrix timesRight(const IntervalMatrix& A, const Eigen::MatrixXd& T) {
 SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const IntervalVector& U,
                                             const IntervalParameters& P, const CableFrames& frames,
                                             const TubeShape& shape) {
-  const int n = sys.cableCount(), N = sys.size(), dof = sys.dof(), V = N + 2 * n;
+  const int n = sys.cableCount(), N = sys.size(), dof = sys.dof(),
+            np = 2 * n + static_cast<int>(P.load.size()), V = N + np;
   const double Fs = sys.scaling().force;
   // The pose's geometry and the wrenches, rotated: d/dv~ = sum_v T(v, v~) d/dv on the unknowns.
   const SecondDerivatives geo = secondDerivatives(sys, U, P, false);
   SecondDerivatives s;
   s.dHu.assign(V, IntervalMatrix(N, N));
-  s.dHp.assign(V, IntervalMatrix(N, 2 * n));
+  s.dHp.assign(V, IntervalMatrix(N, np));
   for (int v = 0; v < V; ++v) {
-    IntervalMatrix du(N, N), dp(N, 2 * n);
+    IntervalMatrix du(N, N), dp(N, np);
     for (int w = 0; w < V; ++w) {
       const double t = v < N && w < N ? frames.T(w, v) : (v == w ? 1.0 : 0.0);
       if (t == 0) continue;
@@ -220,7 +222,8 @@ IntervalMatrix times(const Eigen::MatrixXd& C, const IntervalMatrix& A) {
 
 IntervalMatrix contractionEnclosure(const SquareSystem& sys, const IntervalVector& U,
                                     const IntervalParameters& P, const Eigen::MatrixXd& C) {
-  const int n = sys.cableCount(), N = sys.size(), V = N + 2 * n;
+  const int n = sys.cableCount(), N = sys.size(), np = 2 * n + static_cast<int>(P.load.size()),
+            V = N + np;
   const SecondDerivatives s = secondDerivatives(sys, U, P);
   const IntervalParameters Pc = pointParameters(midpoint(P));
   IntervalVector Uc(N);
@@ -267,6 +270,8 @@ IntervalVector preconditionedResidual(const SquareSystem& system, const Eigen::V
       centered[i] += CHp(i, q) * (P.L0[q] - Pc.L0[q]);
       centered[i] += CHp(i, n + q) * (P.E[q] - Pc.E[q]);
     }
+    for (std::size_t k = 0; k < P.load.size(); ++k)
+      centered[i] += CHp(i, 2 * n + static_cast<int>(k)) * (P.load[k] - Pc.load[k]);
   }
   IntervalVector r(N);
   for (int i = 0; i < N; ++i) r[i] = intersect(direct[i], centered[i]);

@@ -1,7 +1,9 @@
 // A load on the platform as uncertain parameters (its mass, an external wrench): the vertex
 // enumeration against physical facts, the gradients the optimisers use against finite
-// differences, and the certifier's refusal while its proofs do not take a load.
+// differences, and certified bounds against vertices and random points of the box.
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "TestData.hpp"
 #include "kinematics/Continuation.hpp"
@@ -87,14 +89,45 @@ TEST(PlatformLoad, GradientsInTheLoadMatchFiniteDifferences) {
   }
 }
 
-TEST(PlatformLoad, TheCertifierRefusesALoadItsProofsDoNotTake) {
-  const ExtremaProblem p = withLoadBox({{ParameterKind::PlatformMass, 0, 0.9, 1.1, 1.0}});
-  const Certification c = test::certify(p, {});
-  ASSERT_EQ(c.extrema.size(), 6u);
+TEST(PlatformLoad, CertifiedBoundsHoldTheVerticesAndRandomPointsOfALoadBox) {
+  // Mass +-10 %, sideways and vertical forces of +-0.5 N, a moment of +-0.05 N m, and every E in
+  // [0.8 E, E]: 8 coordinates.
+  ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
+  std::vector<BoxCoordinate> box = p.box.coordinates();
+  box.push_back({ParameterKind::PlatformMass, 0, 0.9, 1.1, 1.0});
+  box.push_back({ParameterKind::ExternalWrench, 0, -0.5, 0.5, 0.0});
+  box.push_back({ParameterKind::ExternalWrench, 1, -0.5, 0.5, 0.0});
+  box.push_back({ParameterKind::ExternalWrench, 2, -0.05, 0.05, 0.0});
+  p.box = ParameterBox(box, p.robot.cableCount(), p.robot.dof());
+  CertifyOptions options;
+  options.alpha = 1e-6;
+  const Certification c = test::certify(p, options);
+  const ExtremaResult vertices = enumerateVertices(p, {});
+  ASSERT_TRUE(vertices.ok) << vertices.message;
+  std::mt19937 rng(7);
+  std::vector<Eigen::VectorXd> samples;
+  for (int s = 0; s < 30; ++s) {
+    Eigen::VectorXd x(p.box.size());
+    for (int j = 0; j < x.size(); ++j)
+      x[j] = std::uniform_real_distribution<double>(p.box[j].lower, p.box[j].upper)(rng);
+    samples.push_back(poseAt(p, p.box.at(p.nominal.parameters, x)) - p.nominal.configuration.pose);
+  }
   for (const CertifiedExtremum& e : c.extrema) {
-    EXPECT_FALSE(e.certified);
-    EXPECT_NE(e.reason.find("platform load"), std::string::npos) << e.reason;
-    EXPECT_TRUE(std::isinf(e.search.lower) && std::isinf(e.search.upper));
+    ASSERT_TRUE(e.certified) << e.quantity.name << ": " << e.reason;
+    EXPECT_LE(e.search.upper - e.search.lower, options.alpha);
+    const CoordinateExtrema& v = vertices.extrema[e.quantity.index];
+    const double vertex = e.maximize ? v.max.value : v.min.value;
+    // The global extremum is at least as far out as the best vertex.
+    if (e.maximize)
+      EXPECT_GE(e.search.upper, vertex) << e.quantity.name;
+    else
+      EXPECT_LE(e.search.lower, vertex) << e.quantity.name;
+    for (const Eigen::VectorXd& error : samples) {
+      if (e.maximize)
+        EXPECT_LE(error[e.quantity.index], e.search.upper) << e.quantity.name;
+      else
+        EXPECT_GE(error[e.quantity.index], e.search.lower) << e.quantity.name;
+    }
   }
 }
 

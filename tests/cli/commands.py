@@ -113,8 +113,8 @@ check(code == 0 and ms["status"] == "ok" and close(ms["extrema"]["x"]["max"]["va
       "extrema --backend nlopt-slsqp --start random:2")
 
 # A load on the platform (mass, external wrench) as uncertain parameters: the vertex enumeration
-# reports them by kind, dk --at reaches the same point, the certifier says it does not take them
-# yet, and compare leaves the backends unjudged rather than judging them against nothing.
+# reports them by kind, dk --at reaches the same point, the certifier proves the extrema (the
+# vertex values inside its enclosures), and compare judges the backends against them.
 load_case = case("paper-nitrile-load")
 code, out, _ = run("extrema", "--case", load_case, "--json")
 lx = json.loads(out) if out else {}
@@ -129,13 +129,14 @@ if zmin:
           f"dk --at platform_mass=...,external_wrench=... gives the vertex's z error: {dk.get('pose_error')}")
 code, out, _ = run("certify", "--case", load_case, "--json")
 lc = json.loads(out) if out else {}
-check(code == 1 and all(not e[s]["certified"] and "platform load" in e[s]["reason"]
-                        for e in lc["extrema"].values() for s in ("min", "max")),
-      "certify refuses a load box, saying its proofs do not take a load yet")
-code, out, _ = run("compare", "--case", load_case, "--backends", "vertex,ipopt", "--json")
+check(code == 0 and all(e[s]["certified"] and e[s]["upper"] - e[s]["lower"] <= 1e-6
+                        and e[s]["lower"] <= lx["extrema"][q][s]["value"] <= e[s]["upper"]
+                        for q, e in lc["extrema"].items() for s in ("min", "max")),
+      "certify proves a load box, each enclosure alpha wide holding the vertex value")
+code, out, _ = run("compare", "--case", load_case, "--backends", "vertex", "--json")
 lcmp = json.loads(out) if out else {}
-check(code == 0 and all(r["status"] == "unjudged" for r in lcmp["results"]),
-      "compare over a load box: every backend unjudged")
+check(code == 0 and all(r["status"] == "global" for r in lcmp["results"]),
+      "compare over a load box: the vertex enumeration judged global")
 
 # Human-readable output is a table, not JSON.
 code, out, _ = run("extrema", "--case", case("paper-aramid-1kg"))
