@@ -144,14 +144,16 @@ with temporary_directory() as tmp:
 
     # A multistart keeps one time limit per extremum over all its starts, and says how many ran.
     started = time.monotonic()
-    code, out, err = run("extrema", "--case", os.path.join(DATA, "cases", "cogiro8-dyneema-E.json"),
-                         "--backend", "ipopt", "--start", "random:10000", "--time-limit", "0.2",
+    # (A limit that one start fits in even in a sanitized build, where a start is ~10x slower.)
+    code, out, err = run("extrema", "--case", os.path.join(DATA, "cases", "paper-nitrile-1kg.json"),
+                         "--backend", "ipopt", "--start", "random:10000", "--time-limit", "0.5",
                          "--json")
     seconds = time.monotonic() - started
     notes = [e[s].get("note", "") for e in json.loads(out)["extrema"].values() for s in ("min", "max")] \
         if code == 0 else []
-    check(code == 0 and seconds < 12 * 0.2 * 3 + 10 and len(notes) == 12
+    check(code == 0 and seconds < 6 * 0.5 * 3 + 10 and len(notes) == 6
           and all(re.fullmatch(r"\d+ of 10000 starts run: time limit", n) for n in notes),
-          f"12 extrema of 10000 starts each end in {seconds:.1f} s, each noting its cut: {notes[:1]}")
+          f"6 extrema of 10000 starts each end in {seconds:.1f} s, each noting its cut: {notes[:1]} "
+          f"(exit {code}: {out[-120:]!r})")
 
 finish()
