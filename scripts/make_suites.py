@@ -1,7 +1,8 @@
 """Writes the benchmark suites of data/suites/: paper.json (every case of the paper's
 example), workspace.json (poses spread over the planar robot's workspace, seeded, with E and L0
 uncertainties of several sizes, some near slack) and spatial.json (the 8-cable robot at several
-poses). Run from the repository root: python3 scripts/make_suites.py"""
+poses) and sources.json (each uncertainty source beyond E and L0 alone and combined, planar and
+spatial). Run from the repository root: python3 scripts/make_suites.py"""
 import json
 import random
 
@@ -71,7 +72,39 @@ for k, pose in enumerate([(0, 0, 2, 0, 0, 0), (0.8, -0.5, 2.4, 0.03, -0.02, 0.05
         "ik_closure": [{"cable": 1, "tension_B": 400.0}, {"cable": 2, "tension_B": 400.0}],
         "uncertainty": {"E": {"relative": [-0.05, 0.0]}}, "alpha": 1e-9})
 
-for suite in (paper, workspace, spatial):
+# Sources of uncertainty beyond E and L0, alone and with them, at realistic sizes: the platform's
+# mass within +-10 %, an external wrench at G (a push of up to 0.5 N or 5 % of the planar
+# platform's weight, 20 N on the spatial one).
+MASS10 = {"platform_mass": {"relative": [-0.1, 0.1]}}
+PUSH = {"external_wrench": {"range": [[-0.5, 0.5], [-0.5, 0.5], [-0.05, 0.05]]}}
+sources = {"name": "sources",
+           "description": "Each uncertainty source beyond E and L0 (the platform's mass, an "
+                          "external wrench) alone, together, and with E or L0; planar and spatial.",
+           "cases": [
+               planar("src-nitrile-mass", "nitrile", 1.0, MASS10, 1e-6, description="mass +-10 %"),
+               planar("src-nitrile-wrench", "nitrile", 1.0, PUSH, 1e-6,
+                      description="external wrench: +-0.5 N each way, +-0.05 N m"),
+               planar("src-nitrile-mass-wrench", "nitrile", 1.0, {**MASS10, **PUSH}, 1e-6,
+                      description="mass +-10 % and the external wrench"),
+               planar("src-nitrile-E-mass", "nitrile", 1.0, {**E20, **MASS10}, 1e-5,
+                      description="E in [0.8 E, E] and mass +-10 %"),
+               planar("src-nitrile-L0-mass", "nitrile", 1.0, {"L0": {"plus_minus": 0.001}, **MASS10},
+                      1e-6, description="L0 +-1 mm and mass +-10 %"),
+               planar("src-nitrile-mass-offcentre", "nitrile", 1.0, MASS10, 1e-6, (0.2, -0.1, 0.05),
+                      description="mass +-10 %, off the centre"),
+               planar("src-aramid-100kg-mass", "aramid", 100.0, MASS10, 1e-9,
+                      description="aramid, 100 kg, mass +-10 %"),
+           ]}
+for name, uncertainty in (("mass", MASS10),
+                          ("wrench", {"external_wrench": {"range": [[-20, 20]] * 3 + [[-2, 2]] * 3}}),
+                          ("E-mass", {"E": {"relative": [-0.05, 0.0]}, **MASS10})):
+    sources["cases"].append({
+        "name": f"src-cogiro-{name}", "robot": "../robots/cogiro8.json",
+        "pose": {"x": 0, "y": 0, "z": 2, "roll": 0, "pitch": 0, "yaw": 0},
+        "ik_closure": [{"cable": 1, "tension_B": 400.0}, {"cable": 2, "tension_B": 400.0}],
+        "uncertainty": uncertainty, "alpha": 1e-9})
+
+for suite in (paper, workspace, spatial, sources):
     with open(f"data/suites/{suite['name']}.json", "w") as f:
         json.dump(suite, f, indent=1)
         f.write("\n")
