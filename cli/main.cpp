@@ -33,7 +33,8 @@ void addRun(CLI::App* cmd, Arguments& a) {
   cmd->add_option("--start", a.run.start, "nominal (default), vertex or random:N (multi-start)");
   cmd->add_option("--opt", a.run.opts, "key=value passed to the backend (repeatable)");
   cmd->add_option("--max-iterations", a.run.maxIterations, "per extremum (default 200)");
-  cmd->add_option("--time-limit", a.run.seconds, "seconds per extremum, all starts together (default 10)");
+  cmd->add_option("--time-limit", a.run.seconds,
+                  "seconds per extremum, all starts together (default 10)");
 }
 
 std::vector<Command> kinematicsCommands(CLI::App& app, Arguments& a) {
