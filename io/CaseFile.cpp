@@ -108,34 +108,43 @@ void readWrench(const JsonNode& node, int dof, std::vector<ParameterUncertainty>
   }
 }
 
-// Kind by kind in a fixed order (E, L0, platform_mass, external_wrench): the parsed document does
-// not keep the order its keys were written in.
+// E or L0: one object for every cable, or a list with one object (or null) per cable.
+void readPerCable(const JsonNode& child, ParameterKind kind, int cables,
+                  std::vector<ParameterUncertainty>& out) {
+  if (child.isArray()) {
+    child.size(cables, cables);
+    for (int i = 0; i < cables; ++i) {
+      const JsonNode one = child[static_cast<std::size_t>(i)];
+      if (one.raw().is_null()) continue;  // no uncertainty on this cable
+      out.push_back(readOne(one, kind, i));
+    }
+  } else {
+    for (int i = 0; i < cables; ++i) out.push_back(readOne(child, kind, i));
+  }
+}
+
+// Kind by kind in the order written (the box's coordinates follow it), cable by cable.
 void readUncertainty(const JsonNode& node, int cables, int dof,
                      std::vector<ParameterUncertainty>& out) {
   node.allowOnly({"E", "L0", "platform_mass", "external_wrench"});
-  for (ParameterKind kind : {ParameterKind::E, ParameterKind::L0}) {
-    const auto child = node.find(parameterKey(kind));
-    if (!child) continue;
-    if (child->isArray()) {
-      child->size(cables, cables);
-      for (int i = 0; i < cables; ++i) {
-        const JsonNode one = (*child)[static_cast<std::size_t>(i)];
-        if (one.raw().is_null()) continue;  // no uncertainty on this cable
-        out.push_back(readOne(one, kind, i));
-      }
-    } else {
-      for (int i = 0; i < cables; ++i) out.push_back(readOne(*child, kind, i));
-    }
+  for (const auto& entry : node.raw().items()) {
+    const std::string& key = entry.key();
+    const JsonNode child = node[key];
+    if (key == "E")
+      readPerCable(child, ParameterKind::E, cables, out);
+    else if (key == "L0")
+      readPerCable(child, ParameterKind::L0, cables, out);
+    else if (key == "platform_mass")
+      out.push_back(readOne(child, ParameterKind::PlatformMass, 0));
+    else
+      readWrench(child, dof, out);
   }
-  if (auto mass = node.find("platform_mass"))
-    out.push_back(readOne(*mass, ParameterKind::PlatformMass, 0));
-  if (auto wrench = node.find("external_wrench")) readWrench(*wrench, dof, out);
 }
 
 }  // namespace
 
 CaseDefinition loadCase(const std::string& file) {
-  const nlohmann::json doc = JsonNode::parseFile(file);
+  const nlohmann::ordered_json doc = JsonNode::parseFile(file);
   return readCase(JsonNode(doc, file), std::filesystem::path(file).stem().string());
 }
 

@@ -10,24 +10,24 @@
 
 namespace cdpr {
 
-JsonNode::JsonNode(const nlohmann::json& value, std::string file, std::string path)
+JsonNode::JsonNode(const nlohmann::ordered_json& value, std::string file, std::string path)
     : value_(value), file_(std::move(file)), path_(std::move(path)) {}
 
-nlohmann::json JsonNode::parseFile(const std::string& file) {
+nlohmann::ordered_json JsonNode::parseFile(const std::string& file) {
   std::error_code error;
   if (std::filesystem::is_directory(file, error))
     throw InputError(file, "", "is a directory, not a JSON file");
   std::ifstream in(file);
   if (!in) throw InputError(file, "", "cannot open the file");
   try {
-    return nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/true);
-  } catch (const nlohmann::json::parse_error& e) {
+    return nlohmann::ordered_json::parse(in, nullptr, true, /*ignore_comments=*/true);
+  } catch (const nlohmann::ordered_json::parse_error& e) {
     std::string what = e.what();
     const auto colon = what.find("parse error");
     throw InputError(file, "",
                      "invalid JSON (" + (colon == std::string::npos ? what : what.substr(colon)) +
                          "); NaN and infinity are not numbers in JSON");
-  } catch (const nlohmann::json::out_of_range&) {
+  } catch (const nlohmann::ordered_json::out_of_range&) {
     throw InputError(file, "", "a number is too large to be represented (over 1.8e308)");
   } catch (const std::ios_base::failure& e) {
     throw InputError(file, "", std::string("cannot be read (") + e.what() + ")");
@@ -37,7 +37,7 @@ nlohmann::json JsonNode::parseFile(const std::string& file) {
 void JsonNode::fail(const std::string& problem) const { throw InputError(file_, path_, problem); }
 
 namespace {
-std::string typeName(const nlohmann::json& v) { return v.type_name(); }
+std::string typeName(const nlohmann::ordered_json& v) { return v.type_name(); }
 }  // namespace
 
 void JsonNode::requireObject() const {

@@ -1,5 +1,5 @@
 // A JSON value that knows where it comes from (file and field path), so that every complaint
-// about it names both. Thin wrapper over nlohmann::json.
+// about it names both. Thin wrapper over nlohmann::ordered_json.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,14 +12,14 @@ namespace cdpr {
 
 class JsonNode {
  public:
-  JsonNode(const nlohmann::json& value, std::string file, std::string path = "");
+  JsonNode(const nlohmann::ordered_json& value, std::string file, std::string path = "");
 
   // Parses a file (comments allowed); throws InputError when it cannot be read or parsed.
-  static nlohmann::json parseFile(const std::string& file);
+  static nlohmann::ordered_json parseFile(const std::string& file);
 
   const std::string& file() const { return file_; }
   const std::string& path() const { return path_; }
-  const nlohmann::json& raw() const { return value_; }
+  const nlohmann::ordered_json& raw() const { return value_; }
 
   [[noreturn]] void fail(const std::string& problem) const;
 
@@ -50,7 +50,7 @@ class JsonNode {
   std::pair<double, double> range() const;
 
  private:
-  const nlohmann::json& value_;
+  const nlohmann::ordered_json& value_;
   std::string file_;
   std::string path_;
 };

@@ -44,7 +44,7 @@ void readCableData(const JsonNode& node, Robot& robot, bool requireAll) {
 }
 
 Robot loadRobot(const std::string& file) {
-  const nlohmann::json doc = JsonNode::parseFile(file);
+  const nlohmann::ordered_json doc = JsonNode::parseFile(file);
   const JsonNode root(doc, file);
   root.allowOnly(
       {"name", "description", "kind", "winches", "platform", "cables", "gravity", "assumptions"});

@@ -8,7 +8,7 @@
 namespace cdpr {
 
 Suite loadSuite(const std::string& file) {
-  const nlohmann::json doc = JsonNode::parseFile(file);
+  const nlohmann::ordered_json doc = JsonNode::parseFile(file);
   const JsonNode root(doc, file);
   root.allowOnly({"name", "description", "cases", "backends"});
   Suite s;

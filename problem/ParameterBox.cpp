@@ -1,5 +1,6 @@
 #include "problem/ParameterBox.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cdpr {
@@ -70,13 +71,8 @@ std::vector<int> ParameterBox::signsAt(const Eigen::VectorXd& point, double tole
 
 std::vector<ParameterKind> ParameterBox::kinds() const {
   std::vector<ParameterKind> k;
-  for (ParameterKind kind : {ParameterKind::E, ParameterKind::L0, ParameterKind::PlatformMass,
-                             ParameterKind::ExternalWrench})
-    for (const BoxCoordinate& q : coordinates_)
-      if (q.kind == kind) {
-        k.push_back(kind);
-        break;
-      }
+  for (const BoxCoordinate& q : coordinates_)
+    if (std::find(k.begin(), k.end(), q.kind) == k.end()) k.push_back(q.kind);
   return k;
 }
 

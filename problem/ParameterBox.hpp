@@ -47,7 +47,7 @@ class ParameterBox {
   // The sign vector of a point that is a vertex (each coordinate within tolerance * width of a
   // bound), else empty.
   std::vector<int> signsAt(const Eigen::VectorXd& point, double tolerance = 0) const;
-  // The kinds present, in a fixed order (E, L0, platform mass, external wrench).
+  // The kinds present, in the order of their first coordinates.
   std::vector<ParameterKind> kinds() const;
   // Whether a coordinate is a load (the model's H_p then needs the load's columns).
   bool hasLoad() const { return loadSize_ > 0; }

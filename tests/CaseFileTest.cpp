@@ -35,6 +35,34 @@ TEST(CaseFile, ReadsEveryField) {
   EXPECT_EQ(p.box.column(0), 0);
 }
 
+TEST(CaseFile, TheBoxFollowsTheOrderTheKindsAreWrittenIn) {
+  const std::string file = (std::filesystem::temp_directory_path() /
+                            ("test-order-" + std::to_string(::getpid()) + ".json"))
+                               .string();
+  std::ofstream(file)
+      << "{\"robot\": \"" + test::dataPath("robots/planar4.json") +
+             R"(", "pose": {"x": 0, "z": -0.2}, "ik_closure": [{"cable": 1, "Fz": -20}],
+      "uncertainty": {"external_wrench": {"range": [[-1, 1], [-2, 2], [-0.1, 0.1]]},
+                      "L0": [null, {"plus_minus": 0.001}, null, null],
+                      "platform_mass": {"relative": [-0.1, 0.1]},
+                      "E": [{"relative": [-0.2, 0]}, null, null, null]}})";
+  const ExtremaProblem p = buildProblem(loadCase(file));
+  std::filesystem::remove(file);
+  ASSERT_EQ(p.box.size(), 6);
+  const std::vector<ParameterKind> kinds{ParameterKind::ExternalWrench, ParameterKind::L0,
+                                         ParameterKind::PlatformMass, ParameterKind::E};
+  EXPECT_EQ(p.box.kinds(), kinds);
+  EXPECT_EQ(p.box[1].kind, ParameterKind::ExternalWrench);
+  EXPECT_EQ(p.box[1].cable, 1);
+  EXPECT_EQ(p.box[1].lower, -2.0);
+  EXPECT_EQ(p.box[3].kind, ParameterKind::L0);
+  EXPECT_EQ(p.box[3].cable, 1);
+  EXPECT_EQ(p.box[4].kind, ParameterKind::PlatformMass);
+  EXPECT_NEAR(p.box[4].lower, 0.9 * p.robot.mass, 1e-15);
+  EXPECT_EQ(p.box[5].kind, ParameterKind::E);
+  EXPECT_EQ(p.box[5].cable, 0);
+}
+
 class BadCase : public ::testing::Test {
  protected:
   // Writes a case to a temporary file (naming the shipped robot by its whole path) and loads it.
