@@ -15,6 +15,10 @@ IntervalParameters parametersOf(const ExtremaProblem& problem, const std::vector
   return problem.box.at<Interval>(problem.nominal.parameters, box);
 }
 
+CableParameters nominalOfBox(const ExtremaProblem& problem) {
+  return problem.box.at(problem.nominal.parameters, problem.box.nominalPoint());
+}
+
 namespace {
 
 // The common part of two boxes; empty when a side does not meet.
@@ -222,7 +226,7 @@ std::optional<std::size_t> linkByContinuation(const ExtremaProblem& problem,
   std::sort(order.begin(), order.end(), [](const Nearest& a, const Nearest& b) {
     return a.distance < b.distance || (a.distance == b.distance && a.leaf < b.leaf);
   });
-  const CableParameters& p0 = problem.nominal.parameters;
+  const CableParameters p0 = nominalOfBox(problem);
   for (std::size_t k = 0; k < std::min(kTried, order.size()); ++k) {
     const SearchCell& leaf = leaves[order[k].leaf];
     const CableParameters target = problem.box.at(p0, order[k].point);
@@ -245,7 +249,7 @@ void linkToNominal(const ExtremaProblem& problem, const SquareSystem& system,
   std::vector<std::size_t> frontier;
   std::vector<Interval> nominalPoint;
   for (const BoxCoordinate& q : problem.box.coordinates()) nominalPoint.emplace_back(q.nominal);
-  const auto nominal = proveBranch(system, pointParameters(problem.nominal.parameters),
+  const auto nominal = proveBranch(system, pointParameters(nominalOfBox(problem)),
                                    system.toScaled(problem.nominal.configuration));
   for (std::size_t a = 0; a < leaves.size() && nominal; ++a)
     if (common(leaves[a].box, nominalPoint) &&

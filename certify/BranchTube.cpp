@@ -2,6 +2,8 @@
 
 #include <Eigen/LU>
 #include <array>
+#include <stdexcept>
+#include <string>
 
 #include "certify/Krawczyk.hpp"
 
@@ -50,10 +52,18 @@ std::vector<Eigen::VectorXd> remainderGuessCorners(const std::vector<Interval>& 
   return out;
 }
 
-std::vector<Interval> BranchTube::offsets(const IntervalParameters& Q) const {
-  std::vector<Interval> d = tubeCoordinates(Q);
-  for (std::size_t k = 0; k < d.size(); ++k) d[k] = d[k] - center[k];
+std::vector<Interval> coordinateOffsets(const IntervalParameters& P,
+                                        const std::vector<double>& centre) {
+  std::vector<Interval> d = tubeCoordinates(P);
+  if (d.size() != centre.size())
+    throw std::logic_error("a proof over " + std::to_string(centre.size()) +
+                           " parameter coordinates asked about " + std::to_string(d.size()));
+  for (std::size_t k = 0; k < d.size(); ++k) d[k] = d[k] - centre[k];
   return d;
+}
+
+std::vector<Interval> BranchTube::offsets(const IntervalParameters& Q) const {
+  return coordinateOffsets(Q, center);
 }
 
 IntervalVector BranchTube::enclosure(const IntervalParameters& Q) const {

@@ -25,8 +25,13 @@ namespace cdpr {
 
 // The tube's parameter coordinates, in H_p's column order: L0_1..L0_n [m], then the compliances
 // kappa_i = 1/E_i [1/Pa], in which a cable's equations are linear (so the tube's tangent is
-// nearly exact along them and their second derivatives carry no interval width).
+// nearly exact along them and their second derivatives carry no interval width), then the load's
+// entries when P has one.
 std::vector<Interval> tubeCoordinates(const IntervalParameters& P);
+// P's offsets from a centre given in those coordinates; a P of another layout (a load where the
+// centre has none, or none where it has one) is a logic error, thrown, never read past.
+std::vector<Interval> coordinateOffsets(const IntervalParameters& P,
+                                        const std::vector<double>& centre);
 
 // H_p's E columns (per Pa) turned into compliance columns: dH/dkappa = -E^2 dH/dE at the point p.
 void toComplianceColumns(Eigen::MatrixXd& Hp, const CableParameters& p);

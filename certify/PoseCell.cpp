@@ -9,9 +9,7 @@
 namespace cdpr {
 
 std::vector<Interval> PoseCell::offsets(const IntervalParameters& Q) const {
-  std::vector<Interval> d = tubeCoordinates(Q);
-  for (std::size_t k = 0; k < d.size(); ++k) d[k] = d[k] - coordinates[k];
-  return d;
+  return coordinateOffsets(Q, coordinates);
 }
 
 IntervalVector PoseCell::pose(const IntervalParameters& Q) const {
