@@ -116,10 +116,7 @@ IntervalMatrix contraction(const BranchTube& t, const std::vector<Interval>& d) 
 class TubeProver {
  public:
   TubeProver(const SquareSystem& system, const IntervalParameters& P, const Eigen::VectorXd& uTilde)
-      : system_(system),
-        P_(P),
-        N_(system.size()),
-        np_(system.parameterCount() + static_cast<int>(P.load.size())) {
+      : system_(system), P_(P), N_(system.size()), np_(parameterColumns(P)) {
     t_.box = P;
     t_.uTilde = uTilde;
   }
@@ -152,7 +149,7 @@ class TubeProver {
     t_.frames = CableFrames::at(system_, t_.uTilde, midpoint(Pc_));
     Eigen::VectorXd h;
     Eigen::MatrixXd J, Jp;
-    system_.linearize(t_.uTilde, midpoint(Pc_), h, J, &Jp, !mid_.load.empty());
+    system_.linearize(t_.uTilde, midpoint(Pc_), h, J, &Jp);
     toComplianceColumns(Jp, mid_);
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(t_.frames.R * J * t_.frames.T);
     if (!(lu.rcond() > 1e-15)) {

@@ -52,15 +52,14 @@ IntervalMatrix jacobianEnclosure(const SquareSystem& system, const IntervalVecto
   const int N = system.size();
   IntervalMatrix Hu(N, N);
   IntervalVector H(N);
-  const bool load = !P.load.empty();
-  if (Hp) *Hp = IntervalMatrix(N, system.parameterCount() + (load ? system.loadCount() : 0));
+  if (Hp) *Hp = IntervalMatrix(N, parameterColumns(P));
   Interval* hp = Hp ? Hp->a.data() : nullptr;
   if (system.dof() == 3)
     assembleLinearization<3, Interval>(system, U.data(), P.L0.data(), P.E.data(), loadOf(P),
-                                       H.data(), Hu.a.data(), hp, load);
+                                       H.data(), Hu.a.data(), hp);
   else
     assembleLinearization<6, Interval>(system, U.data(), P.L0.data(), P.E.data(), loadOf(P),
-                                       H.data(), Hu.a.data(), hp, load);
+                                       H.data(), Hu.a.data(), hp);
   return Hu;
 }
 

@@ -38,7 +38,7 @@ Eigen::MatrixXd midpoint(const IntervalMatrix& M);
 // Encloses H(u; p) for all u in U, p in P.
 IntervalVector residualEnclosure(const SquareSystem& system, const IntervalVector& U,
                                  const IntervalParameters& P);
-// Encloses H_u (and, if Hp is given, H_p, with the load's columns when P has a load) over U x P.
+// Encloses H_u (and, if Hp is given, H_p: parameterColumns(P) columns) over U x P.
 IntervalMatrix jacobianEnclosure(const SquareSystem& system, const IntervalVector& U,
                                  const IntervalParameters& P, IntervalMatrix* Hp = nullptr);
 

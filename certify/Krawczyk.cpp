@@ -48,7 +48,7 @@ std::optional<KrawczykResult> encloseSolutions(const SquareSystem& system,
   // First radius: the change du = -H_u^-1 H_p dp over half the box, with a margin and a floor.
   Eigen::VectorXd h;
   Eigen::MatrixXd J, Jp;
-  system.linearize(uStar, midpoint(P), h, J, &Jp, !P.load.empty());
+  system.linearize(uStar, midpoint(P), h, J, &Jp);
   const Eigen::MatrixXd S = -J.partialPivLu().solve(Jp);
   Eigen::VectorXd halfWidths(Jp.cols());
   for (int i = 0; i < n; ++i) {

@@ -43,8 +43,7 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U,
   using D1 = Dual<Interval, K>;
   using D2 = Dual<D1, K>;
   const Robot& robot = sys.robot();
-  const int n = sys.cableCount(), N = sys.size(), np = 2 * n + static_cast<int>(P.load.size()),
-            V = N + np;
+  const int n = sys.cableCount(), N = sys.size(), np = parameterColumns(P), V = N + np;
   const double Fs = sys.scaling().force;
 
   SecondDerivatives s;
@@ -140,8 +139,8 @@ IntervalMatrix timesRight(const IntervalMatrix& A, const Eigen::MatrixXd& T) {
 SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const IntervalVector& U,
                                             const IntervalParameters& P, const CableFrames& frames,
                                             const TubeShape& shape) {
-  const int n = sys.cableCount(), N = sys.size(), dof = sys.dof(),
-            np = 2 * n + static_cast<int>(P.load.size()), V = N + np;
+  const int n = sys.cableCount(), N = sys.size(), dof = sys.dof(), np = parameterColumns(P),
+            V = N + np;
   const double Fs = sys.scaling().force;
   // The pose's geometry and the wrenches, rotated: d/dv~ = sum_v T(v, v~) d/dv on the unknowns.
   const SecondDerivatives geo = secondDerivatives(sys, U, P, false);
@@ -222,8 +221,7 @@ IntervalMatrix times(const Eigen::MatrixXd& C, const IntervalMatrix& A) {
 
 IntervalMatrix contractionEnclosure(const SquareSystem& sys, const IntervalVector& U,
                                     const IntervalParameters& P, const Eigen::MatrixXd& C) {
-  const int n = sys.cableCount(), N = sys.size(), np = 2 * n + static_cast<int>(P.load.size()),
-            V = N + np;
+  const int n = sys.cableCount(), N = sys.size(), np = parameterColumns(P), V = N + np;
   const SecondDerivatives s = secondDerivatives(sys, U, P);
   const IntervalParameters Pc = pointParameters(midpoint(P));
   IntervalVector Uc(N);

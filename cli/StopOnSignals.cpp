@@ -37,8 +37,6 @@ StopOnSignals::~StopOnSignals() {
   sigaction(SIGTERM, &previousTerminate, nullptr);
 }
 
-bool StopOnSignals::asked() const { return received != 0; }
-
 void StopOnSignals::endAsSignalled() const {
   const int signal = received;
   std::signal(signal, SIG_DFL);

@@ -13,7 +13,6 @@ class StopOnSignals {
   StopOnSignals(const StopOnSignals&) = delete;
   StopOnSignals& operator=(const StopOnSignals&) = delete;
 
-  bool asked() const;
   // Once the files are valid: ends the process by the signal that asked the stop.
   [[noreturn]] void endAsSignalled() const;
 };

@@ -34,13 +34,18 @@ int loadCountOf(const CableParameters& a, const CableParameters& b) {
 }  // namespace
 
 CableParameters interpolate(const CableParameters& from, const CableParameters& to, double t) {
-  if (t == 1.0) return to;
+  const int m = loadCountOf(from, to);
+  if (t == 1.0) {  // the end as given, in the path's layout (an empty load is a zero one)
+    CableParameters p = to;
+    p.load.resize(m, 0.0);
+    return p;
+  }
   CableParameters p = from;
   for (std::size_t i = 0; i < p.L0.size(); ++i) {
     p.L0[i] = from.L0[i] + t * (to.L0[i] - from.L0[i]);
     p.E[i] = 1.0 / (1.0 / from.E[i] + t * (1.0 / to.E[i] - 1.0 / from.E[i]));
   }
-  if (const int m = loadCountOf(from, to)) {
+  if (m) {
     const Eigen::VectorXd a = loadVector(from, m), b = loadVector(to, m);
     p.load.resize(m);
     for (int k = 0; k < m; ++k) p.load[k] = a[k] + t * (b[k] - a[k]);
@@ -168,7 +173,7 @@ class BranchFollower {
   void computeTangent(const CableParameters& p) {
     Eigen::VectorXd H;
     Eigen::MatrixXd Hu, Hp;
-    system_.linearize(u_, p, H, Hu, &Hp, loadCountOf(from_, to_) > 0);
+    system_.linearize(u_, p, H, Hu, &Hp);
     lu_.compute(Hu);
     if (!(lu_.rcond() > options_.newton.singularRcond))
       throw BranchLost("the Jacobian is singular on the branch at t = " + messageNumber(t_));

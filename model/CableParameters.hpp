@@ -35,6 +35,12 @@ struct CableParametersOf {
 };
 using CableParameters = CableParametersOf<double>;
 
+// The columns of H_p at p: L0 and E of every cable, then the load's when p has one.
+template <typename S>
+int parameterColumns(const CableParametersOf<S>& p) {
+  return static_cast<int>(2 * p.L0.size() + p.load.size());
+}
+
 // The load as the model's assembly takes it: null when there is none.
 template <typename S>
 const S* loadOf(const CableParametersOf<S>& p) {
@@ -42,7 +48,7 @@ const S* loadOf(const CableParametersOf<S>& p) {
 }
 
 // The kinds, in the column order of H_p (SquareSystem::linearize): L0_1..L0_n, then E_1..E_n,
-// then (when asked for) the load: the mass change, then the wrench's components.
+// then (when the parameters have one) the load: the mass change, then the wrench's components.
 enum class CableParameter { L0, E };
 constexpr int parameterColumn(CableParameter kind, int cable, int cables) {
   return (kind == CableParameter::L0 ? 0 : cables) + cable;

@@ -115,18 +115,18 @@ CableTerms<Dof, T> cableTerms(const Robot& robot, int i, const PlatformPlacement
                                   cableEndPoint(Fx, Fz, L0, EA, T(robot.weightPerLength(i))));
 }
 
+// The component of CableTerms::wrench that is the vertical force.
+template <int Dof>
+constexpr int kVerticalForce = Dof == 3 ? 1 : 2;
+
 // The wrench that does not come from the cables: weight at G and the constant external wrench,
-// in the component order of CableTerms::wrench.
+// in the component order of CableTerms::wrench (Robot::externalWrenchComponent's).
 template <int Dof>
 std::array<double, Dof> appliedWrench(const Robot& robot) {
-  const Eigen::Vector3d f =
-      robot.externalForce + Eigen::Vector3d(0, 0, -robot.mass * robot.gravity);
-  const Eigen::Vector3d& m = robot.externalMoment;
-  if constexpr (Dof == 3) {
-    return {f.x(), f.z(), m.y()};
-  } else {
-    return {f.x(), f.y(), f.z(), m.x(), m.y(), m.z()};
-  }
+  std::array<double, Dof> w;
+  for (int k = 0; k < Dof; ++k) w[k] = robot.externalWrenchComponent(k);
+  w[kVerticalForce<Dof>] -= robot.mass * robot.gravity;
+  return w;
 }
 
 }  // namespace cdpr

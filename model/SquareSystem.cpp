@@ -59,13 +59,13 @@ void SquareSystem::residual(const Eigen::VectorXd& u, const CableParameters& p,
 }
 
 void SquareSystem::linearize(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H,
-                             Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp, bool withLoad) const {
+                             Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp) const {
   H.resize(size());
   Hu.setZero(size(), size());
-  if (Hp) Hp->setZero(size(), parameterCount() + (withLoad ? loadCount() : 0));
+  if (Hp) Hp->setZero(size(), parameterColumns(p));
   auto assemble = dof_ == 3 ? assembleLinearization<3, double> : assembleLinearization<6, double>;
   assemble(*this, u.data(), p.L0.data(), p.E.data(), loadOf(p), H.data(), Hu.data(),
-           Hp ? Hp->data() : nullptr, withLoad);
+           Hp ? Hp->data() : nullptr);
 }
 
 CableHessians SquareSystem::cableHessians(const Eigen::VectorXd& u, const CableParameters& p,

@@ -55,13 +55,12 @@ class SquareSystem {
   // Indices of u that must stay positive: the Fx_i.
   std::vector<int> positiveVariables() const;
   int parameterCount() const { return 2 * cables_; }  // columns of H_p: L0_1..L0_n, E_1..E_n
-  int loadCount() const { return kLoadMass + dof_; }  // the load's columns, when asked for
 
   void residual(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H) const;
-  // H, H_u and, if Hp is given, H_p with respect to (L0_1..L0_n [m], E_1..E_n [Pa]), then with
-  // withLoad the load's entries (CableParametersOf::load: mass [kg], wrench [N], [N m]).
+  // H, H_u and, if Hp is given, H_p with respect to (L0_1..L0_n [m], E_1..E_n [Pa]), then, when p
+  // has a load, its entries (CableParametersOf::load: mass [kg], wrench [N], [N m]).
   void linearize(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H,
-                 Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp = nullptr, bool withLoad = false) const;
+                 Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp = nullptr) const;
   // Second derivatives of every cable's terms with respect to its local unknowns, in scaled
   // variables and scaled rows (see CableHessians).
   CableHessians cableHessians(const Eigen::VectorXd& u, const CableParameters& p,

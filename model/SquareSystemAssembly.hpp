@@ -1,9 +1,9 @@
 // The assembly of H(u; p) and its Jacobians from the cables' terms, templated on the base
 // scalar S (double for SquareSystem, an interval type for certification), so that the scaling
 // and the layout are written once. Raw arrays: H has size() entries; Hu (size() x size()) and Hp
-// (size() x parameterCount(), columns L0_1..L0_n then E_1..E_n, then with loadColumns the load's
-// columns) are column-major and zeroed by the caller; u is scaled, L0 [m] and E [Pa] are per
-// cable, load is null or CableParametersOf::load.
+// (size() x parameterColumns(p), columns L0_1..L0_n then E_1..E_n, then the load's when there is
+// one) are column-major and zeroed by the caller; u is scaled, L0 [m] and E [Pa] are per cable,
+// load is null or CableParametersOf::load.
 #pragma once
 
 #include "model/CableTerms.hpp"
@@ -18,7 +18,7 @@ void appliedWithLoad(const Robot& robot, const S* load, S* wrench) {
   const auto applied = appliedWrench<Dof>(robot);
   for (int k = 0; k < Dof; ++k) wrench[k] = S(applied[k]);
   if (!load) return;
-  constexpr int vertical = Dof == 3 ? 1 : 2;  // the force's z component
+  constexpr int vertical = kVerticalForce<Dof>;
   wrench[vertical] = wrench[vertical] - load[0] * robot.gravity;
   for (int k = 0; k < Dof; ++k) wrench[k] = wrench[k] + load[kLoadMass + k];
 }
@@ -47,7 +47,7 @@ void assembleResidual(const SquareSystem& sys, const S* u, const S* L0, const S*
 
 template <int Dof, typename S>
 void assembleLinearization(const SquareSystem& sys, const S* u, const S* L0, const S* E,
-                           const S* load, S* H, S* Hu, S* Hp, bool loadColumns = false) {
+                           const S* load, S* H, S* Hu, S* Hp) {
   // Local variables of one cable: pose, Fx, Fz, L0, E.
   constexpr int K = Dof + 4;
   using D = Dual<S, K>;
@@ -60,9 +60,8 @@ void assembleLinearization(const SquareSystem& sys, const S* u, const S* L0, con
   S applied[Dof];
   appliedWithLoad<Dof>(robot, load, applied);
   for (int k = 0; k < Dof; ++k) H[2 * n + k] = applied[k] / sys.rowScale(2 * n + k);
-  if (Hp && loadColumns) {  // the load enters the equilibrium rows alone, linearly
-    constexpr int vertical = Dof == 3 ? 1 : 2;
-    const int r = 2 * n + vertical;
+  if (Hp && load) {  // the load enters the equilibrium rows alone, linearly
+    const int r = 2 * n + kVerticalForce<Dof>;
     Hp[r + loadColumn(0, n) * N] = S(-robot.gravity) / sys.rowScale(r);
     for (int k = 0; k < Dof; ++k)
       Hp[2 * n + k + loadColumn(kLoadMass + k, n) * N] = S(1.0) / sys.rowScale(2 * n + k);

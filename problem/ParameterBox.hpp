@@ -49,8 +49,6 @@ class ParameterBox {
   std::vector<int> signsAt(const Eigen::VectorXd& point, double tolerance = 0) const;
   // The kinds present, in the order of their first coordinates.
   std::vector<ParameterKind> kinds() const;
-  // Whether a coordinate is a load (the model's H_p then needs the load's columns).
-  bool hasLoad() const { return loadSize_ > 0; }
   // Every side as an S(lower, upper): the box in intervals.
   template <typename S>
   std::vector<S> sides() const;
@@ -61,6 +59,8 @@ class ParameterBox {
   // The map. The column of the model's parameter vector (H_p) that coordinate j moves, and the
   // coordinate of a column (-1 when the box does not move it).
   int column(int j) const { return columns_[j]; }
+  // The entry of CableParametersOf::load that a load coordinate j moves.
+  int loadEntry(int j) const { return columns_[j] - 2 * cables_; }
   int coordinateOfColumn(int column) const;
   // The model's parameters at a point of the box (doubles or intervals, any indexable point);
   // the parameters the box does not hold stay at their nominal values. A load coordinate gives
@@ -107,20 +107,10 @@ CableParametersOf<S> ParameterBox::at(const CableParameters& nominal, const Poin
   if (loadSize_ > 0 && p.load.empty()) p.load.assign(loadSize_, S(0.0));
   for (int j = 0; j < size(); ++j) {
     const BoxCoordinate& c = coordinates_[j];
-    switch (c.kind) {
-      case ParameterKind::E:
-        p.E[c.cable] = point[j];
-        break;
-      case ParameterKind::L0:
-        p.L0[c.cable] = point[j];
-        break;
-      case ParameterKind::PlatformMass:
-        p.load[0] = point[j] - c.nominal;
-        break;
-      case ParameterKind::ExternalWrench:
-        p.load[kLoadMass + c.cable] = point[j] - c.nominal;
-        break;
-    }
+    if (isLoad(c.kind))
+      p.load[loadEntry(j)] = point[j] - c.nominal;
+    else
+      (c.kind == ParameterKind::E ? p.E : p.L0)[c.cable] = point[j];
   }
   return p;
 }

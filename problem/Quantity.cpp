@@ -46,9 +46,9 @@ std::vector<Target> extremaTargets(const Robot& robot, bool pose, bool tensions)
 double quantityAt(const SquareSystem& system, const Quantity& q, const Eigen::VectorXd& u,
                   const CableParameters& p, const Eigen::VectorXd& nominalPose, Eigen::VectorXd* du,
                   Eigen::VectorXd* dp) {
-  const int N = system.size(), n = system.cableCount();
+  const int N = system.size();
   if (du) *du = Eigen::VectorXd::Zero(N);
-  if (dp) *dp = Eigen::VectorXd::Zero(2 * n + static_cast<int>(p.load.size()));
+  if (dp) *dp = Eigen::VectorXd::Zero(parameterColumns(p));
   if (q.kind == QuantityKind::PoseError) {
     const double scale = system.columnScale(q.index);
     if (du) (*du)[q.index] = scale;

@@ -50,35 +50,32 @@ std::vector<Eigen::VectorXd> startingPoints(const ExtremaProblem& problem, const
 
 ExtremumSolution solveFromStarts(const ExtremumSolver& backend, ExtremumQuery query,
                                  const std::vector<Eigen::VectorXd>& starts) {
+  auto usable = [](const ExtremumSolution& s) {
+    return s.feasible && s.status != SolveStatus::Failed;
+  };
   ExtremumSolution best;
-  bool have = false;
   Evaluations total;
   double seconds = 0;
   const StopClock clock(query.limits.seconds);
   std::size_t run = 0;
   for (const Eigen::VectorXd& start : starts) {
     if (run > 0 && clock.expired()) break;
-    ++run;
     query.start = start;
     // Positive always: a limit of 0 is no limit to some optimisers (NLopt).
     query.limits.seconds = std::max(clock.remaining(), 1e-9);
     ExtremumSolution s = solveExtremum(backend, query);
     total.add(s.evaluations);
     seconds += s.seconds;
-    const bool usable = s.feasible && s.status != SolveStatus::Failed;
-    const bool better =
-        !have || !(best.feasible && best.status != SolveStatus::Failed) ||
-        (query.maximize ? s.checkedValue > best.checkedValue : s.checkedValue < best.checkedValue);
-    if (!have || (usable && better)) best = std::move(s);
-    have = true;
+    const bool better = !usable(best) || (query.maximize ? s.checkedValue > best.checkedValue
+                                                         : s.checkedValue < best.checkedValue);
+    if (run++ == 0 || (usable(s) && better)) best = std::move(s);
   }
   best.evaluations = total;
   best.seconds = seconds;
   if (run < starts.size()) {
     const std::string cut = std::to_string(run) + " of " + std::to_string(starts.size()) +
                             " starts run: " + clock.why();
-    const bool usable = best.feasible && best.status != SolveStatus::Failed;
-    if (!usable) best.status = SolveStatus::TimeLimit;
+    if (!usable(best)) best.status = SolveStatus::TimeLimit;
     best.message = best.message.empty() ? cut : cut + "; " + best.message;
   }
   return best;

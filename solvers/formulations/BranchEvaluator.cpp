@@ -35,7 +35,7 @@ double BranchEvaluator::value(const Eigen::VectorXd& point, Eigen::VectorXd* gra
     ++counts_.gradient;
     Eigen::VectorXd h;
     Eigen::MatrixXd Hu, Hp;
-    system_.linearize(u_, p, h, Hu, &Hp, problem_.box.hasLoad());
+    system_.linearize(u_, p, h, Hu, &Hp);
     const Eigen::VectorXd lambda = Hu.transpose().partialPivLu().solve(du);
     const Eigen::VectorXd full = dp - Hp.transpose() * lambda;
     gradient->resize(problem_.box.size());

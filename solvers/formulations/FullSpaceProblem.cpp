@@ -74,7 +74,7 @@ void FullSpaceProblem::constraintJacobian(const double* x, double* jacobian) {
   split(x, u, p);
   ++s_.evaluations.jacobian;
   Eigen::MatrixXd Hu, Hp;
-  system_.linearize(u, p, h, Hu, &Hp, problem_.box.hasLoad());
+  system_.linearize(u, p, h, Hu, &Hp);
   const int cols = variables();
   for (int i = 0; i < N_; ++i) {
     for (int j = 0; j < N_; ++j) jacobian[i * cols + j] = Hu(i, j);
@@ -140,7 +140,7 @@ Eigen::MatrixXd FullSpaceProblem::reduceToBox(const Eigen::MatrixXd& full) const
 
 Eigen::MatrixXd FullSpaceProblem::objectiveHessian(const Eigen::VectorXd& u,
                                                    const CableParameters& p) const {
-  const int n = system_.cableCount(), m = N_ + 2 * n + static_cast<int>(p.load.size());
+  const int m = N_ + parameterColumns(p);
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(m, m);
   if (q_.quantity.kind == QuantityKind::PoseError) return reduceToBox(h);
   const int i = q_.quantity.index, cx = system_.dof() + 2 * i;
