@@ -54,7 +54,7 @@ constexpr double kStiffStrain = 0.01;
 bool poseCellWorthTrying(const SquareSystem& system, const IntervalParameters& P,
                          const Eigen::VectorXd& u) {
   // The pose cell's coordinates are the cables' (lengths and compliances) alone.
-  if (!P.load.empty()) return false;
+  if (offsetCount(P) > 0) return false;
   bool lengths = false;
   for (const Interval& L0 : P.L0) lengths = lengths || !L0.isPoint();
   if (!lengths) return false;

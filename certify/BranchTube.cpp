@@ -12,7 +12,7 @@ namespace cdpr {
 std::vector<Interval> tubeCoordinates(const IntervalParameters& P) {
   std::vector<Interval> p(P.L0.begin(), P.L0.end());
   for (const Interval& E : P.E) p.push_back(1.0 / E);
-  p.insert(p.end(), P.load.begin(), P.load.end());  // linear in the load: as it is
+  for (int k = 0; k < offsetCount(P); ++k) p.push_back(offsetAt(P, k));  // as they are
   return p;
 }
 
@@ -142,7 +142,7 @@ class TubeProver {
     mid_ = midpoint(P_);
     t_.center.assign(mid_.L0.begin(), mid_.L0.end());
     for (double E : mid_.E) t_.center.push_back(1.0 / E);
-    t_.center.insert(t_.center.end(), mid_.load.begin(), mid_.load.end());
+    for (int k = 0; k < offsetCount(mid_); ++k) t_.center.push_back(offsetAt(mid_, k));
     Pc_ = pointParameters(mid_);
     for (int i = 0; i < n; ++i) Pc_.E[i] = 1.0 / Interval(t_.center[n + i]);
 
@@ -209,7 +209,7 @@ class TubeProver {
     }
   }
 
-  // The parameters at tube offsets dv from the centre (lengths, compliances, then the load).
+  // The parameters at tube offsets dv from the centre (lengths, compliances, then the offsets).
   CableParameters parametersAt(const Eigen::VectorXd& dv) const {
     const int n = system_.cableCount();
     CableParameters q = mid_;
@@ -217,7 +217,7 @@ class TubeProver {
       q.L0[i] += dv[i];
       q.E[i] = 1.0 / (t_.center[n + i] + dv[n + i]);
     }
-    for (std::size_t k = 0; k < q.load.size(); ++k) q.load[k] += dv[2 * n + static_cast<int>(k)];
+    for (int k = 0; k < offsetCount(q); ++k) offsetAt(q, k) += dv[2 * n + k];
     return q;
   }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "model/CableTerms.hpp"
+
 namespace cdpr {
 
 CableFrames CableFrames::at(const SquareSystem& system, const Eigen::VectorXd& u,
@@ -12,7 +14,7 @@ CableFrames CableFrames::at(const SquareSystem& system, const Eigen::VectorXd& u
   f.T = Eigen::MatrixXd::Identity(N, N);
   f.R = Eigen::MatrixXd::Identity(N, N);
   for (int i = 0; i < system.cableCount(); ++i) {
-    const double w = system.robot().weightPerLength(i);
+    const double w = weightPerLength(system.robot(), i, p);
     const double slope = (c.forces(i, 1) - 0.5 * w * p.L0[i]) / c.forces(i, 0);
     const double r = std::sqrt(1 + slope * slope);
     Eigen::Matrix2d Q;

@@ -15,14 +15,17 @@ bool inside(const IntervalVector& inner, const IntervalVector& outer) {
   return true;
 }
 
-// The parameters on the segment [t0, t1] of the path: E is monotone in t (linear in 1/E) and
-// L0 linear, so the hull of the two ends holds them all.
+// The parameters on the segment [t0, t1] of the path: E is monotone in t (linear in 1/E), L0
+// and the offsets linear, so the hull of the two ends holds them all (the ends share the path's
+// layout: interpolate's).
 IntervalParameters segment(const CableParameters& a, const CableParameters& b) {
-  IntervalParameters P;
+  IntervalParameters P = pointParameters(a);
   for (std::size_t i = 0; i < a.L0.size(); ++i) {
-    P.L0.push_back(hull(Interval(a.L0[i]), Interval(b.L0[i])));
-    P.E.push_back(hull(Interval(a.E[i]), Interval(b.E[i])));
+    P.L0[i] = hull(Interval(a.L0[i]), Interval(b.L0[i]));
+    P.E[i] = hull(Interval(a.E[i]), Interval(b.E[i]));
   }
+  for (int k = 0; k < offsetCount(P); ++k)
+    offsetAt(P, k) = hull(Interval(offsetAt(a, k)), Interval(offsetAt(b, k)));
   return P;
 }
 

@@ -9,6 +9,7 @@ IntervalParameters pointParameters(const CableParameters& p) {
   b.L0.assign(p.L0.begin(), p.L0.end());
   b.E.assign(p.E.begin(), p.E.end());
   b.load.assign(p.load.begin(), p.load.end());
+  b.geometry.assign(p.geometry.begin(), p.geometry.end());
   return b;
 }
 
@@ -17,6 +18,7 @@ CableParameters midpoint(const IntervalParameters& P) {
   for (const auto& x : P.L0) p.L0.push_back(x.mid());
   for (const auto& x : P.E) p.E.push_back(x.mid());
   for (const auto& x : P.load) p.load.push_back(x.mid());
+  for (const auto& x : P.geometry) p.geometry.push_back(x.mid());
   return p;
 }
 
@@ -41,9 +43,9 @@ IntervalVector residualEnclosure(const SquareSystem& system, const IntervalVecto
                                  const IntervalParameters& P) {
   IntervalVector H(system.size());
   if (system.dof() == 3)
-    assembleResidual<3, Interval>(system, U.data(), P.L0.data(), P.E.data(), loadOf(P), H.data());
+    assembleResidual<3, Interval>(system, U.data(), P, H.data());
   else
-    assembleResidual<6, Interval>(system, U.data(), P.L0.data(), P.E.data(), loadOf(P), H.data());
+    assembleResidual<6, Interval>(system, U.data(), P, H.data());
   return H;
 }
 
@@ -55,11 +57,9 @@ IntervalMatrix jacobianEnclosure(const SquareSystem& system, const IntervalVecto
   if (Hp) *Hp = IntervalMatrix(N, parameterColumns(P));
   Interval* hp = Hp ? Hp->a.data() : nullptr;
   if (system.dof() == 3)
-    assembleLinearization<3, Interval>(system, U.data(), P.L0.data(), P.E.data(), loadOf(P),
-                                       H.data(), Hu.a.data(), hp);
+    assembleLinearization<3, Interval>(system, U.data(), P, H.data(), Hu.a.data(), hp);
   else
-    assembleLinearization<6, Interval>(system, U.data(), P.L0.data(), P.E.data(), loadOf(P),
-                                       H.data(), Hu.a.data(), hp);
+    assembleLinearization<6, Interval>(system, U.data(), P, H.data(), Hu.a.data(), hp);
   return Hu;
 }
 

@@ -55,8 +55,7 @@ std::optional<KrawczykResult> encloseSolutions(const SquareSystem& system,
     halfWidths[i] = 0.5 * P.L0[i].width();
     halfWidths[n + i] = 0.5 * P.E[i].width();
   }
-  for (std::size_t k = 0; k < P.load.size(); ++k)
-    halfWidths[2 * n + static_cast<int>(k)] = 0.5 * P.load[k].width();
+  for (int k = 0; k < offsetCount(P); ++k) halfWidths[2 * n + k] = 0.5 * offsetAt(P, k).width();
   Eigen::VectorXd radius = 1.5 * (S.cwiseAbs() * halfWidths);
   for (int j = 0; j < N; ++j) radius[j] = std::max(radius[j], 1e-12 * (1.0 + std::abs(uStar[j])));
 

@@ -2,6 +2,7 @@
 
 #include "model/CableTerms.hpp"
 #include "model/Dual.hpp"
+#include "model/SquareSystemAssembly.hpp"
 
 namespace cdpr {
 
@@ -35,11 +36,12 @@ void hullInto(Dual<T, K>& a, const Dual<T, K>& b) {
   for (int k = 0; k < K; ++k) hullInto(a.d[k], b.d[k]);
 }
 
-template <int Dof>
+template <int Dof, bool WithGeometry>
 SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U,
                          const IntervalParameters& P, bool withIrvine) {
-  // Local variables of one cable, physical units: pose, Fx, Fz, L0, E.
-  constexpr int K = Dof + 4;
+  // Local variables of one cable, physical units: pose, Fx, Fz, L0, E (and the geometry's).
+  constexpr int K = kCableLocals<Dof, WithGeometry>;
+  constexpr int kMounting = Dof + 4, kCenterOfMass = kMounting + kMountingEntries;
   using D1 = Dual<Interval, K>;
   using D2 = Dual<D1, K>;
   const Robot& robot = sys.robot();
@@ -57,11 +59,37 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U,
   };
   D2 pose[Dof];
   for (int j = 0; j < Dof; ++j) pose[j] = seed(U[j] * sys.columnScale(j), j);
-  const auto placement = placePlatform<Dof>(robot, pose);
+  PlatformPlacement<D2> placement;
+  if constexpr (WithGeometry) {
+    const Vec3<Interval> g0 = centerOfMassWith(robot, P.geometry.data());
+    Vec3<D2> g;
+    for (int k = 0; k < 3; ++k) g[k] = seed(g0[k], kCenterOfMass + k);
+    placement = placePlatform<Dof>(pose, g);
+  } else {
+    placement = placePlatform<Dof>(robot, pose);
+  }
 
   for (int i = 0; i < n; ++i) {
     const int cx = Dof + 2 * i, cz = cx + 1;
     const D2 L0 = seed(P.L0[i], Dof + 2), E = seed(P.E[i], Dof + 3);
+    // The mounting: the robot's own (doubles), or varied by the box (seeded locals).
+    auto mounting = [&] {
+      if constexpr (WithGeometry) {
+        const CableMounting<Interval> m0 = mountingWith(robot, i, P.geometry.data());
+        CableMounting<D2> m;
+        for (int k = 0; k < 3; ++k) {
+          m.A[k] = seed(m0.A[k], kMounting + k);
+          m.b[k] = seed(m0.b[k], kMounting + 3 + k);
+        }
+        // w = mu g: linear in the density's offset.
+        m.w = D2(m0.w);
+        m.w.v.d[kMounting + 6] = Interval(robot.gravity);
+        m.w.d[kMounting + 6] = D1(robot.gravity);
+        return m;
+      } else {
+        return robotMounting(robot, i);
+      }
+    }();
     // The force box in pieces, the hull of their enclosures: the interval second derivatives
     // overestimate in proportion to the box, and the forces are what the box is widest in.
     // (The geometry and the wrenches are bilinear in the forces: one piece serves them.)
@@ -72,10 +100,10 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U,
       for (int b = 0; b < pieces; ++b) {
         const D2 Fx = seed(piece(FxBox, a, pieces), Dof),
                  Fz = seed(piece(FzBox, b, pieces), Dof + 1);
-        const auto tp =
-            withIrvine
-                ? cableTerms<Dof, D2>(robot, i, placement, Fx, Fz, L0, E * robot.cables[i].area())
-                : cableTermsAround<Dof, D2>(robot, i, placement, Fx, Fz, {D2(0.0), D2(0.0)});
+        const auto tp = withIrvine ? cableTerms<Dof, D2>(mounting, i, placement, Fx, Fz, L0,
+                                                         E * robot.cables[i].area())
+                                   : cableTermsAround<Dof, D2>(mounting, i, placement, Fx, Fz,
+                                                               {D2(0.0), D2(0.0)});
         if (a == 0 && b == 0) {
           t = tp;
           continue;
@@ -85,7 +113,9 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U,
         for (int k = 0; k < Dof; ++k) hullInto(t.wrench[k], tp.wrench[k]);
       }
 
-    // Column of each local unknown and its scale; global index and scale of each local variable.
+    // Column of each local unknown and its scale; global index and scale of each local variable
+    // (the parameters' in physical units, after the N unknowns).
+    const auto columns = parameterLocalColumns<Dof, WithGeometry>(P, i);
     int column[Dof + 2], global[K];
     double scale[K];
     for (int j = 0; j < Dof; ++j) {
@@ -95,17 +125,18 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U,
     column[Dof] = global[Dof] = cx;
     column[Dof + 1] = global[Dof + 1] = cz;
     scale[Dof] = scale[Dof + 1] = Fs;
-    global[Dof + 2] = N + i;
-    global[Dof + 3] = N + n + i;
-    scale[Dof + 2] = scale[Dof + 3] = 1.0;
+    for (int k = Dof + 2; k < K; ++k) {
+      global[k] = N + columns[k - Dof - 2];
+      scale[k] = 1.0;
+    }
 
     auto add = [&](int r, const D2& y) {
       const double rs = sys.rowScale(r);
       for (int v = 0; v < K; ++v) {
         for (int c = 0; c < Dof + 2; ++c)
           s.dHu[global[v]](r, column[c]) += y.d[c].d[v] * (scale[c] * scale[v] / rs);
-        s.dHp[global[v]](r, i) += y.d[Dof + 2].d[v] * (scale[v] / rs);
-        s.dHp[global[v]](r, n + i) += y.d[Dof + 3].d[v] * (scale[v] / rs);
+        for (int k = Dof + 2; k < K; ++k)
+          s.dHp[global[v]](r, columns[k - Dof - 2]) += y.d[k].d[v] * (scale[v] / rs);
       }
     };
     add(2 * i, t.residualX);
@@ -119,8 +150,11 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U,
 
 SecondDerivatives secondDerivatives(const SquareSystem& system, const IntervalVector& U,
                                     const IntervalParameters& P, bool withIrvine) {
-  return system.dof() == 3 ? second<3>(system, U, P, withIrvine)
-                           : second<6>(system, U, P, withIrvine);
+  if (!P.geometry.empty())
+    return system.dof() == 3 ? second<3, true>(system, U, P, withIrvine)
+                             : second<6, true>(system, U, P, withIrvine);
+  return system.dof() == 3 ? second<3, false>(system, U, P, withIrvine)
+                           : second<6, false>(system, U, P, withIrvine);
 }
 
 IntervalMatrix timesRight(const IntervalMatrix& A, const Eigen::MatrixXd& T) {
@@ -233,6 +267,7 @@ IntervalMatrix contractionEnclosure(const SquareSystem& sys, const IntervalVecto
     offset[N + i] = P.L0[i] - Pc.L0[i];
     offset[N + n + i] = P.E[i] - Pc.E[i];
   }
+  for (int k = 0; k < offsetCount(P); ++k) offset[N + 2 * n + k] = offsetAt(P, k) - offsetAt(Pc, k);
   // I - C H_u(u~, p~), then the first-order change, C applied before enclosing.
   const IntervalMatrix Jc = jacobianEnclosure(sys, Uc, Pc);
   IntervalMatrix M = times(C, Jc);
@@ -268,8 +303,8 @@ IntervalVector preconditionedResidual(const SquareSystem& system, const Eigen::V
       centered[i] += CHp(i, q) * (P.L0[q] - Pc.L0[q]);
       centered[i] += CHp(i, n + q) * (P.E[q] - Pc.E[q]);
     }
-    for (std::size_t k = 0; k < P.load.size(); ++k)
-      centered[i] += CHp(i, 2 * n + static_cast<int>(k)) * (P.load[k] - Pc.load[k]);
+    for (int k = 0; k < offsetCount(P); ++k)
+      centered[i] += CHp(i, 2 * n + k) * (offsetAt(P, k) - offsetAt(Pc, k));
   }
   IntervalVector r(N);
   for (int i = 0; i < N; ++i) r[i] = intersect(direct[i], centered[i]);

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "io/CertificationJson.hpp"
+#include "model/CableTerms.hpp"
 #include "model/IrvineCable.hpp"
 
 namespace cdpr {
@@ -43,7 +44,7 @@ void printConfiguration(const std::string& title, const Robot& robot, const Conf
   for (int i = 0; i < robot.cableCount(); ++i) {
     const double Fx = c.forces(i, 0), Fz = c.forces(i, 1);
     std::printf("%-6d %14.9f %12.4g %14.8f %14.8f %14.8f %14.8f\n", i + 1, p.L0[i], p.E[i], Fx, Fz,
-                tensionAtWinch(Fx, Fz, p.L0[i], robot.weightPerLength(i)),
+                tensionAtWinch(Fx, Fz, p.L0[i], weightPerLength(robot, i, p)),
                 tensionAtPlatform(Fx, Fz));
   }
   std::printf("largest scaled residual: %.3g\n", residual);

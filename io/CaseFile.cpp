@@ -53,15 +53,16 @@ std::vector<ClosureCondition> readClosure(const JsonNode& node, int cables) {
   return closure;
 }
 
-// One uncertainty object: {"relative": [lo, hi]} or {"range": [lo, hi]} for E and the platform
-// mass; {"plus_minus": d} or {"offset": [lo, hi]} for L0.
+// One uncertainty object: {"relative": [lo, hi]} or {"range": [lo, hi]} for E, the platform
+// mass and a linear density; {"plus_minus": d} or {"offset": [lo, hi]} for L0.
 ParameterUncertainty readOne(const JsonNode& node, ParameterKind kind, int cable) {
   using Form = ParameterUncertainty::Form;
   ParameterUncertainty u;
   u.kind = kind;
   u.cable = cable;
   u.field = node.path();
-  if (kind == ParameterKind::E || kind == ParameterKind::PlatformMass) {
+  if (kind == ParameterKind::E || kind == ParameterKind::PlatformMass ||
+      kind == ParameterKind::LinearDensity) {
     node.allowOnly({"relative", "range"});
     if (node.has("relative") == node.has("range"))
       node.fail("give exactly one of \"relative\" and \"range\"");
@@ -69,9 +70,11 @@ ParameterUncertainty readOne(const JsonNode& node, ParameterKind kind, int cable
     const JsonNode r = node[relative ? "relative" : "range"];
     std::tie(u.a, u.b) = r.range();
     u.form = relative ? Form::Relative : Form::Range;
-    if (kind == ParameterKind::E) {
+    if (kind != ParameterKind::PlatformMass) {
       if (relative && !(1.0 + u.a > 0)) r.fail("a relative lower bound must be above -1");
-      if (!relative && !(u.a > 0)) r.fail("E bounds must be positive");
+      if (!relative && !(u.a > 0))
+        r.fail(kind == ParameterKind::E ? "E bounds must be positive"
+                                        : "linear density bounds must be positive");
     } else {
       if (relative && !(1.0 + u.a >= 0)) r.fail("a relative lower bound must be -1 or above");
       if (!relative && !(u.a >= 0)) r.fail("mass bounds must not be negative");
@@ -108,7 +111,57 @@ void readWrench(const JsonNode& node, int dof, std::vector<ParameterUncertainty>
   }
 }
 
-// E or L0: one object for every cable, or a list with one object (or null) per cable.
+// The world (or platform) coordinates a point of this robot has: planar x and z, spatial x, y, z.
+std::vector<int> pointComponents(int dof) {
+  return dof == 3 ? std::vector<int>{0, 2} : std::vector<int>{0, 1, 2};
+}
+
+// One point's uncertainty: {"plus_minus": d} for each of its coordinates, or {"offset": [[lo,
+// hi], ...]}, one pair per coordinate.
+void readPoint(const JsonNode& node, ParameterKind kind, int point, int dof,
+               std::vector<ParameterUncertainty>& out) {
+  using Form = ParameterUncertainty::Form;
+  node.allowOnly({"plus_minus", "offset"});
+  if (node.has("plus_minus") == node.has("offset"))
+    node.fail("give exactly one of \"plus_minus\" and \"offset\"");
+  const std::vector<int> components = pointComponents(dof);
+  const bool plusMinus = node.has("plus_minus");
+  const JsonNode value = node[plusMinus ? "plus_minus" : "offset"];
+  if (!plusMinus) value.size(components.size(), components.size());
+  for (std::size_t k = 0; k < components.size(); ++k) {
+    ParameterUncertainty u;
+    u.kind = kind;
+    u.cable = point;
+    u.component = components[k];
+    if (plusMinus) {
+      u.form = Form::PlusMinus;
+      u.field = value.path();
+      u.a = value.nonNegative();
+    } else {
+      const JsonNode pair = value[k];
+      u.form = Form::Offset;
+      u.field = pair.path();
+      std::tie(u.a, u.b) = pair.range();
+    }
+    out.push_back(u);
+  }
+}
+
+// Winches or attachments: one object for every point, or a list with one (or null) per point.
+void readPoints(const JsonNode& child, ParameterKind kind, int cables, int dof,
+                std::vector<ParameterUncertainty>& out) {
+  if (child.isArray()) {
+    child.size(cables, cables);
+    for (int i = 0; i < cables; ++i) {
+      const JsonNode one = child[static_cast<std::size_t>(i)];
+      if (!one.raw().is_null()) readPoint(one, kind, i, dof, out);
+    }
+  } else {
+    for (int i = 0; i < cables; ++i) readPoint(child, kind, i, dof, out);
+  }
+}
+
+// E, L0 or mu: one object for every cable, or a list with one object (or null) per cable.
 void readPerCable(const JsonNode& child, ParameterKind kind, int cables,
                   std::vector<ParameterUncertainty>& out) {
   if (child.isArray()) {
@@ -126,7 +179,8 @@ void readPerCable(const JsonNode& child, ParameterKind kind, int cables,
 // Kind by kind in the order written (the box's coordinates follow it), cable by cable.
 void readUncertainty(const JsonNode& node, int cables, int dof,
                      std::vector<ParameterUncertainty>& out) {
-  node.allowOnly({"E", "L0", "platform_mass", "external_wrench"});
+  node.allowOnly({"E", "L0", "platform_mass", "external_wrench", "winches", "attachments",
+                  "center_of_mass", "linear_density"});
   for (const auto& entry : node.raw().items()) {
     const std::string& key = entry.key();
     const JsonNode child = node[key];
@@ -134,8 +188,16 @@ void readUncertainty(const JsonNode& node, int cables, int dof,
       readPerCable(child, ParameterKind::E, cables, out);
     else if (key == "L0")
       readPerCable(child, ParameterKind::L0, cables, out);
+    else if (key == "linear_density")
+      readPerCable(child, ParameterKind::LinearDensity, cables, out);
     else if (key == "platform_mass")
       out.push_back(readOne(child, ParameterKind::PlatformMass, 0));
+    else if (key == "winches")
+      readPoints(child, ParameterKind::Winches, cables, dof, out);
+    else if (key == "attachments")
+      readPoints(child, ParameterKind::Attachments, cables, dof, out);
+    else if (key == "center_of_mass")
+      readPoint(child, ParameterKind::CenterOfMass, 0, dof, out);
     else
       readWrench(child, dof, out);
   }

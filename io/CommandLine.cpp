@@ -78,48 +78,94 @@ QuantityChoice parseQuantities(const std::string& text) {
   return q;
 }
 
+namespace {
+
+// What `--at KIND=...` accepts for each kind: how many values and which numbers.
+struct AtKind {
+  const char* name;
+  enum class Sign { Positive, NonNegative, Any } sign;
+  int count;
+  const char* per;  // what the count counts, for messages
+};
+
+std::vector<AtKind> atKinds(int cables, int dof, int positions) {
+  using Sign = AtKind::Sign;
+  return {
+      {"E", Sign::Positive, cables, "one per cable"},
+      {"L0", Sign::Positive, cables, "one per cable"},
+      {"platform_mass", Sign::NonNegative, 1, ""},
+      {"external_wrench", Sign::Any, dof, "one per wrench component"},
+      {"winches", Sign::Any, cables * positions, "the coordinates of every winch in turn"},
+      {"attachments", Sign::Any, cables * positions, "the coordinates of every attachment in turn"},
+      {"center_of_mass", Sign::Any, positions, "its coordinates"},
+      {"linear_density", Sign::NonNegative, cables, "one per cable"}};
+}
+
+}  // namespace
+
 void applyAt(const std::vector<std::string>& specs, const Robot& robot, CableParameters& p) {
-  const int cables = robot.cableCount(), dof = robot.dof();
+  const int cables = robot.cableCount(), dof = robot.dof(), positions = robot.positionCount();
+  const std::vector<AtKind> kinds = atKinds(cables, dof, positions);
+  // The world (platform) coordinates a point's values give: planar x and z, spatial x, y, z.
+  const std::vector<int> axes = positions == 2 ? std::vector<int>{0, 2} : std::vector<int>{0, 1, 2};
   std::set<std::string> seen;
   for (const std::string& spec : specs) {
     const auto eq = spec.find('=');
-    const std::string kind = spec.substr(0, eq);
-    const bool mass = kind == "platform_mass", wrench = kind == "external_wrench";
-    if (eq == std::string::npos || (kind != "E" && kind != "L0" && !mass && !wrench))
-      throw InputError("--at", kind,
-                       "expected E=v1,...,vn, L0=v1,...,vn, platform_mass=m or "
+    const std::string name = spec.substr(0, eq);
+    const AtKind* kind = nullptr;
+    for (const AtKind& k : kinds)
+      if (name == k.name) kind = &k;
+    if (eq == std::string::npos || !kind)
+      throw InputError("--at", name,
+                       "expected E=v1,...,vn, L0=v1,...,vn, platform_mass=m, "
                        "external_wrench=w1,...,w" +
-                           std::to_string(dof) + ", found \"" + spec + "\"");
-    if (!seen.insert(kind).second) throw InputError("--at", kind, "given twice");
+                           std::to_string(dof) +
+                           ", winches=..., attachments=..., center_of_mass=... or "
+                           "linear_density=mu1,...,mun, found \"" +
+                           spec + "\"");
+    if (!seen.insert(name).second) throw InputError("--at", name, "given twice");
     std::vector<double> values;
     for (const std::string& item : commaList(spec.substr(eq + 1), "--at")) {
       const std::optional<double> v = wholeNumber(item);
-      // Lengths and moduli are positive, a mass not negative, a wrench any finite number.
-      if (!v || !(wrench || (mass ? *v >= 0 : *v > 0)))
-        throw InputError("--at", kind,
+      const bool ok = v && (kind->sign == AtKind::Sign::Any ||
+                            (kind->sign == AtKind::Sign::Positive ? *v > 0 : *v >= 0));
+      if (!ok)
+        throw InputError("--at", name,
                          "\"" + item + "\" is not a " +
-                             (wrench ? "number"
-                              : mass ? "non-negative number"
-                                     : "positive number"));
-      if (kind == "E" && !acceptedModulus(*v)) throw InputError("--at", kind, modulusProblem(*v));
+                             (kind->sign == AtKind::Sign::Any        ? "number"
+                              : kind->sign == AtKind::Sign::Positive ? "positive number"
+                                                                     : "non-negative number"));
+      if (name == "E" && !acceptedModulus(*v)) throw InputError("--at", name, modulusProblem(*v));
       values.push_back(*v);
     }
-    const int count = mass ? 1 : wrench ? dof : cables;
-    if (static_cast<int>(values.size()) != count)
-      throw InputError("--at", kind,
-                       "needs " + std::to_string(count) +
-                           (mass     ? " value"
-                            : wrench ? " values (one per wrench component)"
-                                     : " values (one per cable)") +
-                           ", found " + std::to_string(values.size()));
-    if (mass || wrench) {
-      // The load is what the platform carries beyond the robot's own mass and wrench.
+    if (static_cast<int>(values.size()) != kind->count)
+      throw InputError("--at", name,
+                       "needs " + std::to_string(kind->count) +
+                           (kind->count == 1 ? " value" : " values") +
+                           (*kind->per ? std::string(" (") + kind->per + ")" : "") + ", found " +
+                           std::to_string(values.size()));
+    // The load and the geometry are what the platform carries, and where the robot differs,
+    // beyond the robot's own.
+    if (name == "E" || name == "L0") {
+      (name == "E" ? p.E : p.L0) = values;
+    } else if (name == "platform_mass" || name == "external_wrench") {
       if (p.load.empty()) p.load.assign(kLoadMass + dof, 0.0);
-      if (mass) p.load[0] = values[0] - robot.mass;
-      for (int k = 0; wrench && k < dof; ++k)
+      if (name == "platform_mass") p.load[0] = values[0] - robot.mass;
+      for (int k = 0; name == "external_wrench" && k < dof; ++k)
         p.load[kLoadMass + k] = values[k] - robot.externalWrenchComponent(k);
     } else {
-      (kind == "E" ? p.E : p.L0) = values;
+      if (p.geometry.empty()) p.geometry.assign(geometrySize(cables), 0.0);
+      for (int i = 0; i < cables; ++i)
+        for (int k = 0; k < positions; ++k) {
+          const double v = values[static_cast<std::size_t>(i * positions + k)];
+          if (name == "winches") p.geometry[winchEntry(i, axes[k])] = v - robot.winches[i][axes[k]];
+          if (name == "attachments")
+            p.geometry[attachmentEntry(i, axes[k])] = v - robot.attachments[i][axes[k]];
+        }
+      for (int k = 0; name == "center_of_mass" && k < positions; ++k)
+        p.geometry[centerOfMassEntry(axes[k], cables)] = values[k] - robot.centerOfMass[axes[k]];
+      for (int i = 0; name == "linear_density" && i < cables; ++i)
+        p.geometry[densityEntry(i)] = values[i] - robot.cables[i].linearDensity;
     }
   }
 }

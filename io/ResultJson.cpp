@@ -1,8 +1,19 @@
 #include "io/ResultJson.hpp"
 
+#include "model/CableTerms.hpp"
 #include "model/IrvineCable.hpp"
 
 namespace cdpr {
+
+namespace {
+
+// A point's coordinates as the robot's files give them: planar [x, z], spatial [x, y, z].
+nlohmann::ordered_json pointJson(const Robot& robot, const Vec3<double>& a) {
+  if (robot.kind == RobotKind::Planar) return {a[0], a[2]};
+  return {a[0], a[1], a[2]};
+}
+
+}  // namespace
 
 nlohmann::ordered_json poseJson(RobotKind kind, const Eigen::VectorXd& pose) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
@@ -18,7 +29,7 @@ nlohmann::ordered_json configurationJson(const Robot& robot, const Configuration
   for (int i = 0; i < robot.cableCount(); ++i) {
     const double Fx = c.forces(i, 0), Fz = c.forces(i, 1);
     forces.push_back({Fx, Fz});
-    tA.push_back(tensionAtWinch(Fx, Fz, p.L0[i], robot.weightPerLength(i)));
+    tA.push_back(tensionAtWinch(Fx, Fz, p.L0[i], weightPerLength(robot, i, p)));
     tB.push_back(tensionAtPlatform(Fx, Fz));
   }
   return {{"pose", poseJson(robot.kind, c.pose)},
@@ -50,6 +61,27 @@ nlohmann::ordered_json boxPointJson(const ExtremaProblem& problem, const Eigen::
         for (int k = 0; k < robot.dof(); ++k)
           w.push_back(robot.externalWrenchComponent(k) + p.load[kLoadMass + k]);
         j["external_wrench"] = w;
+        break;
+      }
+      case ParameterKind::Winches:
+      case ParameterKind::Attachments: {
+        const bool winches = kind == ParameterKind::Winches;
+        nlohmann::ordered_json points = nlohmann::ordered_json::array();
+        for (int i = 0; i < robot.cableCount(); ++i) {
+          const CableMounting<double> m = mountingWith(robot, i, p.geometry.data());
+          points.push_back(pointJson(robot, winches ? m.A : m.b));
+        }
+        j[winches ? "winches" : "attachments"] = points;
+        break;
+      }
+      case ParameterKind::CenterOfMass:
+        j["center_of_mass"] = pointJson(robot, centerOfMassWith(robot, p.geometry.data()));
+        break;
+      case ParameterKind::LinearDensity: {
+        std::vector<double> mu;
+        for (int i = 0; i < robot.cableCount(); ++i)
+          mu.push_back(robot.cables[i].linearDensity + p.geometry[densityEntry(i)]);
+        j["linear_density"] = mu;
         break;
       }
     }

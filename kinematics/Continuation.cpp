@@ -20,52 +20,43 @@ void ContinuationStats::add(const ContinuationStats& o) {
 
 namespace {
 
-// A load as a vector of loadCount entries (zero when there is none), for the path between two.
-Eigen::VectorXd loadVector(const CableParameters& p, int count) {
-  Eigen::VectorXd load = Eigen::VectorXd::Zero(count);
-  for (std::size_t k = 0; k < p.load.size(); ++k) load[k] = p.load[k];
-  return load;
-}
-
-int loadCountOf(const CableParameters& a, const CableParameters& b) {
-  return static_cast<int>(std::max(a.load.size(), b.load.size()));
+// The offsets of a path's end in the path's layout: each of its sections (the load, the
+// geometry) present when either end has it, zero where an end has not (the robot's own values).
+CableParameters inPathLayout(CableParameters p, const CableParameters& other) {
+  p.load.resize(std::max(p.load.size(), other.load.size()), 0.0);
+  p.geometry.resize(std::max(p.geometry.size(), other.geometry.size()), 0.0);
+  return p;
 }
 
 }  // namespace
 
 CableParameters interpolate(const CableParameters& from, const CableParameters& to, double t) {
-  const int m = loadCountOf(from, to);
-  if (t == 1.0) {  // the end as given, in the path's layout (an empty load is a zero one)
-    CableParameters p = to;
-    p.load.resize(m, 0.0);
-    return p;
-  }
-  CableParameters p = from;
+  if (t == 1.0) return inPathLayout(to, from);  // the end as given
+  const CableParameters a = inPathLayout(from, to), b = inPathLayout(to, from);
+  CableParameters p = a;
   for (std::size_t i = 0; i < p.L0.size(); ++i) {
-    p.L0[i] = from.L0[i] + t * (to.L0[i] - from.L0[i]);
-    p.E[i] = 1.0 / (1.0 / from.E[i] + t * (1.0 / to.E[i] - 1.0 / from.E[i]));
+    p.L0[i] = a.L0[i] + t * (b.L0[i] - a.L0[i]);
+    p.E[i] = 1.0 / (1.0 / a.E[i] + t * (1.0 / b.E[i] - 1.0 / a.E[i]));
   }
-  if (m) {
-    const Eigen::VectorXd a = loadVector(from, m), b = loadVector(to, m);
-    p.load.resize(m);
-    for (int k = 0; k < m; ++k) p.load[k] = a[k] + t * (b[k] - a[k]);
-  }
+  for (int k = 0; k < offsetCount(p); ++k)
+    offsetAt(p, k) = offsetAt(a, k) + t * (offsetAt(b, k) - offsetAt(a, k));
   return p;
 }
 
 namespace {
 
-// dp/dt of the path at t, in the column order of H_p (L0, E, then the load's when either end has
-// one).
+// dp/dt of the path at t, in the column order of H_p (L0, E, then the offsets in the path's
+// layout).
 Eigen::VectorXd parameterVelocity(const CableParameters& from, const CableParameters& to,
                                   const CableParameters& at) {
-  const int n = static_cast<int>(from.L0.size()), m = loadCountOf(from, to);
-  Eigen::VectorXd dp(2 * n + m);
+  const int n = static_cast<int>(from.L0.size());
+  const CableParameters a = inPathLayout(from, to), b = inPathLayout(to, from);
+  Eigen::VectorXd dp(parameterColumns(a));
   for (int i = 0; i < n; ++i) {
-    dp[i] = to.L0[i] - from.L0[i];
-    dp[n + i] = -at.E[i] * at.E[i] * (1.0 / to.E[i] - 1.0 / from.E[i]);
+    dp[i] = b.L0[i] - a.L0[i];
+    dp[n + i] = -at.E[i] * at.E[i] * (1.0 / b.E[i] - 1.0 / a.E[i]);
   }
-  if (m) dp.tail(m) = loadVector(to, m) - loadVector(from, m);
+  for (int k = 0; k < offsetCount(a); ++k) dp[2 * n + k] = offsetAt(b, k) - offsetAt(a, k);
   return dp;
 }
 

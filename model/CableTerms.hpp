@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "model/CableParameters.hpp"
 #include "model/IrvineCable.hpp"
 #include "model/ModelError.hpp"
 #include "model/Pose.hpp"
@@ -42,13 +43,58 @@ struct PlatformPlacement {
   Vec3<T> rg;  // R g_m: the centre of mass relative to P, world frame [m]
 };
 
-template <int Dof, typename T>
-PlatformPlacement<T> placePlatform(const Robot& robot, const T* pose) {
+// G: the scalar of the centre of mass g (platform frame [m]): double for the robot's own, the
+// model's scalar when an uncertainty box varies it.
+template <int Dof, typename T, typename G>
+PlatformPlacement<T> placePlatform(const T* pose, const Vec3<G>& g) {
   PlatformPlacement<T> x;
   x.R = platformRotation<Dof>(pose);
   x.P = platformPosition<Dof>(pose);
-  x.rg = rotate(x.R, robot.centerOfMass);
+  x.rg = rotate(x.R, g);
   return x;
+}
+
+template <int Dof, typename T>
+PlatformPlacement<T> placePlatform(const Robot& robot, const T* pose) {
+  return placePlatform<Dof>(pose, toVec3(robot.centerOfMass));
+}
+
+// Where cable i is mounted: its winch point A_i (world frame) and its attachment b_i (platform
+// frame) [m], and its weight per metre w_i [N/m]. G as for placePlatform.
+template <typename G>
+struct CableMounting {
+  Vec3<G> A, b;
+  G w;
+};
+
+inline CableMounting<double> robotMounting(const Robot& robot, int i) {
+  return {toVec3(robot.winches[i]), toVec3(robot.attachments[i]), robot.weightPerLength(i)};
+}
+
+// The mounting and the centre of mass with the offsets of CableParametersOf::geometry.
+template <typename S>
+CableMounting<S> mountingWith(const Robot& robot, int i, const S* geometry) {
+  CableMounting<S> m;
+  for (int k = 0; k < 3; ++k) {
+    m.A[k] = robot.winches[i][k] + geometry[winchEntry(i, k)];
+    m.b[k] = robot.attachments[i][k] + geometry[attachmentEntry(i, k)];
+  }
+  m.w = (robot.cables[i].linearDensity + geometry[densityEntry(i)]) * robot.gravity;
+  return m;
+}
+template <typename S>
+Vec3<S> centerOfMassWith(const Robot& robot, const S* geometry) {
+  const int n = robot.cableCount();
+  Vec3<S> g;
+  for (int k = 0; k < 3; ++k) g[k] = robot.centerOfMass[k] + geometry[centerOfMassEntry(k, n)];
+  return g;
+}
+
+// Cable i's weight per metre at parameters p [N/m].
+template <typename S>
+S weightPerLength(const Robot& robot, int i, const CableParametersOf<S>& p) {
+  if (p.geometry.empty()) return S(robot.weightPerLength(i));
+  return (robot.cables[i].linearDensity + p.geometry[densityEntry(i)]) * robot.gravity;
 }
 
 // The wrench about G of a force f [N] applied at the attachment point whose offset from P is
@@ -72,17 +118,17 @@ std::array<T, Dof> wrenchAtAttachment(const PlatformPlacement<T>& placement, con
 
 // The terms of cable i around a given end point of its Irvine functions: what the geometry of the
 // pose and the forces contribute (the certifier adds the Irvine part itself, in its own frame).
-template <int Dof, typename T>
-CableTerms<Dof, T> cableTermsAround(const Robot& robot, int i,
+template <int Dof, typename T, typename G>
+CableTerms<Dof, T> cableTermsAround(const CableMounting<G>& mounting, int i,
                                     const PlatformPlacement<T>& placement, const T& Fx, const T& Fz,
                                     const CableEndPoint<T>& end) {
   using std::sqrt;
   const Vec3<T>& P = placement.P;
-  const Vec3<T> rb = rotate(placement.R, robot.attachments[i]);
-  const Eigen::Vector3d& A = robot.winches[i];
-  const T dx = P[0] + rb[0] - A.x();
-  const T dy = P[1] + rb[1] - A.y();
-  const T dz = P[2] + rb[2] - A.z();
+  const Vec3<T> rb = rotate(placement.R, mounting.b);
+  const Vec3<G>& A = mounting.A;
+  const T dx = P[0] + rb[0] - A[0];
+  const T dy = P[1] + rb[1] - A[1];
+  const T dz = P[2] + rb[2] - A[2];
 
   // Horizontal unit vector e from A towards B, and the horizontal distance.
   T horizontal, ex, ey;
@@ -109,10 +155,24 @@ CableTerms<Dof, T> cableTermsAround(const Robot& robot, int i,
 }
 
 template <int Dof, typename T>
+CableTerms<Dof, T> cableTermsAround(const Robot& robot, int i,
+                                    const PlatformPlacement<T>& placement, const T& Fx, const T& Fz,
+                                    const CableEndPoint<T>& end) {
+  return cableTermsAround<Dof, T>(robotMounting(robot, i), i, placement, Fx, Fz, end);
+}
+
+template <int Dof, typename T, typename G>
+CableTerms<Dof, T> cableTerms(const CableMounting<G>& mounting, int i,
+                              const PlatformPlacement<T>& placement, const T& Fx, const T& Fz,
+                              const T& L0, const T& EA) {
+  return cableTermsAround<Dof, T>(mounting, i, placement, Fx, Fz,
+                                  cableEndPoint(Fx, Fz, L0, EA, T(mounting.w)));
+}
+
+template <int Dof, typename T>
 CableTerms<Dof, T> cableTerms(const Robot& robot, int i, const PlatformPlacement<T>& placement,
                               const T& Fx, const T& Fz, const T& L0, const T& EA) {
-  return cableTermsAround<Dof, T>(robot, i, placement, Fx, Fz,
-                                  cableEndPoint(Fx, Fz, L0, EA, T(robot.weightPerLength(i))));
+  return cableTerms<Dof, T>(robotMounting(robot, i), i, placement, Fx, Fz, L0, EA);
 }
 
 // The component of CableTerms::wrench that is the vertical force.

@@ -53,10 +53,17 @@ Vec3<T> platformPosition(const T* pose) {
   }
 }
 
+inline Vec3<double> toVec3(const Eigen::Vector3d& b) { return {b.x(), b.y(), b.z()}; }
+
+// R b, for a point b in doubles or in the rotation's scalar.
+template <typename T, typename G>
+Vec3<T> rotate(const Mat3<T>& R, const Vec3<G>& b) {
+  return {R[0] * b[0] + R[1] * b[1] + R[2] * b[2], R[3] * b[0] + R[4] * b[1] + R[5] * b[2],
+          R[6] * b[0] + R[7] * b[1] + R[8] * b[2]};
+}
 template <typename T>
 Vec3<T> rotate(const Mat3<T>& R, const Eigen::Vector3d& b) {
-  return {R[0] * b.x() + R[1] * b.y() + R[2] * b.z(), R[3] * b.x() + R[4] * b.y() + R[5] * b.z(),
-          R[6] * b.x() + R[7] * b.y() + R[8] * b.z()};
+  return rotate(R, toVec3(b));
 }
 
 }  // namespace cdpr

@@ -55,7 +55,7 @@ void SquareSystem::residual(const Eigen::VectorXd& u, const CableParameters& p,
                             Eigen::VectorXd& H) const {
   H.resize(size());
   auto assemble = dof_ == 3 ? assembleResidual<3, double> : assembleResidual<6, double>;
-  assemble(*this, u.data(), p.L0.data(), p.E.data(), loadOf(p), H.data());
+  assemble(*this, u.data(), p, H.data());
 }
 
 void SquareSystem::linearize(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H,
@@ -64,29 +64,36 @@ void SquareSystem::linearize(const Eigen::VectorXd& u, const CableParameters& p,
   Hu.setZero(size(), size());
   if (Hp) Hp->setZero(size(), parameterColumns(p));
   auto assemble = dof_ == 3 ? assembleLinearization<3, double> : assembleLinearization<6, double>;
-  assemble(*this, u.data(), p.L0.data(), p.E.data(), loadOf(p), H.data(), Hu.data(),
-           Hp ? Hp->data() : nullptr);
+  assemble(*this, u.data(), p, H.data(), Hu.data(), Hp ? Hp->data() : nullptr);
 }
 
 CableHessians SquareSystem::cableHessians(const Eigen::VectorXd& u, const CableParameters& p,
                                           bool withParameters) const {
-  if (dof_ == 3)
-    return withParameters ? cableHessiansImpl<3, 7>(u, p) : cableHessiansImpl<3, 5>(u, p);
-  return withParameters ? cableHessiansImpl<6, 10>(u, p) : cableHessiansImpl<6, 8>(u, p);
+  const bool geometry = !p.geometry.empty();
+  if (dof_ == 3) {
+    if (!withParameters) return cableHessiansImpl<3, 5, false>(u, p);
+    return geometry ? cableHessiansImpl<3, kCableLocals<3, true>, true>(u, p)
+                    : cableHessiansImpl<3, kCableLocals<3, false>, false>(u, p);
+  }
+  if (!withParameters) return cableHessiansImpl<6, 8, false>(u, p);
+  return geometry ? cableHessiansImpl<6, kCableLocals<6, true>, true>(u, p)
+                  : cableHessiansImpl<6, kCableLocals<6, false>, false>(u, p);
 }
 
-template <int Dof, int K>
+template <int Dof, int K, bool WithGeometry>
 CableHessians SquareSystem::cableHessiansImpl(const Eigen::VectorXd& u,
                                               const CableParameters& p) const {
   using D1 = Dual<double, K>;
   using D2 = Dual<D1, K>;
-  constexpr bool withParameters = K == Dof + 4;
+  constexpr bool withParameters = K > Dof + 2;
+  constexpr int kMounting = Dof + 4, kCenterOfMass = kMounting + kMountingEntries;
   auto seed = [](double x, int k) {
     D2 r(D1::variable(x, k));
     r.d[k] = D1(1.0);
     return r;
   };
   const int n = cables_;
+  const double* geometry = p.geometry.empty() ? nullptr : p.geometry.data();
   CableHessians h;
   h.dof = Dof;
   h.cables = n;
@@ -95,13 +102,21 @@ CableHessians SquareSystem::cableHessiansImpl(const Eigen::VectorXd& u,
   h.hessian.resize(static_cast<std::size_t>(n * h.outputs * K * K));
   h.row.resize(n * h.outputs);
   double scale[K];
+  for (int j = 0; j < K; ++j) scale[j] = 1.0;
   for (int j = 0; j < Dof; ++j) scale[j] = columnScale(j);
   scale[Dof] = scale[Dof + 1] = scaling_.force;
-  if constexpr (withParameters) scale[Dof + 2] = scale[Dof + 3] = 1.0;
 
   D2 pose[Dof];
   for (int j = 0; j < Dof; ++j) pose[j] = seed(u[j] * scale[j], j);
-  const auto placement = placePlatform<Dof>(robot_, pose);
+  PlatformPlacement<D2> placement;
+  if (geometry) {
+    const Vec3<double> g0 = centerOfMassWith(robot_, geometry);
+    Vec3<D2> g;
+    for (int k = 0; k < 3; ++k) g[k] = WithGeometry ? seed(g0[k], kCenterOfMass + k) : D2(g0[k]);
+    placement = placePlatform<Dof>(pose, g);
+  } else {
+    placement = placePlatform<Dof>(robot_, pose);
+  }
   for (int c = 0; c < n; ++c) {
     const int cx = Dof + 2 * c;
     const D2 Fx = seed(u[cx] * scaling_.force, Dof);
@@ -110,9 +125,30 @@ CableHessians SquareSystem::cableHessiansImpl(const Eigen::VectorXd& u,
     if constexpr (withParameters) {
       L0 = seed(p.L0[c], Dof + 2);
       E = seed(p.E[c], Dof + 3);
+      const auto columns = parameterLocalColumns<Dof, WithGeometry>(p, c);
+      h.parameterColumn.insert(h.parameterColumn.end(), columns.begin(), columns.end());
     }
-    const auto t =
-        cableTerms<Dof, D2>(robot_, c, placement, Fx, Fz, L0, E * robot_.cables[c].area());
+    const D2 EA = E * robot_.cables[c].area();
+    CableTerms<Dof, D2> t;
+    if (geometry) {
+      const CableMounting<double> m0 = mountingWith(robot_, c, geometry);
+      CableMounting<D2> m{{D2(m0.A[0]), D2(m0.A[1]), D2(m0.A[2])},
+                          {D2(m0.b[0]), D2(m0.b[1]), D2(m0.b[2])},
+                          D2(m0.w)};
+      if constexpr (WithGeometry) {
+        for (int k = 0; k < 3; ++k) {
+          m.A[k] = seed(m0.A[k], kMounting + k);
+          m.b[k] = seed(m0.b[k], kMounting + 3 + k);
+        }
+        // w = mu g: its local is the density's offset (linear, so no second derivative of its own).
+        m.w = D2(m0.w);
+        m.w.v.d[kMounting + 6] = robot_.gravity;
+        m.w.d[kMounting + 6] = D1(robot_.gravity);
+      }
+      t = cableTerms<Dof, D2>(m, c, placement, Fx, Fz, L0, EA);
+    } else {
+      t = cableTerms<Dof, D2>(robot_, c, placement, Fx, Fz, L0, EA);
+    }
     for (int o = 0; o < h.outputs; ++o) {
       const D2& y = o == 0 ? t.residualX : o == 1 ? t.residualZ : t.wrench[o - 2];
       const int e = c * h.outputs + o;

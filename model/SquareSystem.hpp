@@ -29,15 +29,23 @@ struct Configuration {
 
 // Second derivatives of the square system, cable by cable: entry (c, o) is the Hessian of output o
 // of cable c (o = 0, 1: its Irvine residuals; then its wrench components) with respect to that
-// cable's local variables (pose, then Fx_c, Fz_c, and with parameters also L0_c [m], E_c [Pa]),
-// the unknowns scaled, divided by the row scale. Every other second derivative of H is zero.
+// cable's local variables (pose, then Fx_c, Fz_c, and with parameters also L0_c [m], E_c [Pa]
+// and, when the parameters vary the geometry, the cable's mounting and the centre of mass: see
+// SquareSystemAssembly.hpp), the unknowns scaled, divided by the row scale. Every other second
+// derivative of H is zero.
 struct CableHessians {
   int dof = 0;
   int cables = 0;
   int outputs = 0;              // dof + 2 outputs per cable
-  int locals = 0;               // dof + 2 local unknowns, dof + 4 with the parameters
+  int locals = 0;               // dof + 2 local unknowns, then the parameters' when asked
   std::vector<double> hessian;  // block e = c * outputs + o: locals^2 entries, row-major
   std::vector<int> row;         // the row of H of each block
+  // With the parameters: cable by cable, the H_p column of each parameter local (locals from
+  // dof + 2 on).
+  std::vector<int> parameterColumn;
+  int columnOf(int cable, int local) const {
+    return parameterColumn[static_cast<std::size_t>(cable * (locals - dof - 2) + local - dof - 2)];
+  }
 };
 
 class SquareSystem {
@@ -54,11 +62,11 @@ class SquareSystem {
   Configuration fromScaled(const Eigen::VectorXd& u) const;
   // Indices of u that must stay positive: the Fx_i.
   std::vector<int> positiveVariables() const;
-  int parameterCount() const { return 2 * cables_; }  // columns of H_p: L0_1..L0_n, E_1..E_n
 
   void residual(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H) const;
-  // H, H_u and, if Hp is given, H_p with respect to (L0_1..L0_n [m], E_1..E_n [Pa]), then, when p
-  // has a load, its entries (CableParametersOf::load: mass [kg], wrench [N], [N m]).
+  // H, H_u and, if Hp is given, H_p with respect to (L0_1..L0_n [m], E_1..E_n [Pa]), then the
+  // offsets p has (CableParametersOf: the load's mass [kg] and wrench [N], [N m], the geometry's
+  // points [m] and densities [kg/m]).
   void linearize(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H,
                  Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp = nullptr) const;
   // Second derivatives of every cable's terms with respect to its local unknowns, in scaled
@@ -71,7 +79,7 @@ class SquareSystem {
   double rowScale(int i) const;
 
  private:
-  template <int Dof, int Locals>
+  template <int Dof, int Locals, bool WithGeometry>
   CableHessians cableHessiansImpl(const Eigen::VectorXd& u, const CableParameters& p) const;
 
   const Robot& robot_;

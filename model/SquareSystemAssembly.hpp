@@ -1,10 +1,11 @@
 // The assembly of H(u; p) and its Jacobians from the cables' terms, templated on the base
 // scalar S (double for SquareSystem, an interval type for certification), so that the scaling
 // and the layout are written once. Raw arrays: H has size() entries; Hu (size() x size()) and Hp
-// (size() x parameterColumns(p), columns L0_1..L0_n then E_1..E_n, then the load's when there is
-// one) are column-major and zeroed by the caller; u is scaled, L0 [m] and E [Pa] are per cable,
-// load is null or CableParametersOf::load.
+// (size() x parameterColumns(p), columns L0_1..L0_n then E_1..E_n, then the offsets p has) are
+// column-major and zeroed by the caller; u is scaled, the parameters physical.
 #pragma once
+
+#include <array>
 
 #include "model/CableTerms.hpp"
 #include "model/Dual.hpp"
@@ -24,20 +25,23 @@ void appliedWithLoad(const Robot& robot, const S* load, S* wrench) {
 }
 
 template <int Dof, typename S>
-void assembleResidual(const SquareSystem& sys, const S* u, const S* L0, const S* E, const S* load,
-                      S* H) {
+void assembleResidual(const SquareSystem& sys, const S* u, const CableParametersOf<S>& p, S* H) {
   const Robot& robot = sys.robot();
   const int n = sys.cableCount();
   const double Fs = sys.scaling().force, Ls = sys.scaling().length;
+  const S* geometry = p.geometry.empty() ? nullptr : p.geometry.data();
   S pose[Dof];
   for (int j = 0; j < Dof; ++j) pose[j] = u[j] * sys.columnScale(j);
-  const auto placement = placePlatform<Dof>(robot, pose);
+  const auto placement = geometry ? placePlatform<Dof>(pose, centerOfMassWith(robot, geometry))
+                                  : placePlatform<Dof>(robot, pose);
   S wrench[Dof];
-  appliedWithLoad<Dof>(robot, load, wrench);
+  appliedWithLoad<Dof>(robot, loadOf(p), wrench);
   for (int i = 0; i < n; ++i) {
     const S Fx = u[Dof + 2 * i] * Fs, Fz = u[Dof + 2 * i + 1] * Fs;
-    const auto t =
-        cableTerms<Dof, S>(robot, i, placement, Fx, Fz, L0[i], E[i] * robot.cables[i].area());
+    const S EA = p.E[i] * robot.cables[i].area();
+    const auto t = geometry ? cableTerms<Dof, S>(mountingWith(robot, i, geometry), i, placement, Fx,
+                                                 Fz, p.L0[i], EA)
+                            : cableTerms<Dof, S>(robot, i, placement, Fx, Fz, p.L0[i], EA);
     H[2 * i] = t.residualX / Ls;
     H[2 * i + 1] = t.residualZ / Ls;
     for (int k = 0; k < Dof; ++k) wrench[k] = wrench[k] + t.wrench[k];
@@ -45,22 +49,52 @@ void assembleResidual(const SquareSystem& sys, const S* u, const S* L0, const S*
   for (int k = 0; k < Dof; ++k) H[2 * n + k] = wrench[k] / sys.rowScale(2 * n + k);
 }
 
-template <int Dof, typename S>
-void assembleLinearization(const SquareSystem& sys, const S* u, const S* L0, const S* E,
-                           const S* load, S* H, S* Hu, S* Hp) {
-  // Local variables of one cable: pose, Fx, Fz, L0, E.
-  constexpr int K = Dof + 4;
+// The local variables of one cable, in this order: pose, Fx, Fz, L0, E, and when the parameters
+// vary the geometry, the cable's mounting (kMountingEntries) and the centre of mass (3).
+template <int Dof, bool WithGeometry>
+constexpr int kCableLocals = Dof + 4 + (WithGeometry ? kMountingEntries + 3 : 0);
+
+// The H_p column of each parameter local of cable i (locals Dof + 2 on), in the layout of p.
+template <int Dof, bool WithGeometry, typename S>
+std::array<int, kCableLocals<Dof, WithGeometry> - Dof - 2> parameterLocalColumns(
+    const CableParametersOf<S>& p, int i) {
+  const int n = static_cast<int>(p.L0.size()), load = static_cast<int>(p.load.size());
+  std::array<int, kCableLocals<Dof, WithGeometry> - Dof - 2> c{};
+  c[0] = parameterColumn(CableParameter::L0, i, n);
+  c[1] = parameterColumn(CableParameter::E, i, n);
+  if constexpr (WithGeometry) {
+    for (int k = 0; k < kMountingEntries; ++k)
+      c[2 + k] = geometryColumn(kMountingEntries * i + k, n, load);
+    for (int k = 0; k < 3; ++k)
+      c[2 + kMountingEntries + k] = geometryColumn(centerOfMassEntry(k, n), n, load);
+  }
+  return c;
+}
+
+template <int Dof, bool WithGeometry, typename S>
+void assembleLinearizationWith(const SquareSystem& sys, const S* u, const CableParametersOf<S>& p,
+                               S* H, S* Hu, S* Hp) {
+  constexpr int K = kCableLocals<Dof, WithGeometry>;
+  constexpr int kMounting = Dof + 4, kCenterOfMass = kMounting + kMountingEntries;
   using D = Dual<S, K>;
   const Robot& robot = sys.robot();
   const int n = sys.cableCount(), N = sys.size();
   const double Fs = sys.scaling().force;
   D pose[Dof];
   for (int j = 0; j < Dof; ++j) pose[j] = D::variable(u[j] * sys.columnScale(j), j);
-  const auto placement = placePlatform<Dof>(robot, pose);
+  PlatformPlacement<D> placement;
+  if constexpr (WithGeometry) {
+    const Vec3<S> g0 = centerOfMassWith(robot, p.geometry.data());
+    Vec3<D> g;
+    for (int k = 0; k < 3; ++k) g[k] = D::variable(g0[k], kCenterOfMass + k);
+    placement = placePlatform<Dof>(pose, g);
+  } else {
+    placement = placePlatform<Dof>(robot, pose);
+  }
   S applied[Dof];
-  appliedWithLoad<Dof>(robot, load, applied);
+  appliedWithLoad<Dof>(robot, loadOf(p), applied);
   for (int k = 0; k < Dof; ++k) H[2 * n + k] = applied[k] / sys.rowScale(2 * n + k);
-  if (Hp && load) {  // the load enters the equilibrium rows alone, linearly
+  if (Hp && !p.load.empty()) {  // the load enters the equilibrium rows alone, linearly
     const int r = 2 * n + kVerticalForce<Dof>;
     Hp[r + loadColumn(0, n) * N] = S(-robot.gravity) / sys.rowScale(r);
     for (int k = 0; k < Dof; ++k)
@@ -70,10 +104,24 @@ void assembleLinearization(const SquareSystem& sys, const S* u, const S* L0, con
     const int cx = Dof + 2 * i, cz = cx + 1;
     const D Fx = D::variable(u[cx] * Fs, Dof);
     const D Fz = D::variable(u[cz] * Fs, Dof + 1);
-    const D L0i = D::variable(L0[i], Dof + 2);
-    const D Ei = D::variable(E[i], Dof + 3);
-    const auto t =
-        cableTerms<Dof, D>(robot, i, placement, Fx, Fz, L0i, Ei * robot.cables[i].area());
+    const D L0i = D::variable(p.L0[i], Dof + 2);
+    const D EA = D::variable(p.E[i], Dof + 3) * robot.cables[i].area();
+    CableTerms<Dof, D> t;
+    if constexpr (WithGeometry) {
+      const CableMounting<S> m0 = mountingWith(robot, i, p.geometry.data());
+      CableMounting<D> m;
+      for (int k = 0; k < 3; ++k) {
+        m.A[k] = D::variable(m0.A[k], kMounting + k);
+        m.b[k] = D::variable(m0.b[k], kMounting + 3 + k);
+      }
+      // w = mu g: its local is the density's offset.
+      m.w = D::variable(m0.w, kMounting + 6);
+      m.w.d[kMounting + 6] = S(robot.gravity);
+      t = cableTerms<Dof, D>(m, i, placement, Fx, Fz, L0i, EA);
+    } else {
+      t = cableTerms<Dof, D>(robot, i, placement, Fx, Fz, L0i, EA);
+    }
+    const auto columns = parameterLocalColumns<Dof, WithGeometry>(p, i);
 
     // Row r gets the derivatives of y: local variables mapped to u columns and scaled (one
     // operation at a time, so that an interval S encloses the scaled derivative).
@@ -84,15 +132,25 @@ void assembleLinearization(const SquareSystem& sys, const S* u, const S* L0, con
         Hu[r + j * N] = Hu[r + j * N] + y.d[j] * sys.columnScale(j) / rs;
       Hu[r + cx * N] = Hu[r + cx * N] + y.d[Dof] * Fs / rs;
       Hu[r + cz * N] = Hu[r + cz * N] + y.d[Dof + 1] * Fs / rs;
-      if (Hp) {
-        Hp[r + i * N] = Hp[r + i * N] + y.d[Dof + 2] / rs;
-        Hp[r + (n + i) * N] = Hp[r + (n + i) * N] + y.d[Dof + 3] / rs;
-      }
+      if (Hp)
+        for (std::size_t k = 0; k < columns.size(); ++k) {
+          S& h = Hp[r + columns[k] * N];
+          h = h + y.d[Dof + 2 + static_cast<int>(k)] / rs;
+        }
     };
     scatter(2 * i, t.residualX, false);
     scatter(2 * i + 1, t.residualZ, false);
     for (int k = 0; k < Dof; ++k) scatter(2 * n + k, t.wrench[k], true);
   }
+}
+
+template <int Dof, typename S>
+void assembleLinearization(const SquareSystem& sys, const S* u, const CableParametersOf<S>& p, S* H,
+                           S* Hu, S* Hp) {
+  if (p.geometry.empty())
+    assembleLinearizationWith<Dof, false>(sys, u, p, H, Hu, Hp);
+  else
+    assembleLinearizationWith<Dof, true>(sys, u, p, H, Hu, Hp);
 }
 
 }  // namespace cdpr

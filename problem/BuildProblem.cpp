@@ -23,12 +23,26 @@ double nominalValue(const CaseDefinition& c, const CableParameters& nominal,
       return c.robot.mass;
     case ParameterKind::ExternalWrench:
       return c.robot.externalWrenchComponent(u.cable);
+    case ParameterKind::Winches:
+      return c.robot.winches[u.cable][u.component];
+    case ParameterKind::Attachments:
+      return c.robot.attachments[u.cable][u.component];
+    case ParameterKind::CenterOfMass:
+      return c.robot.centerOfMass[u.component];
+    case ParameterKind::LinearDensity:
+      return c.robot.cables[u.cable].linearDensity;
   }
   return 0;
 }
 
-// "L0 of cable 2", "the platform mass", "component 3 of the external wrench": for messages.
+// "L0 of cable 2", "the platform mass", "component 3 of the external wrench", "z of winch 2": for
+// messages.
 std::string coordinateName(const ParameterUncertainty& u) {
+  const std::string axis(1, "xyz"[u.component]);
+  if (u.kind == ParameterKind::Winches) return axis + " of winch " + std::to_string(u.cable + 1);
+  if (u.kind == ParameterKind::Attachments)
+    return axis + " of attachment " + std::to_string(u.cable + 1);
+  if (u.kind == ParameterKind::CenterOfMass) return axis + " of the centre of mass";
   if (u.kind == ParameterKind::PlatformMass) return "the platform mass";
   if (u.kind == ParameterKind::ExternalWrench)
     return "component " + std::to_string(u.cable + 1) + " of the external wrench";
@@ -44,6 +58,7 @@ ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
     BoxCoordinate q;
     q.kind = u.kind;
     q.cable = u.cable;
+    q.component = u.component;
     q.nominal = nominalValue(c, nominal, u);
     switch (u.form) {
       case Form::Relative:
@@ -63,8 +78,9 @@ ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
         q.upper = q.nominal + u.b;
         break;
     }
-    // Lengths and moduli are positive, a mass is not negative, a wrench is any finite number.
-    const bool signed_ = u.kind == ParameterKind::ExternalWrench;
+    // Lengths, moduli and densities are positive, a mass is not negative, a wrench or a point's
+    // coordinate is any finite number.
+    const bool signed_ = u.kind == ParameterKind::ExternalWrench || isPointCoordinate(u.kind);
     const bool lowerOk = u.kind == ParameterKind::PlatformMass ? q.lower >= 0 : q.lower > 0;
     if (!signed_ && !lowerOk)
       throw InputError(c.file, u.field,

@@ -19,7 +19,8 @@ namespace cdpr {
 struct ParameterUncertainty {
   enum class Form { Relative, Range, PlusMinus, Offset };
   ParameterKind kind = ParameterKind::E;
-  int cable = 0;
+  int cable = 0;      // or winch, or wrench component
+  int component = 0;  // of a point: 0 x, 1 y, 2 z
   Form form = Form::Relative;
   double a = 0, b = 0;  // [lo, hi], or d for plus_minus
   std::string field;    // where it was written, for late errors

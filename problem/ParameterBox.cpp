@@ -15,12 +15,25 @@ const char* parameterKey(ParameterKind kind) {
       return "platform_mass";
     case ParameterKind::ExternalWrench:
       return "external_wrench";
+    case ParameterKind::Winches:
+      return "winches";
+    case ParameterKind::Attachments:
+      return "attachments";
+    case ParameterKind::CenterOfMass:
+      return "center_of_mass";
+    case ParameterKind::LinearDensity:
+      return "linear_density";
   }
   return "";
 }
 
 ParameterBox::ParameterBox(std::vector<BoxCoordinate> coordinates, int cables, int dof)
     : coordinates_(std::move(coordinates)), cables_(cables) {
+  for (const BoxCoordinate& c : coordinates_) {
+    if (isLoad(c.kind)) loadSize_ = kLoadMass + dof;
+    if (isGeometry(c.kind)) geometrySize_ = geometrySize(cables);
+  }
+  auto geometry = [&](int entry) { return geometryColumn(entry, cables_, loadSize_); };
   for (const BoxCoordinate& c : coordinates_) {
     switch (c.kind) {
       case ParameterKind::E:
@@ -35,8 +48,19 @@ ParameterBox::ParameterBox(std::vector<BoxCoordinate> coordinates, int cables, i
       case ParameterKind::ExternalWrench:
         columns_.push_back(loadColumn(kLoadMass + c.cable, cables_));
         break;
+      case ParameterKind::Winches:
+        columns_.push_back(geometry(winchEntry(c.cable, c.component)));
+        break;
+      case ParameterKind::Attachments:
+        columns_.push_back(geometry(attachmentEntry(c.cable, c.component)));
+        break;
+      case ParameterKind::CenterOfMass:
+        columns_.push_back(geometry(centerOfMassEntry(c.component, cables_)));
+        break;
+      case ParameterKind::LinearDensity:
+        columns_.push_back(geometry(densityEntry(c.cable)));
+        break;
     }
-    if (isLoad(c.kind)) loadSize_ = kLoadMass + dof;
   }
 }
 

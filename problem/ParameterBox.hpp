@@ -1,4 +1,5 @@
-// The box P of uncertain parameters (model.md section 4): each coordinate is one cable's E or L0,
+// The box P of uncertain parameters (model.md section 4): each coordinate is one cable's E, L0 or
+// linear density, one coordinate of a winch point, of an attachment or of the centre of mass,
 // the platform's mass or one component of an external wrench, between two bounds. It holds the one
 // map between its coordinates and the model's parameters (CableParameters, H_p's columns), for
 // doubles at a point and intervals over a sub-box alike, and the scaling of its coordinates to [0,
@@ -13,21 +14,43 @@
 
 namespace cdpr {
 
-enum class ParameterKind { E, L0, PlatformMass, ExternalWrench };
+enum class ParameterKind {
+  E,
+  L0,
+  PlatformMass,
+  ExternalWrench,
+  Winches,
+  Attachments,
+  CenterOfMass,
+  LinearDensity
+};
 
-// "E", "L0", "platform_mass", "external_wrench": as in case files and JSON.
+// "E", "L0", "platform_mass", "external_wrench", "winches", "attachments", "center_of_mass",
+// "linear_density": as in case files and JSON.
 const char* parameterKey(ParameterKind kind);
 // Whether the kind is a load on the platform (CableParametersOf::load), not a cable's.
 inline bool isLoad(ParameterKind kind) {
   return kind == ParameterKind::PlatformMass || kind == ParameterKind::ExternalWrench;
 }
+// Whether the kind is part of the robot's geometry (CableParametersOf::geometry).
+inline bool isGeometry(ParameterKind kind) {
+  return kind == ParameterKind::Winches || kind == ParameterKind::Attachments ||
+         kind == ParameterKind::CenterOfMass || kind == ParameterKind::LinearDensity;
+}
+// Whether a coordinate of the kind is one coordinate of a point (BoxCoordinate::component).
+inline bool isPointCoordinate(ParameterKind kind) {
+  return kind == ParameterKind::Winches || kind == ParameterKind::Attachments ||
+         kind == ParameterKind::CenterOfMass;
+}
 
 struct BoxCoordinate {
   ParameterKind kind = ParameterKind::E;
-  int cable = 0;     // 0-based: the cable, or the wrench's component (CableTerms::wrench order)
-  double lower = 0;  // [Pa], [m], [kg], [N] or [N m]
+  // 0-based: the cable (or winch), or the wrench's component (CableTerms::wrench order).
+  int cable = 0;
+  double lower = 0;  // [Pa], [m], [kg], [kg/m], [N] or [N m]
   double upper = 0;
-  double nominal = 0;  // the value of the nominal solution
+  double nominal = 0;  // the value of the nominal solution (the robot's own for a point)
+  int component = 0;   // of a point: its coordinate, 0 x, 1 y, 2 z (in the point's frame)
   double width() const { return upper - lower; }
 };
 
@@ -61,10 +84,12 @@ class ParameterBox {
   int column(int j) const { return columns_[j]; }
   // The entry of CableParametersOf::load that a load coordinate j moves.
   int loadEntry(int j) const { return columns_[j] - 2 * cables_; }
+  // The entry of CableParametersOf::geometry that a geometry coordinate j moves.
+  int geometryEntry(int j) const { return columns_[j] - 2 * cables_ - loadSize_; }
   int coordinateOfColumn(int column) const;
   // The model's parameters at a point of the box (doubles or intervals, any indexable point);
-  // the parameters the box does not hold stay at their nominal values. A load coordinate gives
-  // the load its offset from the coordinate's nominal value.
+  // the parameters the box does not hold stay at their nominal values. A load or geometry
+  // coordinate gives its entry the offset from the coordinate's nominal value.
   template <typename S, typename Point>
   CableParametersOf<S> at(const CableParameters& nominal, const Point& point) const;
   CableParameters at(const CableParameters& nominal, const Eigen::VectorXd& point) const {
@@ -79,7 +104,8 @@ class ParameterBox {
   std::vector<BoxCoordinate> coordinates_;
   std::vector<int> columns_;
   int cables_ = 0;
-  int loadSize_ = 0;  // CableParametersOf::load's size at a point: 0, or kLoadMass + dof
+  int loadSize_ = 0;      // CableParametersOf::load's size at a point: 0, or kLoadMass + dof
+  int geometrySize_ = 0;  // CableParametersOf::geometry's: 0, or geometrySize(cables)
 };
 
 template <typename S>
@@ -103,12 +129,16 @@ template <typename S, typename Point>
 CableParametersOf<S> ParameterBox::at(const CableParameters& nominal, const Point& point) const {
   CableParametersOf<S> p{std::vector<S>(nominal.L0.begin(), nominal.L0.end()),
                          std::vector<S>(nominal.E.begin(), nominal.E.end()),
-                         std::vector<S>(nominal.load.begin(), nominal.load.end())};
+                         std::vector<S>(nominal.load.begin(), nominal.load.end()),
+                         std::vector<S>(nominal.geometry.begin(), nominal.geometry.end())};
   if (loadSize_ > 0 && p.load.empty()) p.load.assign(loadSize_, S(0.0));
+  if (geometrySize_ > 0 && p.geometry.empty()) p.geometry.assign(geometrySize_, S(0.0));
   for (int j = 0; j < size(); ++j) {
     const BoxCoordinate& c = coordinates_[j];
     if (isLoad(c.kind))
       p.load[loadEntry(j)] = point[j] - c.nominal;
+    else if (isGeometry(c.kind))
+      p.geometry[geometryEntry(j)] = point[j] - c.nominal;
     else
       (c.kind == ParameterKind::E ? p.E : p.L0)[c.cable] = point[j];
   }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "model/CableTerms.hpp"
+
 namespace cdpr {
 
 std::vector<Quantity> poseQuantities(const Robot& robot) {
@@ -54,9 +56,9 @@ double quantityAt(const SquareSystem& system, const Quantity& q, const Eigen::Ve
     if (du) (*du)[q.index] = scale;
     return u[q.index] * scale - nominalPose[q.index];
   }
-  // T = sqrt(Fx^2 + Fv^2), Fv = Fz at B, Fz - w L0 at A.
+  // T = sqrt(Fx^2 + Fv^2), Fv = Fz at B, Fz - w L0 at A (w = mu g).
   const int i = q.index, cx = system.dof() + 2 * i;
-  const double Fs = system.scaling().force, w = system.robot().weightPerLength(i);
+  const double Fs = system.scaling().force, w = weightPerLength(system.robot(), i, p);
   const double Fx = u[cx] * Fs, Fz = u[cx + 1] * Fs;
   const bool atA = q.kind == QuantityKind::TensionA;
   const double Fv = atA ? Fz - w * p.L0[i] : Fz;
@@ -65,7 +67,11 @@ double quantityAt(const SquareSystem& system, const Quantity& q, const Eigen::Ve
     (*du)[cx] = Fx / T * Fs;
     (*du)[cx + 1] = Fv / T * Fs;
   }
-  if (dp && atA) (*dp)[i] = -w * Fv / T;
+  if (dp && atA) {
+    (*dp)[i] = -w * Fv / T;
+    const int density = densityColumn(p, i);
+    if (density >= 0) (*dp)[density] = -system.robot().gravity * p.L0[i] * Fv / T;
+  }
   return T;
 }
 

@@ -99,7 +99,7 @@ TEST(PoseCell, SensitivitiesHoldTheBranchsDerivativesAndTheTubeAgrees) {
     system.linearize(u, q, H, Hu, &Hp);
     const Eigen::MatrixXd dudp = -Hu.lu().solve(Hp);
     for (int r = 0; r < system.size(); ++r)
-      for (int c = 0; c < system.parameterCount(); ++c) {
+      for (int c = 0; c < parameterColumns(q); ++c) {
         if (Y->operator()(r, c).isPoint()) continue;  // a parameter outside the box
         const double tolerance = 1e-9 * (1 + std::abs(dudp(r, c)));
         EXPECT_LE(Y->operator()(r, c).lo, dudp(r, c) + tolerance) << r << ", " << c;

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "kinematics/Continuation.hpp"
+#include "model/CableTerms.hpp"
 
 namespace cdpr {
 
@@ -89,14 +90,13 @@ Eigen::MatrixXd FullSpaceProblem::lagrangianHessian(const double* x, double sigm
   Eigen::VectorXd u;
   CableParameters p;
   split(x, u, p);
-  // The model's second derivatives, cable by cable in its local variables (pose, Fx, Fz, L0, E),
-  // gathered in the variables x.
+  // The model's second derivatives, cable by cable in its local variables (pose, Fx, Fz, then
+  // its parameters), gathered in the variables x.
   const CableHessians ch = system_.cableHessians(u, p, true);
   const int K = ch.locals, dof = system_.dof();
   Eigen::MatrixXd lagrangian = sign_ * sigma * objectiveHessian(u, p);
   std::vector<int> variable(K);
   std::vector<double> scale(K);
-  const int n = system_.cableCount();
   for (int c = 0; c < ch.cables; ++c) {
     for (int j = 0; j < K; ++j) {
       scale[j] = 1.0;
@@ -105,8 +105,7 @@ Eigen::MatrixXd FullSpaceProblem::lagrangianHessian(const double* x, double sigm
       } else if (j < dof + 2) {
         variable[j] = dof + 2 * c + (j - dof);
       } else {
-        const CableParameter kind = j == dof + 2 ? CableParameter::L0 : CableParameter::E;
-        const int b = problem_.box.coordinateOfColumn(parameterColumn(kind, c, n));
+        const int b = problem_.box.coordinateOfColumn(ch.columnOf(c, j));
         variable[j] = b < 0 ? -1 : N_ + b;
         if (b >= 0) scale[j] = problem_.box[b].width();
       }
@@ -144,14 +143,17 @@ Eigen::MatrixXd FullSpaceProblem::objectiveHessian(const Eigen::VectorXd& u,
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(m, m);
   if (q_.quantity.kind == QuantityKind::PoseError) return reduceToBox(h);
   const int i = q_.quantity.index, cx = system_.dof() + 2 * i;
-  const double Fs = system_.scaling().force, w = system_.robot().weightPerLength(i);
+  const double Fs = system_.scaling().force, g = system_.robot().gravity;
+  const double w = weightPerLength(system_.robot(), i, p);
   const bool atA = q_.quantity.kind == QuantityKind::TensionA;
   const double Fx = u[cx] * Fs, Fv = u[cx + 1] * Fs - (atA ? w * p.L0[i] : 0.0);
   const double T = std::hypot(Fx, Fv);
   const double f[2] = {Fx, Fv};
-  // d(Fx, Fv)/d(variables): u[cx] -> Fs, u[cx + 1] -> Fs, L0_i -> -w (at A).
+  // d(Fx, Fv)/d(variables): u[cx] -> Fs, u[cx + 1] -> Fs, at A L0_i -> -w and mu_i -> -g L0_i.
+  const int density = densityColumn(p, i);
   std::vector<std::pair<int, double>> dFx{{cx, Fs}}, dFv{{cx + 1, Fs}};
   if (atA) dFv.push_back({N_ + i, -w});
+  if (atA && density >= 0) dFv.push_back({N_ + density, -g * p.L0[i]});
   const std::vector<std::pair<int, double>>* d[2] = {&dFx, &dFv};
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b) {
@@ -159,6 +161,11 @@ Eigen::MatrixXd FullSpaceProblem::objectiveHessian(const Eigen::VectorXd& u,
       for (const auto& [va, ca] : *d[a])
         for (const auto& [vb, cb] : *d[b]) h(va, vb) += hab * ca * cb;
     }
+  // Fv's own second derivative at A: -g in (L0_i, mu_i), times dT/dFv.
+  if (atA && density >= 0) {
+    h(N_ + i, N_ + density) += -g * Fv / T;
+    h(N_ + density, N_ + i) += -g * Fv / T;
+  }
   return reduceToBox(h);
 }
 
