@@ -298,13 +298,6 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
                         const CoverOptions& options) {
   const StopClock clock(options.seconds);
   BranchCover cover;
-  const std::vector<ParameterKind> kinds = problem.box.kinds();
-  if (std::find(kinds.begin(), kinds.end(), ParameterKind::LinearDensity) != kinds.end()) {
-    giveUp(cover, problem.box.sides<Interval>(),
-           "an uncertain linear density is not certified: the tubes' cable enclosures take each "
-           "cable's weight as exact");
-    return cover;
-  }
   std::vector<SearchCell> leaves = CoverWaves(problem, system, options, cover).run();
   linkToNominal(problem, system, std::move(leaves), cover);
   cover.seconds = clock.elapsed();

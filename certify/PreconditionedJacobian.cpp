@@ -36,6 +36,58 @@ void hullInto(Dual<T, K>& a, const Dual<T, K>& b) {
   for (int k = 0; k < K; ++k) hullInto(a.d[k], b.d[k]);
 }
 
+// Hessians of a cable's two rotated outputs (rows Q^T (x, z)) in its frame's locals: the rotated
+// forces a, n (F = Q (a, n)), L0 [m], the compliance f = 1/EA [1/N] and the weight per length w
+// [N/m]; [output][m][q].
+constexpr int kFrameLocals = 5;
+using CableHessiansInFrame =
+    std::array<std::array<std::array<Interval, kFrameLocals>, kFrameLocals>, 2>;
+
+// Over a force box. With the cable's weight exact, from the mean forms (rotatedIrvineHessians;
+// no entry in w). With a weight that varies over the box, which the mean forms do not take,
+// from the exact formulas in plain second-order interval duals: valid at any width, looser.
+CableHessiansInFrame cableHessiansInFrame(const Interval& Fx, const Interval& Fz,
+                                          const Interval& L0, const Interval& f,
+                                          const Interval& w, const double Q[2][2]) {
+  CableHessiansInFrame h{};
+  if (w.isPoint()) {
+    const RotatedHessians r = rotatedIrvineHessians(axisForceBox(Fx, Fz, Q), L0, f, w.lo, Q);
+    for (int o = 0; o < 2; ++o)
+      for (int m = 0; m < 4; ++m)
+        for (int q = 0; q < 4; ++q) h[o][m][q] = r[o][m][q];
+    return h;
+  }
+  if (!certainlyPositive(Fx)) {
+    for (auto& o : h)
+      for (auto& row : o) row.fill(Interval::entire());
+    return h;
+  }
+  using D1 = Dual<Interval, kFrameLocals>;
+  using D2 = Dual<D1, kFrameLocals>;
+  auto linear = [](const Interval& x, double da, double dn) {
+    D2 r(D1{x});
+    r.v.d[0] = Interval(da);
+    r.v.d[1] = Interval(dn);
+    r.d[0] = D1(da);
+    r.d[1] = D1(dn);
+    return r;
+  };
+  auto seed = [](const Interval& x, int k) {
+    D2 r(D1::variable(x, k));
+    r.d[k] = D1(1.0);
+    return r;
+  };
+  const CableEndPoint<D2> e =
+      irvineEndPoint(linear(Fx, Q[0][0], Q[0][1]), linear(Fz, Q[1][0], Q[1][1]), seed(L0, 2),
+                     D2(1.0) / seed(f, 3), seed(w, 4));
+  for (int o = 0; o < 2; ++o) {
+    const D2 y = e.x * Q[0][o] + e.z * Q[1][o];
+    for (int m = 0; m < kFrameLocals; ++m)
+      for (int q = 0; q < kFrameLocals; ++q) h[o][m][q] = y.d[m].d[q];
+  }
+  return h;
+}
+
 template <int Dof, bool WithGeometry>
 SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U,
                          const IntervalParameters& P, bool withIrvine) {
@@ -195,17 +247,18 @@ SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const Inter
   // Each cable's own part, in its frame, as the hull over pieces of its force box.
   for (int i = 0; i < n; ++i) {
     const int cx = dof + 2 * i;
-    const double area = sys.robot().cables[i].area(), w = sys.robot().weightPerLength(i);
+    const double area = sys.robot().cables[i].area();
+    const Interval w = weightPerLength(sys.robot(), i, P);
     const double Q[2][2] = {{frames.Q[i](0, 0), frames.Q[i](0, 1)},
                             {frames.Q[i](1, 0), frames.Q[i](1, 1)}};
     const Interval f = 1.0 / (P.E[i] * area);
-    RotatedHessians h{};
+    CableHessiansInFrame h{};
     bool first = true;
     auto add = [&](const Interval& Fx, const Interval& Fz) {
-      const RotatedHessians hp = rotatedIrvineHessians(axisForceBox(Fx, Fz, Q), P.L0[i], f, w, Q);
+      const CableHessiansInFrame hp = cableHessiansInFrame(Fx, Fz, P.L0[i], f, w, Q);
       for (int o = 0; o < 2; ++o)
-        for (int m = 0; m < 4; ++m)
-          for (int q = 0; q < 4; ++q)
+        for (int m = 0; m < kFrameLocals; ++m)
+          for (int q = 0; q < kFrameLocals; ++q)
             h[o][m][q] = first ? hp[o][m][q] : hull(h[o][m][q], hp[o][m][q]);
       first = false;
     };
@@ -226,16 +279,22 @@ SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const Inter
         const Interval ai = piece(A, a, pa), ni = piece(Nn, b, pn);
         add(Fx0 + Q[0][0] * ai + Q[0][1] * ni, Fz0 + Q[1][0] * ai + Q[1][1] * ni);
       }
-    const int global[4] = {cx, cx + 1, N + i, N + n + i};
-    const Interval scale[4] = {Interval(Fs), Interval(Fs), Interval(1.0), 1.0 / Interval(area)};
+    // The locals' variables and scales: the rotated forces (scaled unknowns), L0, the
+    // compliance (the tube's 1/E over the area) and the weight (the density's offset times g).
+    const int density = densityColumn(P, i);
+    const int locals = w.isPoint() ? 4 : kFrameLocals;
+    const int column[kFrameLocals] = {cx, cx + 1, i, n + i, density};
+    const Interval scale[kFrameLocals] = {Interval(Fs), Interval(Fs), Interval(1.0),
+                                          1.0 / Interval(area), Interval(sys.robot().gravity)};
     for (int o = 0; o < 2; ++o) {
       const int r = 2 * i + o;
       const double rs = sys.rowScale(r);
-      for (int m = 0; m < 4; ++m) {
+      for (int m = 0; m < locals; ++m) {
+        const int global = m < 2 ? column[m] : N + column[m];
         for (int q = 0; q < 2; ++q)
-          s.dHu[global[m]](r, cx + q) += h[o][q][m] * (Fs * scale[m] / rs);
-        s.dHp[global[m]](r, i) += h[o][2][m] * (scale[m] / rs);
-        s.dHp[global[m]](r, n + i) += h[o][3][m] * (scale[3] * scale[m] / rs);
+          s.dHu[global](r, cx + q) += h[o][q][m] * (Fs * scale[m] / rs);
+        for (int q = 2; q < locals; ++q)
+          s.dHp[global](r, column[q]) += h[o][q][m] * (scale[q] * scale[m] / rs);
       }
     }
   }

@@ -63,6 +63,38 @@ TEST(CaseFile, TheBoxFollowsTheOrderTheKindsAreWrittenIn) {
   EXPECT_EQ(p.box[5].cable, 0);
 }
 
+TEST(CaseFile, PointKindsGiveEveryCoordinateOfEveryPointInTurn) {
+  const std::string file = (std::filesystem::temp_directory_path() /
+                            ("test-points-" + std::to_string(::getpid()) + ".json"))
+                               .string();
+  std::ofstream(file)
+      << "{\"robot\": \"" + test::dataPath("robots/planar4.json") +
+             R"(", "pose": {"x": 0, "z": -0.2}, "ik_closure": [{"cable": 1, "Fz": -20}],
+      "uncertainty": {"attachments": [null, {"offset": [[-0.001, 0.002], [0, 0.003]]}, null, null],
+                      "winches": {"plus_minus": 0.001},
+                      "center_of_mass": {"plus_minus": 0.002},
+                      "linear_density": {"relative": [-0.05, 0.1]}}})";
+  const ExtremaProblem p = buildProblem(loadCase(file));
+  std::filesystem::remove(file);
+  ASSERT_EQ(p.box.size(), 2 + 8 + 2 + 4);
+  // Attachment 2, platform frame: its x then its z (a planar point has no y).
+  EXPECT_EQ(p.box[0].kind, ParameterKind::Attachments);
+  EXPECT_EQ(p.box[0].cable, 1);
+  EXPECT_EQ(p.box[0].component, 0);
+  EXPECT_NEAR(p.box[0].lower, 0.25 - 0.001, 1e-15);
+  EXPECT_NEAR(p.box[1].upper, -0.25 + 0.003, 1e-15);
+  EXPECT_EQ(p.box[1].component, 2);
+  // Winch 3 is (1, -1): coordinates 2 + 4 and 2 + 5.
+  EXPECT_EQ(p.box[6].kind, ParameterKind::Winches);
+  EXPECT_EQ(p.box[6].cable, 2);
+  EXPECT_NEAR(p.box[6].nominal, 1.0, 0);
+  EXPECT_NEAR(p.box[7].lower, -1.001, 1e-15);
+  EXPECT_EQ(p.box[10].kind, ParameterKind::CenterOfMass);
+  EXPECT_NEAR(p.box[11].upper, 0.002, 1e-15);
+  EXPECT_EQ(p.box[15].kind, ParameterKind::LinearDensity);
+  EXPECT_NEAR(p.box[15].upper, 1.1 * p.robot.cables[3].linearDensity, 1e-15);
+}
+
 class BadCase : public ::testing::Test {
  protected:
   // Writes a case to a temporary file (naming the shipped robot by its whole path) and loads it.
@@ -102,6 +134,16 @@ TEST_F(BadCase, NamesTheFileTheFieldAndTheProblem) {
       R"("ik_closure": [{"cable": 1, "Fz": -20}], "uncertainty": {"L0": {"plus_minus": 5}}})");
   EXPECT_NE(m.find("lower bound of L0 of cable 1 is not positive"), std::string::npos) << m;
   EXPECT_NE(m.find("uncertainty.L0"), std::string::npos) << m;
+  // A planar point has two coordinates: one pair each.
+  m = messageOf(head + R"("ik_closure": [{"cable": 1, "Fz": -20}],
+      "uncertainty": {"winches": [null, {"offset": [[0, 1], [0, 1], [0, 1]]}, null, null]}})");
+  EXPECT_NE(m.find("uncertainty.winches[1].offset"), std::string::npos) << m;
+  m = messageOf(head + R"("ik_closure": [{"cable": 1, "Fz": -20}],
+      "uncertainty": {"linear_density": {"relative": [-1, 0]}}})");
+  EXPECT_NE(m.find("above -1"), std::string::npos) << m;
+  m = messageOf(head + R"("ik_closure": [{"cable": 1, "Fz": -20}],
+      "uncertainty": {"center_of_mass": {"plus_minus": -0.1}}})");
+  EXPECT_NE(m.find("uncertainty.center_of_mass.plus_minus"), std::string::npos) << m;
 }
 
 TEST(SuiteFile, ReadsThePaperSuite) {

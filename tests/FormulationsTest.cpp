@@ -133,7 +133,8 @@ TEST_P(FullSpace, DerivativesAgreeWithCentralDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, FullSpace,
-                         ::testing::Values("paper-nitrile-1kg", "paper-nitrile-L0-0.01-1kg"));
+                         ::testing::Values("paper-nitrile-1kg", "paper-nitrile-L0-0.01-1kg",
+                                           "paper-nitrile-geometry"));
 
 }  // namespace
 }  // namespace cdpr
