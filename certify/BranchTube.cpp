@@ -98,6 +98,9 @@ namespace {
 template <typename Scale>
 void addScaled(IntervalMatrix& A, const IntervalMatrix& B, const Scale& c) {
   if (exactlyZero(c)) return;
+  if (B.a.size() != A.a.size())
+    throw std::logic_error(
+        "a tube's derivative along a column its box does not vary was asked for");
   for (std::size_t e = 0; e < A.a.size(); ++e)
     if (!(B.a[e].lo == 0 && B.a[e].hi == 0)) A.a[e] += B.a[e] * c;
 }
@@ -255,6 +258,7 @@ class TubeProver {
     t_.CDu.assign(np_, IntervalMatrix());
     t_.CDp.assign(np_, IntervalMatrix());
     for (int k = 0; k < np_; ++k) {
+      if (exactlyZero(d_[k])) continue;  // a column the tube's box does not move (addScaled)
       IntervalMatrix Du = sd.dHu[N_ + k], Dp = sd.dHp[N_ + k];
       for (int j = 0; j < N_; ++j) {
         addScaled(Du, sd.dHu[j], t_.S(j, k));

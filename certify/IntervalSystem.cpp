@@ -10,7 +10,14 @@ IntervalParameters pointParameters(const CableParameters& p) {
   b.E.assign(p.E.begin(), p.E.end());
   b.load.assign(p.load.begin(), p.load.end());
   b.geometry.assign(p.geometry.begin(), p.geometry.end());
+  b.layout = p.layout;
   return b;
+}
+
+bool variesColumn(const IntervalParameters& P, int c) {
+  const int n = static_cast<int>(P.L0.size());
+  const Interval& x = c < n ? P.L0[c] : c < 2 * n ? P.E[c - n] : offsetAt(P, c - 2 * n);
+  return !x.isPoint();
 }
 
 CableParameters midpoint(const IntervalParameters& P) {
@@ -19,6 +26,7 @@ CableParameters midpoint(const IntervalParameters& P) {
   for (const auto& x : P.E) p.E.push_back(x.mid());
   for (const auto& x : P.load) p.load.push_back(x.mid());
   for (const auto& x : P.geometry) p.geometry.push_back(x.mid());
+  p.layout = P.layout;
   return p;
 }
 

@@ -29,6 +29,8 @@ struct IntervalMatrix {
 // One interval per cable parameter: L0 [m], E [Pa].
 using IntervalParameters = CableParametersOf<Interval>;
 IntervalParameters pointParameters(const CableParameters& p);
+// Whether P varies the parameter of H_p's column c (an interval wider than a point).
+bool variesColumn(const IntervalParameters& P, int c);
 CableParameters midpoint(const IntervalParameters& P);
 
 IntervalVector pointBox(const Eigen::VectorXd& u);

@@ -47,8 +47,8 @@ using CableHessiansInFrame =
 // no entry in w). With a weight that varies over the box, which the mean forms do not take,
 // from the exact formulas in plain second-order interval duals: valid at any width, looser.
 CableHessiansInFrame cableHessiansInFrame(const Interval& Fx, const Interval& Fz,
-                                          const Interval& L0, const Interval& f,
-                                          const Interval& w, const double Q[2][2]) {
+                                          const Interval& L0, const Interval& f, const Interval& w,
+                                          const double Q[2][2]) {
   CableHessiansInFrame h{};
   if (w.isPoint()) {
     const RotatedHessians r = rotatedIrvineHessians(axisForceBox(Fx, Fz, Q), L0, f, w.lo, Q);
@@ -113,7 +113,7 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U,
   for (int j = 0; j < Dof; ++j) pose[j] = seed(U[j] * sys.columnScale(j), j);
   PlatformPlacement<D2> placement;
   if constexpr (WithGeometry) {
-    const Vec3<Interval> g0 = centerOfMassWith(robot, P.geometry.data());
+    const Vec3<Interval> g0 = centerOfMassWith(robot, P);
     Vec3<D2> g;
     for (int k = 0; k < 3; ++k) g[k] = seed(g0[k], kCenterOfMass + k);
     placement = placePlatform<Dof>(pose, g);
@@ -127,7 +127,7 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U,
     // The mounting: the robot's own (doubles), or varied by the box (seeded locals).
     auto mounting = [&] {
       if constexpr (WithGeometry) {
-        const CableMounting<Interval> m0 = mountingWith(robot, i, P.geometry.data());
+        const CableMounting<Interval> m0 = mountingWith(robot, i, P);
         CableMounting<D2> m;
         for (int k = 0; k < 3; ++k) {
           m.A[k] = seed(m0.A[k], kMounting + k);
@@ -178,17 +178,19 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U,
     column[Dof + 1] = global[Dof + 1] = cz;
     scale[Dof] = scale[Dof + 1] = Fs;
     for (int k = Dof + 2; k < K; ++k) {
-      global[k] = N + columns[k - Dof - 2];
+      global[k] = columns[k - Dof - 2] < 0 ? -1 : N + columns[k - Dof - 2];
       scale[k] = 1.0;
     }
 
     auto add = [&](int r, const D2& y) {
       const double rs = sys.rowScale(r);
       for (int v = 0; v < K; ++v) {
+        if (global[v] < 0) continue;  // a local p does not vary
         for (int c = 0; c < Dof + 2; ++c)
           s.dHu[global[v]](r, column[c]) += y.d[c].d[v] * (scale[c] * scale[v] / rs);
         for (int k = Dof + 2; k < K; ++k)
-          s.dHp[global[v]](r, columns[k - Dof - 2]) += y.d[k].d[v] * (scale[v] / rs);
+          if (columns[k - Dof - 2] >= 0)
+            s.dHp[global[v]](r, columns[k - Dof - 2]) += y.d[k].d[v] * (scale[v] / rs);
       }
     };
     add(2 * i, t.residualX);
@@ -234,6 +236,11 @@ SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const Inter
   s.dHu.assign(V, IntervalMatrix(N, N));
   s.dHp.assign(V, IntervalMatrix(N, np));
   for (int v = 0; v < V; ++v) {
+    // An offset P does not vary has a zero tube offset (the tube's centre is its value, its
+    // coordinate the value itself), so its derivatives only ever meet zero: they are left zero,
+    // and a box varying a few of the geometry's many columns pays for those alone. (A point E
+    // is no such column: its tube coordinate 1/E is an interval of rounding width.)
+    if (v >= N + 2 * n && !variesColumn(P, v - N)) continue;
     IntervalMatrix du(N, N), dp(N, np);
     for (int w = 0; w < V; ++w) {
       const double t = v < N && w < N ? frames.T(w, v) : (v == w ? 1.0 : 0.0);
@@ -291,8 +298,7 @@ SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const Inter
       const double rs = sys.rowScale(r);
       for (int m = 0; m < locals; ++m) {
         const int global = m < 2 ? column[m] : N + column[m];
-        for (int q = 0; q < 2; ++q)
-          s.dHu[global](r, cx + q) += h[o][q][m] * (Fs * scale[m] / rs);
+        for (int q = 0; q < 2; ++q) s.dHu[global](r, cx + q) += h[o][q][m] * (Fs * scale[m] / rs);
         for (int q = 2; q < locals; ++q)
           s.dHp[global](r, column[q]) += h[o][q][m] * (scale[q] * scale[m] / rs);
       }

@@ -154,18 +154,27 @@ void applyAt(const std::vector<std::string>& specs, const Robot& robot, CablePar
       for (int k = 0; name == "external_wrench" && k < dof; ++k)
         p.load[kLoadMass + k] = values[k] - robot.externalWrenchComponent(k);
     } else {
-      if (p.geometry.empty()) p.geometry.assign(geometrySize(cables), 0.0);
+      GeometryLayout layout = p.layout;
+      layout.cables = cables;
+      layout.winches = layout.winches || name == "winches";
+      layout.attachments = layout.attachments || name == "attachments";
+      layout.centerOfMass = layout.centerOfMass || name == "center_of_mass";
+      layout.densities = layout.densities || name == "linear_density";
+      p = inLayout(p, layout);
+      auto set = [&](int entry, double offset) {
+        p.geometry[static_cast<std::size_t>(entry)] = offset;
+      };
       for (int i = 0; i < cables; ++i)
         for (int k = 0; k < positions; ++k) {
           const double v = values[static_cast<std::size_t>(i * positions + k)];
-          if (name == "winches") p.geometry[winchEntry(i, axes[k])] = v - robot.winches[i][axes[k]];
+          if (name == "winches") set(layout.winch(i, axes[k]), v - robot.winches[i][axes[k]]);
           if (name == "attachments")
-            p.geometry[attachmentEntry(i, axes[k])] = v - robot.attachments[i][axes[k]];
+            set(layout.attachment(i, axes[k]), v - robot.attachments[i][axes[k]]);
         }
       for (int k = 0; name == "center_of_mass" && k < positions; ++k)
-        p.geometry[centerOfMassEntry(axes[k], cables)] = values[k] - robot.centerOfMass[axes[k]];
+        set(layout.centerOfMassEntry(axes[k]), values[k] - robot.centerOfMass[axes[k]]);
       for (int i = 0; name == "linear_density" && i < cables; ++i)
-        p.geometry[densityEntry(i)] = values[i] - robot.cables[i].linearDensity;
+        set(layout.density(i), values[i] - robot.cables[i].linearDensity);
     }
   }
 }

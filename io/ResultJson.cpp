@@ -68,19 +68,19 @@ nlohmann::ordered_json boxPointJson(const ExtremaProblem& problem, const Eigen::
         const bool winches = kind == ParameterKind::Winches;
         nlohmann::ordered_json points = nlohmann::ordered_json::array();
         for (int i = 0; i < robot.cableCount(); ++i) {
-          const CableMounting<double> m = mountingWith(robot, i, p.geometry.data());
+          const CableMounting<double> m = mountingWith(robot, i, p);
           points.push_back(pointJson(robot, winches ? m.A : m.b));
         }
         j[winches ? "winches" : "attachments"] = points;
         break;
       }
       case ParameterKind::CenterOfMass:
-        j["center_of_mass"] = pointJson(robot, centerOfMassWith(robot, p.geometry.data()));
+        j["center_of_mass"] = pointJson(robot, centerOfMassWith(robot, p));
         break;
       case ParameterKind::LinearDensity: {
         std::vector<double> mu;
         for (int i = 0; i < robot.cableCount(); ++i)
-          mu.push_back(robot.cables[i].linearDensity + p.geometry[densityEntry(i)]);
+          mu.push_back(weightPerLength(robot, i, p) / robot.gravity);
         j["linear_density"] = mu;
         break;
       }

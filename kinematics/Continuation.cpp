@@ -24,8 +24,8 @@ namespace {
 // geometry) present when either end has it, zero where an end has not (the robot's own values).
 CableParameters inPathLayout(CableParameters p, const CableParameters& other) {
   p.load.resize(std::max(p.load.size(), other.load.size()), 0.0);
-  p.geometry.resize(std::max(p.geometry.size(), other.geometry.size()), 0.0);
-  return p;
+  const GeometryLayout layout = p.layout.merged(other.layout);
+  return inLayout(std::move(p), layout);
 }
 
 }  // namespace

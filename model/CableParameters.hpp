@@ -5,6 +5,7 @@
 // where each cable is mounted, its weight, the platform's centre of mass.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,39 @@ inline std::string modulusProblem(double E) {
          messageNumber(kSmallestModulus) + " to " + messageNumber(kLargestModulus) + " Pa)";
 }
 
+// Which parts of the robot's geometry a parameter vector varies, and where each lies in its
+// geometry offsets: the sections present, in this order, winch points A_i (3 per cable, world
+// frame), attachments b_i (3 per cable, platform frame), linear densities mu_i (1 per cable),
+// the centre of mass g (3, platform frame). A box varying the centre of mass alone carries 3
+// offsets, not one per cable and kind.
+struct GeometryLayout {
+  int cables = 0;
+  bool winches = false, attachments = false, densities = false, centerOfMass = false;
+
+  int size() const { return centerOfMassStart() + (centerOfMass ? 3 : 0); }
+  bool operator==(const GeometryLayout& o) const {
+    return cables == o.cables && winches == o.winches && attachments == o.attachments &&
+           densities == o.densities && centerOfMass == o.centerOfMass;
+  }
+  // The entry of each item in the offsets, -1 when its section is absent; k: 0 x, 1 y, 2 z.
+  int winch(int cable, int k) const { return winches ? 3 * cable + k : -1; }
+  int attachment(int cable, int k) const {
+    return attachments ? attachmentStart() + 3 * cable + k : -1;
+  }
+  int density(int cable) const { return densities ? densityStart() + cable : -1; }
+  int centerOfMassEntry(int k) const { return centerOfMass ? centerOfMassStart() + k : -1; }
+  // The layout of both: every section either has.
+  GeometryLayout merged(const GeometryLayout& o) const {
+    return {std::max(cables, o.cables), winches || o.winches, attachments || o.attachments,
+            densities || o.densities, centerOfMass || o.centerOfMass};
+  }
+
+ private:
+  int attachmentStart() const { return winches ? 3 * cables : 0; }
+  int densityStart() const { return attachmentStart() + (attachments ? 3 * cables : 0); }
+  int centerOfMassStart() const { return densityStart() + (densities ? cables : 0); }
+};
+
 template <typename S>
 struct CableParametersOf {
   std::vector<S> L0;  // unstretched lengths [m]
@@ -33,21 +67,41 @@ struct CableParametersOf {
   // the robot's [kg] (its weight acts at G), then an external wrench at G beyond the robot's,
   // world frame, in the component order of CableTerms::wrench [N], [N m].
   std::vector<S> load;
-  // Empty (the robot's own geometry), or offsets from the robot's values: per cable
-  // kMountingEntries (its winch point A_i, world frame [m]; its attachment b_i, platform frame
-  // [m]; its linear density mu_i [kg/m]), then the platform's centre of mass g (platform frame,
-  // [m]). A planar robot's y offsets stay zero.
+  // Offsets from the robot's own geometry [m], [kg/m], in the layout's order (empty when the
+  // layout has no section: the robot as it is). A planar robot's y offsets stay zero.
   std::vector<S> geometry;
+  GeometryLayout layout;
 };
 using CableParameters = CableParametersOf<double>;
 
-// The geometry's layout: per cable A_i (3), b_i (3), mu_i, then g (3).
-constexpr int kMountingEntries = 7;
-constexpr int winchEntry(int cable, int k) { return kMountingEntries * cable + k; }
-constexpr int attachmentEntry(int cable, int k) { return kMountingEntries * cable + 3 + k; }
-constexpr int densityEntry(int cable) { return kMountingEntries * cable + 6; }
-constexpr int centerOfMassEntry(int k, int cables) { return kMountingEntries * cables + k; }
-constexpr int geometrySize(int cables) { return kMountingEntries * cables + 3; }
+// The entry of an item of p's geometry, or -1; its offset, zero when p does not vary it.
+template <typename S>
+S geometryOffset(const CableParametersOf<S>& p, int entry) {
+  return entry < 0 ? S(0.0) : p.geometry[static_cast<std::size_t>(entry)];
+}
+
+// p in the layout given (a merge of its own): its offsets where it has them, zero elsewhere.
+template <typename S>
+CableParametersOf<S> inLayout(CableParametersOf<S> p, const GeometryLayout& layout) {
+  if (p.layout == layout) return p;
+  std::vector<S> g(static_cast<std::size_t>(layout.size()), S(0.0));
+  const GeometryLayout& from = p.layout;
+  auto move = [&](int a, int b) {
+    if (a >= 0) g[static_cast<std::size_t>(b)] = p.geometry[static_cast<std::size_t>(a)];
+  };
+  for (int i = 0; i < layout.cables; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      if (layout.winches) move(from.winch(i, k), layout.winch(i, k));
+      if (layout.attachments) move(from.attachment(i, k), layout.attachment(i, k));
+    }
+    if (layout.densities) move(from.density(i), layout.density(i));
+  }
+  for (int k = 0; k < 3 && layout.centerOfMass; ++k)
+    move(from.centerOfMassEntry(k), layout.centerOfMassEntry(k));
+  p.geometry = std::move(g);
+  p.layout = layout;
+  return p;
+}
 
 // The parameters beyond L0 and E, all offsets from the robot's own values (zero is the robot as
 // it is) and all taken as they are (no change of coordinates): the load's entries, then the
@@ -88,16 +142,15 @@ constexpr int parameterColumn(CableParameter kind, int cable, int cables) {
 }
 constexpr int kLoadMass = 1;  // load entries before the wrench's
 constexpr int loadColumn(int entry, int cables) { return 2 * cables + entry; }
-// loadSize: the parameters' load entries (0 when they have none).
-constexpr int geometryColumn(int entry, int cables, int loadSize) {
-  return 2 * cables + loadSize + entry;
+// The H_p column of a geometry entry (GeometryLayout) of p, -1 for an absent one.
+template <typename S>
+int geometryColumn(const CableParametersOf<S>& p, int entry) {
+  return entry < 0 ? -1 : static_cast<int>(2 * p.L0.size() + p.load.size()) + entry;
 }
-// The H_p column of cable i's linear density, -1 when p does not vary the geometry.
+// The H_p column of cable i's linear density, -1 when p does not vary it.
 template <typename S>
 int densityColumn(const CableParametersOf<S>& p, int i) {
-  if (p.geometry.empty()) return -1;
-  const int n = static_cast<int>(p.L0.size());
-  return geometryColumn(densityEntry(i), n, static_cast<int>(p.load.size()));
+  return geometryColumn(p, p.layout.density(i));
 }
 
 }  // namespace cdpr

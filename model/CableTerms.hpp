@@ -71,30 +71,32 @@ inline CableMounting<double> robotMounting(const Robot& robot, int i) {
   return {toVec3(robot.winches[i]), toVec3(robot.attachments[i]), robot.weightPerLength(i)};
 }
 
-// The mounting and the centre of mass with the offsets of CableParametersOf::geometry.
-template <typename S>
-CableMounting<S> mountingWith(const Robot& robot, int i, const S* geometry) {
-  CableMounting<S> m;
-  for (int k = 0; k < 3; ++k) {
-    m.A[k] = robot.winches[i][k] + geometry[winchEntry(i, k)];
-    m.b[k] = robot.attachments[i][k] + geometry[attachmentEntry(i, k)];
-  }
-  m.w = (robot.cables[i].linearDensity + geometry[densityEntry(i)]) * robot.gravity;
-  return m;
-}
-template <typename S>
-Vec3<S> centerOfMassWith(const Robot& robot, const S* geometry) {
-  const int n = robot.cableCount();
-  Vec3<S> g;
-  for (int k = 0; k < 3; ++k) g[k] = robot.centerOfMass[k] + geometry[centerOfMassEntry(k, n)];
-  return g;
-}
-
 // Cable i's weight per metre at parameters p [N/m].
 template <typename S>
 S weightPerLength(const Robot& robot, int i, const CableParametersOf<S>& p) {
-  if (p.geometry.empty()) return S(robot.weightPerLength(i));
-  return (robot.cables[i].linearDensity + p.geometry[densityEntry(i)]) * robot.gravity;
+  const int entry = p.layout.density(i);
+  if (entry < 0) return S(robot.weightPerLength(i));
+  return (robot.cables[i].linearDensity + p.geometry[static_cast<std::size_t>(entry)]) *
+         robot.gravity;
+}
+
+// The mounting and the centre of mass at parameters p (the robot's own plus p's offsets).
+template <typename S>
+CableMounting<S> mountingWith(const Robot& robot, int i, const CableParametersOf<S>& p) {
+  CableMounting<S> m;
+  for (int k = 0; k < 3; ++k) {
+    m.A[k] = robot.winches[i][k] + geometryOffset(p, p.layout.winch(i, k));
+    m.b[k] = robot.attachments[i][k] + geometryOffset(p, p.layout.attachment(i, k));
+  }
+  m.w = weightPerLength(robot, i, p);
+  return m;
+}
+template <typename S>
+Vec3<S> centerOfMassWith(const Robot& robot, const CableParametersOf<S>& p) {
+  Vec3<S> g;
+  for (int k = 0; k < 3; ++k)
+    g[k] = robot.centerOfMass[k] + geometryOffset(p, p.layout.centerOfMassEntry(k));
+  return g;
 }
 
 // The wrench about G of a force f [N] applied at the attachment point whose offset from P is

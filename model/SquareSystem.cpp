@@ -93,7 +93,7 @@ CableHessians SquareSystem::cableHessiansImpl(const Eigen::VectorXd& u,
     return r;
   };
   const int n = cables_;
-  const double* geometry = p.geometry.empty() ? nullptr : p.geometry.data();
+  const bool geometry = !p.geometry.empty();
   CableHessians h;
   h.dof = Dof;
   h.cables = n;
@@ -110,7 +110,7 @@ CableHessians SquareSystem::cableHessiansImpl(const Eigen::VectorXd& u,
   for (int j = 0; j < Dof; ++j) pose[j] = seed(u[j] * scale[j], j);
   PlatformPlacement<D2> placement;
   if (geometry) {
-    const Vec3<double> g0 = centerOfMassWith(robot_, geometry);
+    const Vec3<double> g0 = centerOfMassWith(robot_, p);
     Vec3<D2> g;
     for (int k = 0; k < 3; ++k) g[k] = WithGeometry ? seed(g0[k], kCenterOfMass + k) : D2(g0[k]);
     placement = placePlatform<Dof>(pose, g);
@@ -131,7 +131,7 @@ CableHessians SquareSystem::cableHessiansImpl(const Eigen::VectorXd& u,
     const D2 EA = E * robot_.cables[c].area();
     CableTerms<Dof, D2> t;
     if (geometry) {
-      const CableMounting<double> m0 = mountingWith(robot_, c, geometry);
+      const CableMounting<double> m0 = mountingWith(robot_, c, p);
       CableMounting<D2> m{{D2(m0.A[0]), D2(m0.A[1]), D2(m0.A[2])},
                           {D2(m0.b[0]), D2(m0.b[1]), D2(m0.b[2])},
                           D2(m0.w)};

@@ -29,19 +29,19 @@ void assembleResidual(const SquareSystem& sys, const S* u, const CableParameters
   const Robot& robot = sys.robot();
   const int n = sys.cableCount();
   const double Fs = sys.scaling().force, Ls = sys.scaling().length;
-  const S* geometry = p.geometry.empty() ? nullptr : p.geometry.data();
+  const bool geometry = !p.geometry.empty();
   S pose[Dof];
   for (int j = 0; j < Dof; ++j) pose[j] = u[j] * sys.columnScale(j);
-  const auto placement = geometry ? placePlatform<Dof>(pose, centerOfMassWith(robot, geometry))
+  const auto placement = geometry ? placePlatform<Dof>(pose, centerOfMassWith(robot, p))
                                   : placePlatform<Dof>(robot, pose);
   S wrench[Dof];
   appliedWithLoad<Dof>(robot, loadOf(p), wrench);
   for (int i = 0; i < n; ++i) {
     const S Fx = u[Dof + 2 * i] * Fs, Fz = u[Dof + 2 * i + 1] * Fs;
     const S EA = p.E[i] * robot.cables[i].area();
-    const auto t = geometry ? cableTerms<Dof, S>(mountingWith(robot, i, geometry), i, placement, Fx,
-                                                 Fz, p.L0[i], EA)
-                            : cableTerms<Dof, S>(robot, i, placement, Fx, Fz, p.L0[i], EA);
+    const auto t =
+        geometry ? cableTerms<Dof, S>(mountingWith(robot, i, p), i, placement, Fx, Fz, p.L0[i], EA)
+                 : cableTerms<Dof, S>(robot, i, placement, Fx, Fz, p.L0[i], EA);
     H[2 * i] = t.residualX / Ls;
     H[2 * i + 1] = t.residualZ / Ls;
     for (int k = 0; k < Dof; ++k) wrench[k] = wrench[k] + t.wrench[k];
@@ -50,23 +50,29 @@ void assembleResidual(const SquareSystem& sys, const S* u, const CableParameters
 }
 
 // The local variables of one cable, in this order: pose, Fx, Fz, L0, E, and when the parameters
-// vary the geometry, the cable's mounting (kMountingEntries) and the centre of mass (3).
+// vary the geometry, the cable's mounting (its winch point, its attachment, its density: 7) and
+// the centre of mass (3).
+constexpr int kMountingEntries = 7;
 template <int Dof, bool WithGeometry>
 constexpr int kCableLocals = Dof + 4 + (WithGeometry ? kMountingEntries + 3 : 0);
 
-// The H_p column of each parameter local of cable i (locals Dof + 2 on), in the layout of p.
+// The H_p column of each parameter local of cable i (locals Dof + 2 on) in the layout of p, -1
+// for a local whose section p does not vary.
 template <int Dof, bool WithGeometry, typename S>
 std::array<int, kCableLocals<Dof, WithGeometry> - Dof - 2> parameterLocalColumns(
     const CableParametersOf<S>& p, int i) {
-  const int n = static_cast<int>(p.L0.size()), load = static_cast<int>(p.load.size());
+  const int n = static_cast<int>(p.L0.size());
   std::array<int, kCableLocals<Dof, WithGeometry> - Dof - 2> c{};
   c[0] = parameterColumn(CableParameter::L0, i, n);
   c[1] = parameterColumn(CableParameter::E, i, n);
   if constexpr (WithGeometry) {
-    for (int k = 0; k < kMountingEntries; ++k)
-      c[2 + k] = geometryColumn(kMountingEntries * i + k, n, load);
-    for (int k = 0; k < 3; ++k)
-      c[2 + kMountingEntries + k] = geometryColumn(centerOfMassEntry(k, n), n, load);
+    const GeometryLayout& g = p.layout;
+    for (int k = 0; k < 3; ++k) {
+      c[2 + k] = geometryColumn(p, g.winch(i, k));
+      c[5 + k] = geometryColumn(p, g.attachment(i, k));
+      c[9 + k] = geometryColumn(p, g.centerOfMassEntry(k));
+    }
+    c[8] = geometryColumn(p, g.density(i));
   }
   return c;
 }
@@ -84,7 +90,7 @@ void assembleLinearizationWith(const SquareSystem& sys, const S* u, const CableP
   for (int j = 0; j < Dof; ++j) pose[j] = D::variable(u[j] * sys.columnScale(j), j);
   PlatformPlacement<D> placement;
   if constexpr (WithGeometry) {
-    const Vec3<S> g0 = centerOfMassWith(robot, p.geometry.data());
+    const Vec3<S> g0 = centerOfMassWith(robot, p);
     Vec3<D> g;
     for (int k = 0; k < 3; ++k) g[k] = D::variable(g0[k], kCenterOfMass + k);
     placement = placePlatform<Dof>(pose, g);
@@ -108,7 +114,7 @@ void assembleLinearizationWith(const SquareSystem& sys, const S* u, const CableP
     const D EA = D::variable(p.E[i], Dof + 3) * robot.cables[i].area();
     CableTerms<Dof, D> t;
     if constexpr (WithGeometry) {
-      const CableMounting<S> m0 = mountingWith(robot, i, p.geometry.data());
+      const CableMounting<S> m0 = mountingWith(robot, i, p);
       CableMounting<D> m;
       for (int k = 0; k < 3; ++k) {
         m.A[k] = D::variable(m0.A[k], kMounting + k);
@@ -134,6 +140,7 @@ void assembleLinearizationWith(const SquareSystem& sys, const S* u, const CableP
       Hu[r + cz * N] = Hu[r + cz * N] + y.d[Dof + 1] * Fs / rs;
       if (Hp)
         for (std::size_t k = 0; k < columns.size(); ++k) {
+          if (columns[k] < 0) continue;
           S& h = Hp[r + columns[k] * N];
           h = h + y.d[Dof + 2 + static_cast<int>(k)] / rs;
         }

@@ -31,9 +31,14 @@ ParameterBox::ParameterBox(std::vector<BoxCoordinate> coordinates, int cables, i
     : coordinates_(std::move(coordinates)), cables_(cables) {
   for (const BoxCoordinate& c : coordinates_) {
     if (isLoad(c.kind)) loadSize_ = kLoadMass + dof;
-    if (isGeometry(c.kind)) geometrySize_ = geometrySize(cables);
+    layout_.winches = layout_.winches || c.kind == ParameterKind::Winches;
+    layout_.attachments = layout_.attachments || c.kind == ParameterKind::Attachments;
+    layout_.densities = layout_.densities || c.kind == ParameterKind::LinearDensity;
+    layout_.centerOfMass = layout_.centerOfMass || c.kind == ParameterKind::CenterOfMass;
   }
-  auto geometry = [&](int entry) { return geometryColumn(entry, cables_, loadSize_); };
+  if (layout_.winches || layout_.attachments || layout_.densities || layout_.centerOfMass)
+    layout_.cables = cables;
+  auto geometry = [&](int entry) { return 2 * cables_ + loadSize_ + entry; };
   for (const BoxCoordinate& c : coordinates_) {
     switch (c.kind) {
       case ParameterKind::E:
@@ -49,16 +54,16 @@ ParameterBox::ParameterBox(std::vector<BoxCoordinate> coordinates, int cables, i
         columns_.push_back(loadColumn(kLoadMass + c.cable, cables_));
         break;
       case ParameterKind::Winches:
-        columns_.push_back(geometry(winchEntry(c.cable, c.component)));
+        columns_.push_back(geometry(layout_.winch(c.cable, c.component)));
         break;
       case ParameterKind::Attachments:
-        columns_.push_back(geometry(attachmentEntry(c.cable, c.component)));
+        columns_.push_back(geometry(layout_.attachment(c.cable, c.component)));
         break;
       case ParameterKind::CenterOfMass:
-        columns_.push_back(geometry(centerOfMassEntry(c.component, cables_)));
+        columns_.push_back(geometry(layout_.centerOfMassEntry(c.component)));
         break;
       case ParameterKind::LinearDensity:
-        columns_.push_back(geometry(densityEntry(c.cable)));
+        columns_.push_back(geometry(layout_.density(c.cable)));
         break;
     }
   }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,8 @@ class ParameterBox {
   int loadEntry(int j) const { return columns_[j] - 2 * cables_; }
   // The entry of CableParametersOf::geometry that a geometry coordinate j moves.
   int geometryEntry(int j) const { return columns_[j] - 2 * cables_ - loadSize_; }
+  // The geometry sections the box varies: the layout of its points' parameters.
+  const GeometryLayout& geometryLayout() const { return layout_; }
   int coordinateOfColumn(int column) const;
   // The model's parameters at a point of the box (doubles or intervals, any indexable point);
   // the parameters the box does not hold stay at their nominal values. A load or geometry
@@ -104,8 +107,8 @@ class ParameterBox {
   std::vector<BoxCoordinate> coordinates_;
   std::vector<int> columns_;
   int cables_ = 0;
-  int loadSize_ = 0;      // CableParametersOf::load's size at a point: 0, or kLoadMass + dof
-  int geometrySize_ = 0;  // CableParametersOf::geometry's: 0, or geometrySize(cables)
+  int loadSize_ = 0;  // CableParametersOf::load's size at a point: 0, or kLoadMass + dof
+  GeometryLayout layout_;
 };
 
 template <typename S>
@@ -130,9 +133,15 @@ CableParametersOf<S> ParameterBox::at(const CableParameters& nominal, const Poin
   CableParametersOf<S> p{std::vector<S>(nominal.L0.begin(), nominal.L0.end()),
                          std::vector<S>(nominal.E.begin(), nominal.E.end()),
                          std::vector<S>(nominal.load.begin(), nominal.load.end()),
-                         std::vector<S>(nominal.geometry.begin(), nominal.geometry.end())};
+                         std::vector<S>(nominal.geometry.begin(), nominal.geometry.end()),
+                         nominal.layout};
   if (loadSize_ > 0 && p.load.empty()) p.load.assign(loadSize_, S(0.0));
-  if (geometrySize_ > 0 && p.geometry.empty()) p.geometry.assign(geometrySize_, S(0.0));
+  if (layout_.size() > 0) {
+    if (!p.geometry.empty() && !(nominal.layout == layout_))
+      throw std::logic_error("parameters with another geometry layout than the box's");
+    p.layout = layout_;
+    if (p.geometry.empty()) p.geometry.assign(static_cast<std::size_t>(layout_.size()), S(0.0));
+  }
   for (int j = 0; j < size(); ++j) {
     const BoxCoordinate& c = coordinates_[j];
     if (isLoad(c.kind))

@@ -17,7 +17,7 @@ ParameterBox smallBox() {
                       4, 3);
 }
 
-CableParameters nominal() { return {{1.1, 1.5, 1.6, 2.0}, {5e6, 5e6, 5e6, 5e6}, {}, {}}; }
+CableParameters nominal() { return {{1.1, 1.5, 1.6, 2.0}, {5e6, 5e6, 5e6, 5e6}, {}, {}, {}}; }
 
 TEST(ParameterBox, MapsItsCoordinatesOntoTheModelParameters) {
   const ParameterBox box = smallBox();
