@@ -87,6 +87,8 @@ BENCHMARK_CAPTURE(VertexEnumeration, nitrile16, "paper-nitrile-1kg")->Unit(bench
 BENCHMARK_CAPTURE(VertexEnumeration, nylon16, "paper-nylon-1kg")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, aramid16, "paper-aramid-1kg")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, cogiro256, "cogiro8-dyneema-E")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VertexEnumeration, winches256, "paper-nitrile-winches-1mm")
+    ->Unit(benchmark::kMillisecond);
 
 // One Krawczyk proof (with its tightening) of the nominal solution at the nominal parameters.
 void KrawczykProof(benchmark::State& state, const char* name) {
@@ -198,6 +200,25 @@ BENCHMARK_CAPTURE(Certification, nitrileL0_001, "paper-nitrile-L0-0.01-1kg")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(Certification, nitrileL0_002, "paper-nitrile-L0-0.02-1kg")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+// Each uncertainty kind beyond E and L0 alone on the paper's robot, then a mixture of them.
+BENCHMARK_CAPTURE(Certification, load, "paper-nitrile-load")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(Certification, winches, "paper-nitrile-winches-1mm")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(Certification, attachments, "paper-nitrile-attachments-1mm")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(Certification, centreOfMass, "paper-nitrile-com-2mm")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(Certification, density, "paper-nitrile-mu-5pct")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(Certification, geometry, "paper-nitrile-geometry")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

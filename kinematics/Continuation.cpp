@@ -163,12 +163,12 @@ class BranchFollower {
  private:
   void computeTangent(const CableParameters& p) {
     Eigen::VectorXd H;
-    Eigen::MatrixXd Hu, Hp;
-    system_.linearize(u_, p, H, Hu, &Hp);
+    Eigen::MatrixXd Hu;
+    system_.linearize(u_, p, H, Hu);
     lu_.compute(Hu);
     if (!(lu_.rcond() > options_.newton.singularRcond))
       throw BranchLost("the Jacobian is singular on the branch at t = " + messageNumber(t_));
-    tangent_ = -lu_.solve(Hp * parameterVelocity(from_, to_, p));
+    tangent_ = -lu_.solve(system_.parameterDerivative(u_, p, parameterVelocity(from_, to_, p)));
   }
 
   BranchLost stepTooSmall() const {

@@ -67,6 +67,37 @@ void SquareSystem::linearize(const Eigen::VectorXd& u, const CableParameters& p,
   assemble(*this, u.data(), p, H.data(), Hu.data(), Hp ? Hp->data() : nullptr);
 }
 
+Eigen::VectorXd SquareSystem::parameterDerivative(const Eigen::VectorXd& u,
+                                                  const CableParameters& p,
+                                                  const Eigen::VectorXd& dp) const {
+  // H(u; p + t dp) in one-direction duals: its derivative at t = 0.
+  using D = Dual<double, 1>;
+  const int n = cables_;
+  auto along = [](double x, double d) {
+    D r(x);
+    r.d[0] = d;
+    return r;
+  };
+  CableParametersOf<D> q;
+  q.layout = p.layout;
+  for (int i = 0; i < n; ++i) {
+    q.L0.push_back(along(p.L0[i], dp[i]));
+    q.E.push_back(along(p.E[i], dp[n + i]));
+  }
+  for (int k = 0; k < offsetCount(p); ++k) {
+    (k < static_cast<int>(p.load.size()) ? q.load : q.geometry)
+        .push_back(along(offsetAt(p, k), dp[2 * n + k]));
+  }
+  std::vector<D> U(u.data(), u.data() + u.size()), H(static_cast<std::size_t>(size()));
+  if (dof_ == 3)
+    assembleResidual<3, D>(*this, U.data(), q, H.data());
+  else
+    assembleResidual<6, D>(*this, U.data(), q, H.data());
+  Eigen::VectorXd r(size());
+  for (int j = 0; j < size(); ++j) r[j] = H[static_cast<std::size_t>(j)].d[0];
+  return r;
+}
+
 CableHessians SquareSystem::cableHessians(const Eigen::VectorXd& u, const CableParameters& p,
                                           bool withParameters) const {
   const bool geometry = !p.geometry.empty();

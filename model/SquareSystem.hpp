@@ -69,6 +69,10 @@ class SquareSystem {
   // points [m] and densities [kg/m]).
   void linearize(const Eigen::VectorXd& u, const CableParameters& p, Eigen::VectorXd& H,
                  Eigen::MatrixXd& Hu, Eigen::MatrixXd* Hp = nullptr) const;
+  // H_p dp, the change of H along a direction dp of the parameters (H_p's columns, physical
+  // units): one directional derivative, not the whole H_p.
+  Eigen::VectorXd parameterDerivative(const Eigen::VectorXd& u, const CableParameters& p,
+                                      const Eigen::VectorXd& dp) const;
   // Second derivatives of every cable's terms with respect to its local unknowns, in scaled
   // variables and scaled rows (see CableHessians).
   CableHessians cableHessians(const Eigen::VectorXd& u, const CableParameters& p,

@@ -77,6 +77,8 @@ std::array<int, kCableLocals<Dof, WithGeometry> - Dof - 2> parameterLocalColumns
   return c;
 }
 
+// WithGeometry: the geometry's offsets as locals (their H_p columns); without, p's geometry (if
+// any) enters as values and H_p gets no geometry columns.
 template <int Dof, bool WithGeometry, typename S>
 void assembleLinearizationWith(const SquareSystem& sys, const S* u, const CableParametersOf<S>& p,
                                S* H, S* Hu, S* Hp) {
@@ -94,6 +96,9 @@ void assembleLinearizationWith(const SquareSystem& sys, const S* u, const CableP
     Vec3<D> g;
     for (int k = 0; k < 3; ++k) g[k] = D::variable(g0[k], kCenterOfMass + k);
     placement = placePlatform<Dof>(pose, g);
+  } else if (!p.geometry.empty()) {
+    const Vec3<S> g = centerOfMassWith(robot, p);
+    placement = placePlatform<Dof>(pose, Vec3<D>{D(g[0]), D(g[1]), D(g[2])});
   } else {
     placement = placePlatform<Dof>(robot, pose);
   }
@@ -124,6 +129,11 @@ void assembleLinearizationWith(const SquareSystem& sys, const S* u, const CableP
       m.w = D::variable(m0.w, kMounting + 6);
       m.w.d[kMounting + 6] = S(robot.gravity);
       t = cableTerms<Dof, D>(m, i, placement, Fx, Fz, L0i, EA);
+    } else if (!p.geometry.empty()) {
+      const CableMounting<S> m = mountingWith(robot, i, p);
+      const CableMounting<D> constant{
+          {D(m.A[0]), D(m.A[1]), D(m.A[2])}, {D(m.b[0]), D(m.b[1]), D(m.b[2])}, D(m.w)};
+      t = cableTerms<Dof, D>(constant, i, placement, Fx, Fz, L0i, EA);
     } else {
       t = cableTerms<Dof, D>(robot, i, placement, Fx, Fz, L0i, EA);
     }
@@ -154,10 +164,11 @@ void assembleLinearizationWith(const SquareSystem& sys, const S* u, const CableP
 template <int Dof, typename S>
 void assembleLinearization(const SquareSystem& sys, const S* u, const CableParametersOf<S>& p, S* H,
                            S* Hu, S* Hp) {
-  if (p.geometry.empty())
-    assembleLinearizationWith<Dof, false>(sys, u, p, H, Hu, Hp);
-  else
+  // The geometry's locals only where its columns of H_p are asked for.
+  if (Hp && !p.geometry.empty())
     assembleLinearizationWith<Dof, true>(sys, u, p, H, Hu, Hp);
+  else
+    assembleLinearizationWith<Dof, false>(sys, u, p, H, Hu, Hp);
 }
 
 }  // namespace cdpr

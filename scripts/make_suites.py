@@ -74,12 +74,20 @@ for k, pose in enumerate([(0, 0, 2, 0, 0, 0), (0.8, -0.5, 2.4, 0.03, -0.02, 0.05
 
 # Sources of uncertainty beyond E and L0, alone and with them, at realistic sizes: the platform's
 # mass within +-10 %, an external wrench at G (a push of up to 0.5 N or 5 % of the planar
-# platform's weight, 20 N on the spatial one).
+# platform's weight, 20 N on the spatial one), winch and attachment points surveyed to +-1 mm
+# (+-0.1 mm on the stiff cables, where +-1 mm is not certified yet), the centre of mass within
+# +-2 mm, the cables' linear density within +-5 %.
 MASS10 = {"platform_mass": {"relative": [-0.1, 0.1]}}
 PUSH = {"external_wrench": {"range": [[-0.5, 0.5], [-0.5, 0.5], [-0.05, 0.05]]}}
+WINCHES1 = {"winches": {"plus_minus": 0.001}}
+ATTACHMENTS1 = {"attachments": {"plus_minus": 0.001}}
+COM2 = {"center_of_mass": {"plus_minus": 0.002}}
+MU5 = {"linear_density": {"relative": [-0.05, 0.05]}}
 sources = {"name": "sources",
-           "description": "Each uncertainty source beyond E and L0 (the platform's mass, an "
-                          "external wrench) alone, together, and with E or L0; planar and spatial.",
+           "description": "Each uncertainty source beyond E and L0 (the platform's mass and "
+                          "centre of mass, an external wrench, the winch and attachment points, "
+                          "the cables' linear density) alone, together, and with E or L0; planar "
+                          "and spatial.",
            "cases": [
                planar("src-nitrile-mass", "nitrile", 1.0, MASS10, 1e-6, description="mass +-10 %"),
                planar("src-nitrile-wrench", "nitrile", 1.0, PUSH, 1e-6,
@@ -94,10 +102,39 @@ sources = {"name": "sources",
                       description="mass +-10 %, off the centre"),
                planar("src-aramid-100kg-mass", "aramid", 100.0, MASS10, 1e-9,
                       description="aramid, 100 kg, mass +-10 %"),
+               planar("src-nitrile-winches", "nitrile", 1.0, WINCHES1, 1e-6,
+                      description="winch points +-1 mm"),
+               planar("src-nitrile-attachments", "nitrile", 1.0, ATTACHMENTS1, 1e-6,
+                      description="attachment points +-1 mm"),
+               planar("src-nitrile-com", "nitrile", 1.0, COM2, 1e-6,
+                      description="centre of mass +-2 mm"),
+               planar("src-nitrile-mu", "nitrile", 1.0, MU5, 1e-6,
+                      description="linear density +-5 %"),
+               planar("src-nitrile-winches-attachments", "nitrile", 1.0,
+                      {**WINCHES1, **ATTACHMENTS1}, 1e-6,
+                      description="winch and attachment points +-1 mm (16 parameters)"),
+               planar("src-nitrile-winches-L0", "nitrile", 1.0,
+                      {**WINCHES1, "L0": {"plus_minus": 0.001}}, 1e-6,
+                      description="winch points and L0 +-1 mm (a survey and the encoders)"),
+               planar("src-nitrile-mu-mass-com", "nitrile", 1.0, {**MU5, **MASS10, **COM2}, 1e-6,
+                      description="linear density +-5 %, mass +-10 %, centre of mass +-2 mm"),
+               planar("src-nitrile-attachments-offcentre", "nitrile", 1.0, ATTACHMENTS1, 1e-6,
+                      (0.2, -0.1, 0.05), description="attachment points +-1 mm, off the centre"),
+               planar("src-aramid-100kg-winches", "aramid", 100.0,
+                      {"winches": {"plus_minus": 0.0001}}, 1e-9,
+                      description="aramid, 100 kg, winch points +-0.1 mm"),
+               planar("src-aramid-100kg-mu", "aramid", 100.0, MU5, 1e-9,
+                      description="aramid, 100 kg, linear density +-5 %"),
            ]}
 for name, uncertainty in (("mass", MASS10),
                           ("wrench", {"external_wrench": {"range": [[-20, 20]] * 3 + [[-2, 2]] * 3}}),
-                          ("E-mass", {"E": {"relative": [-0.05, 0.0]}, **MASS10})):
+                          ("E-mass", {"E": {"relative": [-0.05, 0.0]}, **MASS10}),
+                          ("winches", {"winches": {"plus_minus": 0.0001}}),
+                          ("two-winches", {"winches": [{"plus_minus": 0.001}] * 2 + [None] * 6}),
+                          ("two-attachments",
+                           {"attachments": [{"plus_minus": 0.001}] * 2 + [None] * 6}),
+                          ("com", COM2),
+                          ("mu", MU5)):
     sources["cases"].append({
         "name": f"src-cogiro-{name}", "robot": "../robots/cogiro8.json",
         "pose": {"x": 0, "y": 0, "z": 2, "roll": 0, "pitch": 0, "yaw": 0},
