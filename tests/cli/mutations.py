@@ -1,4 +1,5 @@
-"""The hostile probe, kept: every field of a case file and of its robot file replaced in turn by
+"""The hostile probe, kept: every field of a case file and of its robot file (and every field of
+the uncertainty of a case holding every kind in every form) replaced in turn by
 hostile values (negative, zero, tiny, huge, of the wrong type, missing), each run through
 `extrema --json` (which builds the problem, solves the inverse kinematics and enumerates the
 vertices). Whatever the input:
@@ -92,16 +93,18 @@ def probe(tmp, case, robot, what):
 with temporary_directory() as tmp:
     case = load("cases/paper-nitrile-1kg.json")
     robot = load("robots/planar4.json")
-    for name, doc in (("case", case), ("robot", robot)):
+    # Every kind of uncertainty in every form: the geometry case's box, field by field.
+    geometry = load("cases/paper-nitrile-geometry.json")
+    for name, doc in (("case", case), ("robot", robot), ("geometry case", geometry)):
         for path in list(leaves(doc)):
-            if path == ("robot",):
+            if path == ("robot",) or (doc is geometry and path[0] != "uncertainty"):
                 continue
             where = name + "." + ".".join(map(str, path))
             variants = [(v, False) for v in HOSTILE] + [(None, True)]
             for value, remove in variants:
                 mutated = replaced(doc, path, value, remove)
                 what = f"{where} {'removed' if remove else '= ' + json.dumps(value)}"
-                if name == "case":
+                if name != "robot":
                     probe(tmp, mutated, robot, what)
                 else:
                     probe(tmp, case, mutated, what)
