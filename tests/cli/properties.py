@@ -1,5 +1,6 @@
 """Properties that hold for any valid case, on seeded random ones (the paper's planar robot at a
-random pose, mass, cable stiffness and closure, with E, L0 or both uncertain):
+random pose, mass, cable stiffness and closure, with E, L0 or both uncertain, and then with the
+geometry's kinds: winch and attachment points, the centre of mass, the linear density):
   - every command exits 0 or 1, never 2 (the input is valid) and never by a signal, and a 1 says
     why (one line on stderr, or with --json the document's message; certify: a reason for every
     extremum it could not certify);
@@ -14,7 +15,9 @@ import random
 from common import DATA, check, finish, run, temporary_directory, write_case
 
 CASES = 14
+GEOMETRY_CASES = 6
 SAMPLES = 6
+ROBOT = json.load(open(os.path.join(DATA, "robots", "planar4.json")))
 SEED = 20261216
 counts = {"runs": 0, "exit 1": 0, "certified extrema": 0, "samples": 0}
 
@@ -41,11 +44,18 @@ def command(*args):
 def random_case(k, rng):
     E = 10 ** rng.uniform(6.3, 7.5)
     uncertainty = {}
-    kinds = rng.choice([["E"], ["L0"], ["E", "L0"]])
+    kinds = rng.choice([["E"], ["L0"], ["E", "L0"]]) if k < CASES else rng.choice(
+        [["winches"], ["attachments"], ["center_of_mass"], ["linear_density"],
+         ["winches", "linear_density"], ["E", "attachments"], ["L0", "center_of_mass"]])
     if "E" in kinds:
         uncertainty["E"] = {"relative": [-rng.uniform(0.02, 0.2), 0.0]}
     if "L0" in kinds:
         uncertainty["L0"] = {"plus_minus": rng.uniform(1e-4, 1e-3)}
+    for kind in ("winches", "attachments", "center_of_mass"):
+        if kind in kinds:
+            uncertainty[kind] = {"plus_minus": rng.uniform(1e-4, 2e-3)}
+    if "linear_density" in kinds:
+        uncertainty["linear_density"] = {"relative": [-rng.uniform(0, 0.1), rng.uniform(0, 0.1)]}
     return {"name": f"random-{k}", "cables": {"E": E}, "platform_mass": rng.uniform(0.5, 3.0),
             "pose": {"x": rng.uniform(-0.15, 0.15), "z": rng.uniform(-0.3, -0.1),
                      "theta": rng.uniform(-0.05, 0.05)},
@@ -66,11 +76,22 @@ def box_point(case, nominal_L0, corner, rng):
     if "L0" in u:
         d = u["L0"]["plus_minus"]
         at += ["--at", "L0=" + ",".join(repr(pick(L - d, L + d)) for L in nominal_L0)]
+    points = {"winches": ROBOT["winches"], "attachments": ROBOT["platform"]["attachments"],
+              "center_of_mass": [ROBOT["platform"]["center_of_mass"]]}
+    for kind, nominal in points.items():
+        if kind in u:
+            d = u[kind]["plus_minus"]
+            at += ["--at", kind + "=" + ",".join(repr(pick(v - d, v + d)) for p in nominal for v in p)]
+    if "linear_density" in u:
+        lo, hi = u["linear_density"]["relative"]
+        mu = ROBOT["cables"]["linear_density"]
+        at += ["--at", "linear_density=" + ",".join(repr(pick(mu * (1 + lo), mu * (1 + hi)))
+                                                    for _ in nominal_L0)]
     return at
 
 
 with temporary_directory() as tmp:
-    for k in range(CASES):
+    for k in range(CASES + GEOMETRY_CASES):
         rng = random.Random(SEED + k)  # each case reproducible alone
         case = random_case(k, rng)
         path = write_case(tmp, case["name"], case)
