@@ -164,7 +164,8 @@ void applyAt(const std::vector<std::string>& specs, const Robot& robot, CablePar
       auto set = [&](int entry, double offset) {
         p.geometry[static_cast<std::size_t>(entry)] = offset;
       };
-      for (int i = 0; i < cables; ++i)
+      const bool points = name == "winches" || name == "attachments";
+      for (int i = 0; points && i < cables; ++i)
         for (int k = 0; k < positions; ++k) {
           const double v = values[static_cast<std::size_t>(i * positions + k)];
           if (name == "winches") set(layout.winch(i, axes[k]), v - robot.winches[i][axes[k]]);

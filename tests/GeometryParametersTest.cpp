@@ -8,6 +8,7 @@
 
 #include "TestData.hpp"
 #include "kinematics/Continuation.hpp"
+#include "kinematics/DirectKinematics.hpp"
 #include "solvers/formulations/BranchEvaluator.hpp"
 #include "solvers/vertex/VertexEnumeration.hpp"
 
@@ -110,6 +111,67 @@ TEST(GeometryParameters, TheCentreOfMassAloneMovesTheSymmetricPlatformOnlyWhereI
   EXPECT_GT(r.extrema[2].max.value, 1e-5);
   EXPECT_NEAR(r.extrema[2].min.value, -r.extrema[2].max.value, 1e-12);
   EXPECT_LT(r.extrema[1].max.value - r.extrema[1].min.value, 1e-3 * r.extrema[2].max.value);
+}
+
+// The robot with its geometry moved to a point of the box, built as a plain robot (no geometry
+// parameters): the independent route to the pose at that point.
+Robot movedRobot(const ExtremaProblem& p, const Eigen::VectorXd& point) {
+  Robot r = p.robot;
+  for (int j = 0; j < p.box.size(); ++j) {
+    const BoxCoordinate& q = p.box[j];
+    const double offset = point[j] - q.nominal;
+    switch (q.kind) {
+      case ParameterKind::Winches:
+        r.winches[q.cable][q.component] += offset;
+        break;
+      case ParameterKind::Attachments:
+        r.attachments[q.cable][q.component] += offset;
+        break;
+      case ParameterKind::CenterOfMass:
+        r.centerOfMass[q.component] += offset;
+        break;
+      case ParameterKind::LinearDensity:
+        r.cables[q.cable].linearDensity += offset;
+        break;
+      default:
+        ADD_FAILURE() << "not a geometry coordinate";
+    }
+  }
+  return r;
+}
+
+TEST(GeometryParameters, VertexExtremaMatchRobotsBuiltWithEachVertexGeometry) {
+  // Every vertex by damped Newton on a robot file's worth of moved points, from the nominal
+  // configuration (the moves are small: the nominal lies in the branch's basin).
+  const ExtremaProblem probe = test::problemOf("paper-nitrile-1kg");
+  const std::vector<std::vector<BoxCoordinate>> boxes{
+      pointsWithin(probe.robot, ParameterKind::Winches, 0.001),
+      pointsWithin(probe.robot, ParameterKind::Attachments, 0.001),
+      pointsWithin(probe.robot, ParameterKind::CenterOfMass, 0.002),
+      densitiesWithin(probe.robot, -0.05, 0.05)};
+  for (const auto& box : boxes) {
+    const ExtremaProblem p = withBox("paper-nitrile-1kg", box);
+    const ExtremaResult r = enumerateVertices(p, {});
+    ASSERT_TRUE(r.ok) << r.message;
+    const int dof = p.robot.dof();
+    Eigen::VectorXd lowest = Eigen::VectorXd::Constant(dof, 1e9), highest = -lowest;
+    for (long v = 0; v < (1L << p.box.size()); ++v) {
+      std::vector<int> signs;
+      for (int j = 0; j < p.box.size(); ++j) signs.push_back((v >> j) & 1 ? 1 : -1);
+      const Robot moved = movedRobot(p, p.box.vertex(signs));
+      const SquareSystem system(moved, p.nominal.scaling);
+      Eigen::VectorXd u = system.toScaled(p.nominal.configuration);
+      const NewtonReport report = solveDirectKinematics(system, p.nominal.parameters, u);
+      ASSERT_TRUE(report.converged) << parameterKey(box[0].kind) << " vertex " << v;
+      const Eigen::VectorXd error = system.fromScaled(u).pose - p.nominal.configuration.pose;
+      lowest = lowest.cwiseMin(error);
+      highest = highest.cwiseMax(error);
+    }
+    for (int k = 0; k < dof; ++k) {
+      EXPECT_NEAR(r.extrema[k].min.value, lowest[k], 1e-12) << parameterKey(box[0].kind) << k;
+      EXPECT_NEAR(r.extrema[k].max.value, highest[k], 1e-12) << parameterKey(box[0].kind) << k;
+    }
+  }
 }
 
 TEST(GeometryParameters, GradientsInTheGeometryMatchFiniteDifferences) {
