@@ -80,7 +80,7 @@ nlohmann::ordered_json boxPointJson(const ExtremaProblem& problem, const Eigen::
       case ParameterKind::LinearDensity: {
         std::vector<double> mu;
         for (int i = 0; i < robot.cableCount(); ++i)
-          mu.push_back(weightPerLength(robot, i, p) / robot.gravity);
+          mu.push_back(robot.cables[i].linearDensity + geometryOffset(p, p.layout.density(i)));
         j["linear_density"] = mu;
         break;
       }

@@ -87,8 +87,6 @@ class ParameterBox {
   int loadEntry(int j) const { return columns_[j] - 2 * cables_; }
   // The entry of CableParametersOf::geometry that a geometry coordinate j moves.
   int geometryEntry(int j) const { return columns_[j] - 2 * cables_ - loadSize_; }
-  // The geometry sections the box varies: the layout of its points' parameters.
-  const GeometryLayout& geometryLayout() const { return layout_; }
   int coordinateOfColumn(int column) const;
   // The model's parameters at a point of the box (doubles or intervals, any indexable point);
   // the parameters the box does not hold stay at their nominal values. A load or geometry
@@ -107,8 +105,8 @@ class ParameterBox {
   std::vector<BoxCoordinate> coordinates_;
   std::vector<int> columns_;
   int cables_ = 0;
-  int loadSize_ = 0;  // CableParametersOf::load's size at a point: 0, or kLoadMass + dof
-  GeometryLayout layout_;
+  int loadSize_ = 0;       // CableParametersOf::load's size at a point: 0, or kLoadMass + dof
+  GeometryLayout layout_;  // the geometry sections the box varies: its points' layout
 };
 
 template <typename S>
