@@ -127,17 +127,7 @@ SecondDerivatives second(const SquareSystem& sys, const IntervalVector& U,
     // The mounting: the robot's own (doubles), or varied by the box (seeded locals).
     auto mounting = [&] {
       if constexpr (WithGeometry) {
-        const CableMounting<Interval> m0 = mountingWith(robot, i, P);
-        CableMounting<D2> m;
-        for (int k = 0; k < 3; ++k) {
-          m.A[k] = seed(m0.A[k], kMounting + k);
-          m.b[k] = seed(m0.b[k], kMounting + 3 + k);
-        }
-        // w = mu g: linear in the density's offset.
-        m.w = D2(m0.w);
-        m.w.v.d[kMounting + 6] = Interval(robot.gravity);
-        m.w.d[kMounting + 6] = D1(robot.gravity);
-        return m;
+        return mountingLocals<Interval, K>(mountingWith(robot, i, P), kMounting, robot.gravity);
       } else {
         return robotMounting(robot, i);
       }

@@ -71,6 +71,16 @@ inline CableMounting<double> robotMounting(const Robot& robot, int i) {
   return {toVec3(robot.winches[i]), toVec3(robot.attachments[i]), robot.weightPerLength(i)};
 }
 
+// The same values in a scalar T of the model (constants: no derivatives).
+template <typename T, typename G>
+Vec3<T> asScalar(const Vec3<G>& a) {
+  return {T(a[0]), T(a[1]), T(a[2])};
+}
+template <typename T, typename G>
+CableMounting<T> asScalar(const CableMounting<G>& m) {
+  return {asScalar<T>(m.A), asScalar<T>(m.b), T(m.w)};
+}
+
 // Cable i's weight per metre at parameters p [N/m].
 template <typename S>
 S weightPerLength(const Robot& robot, int i, const CableParametersOf<S>& p) {

@@ -163,20 +163,11 @@ CableHessians SquareSystem::cableHessiansImpl(const Eigen::VectorXd& u,
     CableTerms<Dof, D2> t;
     if (geometry) {
       const CableMounting<double> m0 = mountingWith(robot_, c, p);
-      CableMounting<D2> m{{D2(m0.A[0]), D2(m0.A[1]), D2(m0.A[2])},
-                          {D2(m0.b[0]), D2(m0.b[1]), D2(m0.b[2])},
-                          D2(m0.w)};
-      if constexpr (WithGeometry) {
-        for (int k = 0; k < 3; ++k) {
-          m.A[k] = seed(m0.A[k], kMounting + k);
-          m.b[k] = seed(m0.b[k], kMounting + 3 + k);
-        }
-        // w = mu g: its local is the density's offset (linear, so no second derivative of its own).
-        m.w = D2(m0.w);
-        m.w.v.d[kMounting + 6] = robot_.gravity;
-        m.w.d[kMounting + 6] = D1(robot_.gravity);
-      }
-      t = cableTerms<Dof, D2>(m, c, placement, Fx, Fz, L0, EA);
+      if constexpr (WithGeometry)
+        t = cableTerms<Dof, D2>(mountingLocals<double, K>(m0, kMounting, robot_.gravity), c,
+                                placement, Fx, Fz, L0, EA);
+      else
+        t = cableTerms<Dof, D2>(asScalar<D2>(m0), c, placement, Fx, Fz, L0, EA);
     } else {
       t = cableTerms<Dof, D2>(robot_, c, placement, Fx, Fz, L0, EA);
     }

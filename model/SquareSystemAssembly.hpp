@@ -56,6 +56,29 @@ constexpr int kMountingEntries = 7;
 template <int Dof, bool WithGeometry>
 constexpr int kCableLocals = Dof + 4 + (WithGeometry ? kMountingEntries + 3 : 0);
 
+// A cable's mounting as second-order dual locals (for Hessians), first the index of A_x: A (3),
+// b (3), then the density's offset, of which w = mu g is linear (dw = g, no second derivative).
+template <typename B, int K>
+CableMounting<Dual<Dual<B, K>, K>> mountingLocals(const CableMounting<B>& m0, int first,
+                                                  double gravity) {
+  using D1 = Dual<B, K>;
+  using D2 = Dual<D1, K>;
+  auto seed = [](const B& x, int k) {
+    D2 r(D1::variable(x, k));
+    r.d[k] = D1(1.0);
+    return r;
+  };
+  CableMounting<D2> m;
+  for (int k = 0; k < 3; ++k) {
+    m.A[k] = seed(m0.A[k], first + k);
+    m.b[k] = seed(m0.b[k], first + 3 + k);
+  }
+  m.w = D2(m0.w);
+  m.w.v.d[first + 6] = B(gravity);
+  m.w.d[first + 6] = D1(gravity);
+  return m;
+}
+
 // The H_p column of each parameter local of cable i (locals Dof + 2 on) in the layout of p, -1
 // for a local whose section p does not vary.
 template <int Dof, bool WithGeometry, typename S>
@@ -97,8 +120,7 @@ void assembleLinearizationWith(const SquareSystem& sys, const S* u, const CableP
     for (int k = 0; k < 3; ++k) g[k] = D::variable(g0[k], kCenterOfMass + k);
     placement = placePlatform<Dof>(pose, g);
   } else if (!p.geometry.empty()) {
-    const Vec3<S> g = centerOfMassWith(robot, p);
-    placement = placePlatform<Dof>(pose, Vec3<D>{D(g[0]), D(g[1]), D(g[2])});
+    placement = placePlatform<Dof>(pose, asScalar<D>(centerOfMassWith(robot, p)));
   } else {
     placement = placePlatform<Dof>(robot, pose);
   }
@@ -130,10 +152,7 @@ void assembleLinearizationWith(const SquareSystem& sys, const S* u, const CableP
       m.w.d[kMounting + 6] = S(robot.gravity);
       t = cableTerms<Dof, D>(m, i, placement, Fx, Fz, L0i, EA);
     } else if (!p.geometry.empty()) {
-      const CableMounting<S> m = mountingWith(robot, i, p);
-      const CableMounting<D> constant{
-          {D(m.A[0]), D(m.A[1]), D(m.A[2])}, {D(m.b[0]), D(m.b[1]), D(m.b[2])}, D(m.w)};
-      t = cableTerms<Dof, D>(constant, i, placement, Fx, Fz, L0i, EA);
+      t = cableTerms<Dof, D>(asScalar<D>(mountingWith(robot, i, p)), i, placement, Fx, Fz, L0i, EA);
     } else {
       t = cableTerms<Dof, D>(robot, i, placement, Fx, Fz, L0i, EA);
     }

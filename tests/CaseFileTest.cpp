@@ -12,6 +12,18 @@
 namespace cdpr {
 namespace {
 
+// The problem of a case written to a temporary file from the text after its "robot" field (the
+// shipped planar robot, named by its whole path).
+ExtremaProblem problemFromText(const std::string& tag, const std::string& afterRobot) {
+  const std::string file = (std::filesystem::temp_directory_path() /
+                            ("test-" + tag + "-" + std::to_string(::getpid()) + ".json"))
+                               .string();
+  std::ofstream(file) << "{\"robot\": \"" + test::dataPath("robots/planar4.json") + afterRobot;
+  const ExtremaProblem p = buildProblem(loadCase(file));
+  std::filesystem::remove(file);
+  return p;
+}
+
 TEST(CaseFile, ReadsEveryField) {
   const CaseDefinition c = loadCase(test::dataPath("cases/paper-nitrile-L0-0.01-1kg.json"));
   EXPECT_EQ(c.robot.cableCount(), 4);
@@ -36,18 +48,12 @@ TEST(CaseFile, ReadsEveryField) {
 }
 
 TEST(CaseFile, TheBoxFollowsTheOrderTheKindsAreWrittenIn) {
-  const std::string file = (std::filesystem::temp_directory_path() /
-                            ("test-order-" + std::to_string(::getpid()) + ".json"))
-                               .string();
-  std::ofstream(file)
-      << "{\"robot\": \"" + test::dataPath("robots/planar4.json") +
-             R"(", "pose": {"x": 0, "z": -0.2}, "ik_closure": [{"cable": 1, "Fz": -20}],
+  const ExtremaProblem p = problemFromText(
+      "order", R"(", "pose": {"x": 0, "z": -0.2}, "ik_closure": [{"cable": 1, "Fz": -20}],
       "uncertainty": {"external_wrench": {"range": [[-1, 1], [-2, 2], [-0.1, 0.1]]},
                       "L0": [null, {"plus_minus": 0.001}, null, null],
                       "platform_mass": {"relative": [-0.1, 0.1]},
-                      "E": [{"relative": [-0.2, 0]}, null, null, null]}})";
-  const ExtremaProblem p = buildProblem(loadCase(file));
-  std::filesystem::remove(file);
+                      "E": [{"relative": [-0.2, 0]}, null, null, null]}})");
   ASSERT_EQ(p.box.size(), 6);
   const std::vector<ParameterKind> kinds{ParameterKind::ExternalWrench, ParameterKind::L0,
                                          ParameterKind::PlatformMass, ParameterKind::E};
@@ -64,18 +70,12 @@ TEST(CaseFile, TheBoxFollowsTheOrderTheKindsAreWrittenIn) {
 }
 
 TEST(CaseFile, PointKindsGiveEveryCoordinateOfEveryPointInTurn) {
-  const std::string file = (std::filesystem::temp_directory_path() /
-                            ("test-points-" + std::to_string(::getpid()) + ".json"))
-                               .string();
-  std::ofstream(file)
-      << "{\"robot\": \"" + test::dataPath("robots/planar4.json") +
-             R"(", "pose": {"x": 0, "z": -0.2}, "ik_closure": [{"cable": 1, "Fz": -20}],
+  const ExtremaProblem p = problemFromText(
+      "points", R"(", "pose": {"x": 0, "z": -0.2}, "ik_closure": [{"cable": 1, "Fz": -20}],
       "uncertainty": {"attachments": [null, {"offset": [[-0.001, 0.002], [0, 0.003]]}, null, null],
                       "winches": {"plus_minus": 0.001},
                       "center_of_mass": {"plus_minus": 0.002},
-                      "linear_density": {"relative": [-0.05, 0.1]}}})";
-  const ExtremaProblem p = buildProblem(loadCase(file));
-  std::filesystem::remove(file);
+                      "linear_density": {"relative": [-0.05, 0.1]}}})");
   ASSERT_EQ(p.box.size(), 2 + 8 + 2 + 4);
   // Attachment 2, platform frame: its x then its z (a planar point has no y).
   EXPECT_EQ(p.box[0].kind, ParameterKind::Attachments);

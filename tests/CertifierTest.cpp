@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "BoxChecks.hpp"
 #include "TestData.hpp"
 #include "certify/Certifier.hpp"
 #include "kinematics/Continuation.hpp"
@@ -67,9 +68,7 @@ TEST(Certifier, RandomInteriorPointsStayWithinTheCertifiedBounds) {
   const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
   std::mt19937 rng(17);
   for (int s = 0; s < 40; ++s) {
-    Eigen::VectorXd point(p.box.size());
-    for (int j = 0; j < p.box.size(); ++j)
-      point[j] = std::uniform_real_distribution<double>(p.box[j].lower, p.box[j].upper)(rng);
+    const Eigen::VectorXd point = test::randomPointOf(p.box, rng);
     const CableParameters q = p.box.at(p.nominal.parameters, point);
     const Eigen::VectorXd error =
         system.fromScaled(continueBranch(system, u0, p.nominal.parameters, q)).pose -

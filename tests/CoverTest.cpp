@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "BoxChecks.hpp"
 #include "TestData.hpp"
 #include "kinematics/Continuation.hpp"
 #include "solvers/vertex/VertexEnumeration.hpp"
@@ -42,9 +43,7 @@ void expectCertifiedAndHolding(const ExtremaProblem& p, double alpha,
   std::mt19937 rng(7);
   std::vector<Eigen::VectorXd> errors;
   for (int s = 0; s < 20; ++s) {
-    Eigen::VectorXd x(p.box.size());
-    for (int j = 0; j < x.size(); ++j)
-      x[j] = std::uniform_real_distribution<double>(p.box[j].lower, p.box[j].upper)(rng);
+    const Eigen::VectorXd x = test::randomPointOf(p.box, rng);
     const CableParameters q = p.box.at(p.nominal.parameters, x);
     const Eigen::VectorXd u =
         continueBranch(system, system.toScaled(p.nominal.configuration), p.nominal.parameters, q);

@@ -6,10 +6,10 @@
 
 #include <random>
 
+#include "BoxChecks.hpp"
 #include "TestData.hpp"
 #include "kinematics/Continuation.hpp"
 #include "kinematics/DirectKinematics.hpp"
-#include "solvers/formulations/BranchEvaluator.hpp"
 #include "solvers/vertex/VertexEnumeration.hpp"
 
 namespace cdpr {
@@ -190,22 +190,7 @@ TEST(GeometryParameters, GradientsInTheGeometryMatchFiniteDifferences) {
   std::mt19937 rng(11);
   for (int j = 0; j < at.size(); ++j)
     at[j] += std::uniform_real_distribution<double>(-0.4, 0.4)(rng) * p.box[j].width();
-  std::vector<Quantity> quantities = poseQuantities(p.robot);
-  for (const Quantity& q : tensionQuantities(p.robot)) quantities.push_back(q);
-  for (const Quantity& q : quantities) {
-    Evaluations counts;
-    BranchEvaluator branch(p, q, counts);
-    Eigen::VectorXd gradient;
-    branch.value(at, &gradient);
-    for (int j = 0; j < at.size(); ++j) {
-      const double h = 1e-4 * p.box[j].width();
-      Eigen::VectorXd up = at, down = at;
-      up[j] += h;
-      down[j] -= h;
-      const double fd = (branch.value(up) - branch.value(down)) / (2 * h);
-      EXPECT_NEAR(gradient[j], fd, 1e-6 * (1 + std::abs(fd))) << q.name << ", coordinate " << j;
-    }
-  }
+  test::expectGradientsMatchDifferences(p, at, 1e-4);
 }
 
 // Certified bounds at most alpha wide that hold the best vertex and random points of the box.
@@ -219,12 +204,7 @@ void expectCertifiedBoundsHold(const ExtremaProblem& p, bool tensions) {
   const SquareSystem system(p.robot, p.nominal.scaling);
   std::mt19937 rng(5);
   std::vector<Eigen::VectorXd> points;
-  for (int s = 0; s < 20; ++s) {
-    Eigen::VectorXd x(p.box.size());
-    for (int j = 0; j < x.size(); ++j)
-      x[j] = std::uniform_real_distribution<double>(p.box[j].lower, p.box[j].upper)(rng);
-    points.push_back(x);
-  }
+  for (int s = 0; s < 20; ++s) points.push_back(test::randomPointOf(p.box, rng));
   for (const CertifiedExtremum& e : c.extrema) {
     ASSERT_TRUE(e.certified) << e.quantity.name << ": " << e.reason;
     EXPECT_LE(e.search.upper - e.search.lower, options.alpha) << e.quantity.name;

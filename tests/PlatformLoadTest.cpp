@@ -5,9 +5,9 @@
 
 #include <random>
 
+#include "BoxChecks.hpp"
 #include "TestData.hpp"
 #include "kinematics/Continuation.hpp"
-#include "solvers/formulations/BranchEvaluator.hpp"
 #include "solvers/vertex/VertexEnumeration.hpp"
 
 namespace cdpr {
@@ -70,23 +70,7 @@ TEST(PlatformLoad, GradientsInTheLoadMatchFiniteDifferences) {
   const ExtremaProblem p = withLoadBox({{ParameterKind::PlatformMass, 0, 0.9, 1.1, 1.0},
                                         {ParameterKind::ExternalWrench, 0, -1.0, 1.0, 0.0},
                                         {ParameterKind::ExternalWrench, 2, -0.2, 0.2, 0.0}});
-  const Eigen::Vector3d at(1.05, 0.4, -0.1);
-  std::vector<Quantity> quantities = poseQuantities(p.robot);
-  for (const Quantity& q : tensionQuantities(p.robot)) quantities.push_back(q);
-  for (const Quantity& q : quantities) {
-    Evaluations counts;
-    BranchEvaluator branch(p, q, counts);
-    Eigen::VectorXd gradient;
-    branch.value(at, &gradient);
-    for (int j = 0; j < 3; ++j) {
-      const double h = 1e-6 * p.box[j].width();
-      Eigen::Vector3d up = at, down = at;
-      up[j] += h;
-      down[j] -= h;
-      const double fd = (branch.value(up) - branch.value(down)) / (2 * h);
-      EXPECT_NEAR(gradient[j], fd, 1e-6 * (1 + std::abs(fd))) << q.name << ", coordinate " << j;
-    }
-  }
+  test::expectGradientsMatchDifferences(p, Eigen::Vector3d(1.05, 0.4, -0.1), 1e-6);
 }
 
 TEST(PlatformLoad, CertifiedBoundsHoldTheVerticesAndRandomPointsOfALoadBox) {
@@ -106,12 +90,9 @@ TEST(PlatformLoad, CertifiedBoundsHoldTheVerticesAndRandomPointsOfALoadBox) {
   ASSERT_TRUE(vertices.ok) << vertices.message;
   std::mt19937 rng(7);
   std::vector<Eigen::VectorXd> samples;
-  for (int s = 0; s < 30; ++s) {
-    Eigen::VectorXd x(p.box.size());
-    for (int j = 0; j < x.size(); ++j)
-      x[j] = std::uniform_real_distribution<double>(p.box[j].lower, p.box[j].upper)(rng);
-    samples.push_back(poseAt(p, p.box.at(p.nominal.parameters, x)) - p.nominal.configuration.pose);
-  }
+  for (int s = 0; s < 30; ++s)
+    samples.push_back(poseAt(p, p.box.at(p.nominal.parameters, test::randomPointOf(p.box, rng))) -
+                      p.nominal.configuration.pose);
   for (const CertifiedExtremum& e : c.extrema) {
     ASSERT_TRUE(e.certified) << e.quantity.name << ": " << e.reason;
     EXPECT_LE(e.search.upper - e.search.lower, options.alpha);
