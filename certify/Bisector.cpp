@@ -38,6 +38,18 @@ int Bisector::side(const std::vector<Interval>& cell) const {
   return best;
 }
 
+int Bisector::side(const std::vector<Interval>& cell, const std::vector<int>& preferred) const {
+  // A preferred side this much narrower than the widest one is not worth halving first.
+  constexpr double kNarrowerShare = 1.0 / 64;
+  const int widest = side(cell);
+  int best = -1;
+  for (int j : preferred)
+    if (!cell[j].isPoint() && (best < 0 || share(cell, j) > share(cell, best))) best = j;
+  if (best < 0 || widest < 0 || share(cell, best) < kNarrowerShare * share(cell, widest))
+    return widest;
+  return best;
+}
+
 double Bisector::cut(const std::vector<Interval>& cell, int side) const {
   const Interval& x = cell[side];
   return scales_[side] == Scale::Reciprocal ? 2.0 / (1.0 / x.lo + 1.0 / x.hi) : x.mid();
@@ -45,7 +57,11 @@ double Bisector::cut(const std::vector<Interval>& cell, int side) const {
 
 std::pair<std::vector<Interval>, std::vector<Interval>> Bisector::bisect(
     const std::vector<Interval>& cell) const {
-  const int j = side(cell);
+  return bisect(cell, side(cell));
+}
+
+std::pair<std::vector<Interval>, std::vector<Interval>> Bisector::bisect(
+    const std::vector<Interval>& cell, int j) const {
   const double m = cut(cell, j);
   std::pair<std::vector<Interval>, std::vector<Interval>> halves{cell, cell};
   halves.first[j].hi = m;

@@ -28,9 +28,15 @@ class Bisector {
   int side(const std::vector<Interval>& cell) const;
   // Where that side is cut.
   double cut(const std::vector<Interval>& cell, int side) const;
+  // The side to cut when a proof says which sides hurt it: the widest of `preferred`, unless
+  // that is far narrower than side(cell) (then halving it would gain little) or none is given.
+  int side(const std::vector<Interval>& cell, const std::vector<int>& preferred) const;
   // The two halves of the cell along side(cell), which must not be -1.
   std::pair<std::vector<Interval>, std::vector<Interval>> bisect(
       const std::vector<Interval>& cell) const;
+  // The two halves along the given side.
+  std::pair<std::vector<Interval>, std::vector<Interval>> bisect(const std::vector<Interval>& cell,
+                                                                 int side) const;
 
  private:
   double share(const std::vector<Interval>& cell, int j) const;

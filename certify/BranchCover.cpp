@@ -130,6 +130,7 @@ class CoverWaves {
     std::shared_ptr<const BranchProof> proof;
     std::string why;
     bool late = false;  // not tried: the cover's time was up
+    int column = -1;    // H_p's column that weighed most in the failed proof, if known
   };
 
   // One tube around the branch's solution at the box's centre.
@@ -146,7 +147,10 @@ class CoverWaves {
           continueBranch(system_, u0_, problem_.nominal.parameters, midpoint(P));
       TubeFailure failure;
       a.proof = proveBranch(system_, P, u, &failure);
-      if (!a.proof) a.why = failure.reason + slackness(system_, problem_, midpoint(P), u, failure);
+      if (!a.proof) {
+        a.why = failure.reason + slackness(system_, problem_, midpoint(P), u, failure);
+        a.column = failure.heaviestColumn;
+      }
     } catch (const ModelError& e) {
       a.why = std::string("the branch was lost: ") + e.what();
     }
@@ -177,7 +181,11 @@ class CoverWaves {
                  " of the cover reached): " + result.why);
       return;
     }
-    auto [low, high] = bisector_.bisect(c.box);
+    // Along the side that hurt the proof most: halving the others would cost cells for nothing.
+    std::vector<int> hurting;
+    for (int j = 0; j < problem_.box.size(); ++j)
+      if (result.column >= 0 && problem_.box.column(j) == result.column) hurting.push_back(j);
+    auto [low, high] = bisector_.bisect(c.box, bisector_.side(c.box, hurting));
     todo.push_back({std::move(low), c.depth + 1});
     todo.push_back({std::move(high), c.depth + 1});
   }

@@ -3,12 +3,14 @@
 // nominal one, not any other solution of H = 0).
 //
 // Cover: a proof (BranchProof: a tube, else a pose-only cell) is tried on the box; where it
-// fails, the box is bisected along its widest side
-// (relative to the whole box) down to a depth limit. Connection: the leaf holding the nominal
-// parameters is linked when the nominal solution's own proven enclosure lies in the leaf's slice
-// there; two leaves sharing a face are linked when the proven solution at the centre of the
-// shared part lies in both slices (each slice holds one solution only, so both follow it). A leaf
-// not reached this way is unresolved: no claim is made on it.
+// fails, the box is bisected along the side that weighed most in the failed Krawczyk test (the
+// tube says which: a modulus box with soft cables is cut in E, not in the lengths that cost it
+// little), else along its widest side (relative to the whole box), down to a depth limit.
+// Connection: the leaf holding the nominal parameters is linked when the nominal solution's own
+// proven enclosure lies in the leaf's slice there; two leaves sharing a face are linked when the
+// proven solution at the centre of the shared part lies in both slices (each slice holds one
+// solution only, so both follow it). A leaf not reached this way is unresolved: no claim is made on
+// it.
 #pragma once
 
 #include <memory>

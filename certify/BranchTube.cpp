@@ -131,6 +131,7 @@ class TubeProver {
       d_ = t_.offsets(P_);
       guessRemainder();
       if (tangentKeepsCablesPulling(f) && contract(f.reason)) return std::move(t_);
+      f.heaviestColumn = heaviest_;
     }
     if (failure) *failure = std::move(f);
     return std::nullopt;
@@ -272,6 +273,35 @@ class TubeProver {
     return sd;
   }
 
+  // The tube coordinate whose offsets weigh most in the Krawczyk test on the first remainder:
+  // its second-order terms in the residual and its share of the contraction, relative to the
+  // remainder, in the row where they weigh most. Cutting the box along it helps the most.
+  int heaviestSide() const {
+    int heaviest = -1;
+    double most = 0;
+    for (int k = 0; k < np_; ++k) {
+      if (exactlyZero(d_[k])) continue;
+      double share = 0;
+      for (int i = 0; i < N_; ++i) {
+        double row = 0;
+        for (int m = 0; m < np_; ++m) {
+          if (exactlyZero(d_[m])) continue;
+          Interval g = t_.CDp[m](i, k);
+          for (int c = 0; c < N_; ++c) g += t_.CDu[m](i, c) * t_.S(c, k);
+          row += (0.5 * g * (k == m ? sqr(d_[k]) : d_[k] * d_[m])).magnitude();
+        }
+        for (int j = 0; j < N_; ++j)
+          row += (t_.CDu[k](i, j) * d_[k]).magnitude() * t_.W[j].magnitude();
+        share = std::max(share, row / t_.W[i].magnitude());
+      }
+      if (share > most) {
+        most = share;
+        heaviest = k;
+      }
+    }
+    return heaviest;
+  }
+
   // C G(0, P) = C H(u~ + S d, p~ + d) in row i: value, first order (rounding only), second order.
   Interval tubeResidual(int i) const {
     Interval cg = CH0_[i];
@@ -301,6 +331,7 @@ class TubeProver {
         }
       const SecondDerivatives sd = curvature(hull);
       const IntervalMatrix M = contraction(t_, d_);
+      if (attempt == 0) heaviest_ = heaviestSide();
       // Contraction in the remainder's own weights: once it is lost, a wider remainder (which
       // only widens M) will not bring it back.
       double q = 0;
@@ -348,6 +379,7 @@ class TubeProver {
   Eigen::MatrixXd CR_;
   IntervalVector CH0_;
   std::vector<Interval> d_;
+  int heaviest_ = -1;
 };
 
 }  // namespace

@@ -77,6 +77,9 @@ struct TubeFailure {
   // caller can look at the branch to tell a slack cable from a box too wide for the tube.
   int cable = -1;
   CableParameters lowestCorner;
+  // When the Krawczyk test did not contract: the tube coordinate (H_p's column) that weighed
+  // most in it, the side a cut should halve; -1 when unknown.
+  int heaviestColumn = -1;
 };
 
 // Proves the tube over P around uTilde (a solution at mid P); nullopt when no remainder box tried
