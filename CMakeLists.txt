@@ -53,7 +53,8 @@ target_link_libraries(cdpr_kinematics PUBLIC cdpr_model)
 add_library(cdpr_problem
   problem/BuildProblem.cpp
   problem/Quantity.cpp
-  problem/ParameterBox.cpp)
+  problem/ParameterBox.cpp
+  problem/Reference.cpp)
 target_link_libraries(cdpr_problem PUBLIC cdpr_kinematics)
 
 # Interval arithmetic that is a proof (outward rounding; MPFR for the elementary functions).
@@ -74,8 +75,10 @@ add_library(cdpr_certify
   certify/PoseCellForms.cpp
   certify/PoseCellProver.cpp
   certify/BranchProof.cpp
+  certify/BranchQuantity.cpp
   certify/CableFrames.cpp
   certify/QuantityEnclosure.cpp
+  certify/ReferenceBranch.cpp
   certify/Bisector.cpp
   certify/BranchAndBound.cpp
   certify/BranchCover.cpp

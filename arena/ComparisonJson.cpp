@@ -15,7 +15,7 @@ nlohmann::ordered_json comparisonJson(const std::string& caseName, const Extrema
                              {"sense", row.target.maximize ? "max" : "min"}};
     j["value"] = s.hasPoint ? nlohmann::ordered_json(s.feasible ? s.checkedValue : s.value)
                             : nlohmann::ordered_json(nullptr);
-    j["params"] = s.hasPoint ? boxPointJson(problem, s.point) : nlohmann::ordered_json(nullptr);
+    putBoxPoint(j, problem, s.hasPoint ? &s.point : nullptr);
     const bool judged = row.verdict == Verdict::Global || row.verdict == Verdict::Local;
     j["status"] = verdictName(row.verdict);
     j["gap"] = judged ? nlohmann::ordered_json(row.gap) : nlohmann::ordered_json(nullptr);

@@ -213,7 +213,7 @@ CaseDefinition loadCase(const std::string& file) {
 CaseDefinition readCase(const JsonNode& root, const std::string& defaultName) {
   const std::string& file = root.file();
   root.allowOnly({"name", "description", "robot", "cables", "platform_mass", "pose", "ik_closure",
-                  "L0", "uncertainty", "alpha"});
+                  "L0", "uncertainty", "region", "alpha"});
   CaseDefinition c;
   c.file = file;
   c.name = root.has("name") ? root["name"].string() : defaultName;
@@ -247,6 +247,10 @@ CaseDefinition readCase(const JsonNode& root, const std::string& defaultName) {
     }
   }
   if (auto u = root.find("uncertainty")) readUncertainty(*u, n, c.robot.dof(), c.uncertainty);
+  if (auto region = root.find("region")) {
+    region->allowOnly({"L0"});
+    readPerCable((*region)["L0"], ParameterKind::L0, n, c.region);
+  }
   if (auto a = root.find("alpha")) c.alpha = a->positive();
   return c;
 }

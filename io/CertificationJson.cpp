@@ -19,7 +19,7 @@ nlohmann::ordered_json extremumJson(const ExtremaProblem& problem, const Certifi
   if (s.found) {
     const Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(s.best.data(), s.best.size());
     j["value"] = e.value;
-    j["params"] = boxPointJson(problem, p);
+    putBoxPoint(j, problem, &p);
     const std::vector<int> v = problem.box.signsAt(p);
     if (!v.empty()) j["vertex"] = v;
   } else {

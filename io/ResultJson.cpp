@@ -89,6 +89,19 @@ nlohmann::ordered_json boxPointJson(const ExtremaProblem& problem, const Eigen::
   return j;
 }
 
+void putBoxPoint(nlohmann::ordered_json& j, const ExtremaProblem& problem,
+                 const Eigen::VectorXd* point) {
+  j["params"] = point ? boxPointJson(problem, *point) : nlohmann::ordered_json(nullptr);
+  if (!problem.box.hasRegion()) return;
+  if (!point) {
+    j["region"] = nullptr;
+    return;
+  }
+  const CableParameters reference =
+      problem.box.at(problem.nominal.parameters, problem.box.referencePoint(*point));
+  j["region"] = {{"L0", reference.L0}};
+}
+
 nlohmann::ordered_json nominalJson(const ExtremaProblem& problem) {
   const auto& nominal = problem.nominal;
   nlohmann::ordered_json forces = nlohmann::ordered_json::array();
@@ -110,7 +123,8 @@ nlohmann::ordered_json extremaJson(const std::string& caseName, const ExtremaPro
     return doc;
   }
   auto point = [&](const ExtremumPoint& e) {
-    nlohmann::ordered_json j{{"value", e.value}, {"params", boxPointJson(problem, e.point)}};
+    nlohmann::ordered_json j{{"value", e.value}};
+    putBoxPoint(j, problem, &e.point);
     if (!e.vertex.empty()) j["vertex"] = e.vertex;
     if (!e.note.empty()) j["note"] = e.note;
     return j;

@@ -20,6 +20,10 @@ nlohmann::ordered_json configurationJson(const Robot& robot, const Configuration
 
 // {"E": [...], "L0": [...]}: every cable's value of each uncertain kind at a point of the box.
 nlohmann::ordered_json boxPointJson(const ExtremaProblem& problem, const Eigen::VectorXd& point);
+// "params" (boxPointJson) into j, and with a region of nominal states "region": {"L0": [...]},
+// the nominal state's rest lengths at the point; both null when there is no point.
+void putBoxPoint(nlohmann::ordered_json& j, const ExtremaProblem& problem,
+                 const Eigen::VectorXd* point);
 
 // {"pose": .., "L0": [..], "forces": [[Fx, Fz], ..]} of the nominal solution.
 nlohmann::ordered_json nominalJson(const ExtremaProblem& problem);

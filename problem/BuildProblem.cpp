@@ -54,8 +54,9 @@ std::string coordinateName(const ParameterUncertainty& u) {
 ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
   using Form = ParameterUncertainty::Form;
   std::vector<BoxCoordinate> params;
-  for (const auto& u : c.uncertainty) {
+  auto add = [&](const ParameterUncertainty& u, bool region) {
     BoxCoordinate q;
+    q.region = region;
     q.kind = u.kind;
     q.cable = u.cable;
     q.component = u.component;
@@ -96,7 +97,10 @@ ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
                        "cable " + std::to_string(u.cable + 1) + ": " +
                            modulusProblem(acceptedModulus(q.lower) ? q.upper : q.lower));
     if (q.lower < q.upper) params.push_back(q);  // a degenerate range is no uncertainty
-  }
+  };
+  for (const auto& u : c.uncertainty) add(u, false);
+  // The region's coordinates come last: the box's points list the uncertainty first.
+  for (const auto& u : c.region) add(u, true);
   return ParameterBox(params, c.robot.cableCount(), c.robot.dof());
 }
 

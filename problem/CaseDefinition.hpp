@@ -34,6 +34,8 @@ struct CaseDefinition {
   std::vector<ClosureCondition> closure;
   std::optional<std::vector<double>> L0;  // given lengths: no IK
   std::vector<ParameterUncertainty> uncertainty;
+  // The region of nominal states: rest lengths (kind L0) around the nominal ones.
+  std::vector<ParameterUncertainty> region;
   double alpha = 1e-6;
 };
 

@@ -101,8 +101,13 @@ std::vector<int> ParameterBox::signsAt(const Eigen::VectorXd& point, double tole
 std::vector<ParameterKind> ParameterBox::kinds() const {
   std::vector<ParameterKind> k;
   for (const BoxCoordinate& q : coordinates_)
-    if (std::find(k.begin(), k.end(), q.kind) == k.end()) k.push_back(q.kind);
+    if (!q.region && std::find(k.begin(), k.end(), q.kind) == k.end()) k.push_back(q.kind);
   return k;
+}
+
+bool ParameterBox::hasRegion() const {
+  return std::any_of(coordinates_.begin(), coordinates_.end(),
+                     [](const BoxCoordinate& c) { return c.region; });
 }
 
 int ParameterBox::coordinateOfColumn(int column) const {

@@ -52,6 +52,10 @@ struct BoxCoordinate {
   double upper = 0;
   double nominal = 0;  // the value of the nominal solution (the robot's own for a point)
   int component = 0;   // of a point: its coordinate, 0 x, 1 y, 2 z (in the point's frame)
+  // A coordinate of the region of nominal states (an L0 [m]), not of the uncertainty: the model's
+  // rest length is the cable's uncertain one (or nominal) plus the region's offset from nominal,
+  // and the error is measured from the branch at the region's point (referencePoint).
+  bool region = false;
   double width() const { return upper - lower; }
 };
 
@@ -71,8 +75,14 @@ class ParameterBox {
   // The sign vector of a point that is a vertex (each coordinate within tolerance * width of a
   // bound), else empty.
   std::vector<int> signsAt(const Eigen::VectorXd& point, double tolerance = 0) const;
-  // The kinds present, in the order of their first coordinates.
+  // The uncertainty's kinds present (not the region's), in the order of their first coordinates.
   std::vector<ParameterKind> kinds() const;
+  // Whether some coordinates are a region of nominal states.
+  bool hasRegion() const;
+  // The point the error at `point` is measured from: its region coordinates, every uncertainty
+  // coordinate at its nominal value (an Eigen vector or a box of intervals alike).
+  template <typename Point>
+  Point referencePoint(const Point& point) const;
   // Every side as an S(lower, upper): the box in intervals.
   template <typename S>
   std::vector<S> sides() const;
@@ -90,7 +100,8 @@ class ParameterBox {
   int coordinateOfColumn(int column) const;
   // The model's parameters at a point of the box (doubles or intervals, any indexable point);
   // the parameters the box does not hold stay at their nominal values. A load or geometry
-  // coordinate gives its entry the offset from the coordinate's nominal value.
+  // coordinate gives its entry the offset from the coordinate's nominal value, and so does a
+  // region coordinate to its cable's rest length.
   template <typename S, typename Point>
   CableParametersOf<S> at(const CableParameters& nominal, const Point& point) const;
   CableParameters at(const CableParameters& nominal, const Eigen::VectorXd& point) const {
@@ -126,6 +137,14 @@ std::vector<S> ParameterBox::centralSides(double fraction) const {
   return s;
 }
 
+template <typename Point>
+Point ParameterBox::referencePoint(const Point& point) const {
+  Point r = point;
+  for (int j = 0; j < size(); ++j)
+    if (!coordinates_[j].region) r[j] = coordinates_[j].nominal;
+  return r;
+}
+
 template <typename S, typename Point>
 CableParametersOf<S> ParameterBox::at(const CableParameters& nominal, const Point& point) const {
   CableParametersOf<S> p{std::vector<S>(nominal.L0.begin(), nominal.L0.end()),
@@ -142,6 +161,7 @@ CableParametersOf<S> ParameterBox::at(const CableParameters& nominal, const Poin
   }
   for (int j = 0; j < size(); ++j) {
     const BoxCoordinate& c = coordinates_[j];
+    if (c.region) continue;
     if (isLoad(c.kind))
       p.load[loadEntry(j)] = point[j] - c.nominal;
     else if (isGeometry(c.kind))
@@ -149,6 +169,9 @@ CableParametersOf<S> ParameterBox::at(const CableParameters& nominal, const Poin
     else
       (c.kind == ParameterKind::E ? p.E : p.L0)[c.cable] = point[j];
   }
+  // After the uncertain lengths, which they shift.
+  for (int j = 0; j < size(); ++j)
+    if (coordinates_[j].region) p.L0[coordinates_[j].cable] += point[j] - coordinates_[j].nominal;
   return p;
 }
 

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "kinematics/Continuation.hpp"
+#include "problem/Reference.hpp"
 
 namespace cdpr {
 
@@ -23,10 +24,11 @@ void recheck(const ExtremaProblem& problem, const Quantity& quantity, ExtremumSo
   }
   const SquareSystem system(problem.robot, problem.nominal.scaling);
   const CableParameters p = problem.box.at(problem.nominal.parameters, s.point);
-  Eigen::VectorXd branch;
+  Eigen::VectorXd branch, reference;
   try {
     branch = continueBranch(system, system.toScaled(problem.nominal.configuration),
                             problem.nominal.parameters, p);
+    reference = referenceAt(problem, system, s.point).pose;
   } catch (const ModelError& e) {
     s.recheck = std::string("the robot's branch does not reach the point: ") + e.what();
     return;
@@ -49,7 +51,7 @@ void recheck(const ExtremaProblem& problem, const Quantity& quantity, ExtremumSo
       return;
     }
   }
-  s.checkedValue = quantityAt(system, quantity, branch, p, problem.nominal.configuration.pose);
+  s.checkedValue = quantityAt(system, quantity, branch, p, reference);
   s.feasible = true;
 }
 

@@ -52,12 +52,14 @@ Eigen::MatrixXd centralDifferences(F f, const std::vector<double>& x, int m, dou
 
 class FullSpace : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(FullSpace, DerivativesAgreeWithCentralDifferences) {
-  // L0 and E boxes; the tension at A depends on L0 directly, so every block is exercised.
-  const ExtremaProblem p = test::problemOf(GetParam());
+// The tension at A depends on L0 directly, so every block is exercised; a pose error over a region
+// is measured from the reference's own unknowns.
+void expectDerivativesAgreeWithCentralDifferences(const ExtremaProblem& p,
+                                                  const Quantity& quantity) {
+  SCOPED_TRACE(quantity.name);
   ExtremumQuery q;
   q.problem = &p;
-  q.quantity = tensionQuantities(p.robot)[2];  // tension_A_2
+  q.quantity = quantity;
   q.maximize = true;
   q.start = p.box.nominalPoint();
   ExtremumSolution counts;
@@ -76,9 +78,13 @@ TEST_P(FullSpace, DerivativesAgreeWithCentralDifferences) {
   std::vector<double> g(m);
   f.constraintValues(x.data(), g.data());
   EXPECT_LT(Eigen::Map<Eigen::VectorXd>(g.data(), m).lpNorm<Eigen::Infinity>(), 1e-10);
-  // A maximum is minimised as -q: the objective is minus the tension there.
-  const double T = -f.objective(x.data(), nullptr);
-  EXPECT_GT(T, 0.0);
+  // A maximum is minimised as -q: the objective is minus the tension there, and the error is zero
+  // at the box's nominal point.
+  const double value = -f.objective(x.data(), nullptr);
+  if (quantity.kind == QuantityKind::PoseError)
+    EXPECT_NEAR(value, 0.0, 1e-12);
+  else
+    EXPECT_GT(value, 0.0);
   // Move off the constraint manifold a little, where every derivative is generic.
   std::mt19937 rng(3);
   for (int j = 0; j < n; ++j)
@@ -129,12 +135,18 @@ TEST_P(FullSpace, DerivativesAgreeWithCentralDifferences) {
   EXPECT_GT(counts.evaluations.objective, 0);
   EXPECT_GT(counts.evaluations.jacobian, 0);
   EXPECT_EQ(counts.evaluations.hessian, 1);
-  EXPECT_EQ(counts.evaluations.branch, 1);
+  EXPECT_EQ(counts.evaluations.branch, p.box.hasRegion() ? 2 : 1);
+}
+
+TEST_P(FullSpace, DerivativesAgreeWithCentralDifferences) {
+  const ExtremaProblem p = test::problemOf(GetParam());
+  expectDerivativesAgreeWithCentralDifferences(p, tensionQuantities(p.robot)[2]);  // tension_A_2
+  expectDerivativesAgreeWithCentralDifferences(p, poseQuantities(p.robot)[2]);     // theta
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, FullSpace,
                          ::testing::Values("paper-nitrile-1kg", "paper-nitrile-L0-0.01-1kg",
-                                           "paper-nitrile-geometry"));
+                                           "paper-nitrile-geometry", "paper-nitrile-region-L0"));
 
 }  // namespace
 }  // namespace cdpr

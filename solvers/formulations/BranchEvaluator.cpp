@@ -13,7 +13,19 @@ BranchEvaluator::BranchEvaluator(const ExtremaProblem& problem, Quantity quantit
       counts_(counts),
       system_(problem.robot, problem.nominal.scaling),
       u_(system_.toScaled(problem.nominal.configuration)),
-      at_(problem.nominal.parameters) {}
+      at_(problem.nominal.parameters),
+      reference_(nominalReference(problem, system_)) {}
+
+Eigen::VectorXd BranchEvaluator::implicitGradient(const Eigen::VectorXd& u,
+                                                  const CableParameters& p,
+                                                  const Eigen::VectorXd& du,
+                                                  const Eigen::VectorXd& dp) const {
+  Eigen::VectorXd h;
+  Eigen::MatrixXd Hu, Hp;
+  system_.linearize(u, p, h, Hu, &Hp);
+  const Eigen::VectorXd lambda = Hu.transpose().partialPivLu().solve(du);
+  return dp - Hp.transpose() * lambda;
+}
 
 double BranchEvaluator::value(const Eigen::VectorXd& point, Eigen::VectorXd* gradient) {
   const CableParameters p = problem_.box.at(problem_.nominal.parameters, point);
@@ -27,19 +39,27 @@ double BranchEvaluator::value(const Eigen::VectorXd& point, Eigen::VectorXd* gra
                         problem_.nominal.parameters, p);
   }
   at_ = p;
+  const bool region = problem_.box.hasRegion();
+  if (region) {
+    ++counts_.branch;
+    reference_ = referenceAt(problem_, system_, point, &reference_);
+  }
   ++counts_.objective;
   Eigen::VectorXd du, dp;
-  const double q = quantityAt(system_, quantity_, u_, p, problem_.nominal.configuration.pose,
-                              gradient ? &du : nullptr, gradient ? &dp : nullptr);
+  const double q = quantityAt(system_, quantity_, u_, p, reference_.pose, gradient ? &du : nullptr,
+                              gradient ? &dp : nullptr);
   if (gradient) {
     ++counts_.gradient;
-    Eigen::VectorXd h;
-    Eigen::MatrixXd Hu, Hp;
-    system_.linearize(u_, p, h, Hu, &Hp);
-    const Eigen::VectorXd lambda = Hu.transpose().partialPivLu().solve(du);
-    const Eigen::VectorXd full = dp - Hp.transpose() * lambda;
+    const Eigen::VectorXd full = implicitGradient(u_, p, du, dp);
     gradient->resize(problem_.box.size());
     for (int j = 0; j < problem_.box.size(); ++j) (*gradient)[j] = full[problem_.box.column(j)];
+    if (region && quantity_.kind == QuantityKind::PoseError) {
+      // The reference moves with the region's lengths only: d(X - X_ref)/dr = dX/dr - dX_ref/dr.
+      const Eigen::VectorXd referenceFull = implicitGradient(reference_.u, reference_.parameters,
+                                                             du, Eigen::VectorXd::Zero(dp.size()));
+      for (int j = 0; j < problem_.box.size(); ++j)
+        if (problem_.box[j].region) (*gradient)[j] -= referenceFull[problem_.box.column(j)];
+    }
   }
   return q;
 }

@@ -1,6 +1,9 @@
 #include "solvers/vertex/VertexEnumeration.hpp"
 
+#include <map>
+
 #include "model/SquareSystem.hpp"
+#include "problem/Reference.hpp"
 #include "runtime/StopClock.hpp"
 
 namespace cdpr {
@@ -15,7 +18,17 @@ ExtremaResult enumerateVertices(const ExtremaProblem& problem,
                      "stops at " + std::to_string(kMaxVertexParameters));
   const SquareSystem system(problem.robot, problem.nominal.scaling);
   const CableParameters& nominal = problem.nominal.parameters;
-  const Eigen::VectorXd& nominalPose = problem.nominal.configuration.pose;
+  // The pose each vertex's error is measured from: one reference per vertex of the region.
+  std::map<std::vector<int>, Eigen::VectorXd> references;
+  auto referencePose = [&](const std::vector<int>& signs, const Eigen::VectorXd& point) {
+    std::vector<int> key;
+    for (int j = 0; j < np; ++j)
+      if (box[j].region) key.push_back(signs[j]);
+    auto found = references.find(key);
+    if (found == references.end())
+      found = references.emplace(key, referenceAt(problem, system, point).pose).first;
+    return found->second;
+  };
 
   Eigen::VectorXd u = system.toScaled(problem.nominal.configuration);
   Eigen::VectorXd point = box.nominalPoint();
@@ -35,7 +48,7 @@ ExtremaResult enumerateVertices(const ExtremaProblem& problem,
     point = target;
   };
   auto record = [&] {
-    VertexSample sample{signs, point, system.fromScaled(u).pose - nominalPose};
+    VertexSample sample{signs, point, system.fromScaled(u).pose - referencePose(signs, point)};
     ++result.evaluations;
     if (result.extrema.empty()) {
       result.extrema.resize(sample.poseError.size());

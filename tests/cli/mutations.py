@@ -1,6 +1,7 @@
 """The hostile probe, kept: every field of a case file and of its robot file (and every field of
-the uncertainty of a case holding every kind in every form) replaced in turn by
-hostile values (negative, zero, tiny, huge, of the wrong type, missing), each run through
+the uncertainty of a case holding every kind in every form, and of a case's region of nominal
+states) replaced in turn by hostile values (negative, zero, tiny, huge, of the wrong type,
+missing), each run through
 `extrema --json` (which builds the problem, solves the inverse kinematics and enumerates the
 vertices). Whatever the input:
   - the exit status is 0, 1 or 2, never a signal, and the run ends within its stated limits;
@@ -95,9 +96,13 @@ with temporary_directory() as tmp:
     robot = load("robots/planar4.json")
     # Every kind of uncertainty in every form: the geometry case's box, field by field.
     geometry = load("cases/paper-nitrile-geometry.json")
-    for name, doc in (("case", case), ("robot", robot), ("geometry case", geometry)):
+    # A region of nominal states over an uncertainty box, field by field of the region.
+    region = load("cases/paper-nitrile-region-L0.json")
+    for name, doc in (("case", case), ("robot", robot), ("geometry case", geometry),
+                      ("region case", region)):
         for path in list(leaves(doc)):
-            if path == ("robot",) or (doc is geometry and path[0] != "uncertainty"):
+            if path == ("robot",) or (doc is geometry and path[0] != "uncertainty") or (
+                    doc is region and path[0] != "region"):
                 continue
             where = name + "." + ".".join(map(str, path))
             variants = [(v, False) for v in HOSTILE] + [(None, True)]

@@ -1,0 +1,34 @@
+#include "problem/Reference.hpp"
+
+#include "kinematics/Continuation.hpp"
+
+namespace cdpr {
+
+Reference nominalReference(const ExtremaProblem& problem, const SquareSystem& system) {
+  return {system.toScaled(problem.nominal.configuration),
+          problem.box.at(problem.nominal.parameters, problem.box.nominalPoint()),
+          problem.nominal.configuration.pose};
+}
+
+Reference referenceAt(const ExtremaProblem& problem, const SquareSystem& system,
+                      const Eigen::VectorXd& point, const Reference* near) {
+  Reference nominal = nominalReference(problem, system);
+  if (!problem.box.hasRegion()) return nominal;
+  Reference r;
+  r.parameters = problem.box.at(problem.nominal.parameters, problem.box.referencePoint(point));
+  auto follow = [&](const Reference& from) {
+    r.u = continueBranch(system, from.u, from.parameters, r.parameters);
+    r.pose = system.fromScaled(r.u).pose;
+    return r;
+  };
+  if (near) {
+    try {
+      return follow(*near);
+    } catch (const BranchLost&) {
+      // From the nominal, which defines the branch.
+    }
+  }
+  return follow(nominal);
+}
+
+}  // namespace cdpr
