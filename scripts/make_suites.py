@@ -1,21 +1,26 @@
 """Writes the benchmark suites of data/suites/: paper.json (every case of the paper's
 example), workspace.json (poses spread over the planar robot's workspace, seeded, with E and L0
 uncertainties of several sizes, some near slack) and spatial.json (the 8-cable robot at several
-poses) and sources.json (each uncertainty source beyond E and L0 alone and combined, planar and
-spatial). Run from the repository root: python3 scripts/make_suites.py"""
+poses), sources.json (each uncertainty source beyond E and L0 alone and combined, planar and
+spatial) and regions.json (regions of nominal states: an L0 box of nominal lengths, with an
+uncertainty box on top). Run from the repository root: python3 scripts/make_suites.py"""
 import json
 import random
 
 MATERIALS = {"nitrile": 5e6, "nylon": 5e9, "aramid": 1e11}
 
 
-def planar(name, material, mass, uncertainty, alpha, pose=(0.0, -0.2, 0.0), description=""):
+def planar(name, material, mass, uncertainty, alpha, pose=(0.0, -0.2, 0.0), description="",
+           region=None):
     x, z, theta = pose
-    return {"name": name, "description": description, "robot": "../robots/planar4.json",
+    case = {"name": name, "description": description, "robot": "../robots/planar4.json",
             "cables": {"E": MATERIALS[material]}, "platform_mass": mass,
             "pose": {"x": x, "z": z, "theta": theta},
-            "ik_closure": [{"cable": 1, "Fz": -20.0 * mass}], "uncertainty": uncertainty,
-            "alpha": alpha}
+            "ik_closure": [{"cable": 1, "Fz": -20.0 * mass}], "uncertainty": uncertainty}
+    if region:
+        case["region"] = region
+    case["alpha"] = alpha
+    return case
 
 
 E20 = {"E": {"relative": [-0.2, 0.0]}}
@@ -141,7 +146,51 @@ for name, uncertainty in (("mass", MASS10),
         "ik_closure": [{"cable": 1, "tension_B": 400.0}, {"cable": 2, "tension_B": 400.0}],
         "uncertainty": uncertainty, "alpha": 1e-9})
 
-for suite in (paper, workspace, spatial, sources):
+# Regions of nominal states (the paper's section VI): every rest-length vector of the region's L0
+# box is a nominal state, and the error is measured from the branch there at the nominal values
+# of the uncertain parameters. The paper's section VII box (10 cm longer) and its shorter twin,
+# a centimetre, the encoders on top, off the centre, the mass, stiff cables, the spatial robot.
+def cogiro(name, uncertainty, region, description):
+    return {"name": name, "description": description, "robot": "../robots/cogiro8.json",
+            "pose": {"x": 0, "y": 0, "z": 2, "roll": 0, "pitch": 0, "yaw": 0},
+            "ik_closure": [{"cable": 1, "tension_B": 400.0}, {"cable": 2, "tension_B": 400.0}],
+            "uncertainty": uncertainty, "region": region, "alpha": 1e-9}
+
+
+regions = {"name": "regions",
+           "description": "Regions of nominal states: an L0 box of nominal lengths (the paper's "
+                          "section VI), with E, L0, the mass or the winch points uncertain on "
+                          "top; planar and spatial.",
+           "cases": [
+               "../cases/paper-nitrile-region-1cm.json",
+               "../cases/paper-nitrile-region-L0.json",
+               "../cases/paper-nitrile-section7.json",
+               "../cases/paper-nitrile-section7-shorter.json",
+               planar("reg-nitrile-E-offcentre", "nitrile", 1.0, E20, 1e-5, (0.2, -0.1, 0.05),
+                      "rest lengths +-5 mm as nominal states, E in [0.8 E, E], off the centre",
+                      {"L0": {"plus_minus": 0.005}}),
+               planar("reg-nitrile-mass-E", "nitrile", 1.0, {**E20, **MASS10}, 1e-5,
+                      description="rest lengths up to 1 cm shorter as nominal states, E in "
+                                  "[0.8 E, E], mass +-10 %",
+                      region={"L0": {"offset": [-0.01, 0.0]}}),
+               planar("reg-nitrile-winches", "nitrile", 1.0, WINCHES1, 1e-6,
+                      description="rest lengths +-1 mm as nominal states, winch points +-1 mm",
+                      region={"L0": {"plus_minus": 0.001}}),
+               planar("reg-nylon-E", "nylon", 1.0, E20, 1e-8,
+                      description="nylon, rest lengths +-0.01 mm as nominal states, E in "
+                                  "[0.8 E, E]", region={"L0": {"plus_minus": 0.00001}}),
+               planar("reg-aramid-100kg-E", "aramid", 100.0, E20, 1e-9,
+                      description="aramid, 100 kg, rest lengths +-0.01 mm as nominal states, E in "
+                                  "[0.8 E, E]", region={"L0": {"plus_minus": 0.00001}}),
+               cogiro("reg-cogiro-E", {"E": {"relative": [-0.05, 0.0]}},
+                      {"L0": {"plus_minus": 0.00005}},
+                      "CoGiRo, rest lengths +-0.05 mm as nominal states, E in [0.95 E, E]"),
+               cogiro("reg-cogiro-mass", MASS10, {"L0": [{"plus_minus": 0.0005}] * 2 + [None] * 6},
+                      "CoGiRo, the rest lengths of cables 1 and 2 +-0.5 mm as nominal states, "
+                      "mass +-10 %"),
+           ]}
+
+for suite in (paper, workspace, spatial, sources, regions):
     with open(f"data/suites/{suite['name']}.json", "w") as f:
         json.dump(suite, f, indent=1)
         f.write("\n")
