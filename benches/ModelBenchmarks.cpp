@@ -221,6 +221,18 @@ BENCHMARK_CAPTURE(Certification, density, "paper-nitrile-mu-5pct")
 BENCHMARK_CAPTURE(Certification, geometry, "paper-nitrile-geometry")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+// Regions of nominal states: E over rest lengths up to 1 cm longer; E and +-1 mm encoder errors
+// over rest lengths +-5 mm (12 coordinates); a box of E and L0 alone for comparison, the cover
+// being made over the same kind of box.
+BENCHMARK_CAPTURE(Certification, region1cm, "paper-nitrile-region-1cm")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(Certification, regionWithL0, "paper-nitrile-region-L0")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(Certification, nitrileEL0_5mm, "paper-nitrile-E-L0-5mm")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace cdpr
