@@ -89,6 +89,9 @@ BENCHMARK_CAPTURE(VertexEnumeration, aramid16, "paper-aramid-1kg")->Unit(benchma
 BENCHMARK_CAPTURE(VertexEnumeration, cogiro256, "cogiro8-dyneema-E")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, winches256, "paper-nitrile-winches-1mm")
     ->Unit(benchmark::kMillisecond);
+// The vertices of E with L0 +-5 mm (256): the price of that box's proof is measured against it.
+BENCHMARK_CAPTURE(VertexEnumeration, nitrileEL0_5mm, "paper-nitrile-E-L0-5mm")
+    ->Unit(benchmark::kMillisecond);
 
 // One Krawczyk proof (with its tightening) of the nominal solution at the nominal parameters.
 void KrawczykProof(benchmark::State& state, const char* name) {
