@@ -4,6 +4,7 @@
 #include <map>
 #include <queue>
 
+#include "interval/IntervalBox.hpp"
 #include "runtime/StopClock.hpp"
 
 namespace cdpr {
@@ -11,18 +12,6 @@ namespace cdpr {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-bool isPoint(const std::vector<Interval>& box) {
-  for (const Interval& x : box)
-    if (!x.isPoint()) return false;
-  return true;
-}
-
-bool holds(const std::vector<Interval>& box, const std::vector<double>& p) {
-  for (std::size_t j = 0; j < box.size(); ++j)
-    if (!box[j].contains(p[j])) return false;
-  return true;
-}
 
 std::vector<Interval> pointOf(const std::vector<double>& p) {
   return std::vector<Interval>(p.begin(), p.end());

@@ -5,6 +5,7 @@
 #include <deque>
 
 #include "certify/CertifiedContinuation.hpp"
+#include "interval/IntervalBox.hpp"
 #include "kinematics/Continuation.hpp"
 #include "parallel/ParallelFor.hpp"
 #include "runtime/StopClock.hpp"
@@ -15,22 +16,7 @@ IntervalParameters parametersOf(const ExtremaProblem& problem, const std::vector
   return problem.box.at<Interval>(problem.nominal.parameters, box);
 }
 
-CableParameters nominalOfBox(const ExtremaProblem& problem) {
-  return problem.box.at(problem.nominal.parameters, problem.box.nominalPoint());
-}
-
 namespace {
-
-// The common part of two boxes; empty when a side does not meet.
-std::optional<std::vector<Interval>> common(const std::vector<Interval>& a,
-                                            const std::vector<Interval>& b) {
-  std::vector<Interval> c(a.size());
-  for (std::size_t j = 0; j < a.size(); ++j) {
-    c[j] = intersect(a[j], b[j]);
-    if (c[j].lo > c[j].hi) return std::nullopt;
-  }
-  return c;
-}
 
 // What a failed proof owes to a sagging cable: a cable whose horizontal force has fallen below
 // kSagFraction of its nominal value hangs on its own weight rather than pulls (its Fx stays

@@ -20,17 +20,13 @@
 #include "certify/BranchAndBound.hpp"
 #include "certify/BranchProof.hpp"
 #include "problem/ExtremaProblem.hpp"
+#include "problem/Reference.hpp"
 
 namespace cdpr {
 
 // The square system's parameters over a sub-box of the problem's box (its coordinates in
 // intervals): the box's own map, the other parameters at their nominal values.
 IntervalParameters parametersOf(const ExtremaProblem& problem, const std::vector<Interval>& box);
-// The model's parameters at the box's nominal point: the nominal solution's, with the box's
-// parameter layout (a zero load when the box varies the load), so that proofs there and over
-// its cells compare coordinate for coordinate.
-CableParameters nominalOfBox(const ExtremaProblem& problem);
-
 struct CoverOptions {
   int maxDepth = 24;
   long maxBoxes = 4096;  // boxes tried, proven or not

@@ -10,7 +10,7 @@ BranchQuantity::BranchQuantity(const ExtremaProblem& problem, const SquareSystem
     : problem_(problem), system_(system), q_(std::move(q)), alpha_(alpha), reference_(reference) {}
 
 bool BranchQuantity::fromReference() const {
-  return reference_ && q_.kind == QuantityKind::PoseError;
+  return reference_ && measuredFromReference(problem_, q_);
 }
 
 bool BranchQuantity::onSlice(const std::vector<Interval>& box) const {

@@ -284,12 +284,8 @@ class TubeProver {
       double share = 0;
       for (int i = 0; i < N_; ++i) {
         double row = 0;
-        for (int m = 0; m < np_; ++m) {
-          if (exactlyZero(d_[m])) continue;
-          Interval g = t_.CDp[m](i, k);
-          for (int c = 0; c < N_; ++c) g += t_.CDu[m](i, c) * t_.S(c, k);
-          row += (0.5 * g * (k == m ? sqr(d_[k]) : d_[k] * d_[m])).magnitude();
-        }
+        for (int m = 0; m < np_; ++m)
+          if (!exactlyZero(d_[m])) row += secondOrderTerm(i, k, m).magnitude();
         for (int j = 0; j < N_; ++j)
           row += (t_.CDu[k](i, j) * d_[k]).magnitude() * t_.W[j].magnitude();
         share = std::max(share, row / t_.W[i].magnitude());
@@ -307,15 +303,19 @@ class TubeProver {
     Interval cg = CH0_[i];
     for (int k = 0; k < np_; ++k) cg += firstOrder_(i, k) * d_[k];
     for (int k = 0; k < np_; ++k) {
-      if (d_[k].lo == 0 && d_[k].hi == 0) continue;
-      for (int m = 0; m < np_; ++m) {
-        if (d_[m].lo == 0 && d_[m].hi == 0) continue;
-        Interval g = t_.CDp[m](i, k);
-        for (int c = 0; c < N_; ++c) g += t_.CDu[m](i, c) * t_.S(c, k);
-        cg += 0.5 * g * (k == m ? sqr(d_[k]) : d_[k] * d_[m]);
-      }
+      if (exactlyZero(d_[k])) continue;
+      for (int m = 0; m < np_; ++m)
+        if (!exactlyZero(d_[m])) cg += secondOrderTerm(i, k, m);
     }
     return cg;
+  }
+
+  // The second-order term of C G(0, P) in row i along the offsets k and m: the curvature of the
+  // tangent, (C d(H_p)/d(direction m) + C d(H_u)/d(direction m) S)_(i, k), times d_k d_m / 2.
+  Interval secondOrderTerm(int i, int k, int m) const {
+    Interval g = t_.CDp[m](i, k);
+    for (int c = 0; c < N_; ++c) g += t_.CDu[m](i, c) * t_.S(c, k);
+    return 0.5 * g * (k == m ? sqr(d_[k]) : d_[k] * d_[m]);
   }
 
   // The Krawczyk test on the remainder, inflated while it does not prove.

@@ -21,7 +21,10 @@ double valueAtBest(const ExtremaProblem& problem, const SquareSystem& system, co
   try {
     const Eigen::VectorXd u = continueBranch(system, system.toScaled(problem.nominal.configuration),
                                              problem.nominal.parameters, p);
-    const double v = quantityAt(system, q, u, p, referenceAt(problem, system, point).pose);
+    const Eigen::VectorXd from = measuredFromReference(problem, q)
+                                     ? referenceAt(problem, system, point).pose
+                                     : problem.nominal.configuration.pose;
+    const double v = quantityAt(system, q, u, p, from);
     if (s.bestValue.contains(v)) return v;
   } catch (const ModelError&) {
     // The floating-point path did not get there: the enclosure still holds.

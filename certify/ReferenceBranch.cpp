@@ -3,35 +3,13 @@
 #include <limits>
 
 #include "certify/BranchCover.hpp"
+#include "interval/IntervalBox.hpp"
 
 namespace cdpr {
 
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-bool holds(const std::vector<Interval>& box, const std::vector<double>& p) {
-  for (std::size_t j = 0; j < box.size(); ++j)
-    if (!box[j].contains(p[j])) return false;
-  return true;
-}
-
-// The common part of two boxes; empty when a side does not meet.
-std::optional<std::vector<Interval>> common(const std::vector<Interval>& a,
-                                            const std::vector<Interval>& b) {
-  std::vector<Interval> c(a.size());
-  for (std::size_t j = 0; j < a.size(); ++j) {
-    c[j] = intersect(a[j], b[j]);
-    if (c[j].lo > c[j].hi) return std::nullopt;
-  }
-  return c;
-}
-
-bool sameBox(const std::vector<Interval>& a, const std::vector<Interval>& b) {
-  for (std::size_t j = 0; j < a.size(); ++j)
-    if (a[j].lo != b[j].lo || a[j].hi != b[j].hi) return false;
-  return a.size() == b.size();
-}
 
 }  // namespace
 

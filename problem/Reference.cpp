@@ -4,9 +4,12 @@
 
 namespace cdpr {
 
+CableParameters nominalOfBox(const ExtremaProblem& problem) {
+  return problem.box.at(problem.nominal.parameters, problem.box.nominalPoint());
+}
+
 Reference nominalReference(const ExtremaProblem& problem, const SquareSystem& system) {
-  return {system.toScaled(problem.nominal.configuration),
-          problem.box.at(problem.nominal.parameters, problem.box.nominalPoint()),
+  return {system.toScaled(problem.nominal.configuration), nominalOfBox(problem),
           problem.nominal.configuration.pose};
 }
 

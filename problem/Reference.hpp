@@ -8,6 +8,7 @@
 
 #include "model/SquareSystem.hpp"
 #include "problem/ExtremaProblem.hpp"
+#include "problem/Quantity.hpp"
 
 namespace cdpr {
 
@@ -16,6 +17,17 @@ struct Reference {
   CableParameters parameters;
   Eigen::VectorXd pose;  // [m], [rad]: the pose the error is measured from
 };
+
+// The model's parameters at the box's nominal point: the nominal solution's, with the box's
+// parameter layout (a zero load when the box varies the load), so that proofs there and over
+// its cells compare coordinate for coordinate.
+CableParameters nominalOfBox(const ExtremaProblem& problem);
+
+// Whether the quantity is measured from a reference of its own at each point: a pose error over
+// a region. Every other quantity is measured from the nominal pose, or is no error at all.
+inline bool measuredFromReference(const ExtremaProblem& problem, const Quantity& q) {
+  return problem.box.hasRegion() && q.kind == QuantityKind::PoseError;
+}
 
 // The nominal solution itself, with the box's parameter layout.
 Reference nominalReference(const ExtremaProblem& problem, const SquareSystem& system);

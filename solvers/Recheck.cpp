@@ -28,7 +28,9 @@ void recheck(const ExtremaProblem& problem, const Quantity& quantity, ExtremumSo
   try {
     branch = continueBranch(system, system.toScaled(problem.nominal.configuration),
                             problem.nominal.parameters, p);
-    reference = referenceAt(problem, system, s.point).pose;
+    reference = measuredFromReference(problem, quantity)
+                    ? referenceAt(problem, system, s.point).pose
+                    : problem.nominal.configuration.pose;
   } catch (const ModelError& e) {
     s.recheck = std::string("the robot's branch does not reach the point: ") + e.what();
     return;

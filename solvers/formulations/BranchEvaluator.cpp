@@ -39,8 +39,9 @@ double BranchEvaluator::value(const Eigen::VectorXd& point, Eigen::VectorXd* gra
                         problem_.nominal.parameters, p);
   }
   at_ = p;
-  const bool region = problem_.box.hasRegion();
-  if (region) {
+  // A tension needs no reference: following one would be a second continuation for nothing.
+  const bool fromReference = measuredFromReference(problem_, quantity_);
+  if (fromReference) {
     ++counts_.branch;
     reference_ = referenceAt(problem_, system_, point, &reference_);
   }
@@ -53,7 +54,7 @@ double BranchEvaluator::value(const Eigen::VectorXd& point, Eigen::VectorXd* gra
     const Eigen::VectorXd full = implicitGradient(u_, p, du, dp);
     gradient->resize(problem_.box.size());
     for (int j = 0; j < problem_.box.size(); ++j) (*gradient)[j] = full[problem_.box.column(j)];
-    if (region && quantity_.kind == QuantityKind::PoseError) {
+    if (fromReference) {
       // The reference moves with the region's lengths only: d(X - X_ref)/dr = dX/dr - dX_ref/dr.
       const Eigen::VectorXd referenceFull = implicitGradient(reference_.u, reference_.parameters,
                                                              du, Eigen::VectorXd::Zero(dp.size()));

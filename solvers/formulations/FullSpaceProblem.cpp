@@ -21,7 +21,7 @@ FullSpaceProblem::FullSpaceProblem(const ExtremumQuery& query, ExtremumSolution&
       sign_(query.maximize ? -1.0 : 1.0) {}
 
 bool FullSpaceProblem::fromReference() const {
-  return region_ && q_.quantity.kind == QuantityKind::PoseError;
+  return measuredFromReference(problem_, q_.quantity);
 }
 
 Eigen::VectorXd FullSpaceProblem::measuredFrom(const Point& at) const {
