@@ -193,6 +193,60 @@ NominalSolution solveInverseKinematics(const Robot& robot, const Eigen::VectorXd
   return sol;
 }
 
+NominalSolution continueClosure(const Robot& robot, const NominalSolution& from,
+                                std::vector<ClosureCondition> closure, int entry, double to) {
+  // Steps in the closure value: from the whole way, halved down to this share of it.
+  constexpr double kSmallestStep = 1.0 / (1 << 20);
+  constexpr double kJump = 0.1;  // the largest relative change of a rest length in one step
+  const int n = robot.cableCount();
+  const Scaling& scaling = from.scaling;
+  Eigen::VectorXd v(3 * n);
+  for (int i = 0; i < n; ++i) {
+    v[2 * i] = from.configuration.forces(i, 0) / scaling.force;
+    v[2 * i + 1] = from.configuration.forces(i, 1) / scaling.force;
+    v[2 * n + i] = from.parameters.L0[i] / scaling.length;
+  }
+  const double start = closure.at(static_cast<std::size_t>(entry)).value;
+  double at = start, step = to - start;
+  NewtonReport report;
+  while (at != to) {
+    if (std::abs(step) < kSmallestStep * std::abs(to - start))
+      throw ModelError(std::string("the IK family at this pose ends near ") +
+                       closureKey(closure[entry].kind) + " = " + messageNumber(at) + " of cable " +
+                       std::to_string(closure[entry].cable + 1) + ": " + report.message);
+    const double next = std::abs(to - at) <= std::abs(step) ? to : at + step;
+    closure[entry].value = next;
+    const InverseKinematicsSystem ik(robot, from.configuration.pose, closure, from.parameters.E,
+                                     scaling);
+    const NewtonSystem newton{
+        [&](const Eigen::VectorXd& x, Eigen::VectorXd& H) { ik.residual(x, H); },
+        [&](const Eigen::VectorXd& x, Eigen::VectorXd& H, Eigen::MatrixXd& J) {
+          ik.linearize(x, H, J);
+        },
+        ik.positiveVariables()};
+    Eigen::VectorXd trial = v;
+    report = dampedNewton(newton, trial);
+    const double change =
+        ((trial.tail(n) - v.tail(n)).array() / v.tail(n).array()).abs().maxCoeff();
+    if (!report.converged || !(change <= kJump)) {
+      if (report.converged) report.message = "a step jumped to another solution";
+      step *= 0.5;
+      continue;
+    }
+    v = trial;
+    at = next;
+    step *= 2;
+  }
+  NominalSolution sol = from;
+  sol.report = report;
+  for (int i = 0; i < n; ++i) {
+    sol.configuration.forces(i, 0) = v[2 * i] * scaling.force;
+    sol.configuration.forces(i, 1) = v[2 * i + 1] * scaling.force;
+    sol.parameters.L0[i] = v[2 * n + i] * scaling.length;
+  }
+  return sol;
+}
+
 NominalSolution solveWithGivenLengths(const Robot& robot, const Eigen::VectorXd& pose,
                                       const std::vector<double>& L0) {
   const int n = robot.cableCount();

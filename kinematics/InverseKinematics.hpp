@@ -26,6 +26,16 @@ struct NominalSolution {
 NominalSolution solveInverseKinematics(const Robot& robot, const Eigen::VectorXd& pose,
                                        const std::vector<ClosureCondition>& closure);
 
+// The IK family of a redundant robot at one pose (model.md section 6): the solution at the
+// closure whose entry `entry` has the value `to`, reached from `from` (the solution at `closure`,
+// the same pose) by continuation in that value, never by a cold start (which can land on a
+// spurious solution: a cable hanging far below the platform). Each step is solved by damped
+// Newton from the last solution, every Fx > 0 and L0 > 0 kept; a step whose Newton fails, or that
+// changes a rest length by more than a tenth (a jump to another solution), is halved. Throws
+// ModelError when the steps become too small: the family ends there (a cable goes slack).
+NominalSolution continueClosure(const Robot& robot, const NominalSolution& from,
+                                std::vector<ClosureCondition> closure, int entry, double to);
+
 // The nominal solution when the lengths are given instead (no IK): the forces come from a
 // direct-kinematics solve started from the rigid model at the given pose.
 NominalSolution solveWithGivenLengths(const Robot& robot, const Eigen::VectorXd& pose,

@@ -236,5 +236,45 @@ TEST(Continuation, ReportsASlackCableAsABranchLost) {
   }
 }
 
+TEST(InverseKinematics, TheClosureFamilyIsFollowedNotColdStarted) {
+  // model.md section 6: nitrile, 1 kg, Fz_1 = -14 N, where a cold start of another
+  // implementation landed on a spurious solution with a lower cable hanging 15 m long. The
+  // continuation from Fz_1 = -20 N stays on the family, and back again it returns the nominal
+  // solution of the table.
+  const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
+  const Eigen::VectorXd pose = p.nominal.configuration.pose;
+  std::vector<ClosureCondition> closure{{0, ClosureKind::Fz, -20.0}};
+  const NominalSolution moved = continueClosure(p.robot, p.nominal, closure, 0, -14.0);
+  EXPECT_NEAR(moved.configuration.forces(0, 1), -14.0, 1e-10);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_GT(moved.configuration.forces(i, 0), 1.0) << i;
+    EXPECT_LT(moved.parameters.L0[i], 1.7) << i;  // no cable hangs: the chords are 1.63 and 1.29
+  }
+  // Statics: 2 Fz_1 + 2 Fz_3 = m g, the lengths those of a less tensioned, longer robot.
+  EXPECT_NEAR(moved.configuration.forces(2, 1), (28.0 - 9.81) / 2, 1e-9);
+  EXPECT_GT(moved.parameters.L0[0], kIkTable[0].L0_1);
+  EXPECT_EQ(moved.configuration.pose, pose);
+  // This project's cold start (from the rigid model's tensions) finds the same solution there.
+  const NominalSolution cold = solveInverseKinematics(p.robot, pose, {{0, ClosureKind::Fz, -14.0}});
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(cold.parameters.L0[i], moved.parameters.L0[i], 1e-9);
+  // Back to Fz_1 = -20 N: the table's solution.
+  closure[0].value = -14.0;
+  const NominalSolution back = continueClosure(p.robot, moved, closure, 0, -20.0);
+  EXPECT_NEAR(back.parameters.L0[0], kIkTable[0].L0_1, 2e-9);
+  EXPECT_NEAR(back.parameters.L0[2], kIkTable[0].L0_3, 2e-9);
+  EXPECT_NEAR(back.configuration.forces(2, 0), kIkTable[0].Fx_3, 2e-8);
+}
+
+TEST(InverseKinematics, TheClosureFamilyEndsWhereACableGoesSlack) {
+  // Fz_1 towards 0: the upper cables stop holding the platform, the family ends with a message.
+  const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
+  try {
+    continueClosure(p.robot, p.nominal, {{0, ClosureKind::Fz, -20.0}}, 0, 5.0);
+    FAIL() << "the family does not reach Fz_1 = +5 N";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("IK family"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace cdpr
