@@ -46,6 +46,7 @@ add_library(cdpr_kinematics
   kinematics/DampedNewton.cpp
   kinematics/DirectKinematics.cpp
   kinematics/InverseKinematics.cpp
+  kinematics/ClosureFamily.cpp
   kinematics/Kantorovich.cpp)
 target_link_libraries(cdpr_kinematics PUBLIC cdpr_model)
 
@@ -67,6 +68,7 @@ add_library(cdpr_certify
   certify/IrvineEnclosure.cpp
   certify/IntervalSystem.cpp
   certify/Krawczyk.cpp
+  certify/FamilyEnclosure.cpp
   certify/PreconditionedJacobian.cpp
   certify/CertifiedContinuation.cpp
   certify/BranchTube.cpp

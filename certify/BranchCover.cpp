@@ -5,6 +5,7 @@
 #include <deque>
 
 #include "certify/CertifiedContinuation.hpp"
+#include "certify/FamilyEnclosure.hpp"
 #include "interval/IntervalBox.hpp"
 #include "kinematics/Continuation.hpp"
 #include "parallel/ParallelFor.hpp"
@@ -13,7 +14,15 @@
 namespace cdpr {
 
 IntervalParameters parametersOf(const ExtremaProblem& problem, const std::vector<Interval>& box) {
-  return problem.box.at<Interval>(problem.nominal.parameters, box);
+  if (!problem.box.family()) return problem.box.at<Interval>(problem.nominal.parameters, box);
+  const FamilyEnclosure family = familyOver(problem, box);
+  return problem.box.at<Interval>(problem.nominal.parameters, box, &family.lengths);
+}
+
+std::vector<Interval> familySlopeOver(const ExtremaProblem& problem,
+                                      const std::vector<Interval>& box) {
+  if (!problem.box.family()) return {};
+  return familyOver(problem, box).slope;
 }
 
 namespace {
@@ -115,8 +124,9 @@ class CoverWaves {
   struct Attempt {
     std::shared_ptr<const BranchProof> proof;
     std::string why;
-    bool late = false;  // not tried: the cover's time was up
-    int column = -1;    // H_p's column that weighed most in the failed proof, if known
+    bool late = false;    // not tried: the cover's time was up
+    int column = -1;      // H_p's column that weighed most in the failed proof, if known
+    bool family = false;  // the IK family was not enclosed over the box
   };
 
   // One tube around the branch's solution at the box's centre.
@@ -127,8 +137,8 @@ class CoverWaves {
       a.late = true;
       return a;
     }
-    const IntervalParameters P = parametersOf(problem_, c.box);
     try {
+      const IntervalParameters P = parametersOf(problem_, c.box);
       const Eigen::VectorXd u =
           continueBranch(system_, u0_, problem_.nominal.parameters, midpoint(P));
       TubeFailure failure;
@@ -139,6 +149,9 @@ class CoverWaves {
       }
     } catch (const ModelError& e) {
       a.why = std::string("the branch was lost: ") + e.what();
+    } catch (const FamilyNotEnclosed& e) {
+      a.why = e.what();
+      a.family = true;
     }
     return a;
   }
@@ -170,7 +183,9 @@ class CoverWaves {
     // Along the side that hurt the proof most: halving the others would cost cells for nothing.
     std::vector<int> hurting;
     for (int j = 0; j < problem_.box.size(); ++j)
-      if (result.column >= 0 && problem_.box.column(j) == result.column) hurting.push_back(j);
+      if (result.family ? problem_.box[j].kind == ParameterKind::IkClosure
+                        : result.column >= 0 && problem_.box.moves(j, result.column))
+        hurting.push_back(j);
     auto [low, high] = bisector_.bisect(c.box, bisector_.side(c.box, hurting));
     todo.push_back({std::move(low), c.depth + 1});
     todo.push_back({std::move(high), c.depth + 1});

@@ -26,7 +26,12 @@ namespace cdpr {
 
 // The square system's parameters over a sub-box of the problem's box (its coordinates in
 // intervals): the box's own map, the other parameters at their nominal values.
+// With an IK family its lengths are enclosed over the box's closure values (FamilyEnclosure.hpp;
+// FamilyNotEnclosed when they cannot be).
 IntervalParameters parametersOf(const ExtremaProblem& problem, const std::vector<Interval>& box);
+// The family's slope d L0 / d c over the box (ParameterBox::movesOf's), empty without a family.
+std::vector<Interval> familySlopeOver(const ExtremaProblem& problem,
+                                      const std::vector<Interval>& box);
 struct CoverOptions {
   int maxDepth = 24;
   long maxBoxes = 4096;  // boxes tried, proven or not

@@ -37,8 +37,7 @@ std::optional<std::vector<Interval>> BranchQuantity::gradient(const SearchCell& 
   if (!Y) return std::nullopt;
   const std::vector<Interval> full =
       quantityGradient(system_, q_, proof.enclosure(system_, P), P, *Y);
-  std::vector<Interval> g;
-  for (int j = 0; j < problem_.box.size(); ++j) g.push_back(full[problem_.box.column(j)]);
+  std::vector<Interval> g = problem_.box.toCoordinates(full, familySlopeOver(problem_, cell.box));
   if (fromReference()) {
     // The reference moves with the region's sides alone; on the slice it is the branch itself.
     if (onSlice(cell.box)) {

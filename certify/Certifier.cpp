@@ -51,7 +51,7 @@ Certification certifyExtrema(const ExtremaProblem& problem, const std::vector<Ta
   // A region problem's cells carry their reference's proof too, made once for every search.
   std::optional<ReferenceBranch> reference;
   std::vector<SearchCell> cells = result.cover.cells;
-  if (problem.box.hasRegion()) {
+  if (problem.box.hasLengthRegion()) {
     reference.emplace(problem, system, result.cover.cells);
     cells = reference->withReferences();
   }

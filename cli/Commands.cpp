@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <numeric>
 
 #include "arena/Comparison.hpp"
 #include "arena/ComparisonJson.hpp"
@@ -14,6 +15,7 @@
 #include "io/CertificationJson.hpp"
 #include "io/ResultJson.hpp"
 #include "io/SuiteFile.hpp"
+#include "kinematics/ClosureFamily.hpp"
 #include "kinematics/Continuation.hpp"
 #include "model/IrvineCable.hpp"
 #include "model/IrvineCableInverse.hpp"
@@ -60,7 +62,19 @@ int runDirectKinematics(const std::string& caseFile, const std::vector<std::stri
   const ExtremaProblem problem = buildProblem(c);
   const auto& nominal = problem.nominal;
   CableParameters target = nominal.parameters;
-  applyAt(at, c.robot, target);
+  std::vector<double> closure;
+  applyAt(at, c.robot, target, c.L0 ? nullptr : &closure);
+  if (!closure.empty()) {
+    // Another member of the IK family at the pose, reached from the nominal one; lengths given
+    // by --at L0 still win.
+    std::vector<int> entries(closure.size());
+    std::iota(entries.begin(), entries.end(), 0);
+    const ClosureFamily family(c.robot, nominal, c.closure, entries);
+    const NominalSolution member = family.at(closure);
+    const bool lengthsGiven = std::any_of(
+        at.begin(), at.end(), [](const std::string& spec) { return spec.rfind("L0=", 0) == 0; });
+    if (!lengthsGiven) target.L0 = member.parameters.L0;
+  }
 
   const SquareSystem system(problem.robot, nominal.scaling);
   const Eigen::VectorXd u =

@@ -42,7 +42,9 @@ std::vector<Command> kinematicsCommands(CLI::App& app, Arguments& a) {
   addCase(ik, a);
   auto* dk = app.add_subcommand("dk", "pose and forces on the robot's branch");
   addCase(dk, a);
-  dk->add_option("--at", a.at, "parameters KIND=v1,...,vn (KIND E or L0), one value per cable");
+  dk->add_option("--at", a.at,
+                 "parameters KIND=v1,...,vn (E, L0, platform_mass, external_wrench, winches, "
+                 "attachments, center_of_mass, linear_density, ik_closure)");
   auto* cable = app.add_subcommand("cable", "one Irvine cable: the forces at B for an end point");
   cable->add_option("--x", a.x, "horizontal distance from A to B [m]")->required();
   cable->add_option("--z", a.z, "height of B above A [m]")->required();

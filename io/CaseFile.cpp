@@ -1,5 +1,6 @@
 #include "io/CaseFile.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "io/JsonNode.hpp"
@@ -28,7 +29,11 @@ Eigen::VectorXd readPose(const JsonNode& node, const Robot& robot) {
   return pose;
 }
 
-std::vector<ClosureCondition> readClosure(const JsonNode& node, int cables) {
+// A closure value is a number, or a range [lo, hi] that makes the IK family over it a region of
+// nominal states (ranges: one IkClosure region entry each, `cable` the closure entry). A range's
+// IK starts at its bound where the cable is most taut: the shorter rest length, the larger force.
+std::vector<ClosureCondition> readClosure(const JsonNode& node, int cables,
+                                          std::vector<ParameterUncertainty>& ranges) {
   std::vector<ClosureCondition> closure;
   const std::size_t count = node.size();
   for (std::size_t c = 0; c < count; ++c) {
@@ -44,7 +49,21 @@ std::vector<ClosureCondition> readClosure(const JsonNode& node, int cables) {
             "unknown closure quantity (expected L0, Fx, Fz, tension_A or "
             "tension_B)");
       const JsonNode value = entry[item.key()];
-      cond.value = cond.kind == ClosureKind::Fz ? value.number() : value.positive();
+      const bool signed_ = cond.kind == ClosureKind::Fz;
+      if (value.isArray()) {
+        ParameterUncertainty u;
+        u.kind = ParameterKind::IkClosure;
+        u.cable = static_cast<int>(c);
+        u.form = ParameterUncertainty::Form::Range;
+        u.field = value.path();
+        std::tie(u.a, u.b) = value.range();
+        if (!signed_ && !(u.a > 0)) value.fail("the range's lower bound must be positive");
+        const bool lower = cond.kind == ClosureKind::L0 || std::abs(u.a) > std::abs(u.b);
+        cond.value = lower ? u.a : u.b;
+        ranges.push_back(u);
+      } else {
+        cond.value = signed_ ? value.number() : value.positive();
+      }
       ++kinds;
     }
     if (kinds != 1) entry.fail("a closure entry fixes exactly one quantity of one cable");
@@ -239,7 +258,7 @@ CaseDefinition readCase(const JsonNode& root, const std::string& defaultName) {
     const int r = c.robot.redundancy();
     if (r > 0 || root.has("ik_closure")) {
       const JsonNode closure = root["ik_closure"];
-      c.closure = readClosure(closure, n);
+      c.closure = readClosure(closure, n, c.region);
       if (static_cast<int>(c.closure.size()) != r)
         closure.fail("the robot has " + std::to_string(n) + " cables and " +
                      std::to_string(c.robot.dof()) + " degrees of freedom, so the closure needs " +
@@ -249,6 +268,10 @@ CaseDefinition readCase(const JsonNode& root, const std::string& defaultName) {
   if (auto u = root.find("uncertainty")) readUncertainty(*u, n, c.robot.dof(), c.uncertainty);
   if (auto region = root.find("region")) {
     region->allowOnly({"L0"});
+    if (!c.region.empty())
+      region->fail(
+          "a region of rest lengths and a range of ik_closure both give the nominal states: "
+          "give one");
     readPerCable((*region)["L0"], ParameterKind::L0, n, c.region);
   }
   if (auto a = root.find("alpha")) c.alpha = a->positive();

@@ -98,12 +98,14 @@ std::vector<AtKind> atKinds(int cables, int dof, int positions) {
       {"winches", Sign::Any, cables * positions, "the coordinates of every winch in turn"},
       {"attachments", Sign::Any, cables * positions, "the coordinates of every attachment in turn"},
       {"center_of_mass", Sign::Any, positions, "its coordinates"},
-      {"linear_density", Sign::NonNegative, cables, "one per cable"}};
+      {"linear_density", Sign::NonNegative, cables, "one per cable"},
+      {"ik_closure", Sign::Any, cables - dof, "one per closure entry"}};
 }
 
 }  // namespace
 
-void applyAt(const std::vector<std::string>& specs, const Robot& robot, CableParameters& p) {
+void applyAt(const std::vector<std::string>& specs, const Robot& robot, CableParameters& p,
+             std::vector<double>* closure) {
   const int cables = robot.cableCount(), dof = robot.dof(), positions = robot.positionCount();
   const std::vector<AtKind> kinds = atKinds(cables, dof, positions);
   // The world (platform) coordinates a point's values give: planar x and z, spatial x, y, z.
@@ -120,8 +122,8 @@ void applyAt(const std::vector<std::string>& specs, const Robot& robot, CablePar
                        "expected E=v1,...,vn, L0=v1,...,vn, platform_mass=m, "
                        "external_wrench=w1,...,w" +
                            std::to_string(dof) +
-                           ", winches=..., attachments=..., center_of_mass=... or "
-                           "linear_density=mu1,...,mun, found \"" +
+                           ", winches=..., attachments=..., center_of_mass=..., "
+                           "linear_density=mu1,...,mun or ik_closure=..., found \"" +
                            spec + "\"");
     if (!seen.insert(name).second) throw InputError("--at", name, "given twice");
     std::vector<double> values;
@@ -146,7 +148,11 @@ void applyAt(const std::vector<std::string>& specs, const Robot& robot, CablePar
                            std::to_string(values.size()));
     // The load and the geometry are what the platform carries, and where the robot differs,
     // beyond the robot's own.
-    if (name == "E" || name == "L0") {
+    if (name == "ik_closure") {
+      if (!closure || kind->count == 0)
+        throw InputError("--at", name, "the case's nominal solution has no IK closure");
+      *closure = values;
+    } else if (name == "E" || name == "L0") {
       (name == "E" ? p.E : p.L0) = values;
     } else if (name == "platform_mass" || name == "external_wrench") {
       if (p.load.empty()) p.load.assign(kLoadMass + dof, 0.0);

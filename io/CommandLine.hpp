@@ -36,8 +36,11 @@ QuantityChoice parseQuantities(const std::string& text);
 
 // Every --at KIND=v1,...,vn over the given parameters, each kind once: E or L0 (one positive value
 // per cable), platform_mass (one, in kg) or external_wrench (one per component of the wrench, in
-// the order Fx, Fz, My planar or Fx, Fy, Fz, Mx, My, Mz spatial; N, N m).
-void applyAt(const std::vector<std::string>& specs, const Robot& robot, CableParameters& p);
+// the order Fx, Fz, My planar or Fx, Fy, Fz, Mx, My, Mz spatial; N, N m), ..., and ik_closure
+// (one value per closure entry of a redundant robot, [N] or [m]), whose values go to `closure`
+// (the member of the IK family they name is the caller's to find; without `closure`, refused).
+void applyAt(const std::vector<std::string>& specs, const Robot& robot, CableParameters& p,
+             std::vector<double>* closure = nullptr);
 
 // A positive finite number of an option (alpha, time limits).
 double positiveOption(double value, const std::string& option);

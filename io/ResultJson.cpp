@@ -84,6 +84,8 @@ nlohmann::ordered_json boxPointJson(const ExtremaProblem& problem, const Eigen::
         j["linear_density"] = mu;
         break;
       }
+      case ParameterKind::IkClosure:  // a region's, written under "region"
+        break;
     }
   }
   return j;
@@ -99,7 +101,14 @@ void putBoxPoint(nlohmann::ordered_json& j, const ExtremaProblem& problem,
   }
   const CableParameters reference =
       problem.box.at(problem.nominal.parameters, problem.box.referencePoint(*point));
-  j["region"] = {{"L0", reference.L0}};
+  j["region"] = nlohmann::ordered_json::object();
+  if (problem.box.family()) {
+    std::vector<double> values;
+    for (int k = 0; k < problem.box.size(); ++k)
+      if (problem.box[k].kind == ParameterKind::IkClosure) values.push_back((*point)[k]);
+    j["region"]["ik_closure"] = values;
+  }
+  j["region"]["L0"] = reference.L0;
 }
 
 nlohmann::ordered_json nominalJson(const ExtremaProblem& problem) {

@@ -31,6 +31,8 @@ double nominalValue(const CaseDefinition& c, const CableParameters& nominal,
       return c.robot.centerOfMass[u.component];
     case ParameterKind::LinearDensity:
       return c.robot.cables[u.cable].linearDensity;
+    case ParameterKind::IkClosure:
+      return c.closure[u.cable].value;
   }
   return 0;
 }
@@ -44,6 +46,7 @@ std::string coordinateName(const ParameterUncertainty& u) {
     return axis + " of attachment " + std::to_string(u.cable + 1);
   if (u.kind == ParameterKind::CenterOfMass) return axis + " of the centre of mass";
   if (u.kind == ParameterKind::PlatformMass) return "the platform mass";
+  if (u.kind == ParameterKind::IkClosure) return "closure entry " + std::to_string(u.cable + 1);
   if (u.kind == ParameterKind::ExternalWrench)
     return "component " + std::to_string(u.cable + 1) + " of the external wrench";
   return std::string(parameterKey(u.kind)) + " of cable " + std::to_string(u.cable + 1);
@@ -51,14 +54,20 @@ std::string coordinateName(const ParameterUncertainty& u) {
 
 }  // namespace
 
-ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
+ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal,
+                      std::shared_ptr<const ClosureFamily> family) {
   using Form = ParameterUncertainty::Form;
   std::vector<BoxCoordinate> params;
+  int familyEntries = 0;
   auto add = [&](const ParameterUncertainty& u, bool region) {
     BoxCoordinate q;
     q.region = region;
     q.kind = u.kind;
     q.cable = u.cable;
+    if (u.kind == ParameterKind::IkClosure) {
+      if (!family || u.a >= u.b) return;  // a fixed value varies nothing
+      q.cable = familyEntries++;
+    }
     q.component = u.component;
     q.nominal = nominalValue(c, nominal, u);
     switch (u.form) {
@@ -81,7 +90,8 @@ ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
     }
     // Lengths, moduli and densities are positive, a mass is not negative, a wrench or a point's
     // coordinate is any finite number.
-    const bool signed_ = u.kind == ParameterKind::ExternalWrench || isPointCoordinate(u.kind);
+    const bool signed_ = u.kind == ParameterKind::ExternalWrench || isPointCoordinate(u.kind) ||
+                         u.kind == ParameterKind::IkClosure;
     const bool lowerOk = u.kind == ParameterKind::PlatformMass ? q.lower >= 0 : q.lower > 0;
     if (!signed_ && !lowerOk)
       throw InputError(c.file, u.field,
@@ -101,7 +111,7 @@ ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal) {
   for (const auto& u : c.uncertainty) add(u, false);
   // The region's coordinates come last: the box's points list the uncertainty first.
   for (const auto& u : c.region) add(u, true);
-  return ParameterBox(params, c.robot.cableCount(), c.robot.dof());
+  return ParameterBox(params, c.robot.cableCount(), c.robot.dof(), std::move(family));
 }
 
 namespace {
@@ -128,13 +138,47 @@ void checkDomain(const CaseDefinition& c, const NominalSolution& n) {
 
 }  // namespace
 
+namespace {
+
+// The IK family over the case's closure ranges, started at the nominal solution; every corner of
+// the ranges is reached once here, so that a range the family does not span is the case's error,
+// named by its field, before any solver runs.
+std::shared_ptr<const ClosureFamily> closureFamily(const CaseDefinition& c,
+                                                   const NominalSolution& start) {
+  std::vector<const ParameterUncertainty*> ranges;
+  std::vector<int> varying;
+  for (const auto& u : c.region)
+    if (u.kind == ParameterKind::IkClosure && u.a < u.b) {
+      ranges.push_back(&u);
+      varying.push_back(u.cable);
+    }
+  if (ranges.empty()) return nullptr;
+  auto family = std::make_shared<const ClosureFamily>(c.robot, start, c.closure, varying);
+  const std::size_t corners = std::size_t{1} << ranges.size();
+  for (std::size_t corner = 0; corner < corners; ++corner) {
+    std::vector<double> values;
+    for (std::size_t k = 0; k < ranges.size(); ++k)
+      values.push_back(corner >> k & 1 ? ranges[k]->b : ranges[k]->a);
+    try {
+      checkDomain(c, family->at(values));
+    } catch (const ModelError& e) {
+      const std::size_t far = corner == 0 ? 0 : static_cast<std::size_t>(__builtin_ctzl(corner));
+      throw InputError(c.file, ranges[far]->field,
+                       std::string("the IK family does not span the range: ") + e.what());
+    }
+  }
+  return family;
+}
+
+}  // namespace
+
 ExtremaProblem buildProblem(const CaseDefinition& c) {
   ExtremaProblem p;
   p.robot = c.robot;
   p.nominal = c.L0 ? solveWithGivenLengths(c.robot, c.pose, *c.L0)
                    : solveInverseKinematics(c.robot, c.pose, c.closure);
   checkDomain(c, p.nominal);
-  p.box = buildBox(c, p.nominal.parameters);
+  p.box = buildBox(c, p.nominal.parameters, closureFamily(c, p.nominal));
   p.alpha = c.alpha;
   return p;
 }

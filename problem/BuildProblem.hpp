@@ -2,14 +2,18 @@
 // lengths) and the uncertainty box around it.
 #pragma once
 
+#include <memory>
+
 #include "problem/CaseDefinition.hpp"
 #include "problem/ExtremaProblem.hpp"
 
 namespace cdpr {
 
 // The box around a nominal solution; throws InputError (naming the case file and the field) when
-// a bound is not physical (a non-positive E or L0).
-ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal);
+// a bound is not physical (a non-positive E or L0). family: the IK family over the closure's
+// ranges, null without (the ranges then vary nothing).
+ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal,
+                      std::shared_ptr<const ClosureFamily> family = nullptr);
 
 // The whole question. Throws ModelError when the nominal solution cannot be computed.
 ExtremaProblem buildProblem(const CaseDefinition& c);

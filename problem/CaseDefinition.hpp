@@ -34,7 +34,8 @@ struct CaseDefinition {
   std::vector<ClosureCondition> closure;
   std::optional<std::vector<double>> L0;  // given lengths: no IK
   std::vector<ParameterUncertainty> uncertainty;
-  // The region of nominal states: rest lengths (kind L0) around the nominal ones.
+  // The region of nominal states: rest lengths (kind L0) around the nominal ones, or the ranges of
+  // closure values (kind IkClosure, cable: the closure entry) of an IK family.
   std::vector<ParameterUncertainty> region;
   double alpha = 1e-6;
 };

@@ -23,12 +23,15 @@ const char* parameterKey(ParameterKind kind) {
       return "center_of_mass";
     case ParameterKind::LinearDensity:
       return "linear_density";
+    case ParameterKind::IkClosure:
+      return "ik_closure";
   }
   return "";
 }
 
-ParameterBox::ParameterBox(std::vector<BoxCoordinate> coordinates, int cables, int dof)
-    : coordinates_(std::move(coordinates)), cables_(cables) {
+ParameterBox::ParameterBox(std::vector<BoxCoordinate> coordinates, int cables, int dof,
+                           std::shared_ptr<const ClosureFamily> family)
+    : coordinates_(std::move(coordinates)), cables_(cables), family_(std::move(family)) {
   for (const BoxCoordinate& c : coordinates_) {
     if (isLoad(c.kind)) loadSize_ = kLoadMass + dof;
     layout_.winches = layout_.winches || c.kind == ParameterKind::Winches;
@@ -64,6 +67,9 @@ ParameterBox::ParameterBox(std::vector<BoxCoordinate> coordinates, int cables, i
         break;
       case ParameterKind::LinearDensity:
         columns_.push_back(geometry(layout_.density(c.cable)));
+        break;
+      case ParameterKind::IkClosure:
+        columns_.push_back(-1);
         break;
     }
   }
@@ -108,6 +114,32 @@ std::vector<ParameterKind> ParameterBox::kinds() const {
 bool ParameterBox::hasRegion() const {
   return std::any_of(coordinates_.begin(), coordinates_.end(),
                      [](const BoxCoordinate& c) { return c.region; });
+}
+
+bool ParameterBox::hasLengthRegion() const {
+  return std::any_of(coordinates_.begin(), coordinates_.end(), [](const BoxCoordinate& c) {
+    return c.region && c.kind == ParameterKind::L0;
+  });
+}
+
+NominalSolution ParameterBox::familyMember(const Eigen::VectorXd& point) const {
+  if (!family_) throw std::logic_error("a member of an IK family the box does not have");
+  std::vector<double> values(static_cast<std::size_t>(family_->size()));
+  for (int j = 0; j < size(); ++j)
+    if (coordinates_[j].kind == ParameterKind::IkClosure) values[coordinates_[j].cable] = point[j];
+  return family_->at(values);
+}
+
+std::vector<double> ParameterBox::familySlope(const Eigen::VectorXd& point) const {
+  if (!family_) return {};
+  const Eigen::MatrixXd s = family_->slope(familyMember(point));
+  return std::vector<double>(s.data(), s.data() + s.size());
+}
+
+bool ParameterBox::moves(int j, int column) const {
+  if (coordinates_[j].kind == ParameterKind::IkClosure)
+    return column >= 0 && column < cables_;  // every L0 column
+  return columns_[j] == column;
 }
 
 int ParameterBox::coordinateOfColumn(int column) const {

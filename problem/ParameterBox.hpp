@@ -7,10 +7,14 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
+#include "kinematics/ClosureFamily.hpp"
 #include "model/CableParameters.hpp"
 
 namespace cdpr {
@@ -23,11 +27,12 @@ enum class ParameterKind {
   Winches,
   Attachments,
   CenterOfMass,
-  LinearDensity
+  LinearDensity,
+  IkClosure
 };
 
 // "E", "L0", "platform_mass", "external_wrench", "winches", "attachments", "center_of_mass",
-// "linear_density": as in case files and JSON.
+// "linear_density", "ik_closure": as in case files and JSON.
 const char* parameterKey(ParameterKind kind);
 // Whether the kind is a load on the platform (CableParametersOf::load), not a cable's.
 inline bool isLoad(ParameterKind kind) {
@@ -52,9 +57,12 @@ struct BoxCoordinate {
   double upper = 0;
   double nominal = 0;  // the value of the nominal solution (the robot's own for a point)
   int component = 0;   // of a point: its coordinate, 0 x, 1 y, 2 z (in the point's frame)
-  // A coordinate of the region of nominal states (an L0 [m]), not of the uncertainty: the model's
+  // A coordinate of the region of nominal states, not of the uncertainty. An L0 [m]: the model's
   // rest length is the cable's uncertain one (or nominal) plus the region's offset from nominal,
-  // and the error is measured from the branch at the region's point (referencePoint).
+  // and the error is measured from the branch at the region's point (referencePoint). An
+  // IkClosure (cable: the IK family's varying entry k, ClosureFamily::entry): a closure value
+  // [N] or [m], whose family member's rest lengths replace the nominal ones under the
+  // uncertainty's offsets; the error is measured from the nominal pose, every member's own.
   bool region = false;
   double width() const { return upper - lower; }
 };
@@ -63,7 +71,9 @@ class ParameterBox {
  public:
   ParameterBox() = default;
   // cables and dof: the robot's, which fix the model's parameter vector.
-  ParameterBox(std::vector<BoxCoordinate> coordinates, int cables, int dof);
+  // family: the IK family the box's IkClosure coordinates range over (null without).
+  ParameterBox(std::vector<BoxCoordinate> coordinates, int cables, int dof,
+               std::shared_ptr<const ClosureFamily> family = nullptr);
 
   int size() const { return static_cast<int>(coordinates_.size()); }
   const BoxCoordinate& operator[](int j) const { return coordinates_[j]; }
@@ -77,8 +87,28 @@ class ParameterBox {
   std::vector<int> signsAt(const Eigen::VectorXd& point, double tolerance = 0) const;
   // The uncertainty's kinds present (not the region's), in the order of their first coordinates.
   std::vector<ParameterKind> kinds() const;
-  // Whether some coordinates are a region of nominal states.
+  // Whether some coordinates are a region of nominal states (lengths or an IK family).
   bool hasRegion() const;
+  // Whether some are a region of rest lengths: errors measured from a reference of their own.
+  bool hasLengthRegion() const;
+
+  // The IK family over the IkClosure coordinates, null without.
+  const ClosureFamily* family() const { return family_.get(); }
+  const std::shared_ptr<const ClosureFamily>& sharedFamily() const { return family_; }
+  // The family's member at the point's closure values (the start without a family).
+  NominalSolution familyMember(const Eigen::VectorXd& point) const;
+  // d L0 / d closure value at the point: cables x family size, column-major (empty without).
+  std::vector<double> familySlope(const Eigen::VectorXd& point) const;
+  // The H_p columns coordinate j moves and by how much per unit of it: its own column by 1, or
+  // for a closure value every cable's L0 by the family's slope (given as familySlope returns it,
+  // or as its enclosure).
+  template <typename S>
+  std::vector<std::pair<int, S>> movesOf(int j, const std::vector<S>& slope) const;
+  // Whether coordinate j moves H_p's column.
+  bool moves(int j, int column) const;
+  // A derivative by H_p column (anything indexable) taken to the box's coordinates.
+  template <typename S, typename ByColumn>
+  std::vector<S> toCoordinates(const ByColumn& byColumn, const std::vector<S>& slope) const;
   // The point the error at `point` is measured from: its region coordinates, every uncertainty
   // coordinate at its nominal value (an Eigen vector or a box of intervals alike).
   template <typename Point>
@@ -90,8 +120,9 @@ class ParameterBox {
   template <typename S>
   std::vector<S> centralSides(double fraction) const;
 
-  // The map. The column of the model's parameter vector (H_p) that coordinate j moves, and the
-  // coordinate of a column (-1 when the box does not move it).
+  // The map. The column of the model's parameter vector (H_p) that coordinate j moves (-1 for a
+  // closure value, which moves every length: movesOf), and the coordinate of a column (-1 when
+  // the box does not move it alone).
   int column(int j) const { return columns_[j]; }
   // The entry of CableParametersOf::load that a load coordinate j moves.
   int loadEntry(int j) const { return columns_[j] - 2 * cables_; }
@@ -101,9 +132,12 @@ class ParameterBox {
   // The model's parameters at a point of the box (doubles or intervals, any indexable point);
   // the parameters the box does not hold stay at their nominal values. A load or geometry
   // coordinate gives its entry the offset from the coordinate's nominal value, and so does a
-  // region coordinate to its cable's rest length.
+  // region coordinate to its cable's rest length. With an IK family the member's rest lengths
+  // replace the nominal ones: found here at a point of doubles, given (familyLengths, [m]) for
+  // any other scalar.
   template <typename S, typename Point>
-  CableParametersOf<S> at(const CableParameters& nominal, const Point& point) const;
+  CableParametersOf<S> at(const CableParameters& nominal, const Point& point,
+                          const std::vector<S>* familyLengths = nullptr) const;
   CableParameters at(const CableParameters& nominal, const Eigen::VectorXd& point) const {
     return at<double>(nominal, point);
   }
@@ -118,6 +152,7 @@ class ParameterBox {
   int cables_ = 0;
   int loadSize_ = 0;       // CableParametersOf::load's size at a point: 0, or kLoadMass + dof
   GeometryLayout layout_;  // the geometry sections the box varies: its points' layout
+  std::shared_ptr<const ClosureFamily> family_;
 };
 
 template <typename S>
@@ -145,8 +180,32 @@ Point ParameterBox::referencePoint(const Point& point) const {
   return r;
 }
 
+template <typename S>
+std::vector<std::pair<int, S>> ParameterBox::movesOf(int j, const std::vector<S>& slope) const {
+  const BoxCoordinate& c = coordinates_[j];
+  if (c.kind != ParameterKind::IkClosure) return {{columns_[j], S(1.0)}};
+  std::vector<std::pair<int, S>> moves;
+  for (int i = 0; i < cables_; ++i)
+    moves.emplace_back(parameterColumn(CableParameter::L0, i, cables_),
+                       slope[static_cast<std::size_t>(i + cables_ * c.cable)]);
+  return moves;
+}
+
+template <typename S, typename ByColumn>
+std::vector<S> ParameterBox::toCoordinates(const ByColumn& byColumn,
+                                           const std::vector<S>& slope) const {
+  std::vector<S> d;
+  for (int j = 0; j < size(); ++j) {
+    S sum(0.0);
+    for (const auto& [column, by] : movesOf(j, slope)) sum += byColumn[column] * by;
+    d.push_back(sum);
+  }
+  return d;
+}
+
 template <typename S, typename Point>
-CableParametersOf<S> ParameterBox::at(const CableParameters& nominal, const Point& point) const {
+CableParametersOf<S> ParameterBox::at(const CableParameters& nominal, const Point& point,
+                                      const std::vector<S>* familyLengths) const {
   CableParametersOf<S> p{std::vector<S>(nominal.L0.begin(), nominal.L0.end()),
                          std::vector<S>(nominal.E.begin(), nominal.E.end()),
                          std::vector<S>(nominal.load.begin(), nominal.load.end()),
@@ -159,6 +218,21 @@ CableParametersOf<S> ParameterBox::at(const CableParameters& nominal, const Poin
     p.layout = layout_;
     if (p.geometry.empty()) p.geometry.assign(static_cast<std::size_t>(layout_.size()), S(0.0));
   }
+  if (family_) {
+    std::vector<S> found;
+    if (!familyLengths) {
+      if constexpr (std::is_same_v<S, double>) {
+        Eigen::VectorXd x(size());
+        for (int j = 0; j < size(); ++j) x[j] = point[j];
+        found = familyMember(x).parameters.L0;
+        familyLengths = &found;
+      } else {
+        throw std::logic_error("the IK family's lengths over a box are the caller's to enclose");
+      }
+    }
+    // The nominal lengths are the family's start: the member's replace them.
+    p.L0 = *familyLengths;
+  }
   for (int j = 0; j < size(); ++j) {
     const BoxCoordinate& c = coordinates_[j];
     if (c.region) continue;
@@ -166,12 +240,17 @@ CableParametersOf<S> ParameterBox::at(const CableParameters& nominal, const Poin
       p.load[loadEntry(j)] = point[j] - c.nominal;
     else if (isGeometry(c.kind))
       p.geometry[geometryEntry(j)] = point[j] - c.nominal;
+    else if (c.kind == ParameterKind::E)
+      p.E[c.cable] = point[j];
+    else if (family_)  // an encoder's error on the member's length
+      p.L0[c.cable] += point[j] - c.nominal;
     else
-      (c.kind == ParameterKind::E ? p.E : p.L0)[c.cable] = point[j];
+      p.L0[c.cable] = point[j];
   }
   // After the uncertain lengths, which they shift.
   for (int j = 0; j < size(); ++j)
-    if (coordinates_[j].region) p.L0[coordinates_[j].cable] += point[j] - coordinates_[j].nominal;
+    if (coordinates_[j].region && coordinates_[j].kind == ParameterKind::L0)
+      p.L0[coordinates_[j].cable] += point[j] - coordinates_[j].nominal;
   return p;
 }
 

@@ -16,7 +16,7 @@ Reference nominalReference(const ExtremaProblem& problem, const SquareSystem& sy
 Reference referenceAt(const ExtremaProblem& problem, const SquareSystem& system,
                       const Eigen::VectorXd& point, const Reference* near) {
   Reference nominal = nominalReference(problem, system);
-  if (!problem.box.hasRegion()) return nominal;
+  if (!problem.box.hasLengthRegion()) return nominal;
   Reference r;
   r.parameters = problem.box.at(problem.nominal.parameters, problem.box.referencePoint(point));
   auto follow = [&](const Reference& from) {

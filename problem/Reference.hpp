@@ -26,7 +26,7 @@ CableParameters nominalOfBox(const ExtremaProblem& problem);
 // Whether the quantity is measured from a reference of its own at each point: a pose error over
 // a region. Every other quantity is measured from the nominal pose, or is no error at all.
 inline bool measuredFromReference(const ExtremaProblem& problem, const Quantity& q) {
-  return problem.box.hasRegion() && q.kind == QuantityKind::PoseError;
+  return problem.box.hasLengthRegion() && q.kind == QuantityKind::PoseError;
 }
 
 // The nominal solution itself, with the box's parameter layout.

@@ -23,7 +23,8 @@ add_executable(cdpr_tests
   PoseCellTest.cpp
   PlatformLoadTest.cpp
   GeometryParametersTest.cpp
-  RegionTest.cpp)
+  RegionTest.cpp
+  IkFamilyTest.cpp)
 target_link_libraries(cdpr_tests PRIVATE cdpr_arena GTest::gtest_main)
 target_compile_definitions(cdpr_tests PRIVATE CDPR_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(cdpr_tests DISCOVERY_TIMEOUT 60)

@@ -53,7 +53,8 @@ Eigen::MatrixXd centralDifferences(F f, const std::vector<double>& x, int m, dou
 class FullSpace : public ::testing::TestWithParam<const char*> {};
 
 // The tension at A depends on L0 directly, so every block is exercised; a pose error over a region
-// is measured from the reference's own unknowns.
+// is measured from the reference's own unknowns; over an IK family every length moves with the
+// closure value.
 void expectDerivativesAgreeWithCentralDifferences(const ExtremaProblem& p,
                                                   const Quantity& quantity) {
   SCOPED_TRACE(quantity.name);
@@ -114,6 +115,14 @@ void expectDerivativesAgreeWithCentralDifferences(const ExtremaProblem& p,
       EXPECT_NEAR(jac[i * n + j], dcon(i, j), 1e-6 * (1 + std::abs(dcon(i, j))))
           << "row " << i << " column " << j;
 
+  // Every call was counted by the formulation itself.
+  EXPECT_GT(counts.evaluations.objective, 0);
+  EXPECT_GT(counts.evaluations.jacobian, 0);
+  EXPECT_EQ(counts.evaluations.branch, p.box.hasLengthRegion() ? 2 : 1);
+  // Over an IK family the Hessian is not assembled (Ipopt then approximates it).
+  EXPECT_EQ(f.exactHessian(), p.box.family() == nullptr);
+  if (!f.exactHessian()) return;
+
   // The Lagrangian's Hessian against differences of its gradient sigma grad f + J^T lambda.
   Eigen::VectorXd lambda(m);
   for (int i = 0; i < m; ++i) lambda[i] = std::uniform_real_distribution<double>(-1, 1)(rng);
@@ -131,11 +140,7 @@ void expectDerivativesAgreeWithCentralDifferences(const ExtremaProblem& p,
       x, n, 1e-5);
   EXPECT_LT((H - dH).cwiseAbs().maxCoeff(), 1e-5 * (1 + H.cwiseAbs().maxCoeff()));
   EXPECT_LT((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-12 * (1 + H.cwiseAbs().maxCoeff()));
-  // Every call was counted by the formulation itself.
-  EXPECT_GT(counts.evaluations.objective, 0);
-  EXPECT_GT(counts.evaluations.jacobian, 0);
   EXPECT_EQ(counts.evaluations.hessian, 1);
-  EXPECT_EQ(counts.evaluations.branch, p.box.hasRegion() ? 2 : 1);
 }
 
 TEST_P(FullSpace, DerivativesAgreeWithCentralDifferences) {
@@ -146,7 +151,8 @@ TEST_P(FullSpace, DerivativesAgreeWithCentralDifferences) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, FullSpace,
                          ::testing::Values("paper-nitrile-1kg", "paper-nitrile-L0-0.01-1kg",
-                                           "paper-nitrile-geometry", "paper-nitrile-region-L0"));
+                                           "paper-nitrile-geometry", "paper-nitrile-region-L0",
+                                           "paper-nitrile-ik-family"));
 
 }  // namespace
 }  // namespace cdpr

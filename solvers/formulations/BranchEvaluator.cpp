@@ -52,8 +52,8 @@ double BranchEvaluator::value(const Eigen::VectorXd& point, Eigen::VectorXd* gra
   if (gradient) {
     ++counts_.gradient;
     const Eigen::VectorXd full = implicitGradient(u_, p, du, dp);
-    gradient->resize(problem_.box.size());
-    for (int j = 0; j < problem_.box.size(); ++j) (*gradient)[j] = full[problem_.box.column(j)];
+    const std::vector<double> g = problem_.box.toCoordinates(full, problem_.box.familySlope(point));
+    *gradient = Eigen::Map<const Eigen::VectorXd>(g.data(), static_cast<Eigen::Index>(g.size()));
     if (fromReference) {
       // The reference moves with the region's lengths only: d(X - X_ref)/dr = dX/dr - dX_ref/dr.
       const Eigen::VectorXd referenceFull = implicitGradient(reference_.u, reference_.parameters,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "kinematics/Continuation.hpp"
 #include "model/CableTerms.hpp"
@@ -16,7 +17,7 @@ FullSpaceProblem::FullSpaceProblem(const ExtremumQuery& query, ExtremumSolution&
       system_(problem_.robot, problem_.nominal.scaling),
       N_(system_.size()),
       np_(problem_.box.size()),
-      region_(problem_.box.hasRegion()),
+      region_(problem_.box.hasLengthRegion()),
       Y_(region_ ? 2 * N_ : N_),
       sign_(query.maximize ? -1.0 : 1.0) {}
 
@@ -65,6 +66,7 @@ FullSpaceProblem::Point FullSpaceProblem::split(const double* x) const {
   const Eigen::VectorXd point = problem_.box.fromUnit(x + Y_);
   at.u = Eigen::Map<const Eigen::VectorXd>(x, N_);
   at.p = problem_.box.at(problem_.nominal.parameters, point);
+  at.slope = problem_.box.familySlope(point);
   if (region_) {
     at.uRef = Eigen::Map<const Eigen::VectorXd>(x + N_, N_);
     at.pRef = problem_.box.at(problem_.nominal.parameters, problem_.box.referencePoint(point));
@@ -82,8 +84,8 @@ double FullSpaceProblem::objective(const double* x, double* gradient, bool value
     ++s_.evaluations.gradient;
     for (int j = 0; j < Y_; ++j) gradient[j] = j < N_ ? sign_ * du[j] : 0.0;
     if (fromReference()) gradient[N_ + q_.quantity.index] = -sign_ * du[q_.quantity.index];
-    for (int j = 0; j < np_; ++j)
-      gradient[Y_ + j] = sign_ * dp[problem_.box.column(j)] * problem_.box[j].width();
+    const std::vector<double> dy = problem_.box.toCoordinates(dp, at.slope);
+    for (int j = 0; j < np_; ++j) gradient[Y_ + j] = sign_ * dy[j] * problem_.box[j].width();
   }
   return sign_ * v;
 }
@@ -112,9 +114,10 @@ void FullSpaceProblem::constraintJacobian(const double* x, double* jacobian) {
     for (int i = 0; i < N_; ++i) {
       double* row = jacobian + static_cast<std::size_t>(first + i) * cols;
       for (int j = 0; j < N_; ++j) row[first + j] = Hu(i, j);
+      const Eigen::VectorXd byColumn = Hp.row(i).transpose();
+      const std::vector<double> dy = problem_.box.toCoordinates(byColumn, at.slope);
       for (int j = 0; j < np_; ++j)
-        if (moves(j, reference))
-          row[Y_ + j] = Hp(i, problem_.box.column(j)) * problem_.box[j].width();
+        if (moves(j, reference)) row[Y_ + j] = dy[j] * problem_.box[j].width();
     }
   };
   rows(at.u, at.p, 0, false);
@@ -123,6 +126,7 @@ void FullSpaceProblem::constraintJacobian(const double* x, double* jacobian) {
 
 Eigen::MatrixXd FullSpaceProblem::lagrangianHessian(const double* x, double sigma,
                                                     const double* lambda) {
+  if (!exactHessian()) throw std::logic_error("the exact Hessian asked over an IK family");
   ++s_.evaluations.hessian;
   const Point at = split(x);
   Eigen::MatrixXd lagrangian = sign_ * sigma * objectiveHessian(at.u, at.p);

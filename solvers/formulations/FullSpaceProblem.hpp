@@ -36,7 +36,9 @@ class FullSpaceProblem {
   void constraintValues(const double* x, double* g);
   // The Jacobian of the constraints, dense, row-major (constraints x variables).
   void constraintJacobian(const double* x, double* jacobian);
-  // sigma * Hessian of the objective + sum_i lambda_i Hessian of H_i, dense.
+  // sigma * Hessian of the objective + sum_i lambda_i Hessian of H_i, dense. Not assembled over
+  // an IK family (its lengths' second derivatives are not the model's): exactHessian() is false.
+  bool exactHessian() const { return problem_.box.family() == nullptr; }
   Eigen::MatrixXd lagrangianHessian(const double* x, double sigma, const double* lambda);
 
   // Fills the solution's point, unknowns and value from x.
@@ -47,6 +49,7 @@ class FullSpaceProblem {
   struct Point {
     Eigen::VectorXd u, uRef;
     CableParameters p, pRef;
+    std::vector<double> slope;  // the IK family's at the point (ParameterBox::familySlope)
   };
   Point split(const double* x) const;
   // The second derivatives of one system's equations (the branch's, or the reference's) times

@@ -153,6 +153,15 @@ class IpoptSolver : public ExtremumSolver {
 
 ExtremumSolution IpoptSolver::solveOne(const ExtremumQuery& q) const {
   ExtremumSolution s;
+  // Over an IK family the Lagrangian's Hessian is not assembled (FullSpaceProblem::exactHessian).
+  const bool exactAvailable = q.problem->box.family() == nullptr;
+  const std::string hessian =
+      q.options.choice("hessian", exactAvailable ? "exact" : "limited-memory");
+  if (hessian == "exact" && !exactAvailable) {
+    s.status = SolveStatus::Failed;
+    s.message = "the exact Hessian is not assembled over an IK family: use hessian=limited-memory";
+    return s;
+  }
   Ipopt::SmartPtr<Ipopt::TNLP> nlp = new ExtremumNlp(q, s);
   const std::lock_guard<std::mutex> lock(ipoptMutex());
   // One application, initialised once (its start-up is a large part of a small solve); every
@@ -174,7 +183,7 @@ ExtremumSolution IpoptSolver::solveOne(const ExtremumQuery& q) const {
   // MUMPS's default work space (10 times its estimate) costs more in page faults than these
   // small systems take to solve: measured 5.5-7.7 ms per extremum with it, 3.9-4.4 ms without.
   app->Options()->SetIntegerValue("mumps_mem_percent", 100);
-  app->Options()->SetStringValue("hessian_approximation", q.options.choice("hessian", "exact"));
+  app->Options()->SetStringValue("hessian_approximation", hessian);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
   if (s.code.empty()) {  // finalize_solution was not reached
     s.status = SolveStatus::Failed;

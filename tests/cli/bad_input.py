@@ -64,6 +64,15 @@ with temporary_directory() as tmp:
                                          ['"region.L0"', "not positive"]),
         "an inverted region": (variant(lambda c: c.update(region={"L0": {"offset": [0.1, 0.0]}})),
                                ['"region.L0.offset"', "inverted"]),
+        "an inverted closure range": (variant(lambda c: c.update(ik_closure=[{"cable": 1, "Fz": [-14.0, -20.0]}])),
+                                      ['"ik_closure[0].Fz"', "inverted"]),
+        "a tension range not positive": (variant(lambda c: c.update(ik_closure=[{"cable": 1, "tension_B": [-1.0, 20.0]}])),
+                                         ['"ik_closure[0].tension_B"', "lower bound must be positive"]),
+        "a closure range the family does not span": (variant(lambda c: c.update(ik_closure=[{"cable": 1, "Fz": [-20.0, -2.0]}])),
+                                                     ['"ik_closure[0].Fz"', "the IK family does not span the range"]),
+        "a closure range with a region": (variant(lambda c: c.update(ik_closure=[{"cable": 1, "Fz": [-20.0, -19.0]}],
+                                                                     region={"L0": {"plus_minus": 0.01}})),
+                                          ['"region"', "give one"]),
         "an inverted wrench range": (variant(lambda c: c.update(uncertainty={"external_wrench": {"range": [[1, -1], [0, 0], [0, 0]]}})),
                                      ['"uncertainty.external_wrench.range[0]"', "inverted"]),
     }
@@ -77,6 +86,8 @@ with temporary_directory() as tmp:
     nominal = os.path.join(DATA, "cases", "paper-nitrile-1kg.json")
     expect_refused("dk --at a negative mass", ["dk", "--case", nominal, "--at", "platform_mass=-1"],
                    "--at", "platform_mass", "not a non-negative number")
+    expect_refused("dk --at two closure values for one entry", ["dk", "--case", nominal, "--at", "ik_closure=-18,-17"],
+                   "--at", "ik_closure", "needs 1 value (one per closure entry), found 2")
     expect_refused("dk --at a wrench of 2 components", ["dk", "--case", nominal, "--at", "external_wrench=1,2"],
                    "--at", "external_wrench", "needs 3 values (one per wrench component), found 2")
 

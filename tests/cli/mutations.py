@@ -1,7 +1,7 @@
 """The hostile probe, kept: every field of a case file and of its robot file (and every field of
-the uncertainty of a case holding every kind in every form, and of a case's region of nominal
-states) replaced in turn by hostile values (negative, zero, tiny, huge, of the wrong type,
-missing), each run through
+the uncertainty of a case holding every kind in every form, of a case's region of nominal states
+and of an IK family's closure range) replaced in turn by hostile values (negative, zero, tiny,
+huge, of the wrong type, missing), each run through
 `extrema --json` (which builds the problem, solves the inverse kinematics and enumerates the
 vertices). Whatever the input:
   - the exit status is 0, 1 or 2, never a signal, and the run ends within its stated limits;
@@ -98,11 +98,14 @@ with temporary_directory() as tmp:
     geometry = load("cases/paper-nitrile-geometry.json")
     # A region of nominal states over an uncertainty box, field by field of the region.
     region = load("cases/paper-nitrile-region-L0.json")
+    # An IK family: a closure range, field by field of the closure.
+    family = load("cases/paper-nitrile-ik-family.json")
     for name, doc in (("case", case), ("robot", robot), ("geometry case", geometry),
-                      ("region case", region)):
+                      ("region case", region), ("family case", family)):
         for path in list(leaves(doc)):
             if path == ("robot",) or (doc is geometry and path[0] != "uncertainty") or (
-                    doc is region and path[0] != "region"):
+                    doc is region and path[0] != "region") or (
+                    doc is family and path[0] != "ik_closure"):
                 continue
             where = name + "." + ".".join(map(str, path))
             variants = [(v, False) for v in HOSTILE] + [(None, True)]
