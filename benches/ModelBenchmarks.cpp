@@ -86,6 +86,9 @@ void VertexEnumeration(benchmark::State& state, const char* name) {
 BENCHMARK_CAPTURE(VertexEnumeration, nitrile16, "paper-nitrile-1kg")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, nylon16, "paper-nylon-1kg")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, aramid16, "paper-aramid-1kg")->Unit(benchmark::kMillisecond);
+// 32 vertices, each with its family member (reached by continuation, kept once reached).
+BENCHMARK_CAPTURE(VertexEnumeration, ikFamily32, "paper-nitrile-ik-family")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, cogiro256, "cogiro8-dyneema-E")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, winches256, "paper-nitrile-winches-1mm")
     ->Unit(benchmark::kMillisecond);
@@ -234,6 +237,11 @@ BENCHMARK_CAPTURE(Certification, regionWithL0, "paper-nitrile-region-L0")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(Certification, nitrileEL0_5mm, "paper-nitrile-E-L0-5mm")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+// The IK family with Fz_1 in [-20, -19] N under E in [0.8 E, E]: each cell's lengths enclosed by
+// a proof of the IK system; against the box at its start member alone (paper-nitrile-1kg).
+BENCHMARK_CAPTURE(Certification, ikFamily1N, "paper-nitrile-ik-family-1N")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -11,12 +11,14 @@ MATERIALS = {"nitrile": 5e6, "nylon": 5e9, "aramid": 1e11}
 
 
 def planar(name, material, mass, uncertainty, alpha, pose=(0.0, -0.2, 0.0), description="",
-           region=None):
+           region=None, fz=None):
+    """fz: cable 1's Fz, a value or a range (an IK family); -20 N per kg by default."""
     x, z, theta = pose
     case = {"name": name, "description": description, "robot": "../robots/planar4.json",
             "cables": {"E": MATERIALS[material]}, "platform_mass": mass,
             "pose": {"x": x, "z": z, "theta": theta},
-            "ik_closure": [{"cable": 1, "Fz": -20.0 * mass}], "uncertainty": uncertainty}
+            "ik_closure": [{"cable": 1, "Fz": -20.0 * mass if fz is None else fz}],
+            "uncertainty": uncertainty}
     if region:
         case["region"] = region
     case["alpha"] = alpha
@@ -150,17 +152,22 @@ for name, uncertainty in (("mass", MASS10),
 # box is a nominal state, and the error is measured from the branch there at the nominal values
 # of the uncertain parameters. The paper's section VII box (10 cm longer) and its shorter twin,
 # a centimetre, the encoders on top, off the centre, the mass, stiff cables, the spatial robot.
-def cogiro(name, uncertainty, region, description):
-    return {"name": name, "description": description, "robot": "../robots/cogiro8.json",
+def cogiro(name, uncertainty, region, description, tension=400.0):
+    """tension: cable 1's tension at B, a value or a range (an IK family)."""
+    case = {"name": name, "description": description, "robot": "../robots/cogiro8.json",
             "pose": {"x": 0, "y": 0, "z": 2, "roll": 0, "pitch": 0, "yaw": 0},
-            "ik_closure": [{"cable": 1, "tension_B": 400.0}, {"cable": 2, "tension_B": 400.0}],
-            "uncertainty": uncertainty, "region": region, "alpha": 1e-9}
+            "ik_closure": [{"cable": 1, "tension_B": tension}, {"cable": 2, "tension_B": 400.0}],
+            "uncertainty": uncertainty}
+    if region:
+        case["region"] = region
+    case["alpha"] = 1e-9
+    return case
 
 
 regions = {"name": "regions",
-           "description": "Regions of nominal states: an L0 box of nominal lengths (the paper's "
-                          "section VI), with E, L0, the mass or the winch points uncertain on "
-                          "top; planar and spatial.",
+           "description": "Regions of nominal states: an L0 box of nominal lengths, or the IK "
+                          "family of a closure range (the paper's section VI), with E, L0, the "
+                          "mass or the winch points uncertain on top; planar and spatial.",
            "cases": [
                "../cases/paper-nitrile-region-1cm.json",
                "../cases/paper-nitrile-region-L0.json",
@@ -188,6 +195,21 @@ regions = {"name": "regions",
                cogiro("reg-cogiro-mass", MASS10, {"L0": [{"plus_minus": 0.0005}] * 2 + [None] * 6},
                       "CoGiRo, the rest lengths of cables 1 and 2 +-0.5 mm as nominal states, "
                       "mass +-10 %"),
+               "../cases/paper-nitrile-ik-family.json",
+               "../cases/paper-nitrile-ik-family-1N.json",
+               planar("fam-nitrile-E-offcentre", "nitrile", 1.0, E20, 1e-5, (0.2, -0.1, 0.05),
+                      "the IK family with Fz_1 in [-20, -19.5] N, E in [0.8 E, E], off the centre",
+                      fz=[-20.0, -19.5]),
+               planar("fam-nitrile-L0", "nitrile", 1.0, {**E20, "L0": {"plus_minus": 0.001}},
+                      1e-5, description="the IK family with Fz_1 in [-20, -19.5] N, E in "
+                                        "[0.8 E, E], the encoders +-1 mm on top",
+                      fz=[-20.0, -19.5]),
+               planar("fam-nitrile-mass-E", "nitrile", 1.0, {**E20, **MASS10}, 1e-5,
+                      description="the IK family with Fz_1 in [-20, -19] N, E in [0.8 E, E], "
+                                  "mass +-10 %", fz=[-20.0, -19.0]),
+               cogiro("fam-cogiro-E", {"E": {"relative": [-0.05, 0.05]}}, None,
+                      "CoGiRo, the IK family with cable 1's tension at B in [390, 400] N, E "
+                      "+-5 %", tension=[390.0, 400.0]),
            ]}
 
 for suite in (paper, workspace, spatial, sources, regions):
