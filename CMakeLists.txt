@@ -150,12 +150,21 @@ add_library(cdpr_arena
   arena/SuiteRun.cpp)
 target_link_libraries(cdpr_arena PUBLIC cdpr_io)
 
+# Worst-case maps over a grid of poses: the IK walk, the poses on every core, the map's files.
+add_library(cdpr_maps
+  maps/MapGrid.cpp
+  maps/MapRun.cpp
+  maps/MapFiles.cpp
+  maps/MapSvg.cpp)
+target_link_libraries(cdpr_maps PUBLIC cdpr_io)
+
 add_executable(cdprbound
   cli/main.cpp
   cli/Commands.cpp
+  cli/MapCommand.cpp
   cli/StopOnSignals.cpp
   cli/Tables.cpp)
-target_link_libraries(cdprbound PRIVATE cdpr_arena CLI11::CLI11)
+target_link_libraries(cdprbound PRIVATE cdpr_arena cdpr_maps CLI11::CLI11)
 
 if(CDPR_BUILD_TESTS)
   enable_testing()

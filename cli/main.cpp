@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/Commands.hpp"
+#include "cli/MapCommand.hpp"
 #include "model/ModelError.hpp"
 #include "problem/InputError.hpp"
 
@@ -19,6 +20,7 @@ struct Arguments {
   cdpr::RunOptions run;
   cdpr::CertifyRequest certify;
   cdpr::BenchRequest bench;
+  cdpr::MapCommandRequest map;
   double x = 0, z = 0, L0 = 0, EA = 0, w = 0;
 };
 
@@ -101,6 +103,18 @@ std::vector<Command> arenaCommands(CLI::App& app, Arguments& a) {
   bench->add_option("--out", b.out, "output directory (default bench-out)");
   bench->add_flag("--resume", b.resume, "continue an interrupted run");
   addRun(bench, a);
+  auto* map = app.add_subcommand("map", "worst-case maps over a grid of poses");
+  cdpr::MapCommandRequest& m = a.map;
+  map->add_option("--case", m.caseFile, "case file: robot, box, closure, the fixed pose");
+  map->add_option("--grid", m.grid, "COORDINATE=LO:HI:N,... (e.g. x=-0.3:0.3:20,z=-0.4:0:20)");
+  map->add_option("--quantities", m.quantities, "pose (default), tensions or pose,tensions");
+  map->add_option("--backend", m.backend, "certified (default), vertex or any backend's name");
+  map->add_option("--alpha", m.alpha, "accuracy of the pose extrema [m, rad]");
+  map->add_option("--out", m.out, "output directory (default map-out)");
+  map->add_flag("--resume", m.resume, "skip the poses the directory holds already");
+  map->add_option("--shard", m.shard, "I/N: this process does share I of N (0-based)");
+  map->add_option("--merge", m.merge, "join the shares in these directories into --out");
+  addRun(map, a);
   auto* backends = app.add_subcommand("backends", "the backends: what each is, and if built");
   backends->add_flag("--names", a.namesOnly, "the names alone, one a line (for scripts)");
   return {{compare,
@@ -112,6 +126,11 @@ std::vector<Command> arenaCommands(CLI::App& app, Arguments& a) {
            [&a] {
              a.bench.run = a.run;
              return cdpr::runBench(a.bench);
+           }},
+          {map,
+           [&a] {
+             a.map.run = a.run;
+             return cdpr::runMapCommand(a.map);
            }},
           {backends, [&a] { return cdpr::runBackends(a.namesOnly); }}};
 }

@@ -193,58 +193,104 @@ NominalSolution solveInverseKinematics(const Robot& robot, const Eigen::VectorXd
   return sol;
 }
 
-NominalSolution continueClosure(const Robot& robot, const NominalSolution& from,
-                                std::vector<ClosureCondition> closure, int entry, double to) {
-  // Steps in the closure value: from the whole way, halved down to this share of it.
+namespace {
+
+// The IK along the segment t in [0, 1] from (from's pose, closure) to (pose, closure with its
+// values at `to`), by continuation in t: steps from the whole way, halved down to kSmallestStep
+// of it; a step whose Newton fails, or that changes a rest length by more than kJump of it (a
+// jump to another solution), is halved. Returns the t reached and the unknowns there.
+struct SegmentEnd {
+  double t = 0;
+  Eigen::VectorXd v;
+  NewtonReport report;
+};
+
+SegmentEnd followSegment(const Robot& robot, const NominalSolution& from,
+                         const std::vector<ClosureCondition>& closure, const Eigen::VectorXd& pose,
+                         const std::vector<ClosureCondition>& to) {
   constexpr double kSmallestStep = 1.0 / (1 << 20);
-  constexpr double kJump = 0.1;  // the largest relative change of a rest length in one step
+  constexpr double kJump = 0.1;
   const int n = robot.cableCount();
   const Scaling& scaling = from.scaling;
-  Eigen::VectorXd v(3 * n);
+  SegmentEnd end;
+  end.v.resize(3 * n);
   for (int i = 0; i < n; ++i) {
-    v[2 * i] = from.configuration.forces(i, 0) / scaling.force;
-    v[2 * i + 1] = from.configuration.forces(i, 1) / scaling.force;
-    v[2 * n + i] = from.parameters.L0[i] / scaling.length;
+    end.v[2 * i] = from.configuration.forces(i, 0) / scaling.force;
+    end.v[2 * i + 1] = from.configuration.forces(i, 1) / scaling.force;
+    end.v[2 * n + i] = from.parameters.L0[i] / scaling.length;
   }
-  const double start = closure.at(static_cast<std::size_t>(entry)).value;
-  double at = start, step = to - start;
-  NewtonReport report;
-  while (at != to) {
-    if (std::abs(step) < kSmallestStep * std::abs(to - start))
-      throw ModelError(std::string("the IK family at this pose ends near ") +
-                       closureKey(closure[entry].kind) + " = " + messageNumber(at) + " of cable " +
-                       std::to_string(closure[entry].cable + 1) + ": " + report.message);
-    const double next = std::abs(to - at) <= std::abs(step) ? to : at + step;
-    closure[entry].value = next;
-    const InverseKinematicsSystem ik(robot, from.configuration.pose, closure, from.parameters.E,
-                                     scaling);
+  double step = 1;
+  while (end.t < 1 && step >= kSmallestStep) {
+    const double next = std::min(1.0, end.t + step);
+    std::vector<ClosureCondition> at = closure;
+    for (std::size_t e = 0; e < at.size(); ++e)
+      at[e].value =
+          next == 1 ? to[e].value : closure[e].value + next * (to[e].value - closure[e].value);
+    const Eigen::VectorXd p =
+        next == 1
+            ? pose
+            : Eigen::VectorXd(from.configuration.pose + next * (pose - from.configuration.pose));
+    const InverseKinematicsSystem ik(robot, p, at, from.parameters.E, scaling);
     const NewtonSystem newton{
         [&](const Eigen::VectorXd& x, Eigen::VectorXd& H) { ik.residual(x, H); },
         [&](const Eigen::VectorXd& x, Eigen::VectorXd& H, Eigen::MatrixXd& J) {
           ik.linearize(x, H, J);
         },
         ik.positiveVariables()};
-    Eigen::VectorXd trial = v;
-    report = dampedNewton(newton, trial);
+    Eigen::VectorXd trial = end.v;
+    end.report = dampedNewton(newton, trial);
     const double change =
-        ((trial.tail(n) - v.tail(n)).array() / v.tail(n).array()).abs().maxCoeff();
-    if (!report.converged || !(change <= kJump)) {
-      if (report.converged) report.message = "a step jumped to another solution";
+        ((trial.tail(n) - end.v.tail(n)).array() / end.v.tail(n).array()).abs().maxCoeff();
+    if (!end.report.converged || !(change <= kJump)) {
+      if (end.report.converged) end.report.message = "a step jumped to another solution";
       step *= 0.5;
       continue;
     }
-    v = trial;
-    at = next;
+    end.v = trial;
+    end.t = next;
     step *= 2;
   }
+  return end;
+}
+
+NominalSolution solutionAt(const NominalSolution& from, const Eigen::VectorXd& pose,
+                           const SegmentEnd& end) {
+  const int n = static_cast<int>(from.parameters.L0.size());
   NominalSolution sol = from;
-  sol.report = report;
+  sol.report = end.report;
+  sol.configuration.pose = pose;
   for (int i = 0; i < n; ++i) {
-    sol.configuration.forces(i, 0) = v[2 * i] * scaling.force;
-    sol.configuration.forces(i, 1) = v[2 * i + 1] * scaling.force;
-    sol.parameters.L0[i] = v[2 * n + i] * scaling.length;
+    sol.configuration.forces(i, 0) = end.v[2 * i] * sol.scaling.force;
+    sol.configuration.forces(i, 1) = end.v[2 * i + 1] * sol.scaling.force;
+    sol.parameters.L0[i] = end.v[2 * n + i] * sol.scaling.length;
   }
   return sol;
+}
+
+}  // namespace
+
+NominalSolution continueClosure(const Robot& robot, const NominalSolution& from,
+                                std::vector<ClosureCondition> closure, int entry, double to) {
+  std::vector<ClosureCondition> target = closure;
+  target.at(static_cast<std::size_t>(entry)).value = to;
+  const SegmentEnd end = followSegment(robot, from, closure, from.configuration.pose, target);
+  if (end.t < 1) {
+    const double at = closure[entry].value + end.t * (to - closure[entry].value);
+    throw ModelError(std::string("the IK family at this pose ends near ") +
+                     closureKey(closure[entry].kind) + " = " + messageNumber(at) + " of cable " +
+                     std::to_string(closure[entry].cable + 1) + ": " + end.report.message);
+  }
+  return solutionAt(from, from.configuration.pose, end);
+}
+
+NominalSolution continuePose(const Robot& robot, const NominalSolution& from,
+                             const std::vector<ClosureCondition>& closure,
+                             const Eigen::VectorXd& pose) {
+  const SegmentEnd end = followSegment(robot, from, closure, pose, closure);
+  if (end.t < 1)
+    throw ModelError("the IK does not reach the pose from its neighbour (stopped at " +
+                     messageNumber(100 * end.t) + " % of the way): " + end.report.message);
+  return solutionAt(from, pose, end);
 }
 
 NominalSolution solveWithGivenLengths(const Robot& robot, const Eigen::VectorXd& pose,

@@ -36,6 +36,14 @@ NominalSolution solveInverseKinematics(const Robot& robot, const Eigen::VectorXd
 NominalSolution continueClosure(const Robot& robot, const NominalSolution& from,
                                 std::vector<ClosureCondition> closure, int entry, double to);
 
+// The IK solution at another pose with the same closure, reached from `from` (the solution at its
+// own pose and `closure`) by continuation along the straight segment between the poses, as
+// continueClosure does: the neighbouring poses of a map. Throws ModelError when the steps become
+// too small (the pose leaves the workspace of this branch on the way).
+NominalSolution continuePose(const Robot& robot, const NominalSolution& from,
+                             const std::vector<ClosureCondition>& closure,
+                             const Eigen::VectorXd& pose);
+
 // The nominal solution when the lengths are given instead (no IK): the forces come from a
 // direct-kinematics solve started from the rigid model at the given pose.
 NominalSolution solveWithGivenLengths(const Robot& robot, const Eigen::VectorXd& pose,

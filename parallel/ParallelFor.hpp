@@ -14,10 +14,19 @@
 
 namespace cdpr {
 
+// Whether the calling thread runs a job of a parallelFor: a nested one then runs its jobs in
+// turn, so that the outer loop (a map's poses) owns the cores instead of multiplying threads.
+inline bool& insideParallelJob() {
+  thread_local bool inside = false;
+  return inside;
+}
+
 template <typename Job>
 void parallelFor(std::size_t count, const Job& job) {
   const std::size_t workers =
-      std::min<std::size_t>(count, std::max(1u, std::thread::hardware_concurrency()));
+      insideParallelJob()
+          ? 1
+          : std::min<std::size_t>(count, std::max(1u, std::thread::hardware_concurrency()));
   if (workers <= 1) {
     for (std::size_t k = 0; k < count; ++k) job(k);
     return;
@@ -26,6 +35,7 @@ void parallelFor(std::size_t count, const Job& job) {
   std::exception_ptr first;
   std::mutex firstMutex;
   auto work = [&] {
+    insideParallelJob() = true;
     for (std::size_t k = next++; k < count; k = next++) {
       try {
         job(k);
@@ -39,6 +49,7 @@ void parallelFor(std::size_t count, const Job& job) {
   std::vector<std::thread> threads;
   for (std::size_t w = 1; w < workers; ++w) threads.emplace_back(work);
   work();
+  insideParallelJob() = false;  // the caller's thread is outside again
   for (auto& t : threads) t.join();
   if (first) std::rethrow_exception(first);
 }

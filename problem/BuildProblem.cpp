@@ -172,11 +172,12 @@ std::shared_ptr<const ClosureFamily> closureFamily(const CaseDefinition& c,
 
 }  // namespace
 
-ExtremaProblem buildProblem(const CaseDefinition& c) {
+ExtremaProblem buildProblem(const CaseDefinition& c, const NominalSolution* nominal) {
   ExtremaProblem p;
   p.robot = c.robot;
-  p.nominal = c.L0 ? solveWithGivenLengths(c.robot, c.pose, *c.L0)
-                   : solveInverseKinematics(c.robot, c.pose, c.closure);
+  p.nominal = nominal ? *nominal
+              : c.L0  ? solveWithGivenLengths(c.robot, c.pose, *c.L0)
+                      : solveInverseKinematics(c.robot, c.pose, c.closure);
   checkDomain(c, p.nominal);
   p.box = buildBox(c, p.nominal.parameters, closureFamily(c, p.nominal));
   p.alpha = c.alpha;

@@ -15,7 +15,9 @@ namespace cdpr {
 ParameterBox buildBox(const CaseDefinition& c, const CableParameters& nominal,
                       std::shared_ptr<const ClosureFamily> family = nullptr);
 
-// The whole question. Throws ModelError when the nominal solution cannot be computed.
-ExtremaProblem buildProblem(const CaseDefinition& c);
+// The whole question. Throws ModelError when the nominal solution cannot be computed. nominal:
+// the solution at the case's pose when the caller has it (a map's IK, continued from a
+// neighbouring pose), instead of the case's own IK.
+ExtremaProblem buildProblem(const CaseDefinition& c, const NominalSolution* nominal = nullptr);
 
 }  // namespace cdpr
