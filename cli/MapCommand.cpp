@@ -84,6 +84,13 @@ int runMapCommand(const MapCommandRequest& r) {
     throw InputError("--backend", "", r.backend + " answers pose errors only, not tensions");
   request.targets = extremaTargets(request.base.robot, chosen.pose, chosen.tensions);
   request.run = runSettings(r.run, {request.backend});
+  // A map proves thousands of poses: each gets a smaller budget than one certify, and a pose it
+  // does not prove within it is an uncertified row (--opt sets any of them).
+  if (request.backend->capabilities().certified)
+    for (const auto& [key, value] : {std::pair<const char*, double>{"cover_boxes", 256},
+                                     {"cover_seconds", 10},
+                                     {"max_boxes", 2000}})
+      if (!request.run.options.has(key)) request.run.options.setNumber(key, value);
   request.alpha = r.alpha;
   if (!r.shard.empty()) shardOf(r.shard, request);
   const MapDescription description = describeMap(request, request.base.name, r.grid, r.quantities);

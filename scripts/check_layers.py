@@ -27,7 +27,7 @@ LAYERS = [
     ["solvers/certified", "solvers/ipopt", "solvers/nlopt", "solvers/ceres"],
     ["solvers/registry"],
     ["io"],
-    ["arena"],
+    ["arena", "maps"],
     ["cli", "fuzz"],
 ]
 SKIPPED = {"tests", "benches", "build", "scripts", "data", "docs", ".git", ".ci"}

@@ -20,6 +20,7 @@ class OptionValues {
  public:
   double number(const std::string& key, double fallback) const;
   std::string choice(const std::string& key, const std::string& fallback) const;
+  bool has(const std::string& key) const { return numbers_.count(key) || choices_.count(key); }
   void setNumber(const std::string& key, double value) { numbers_[key] = value; }
   void setChoice(const std::string& key, const std::string& value) { choices_[key] = value; }
 
