@@ -157,6 +157,14 @@ add_library(cdpr_maps
   maps/MapFiles.cpp
   maps/MapSvg.cpp)
 target_link_libraries(cdpr_maps PUBLIC cdpr_io)
+# MPI ranks for maps on several machines: optional, a build without MPI refuses a job of ranks.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_sources(cdpr_maps PRIVATE maps/MapRanks.cpp)
+  target_link_libraries(cdpr_maps PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(cdpr_maps PRIVATE maps/MapRanksAbsent.cpp)
+endif()
 
 add_executable(cdprbound
   cli/main.cpp

@@ -5,10 +5,12 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "cli/StopOnSignals.hpp"
 #include "io/CaseFile.hpp"
 #include "maps/MapFiles.hpp"
+#include "maps/MapRanks.hpp"
 #include "problem/InputError.hpp"
 #include "problem/TextNumber.hpp"
 #include "runtime/StopClock.hpp"
@@ -95,6 +97,16 @@ int runMapCommand(const MapCommandRequest& r) {
   if (!r.shard.empty()) shardOf(r.shard, request);
   const MapDescription description = describeMap(request, request.base.name, r.grid, r.quantities);
 
+  if (startedAsRanks() && !ranksBuilt())
+    throw InputError("mpirun", "",
+                     "this build has no MPI (install libopenmpi-dev, rebuild), or use --shard I/N");
+  std::optional<RankSession> ranks;
+  if (startedAsRanks()) ranks.emplace();
+  if (ranks && ranks->rank() != 0) {  // a worker: poses in, rows out, no files
+    runMapOverRanks(*ranks, request, {}, [](const MapRow&) {});
+    return 0;
+  }
+
   std::filesystem::create_directories(r.out);
   std::set<int> done;
   std::vector<MapRow> resumed;
@@ -113,11 +125,15 @@ int runMapCommand(const MapCommandRequest& r) {
   for (int k = 0; k < request.grid.size(); ++k) share += k % request.shards == request.shard;
   std::size_t finished = done.size();
   const StopOnSignals stop;
-  runMap(request, done, [&](const MapRow& row) {
+  const auto onRow = [&](const MapRow& row) {
     rows << rowLine(row) << std::flush;
     ++finished;
     std::cerr << "\r" << finished << "/" << share << " poses" << std::flush;
-  });
+  };
+  if (ranks)
+    runMapOverRanks(*ranks, request, done, onRow);
+  else
+    runMap(request, done, onRow);
   rows.close();
   std::cerr << "\n";
   const MapRows all = readRows(r.out);
@@ -128,7 +144,8 @@ int runMapCommand(const MapCommandRequest& r) {
     stop.endAsSignalled();
   }
   std::cout << "wrote map.csv, map.json, map.svg, report.md in " << r.out << " ("
-            << summary(all.rows) << ")\n";
+            << summary(all.rows) << (ranks ? ", " + std::to_string(ranks->size()) + " ranks" : "")
+            << ")\n";
   return 0;
 }
 

@@ -254,6 +254,14 @@ std::string descriptionLine(const MapDescription& d) {
 
 std::string rowLine(const MapRow& row) { return rowJson(row).dump() + "\n"; }
 
+MapRow rowFromLine(const std::string& line) {
+  try {
+    return rowOf(Json::parse(line));
+  } catch (const Json::exception& e) {
+    throw std::runtime_error(std::string("not a map row: ") + e.what());
+  }
+}
+
 MapRows readRows(const std::string& dir) {
   const std::string file = (std::filesystem::path(dir) / "rows.jsonl").string();
   std::ifstream in(file);

@@ -31,6 +31,8 @@ MapDescription describeMap(const MapRequest& request, const std::string& caseNam
 // The first line of rows.jsonl, and one row's line.
 std::string descriptionLine(const MapDescription& d);
 std::string rowLine(const MapRow& row);
+// A row's line read back (what another MPI rank sent); throws std::runtime_error if it is none.
+MapRow rowFromLine(const std::string& line);
 
 // DIR/rows.jsonl read back: its description and its rows (a broken last line skipped). Throws
 // InputError naming the file when it holds no description.

@@ -1,6 +1,6 @@
 """cdprbound map end to end (interfaces.md): at grid poses its certified enclosures are those of
-`certify` at the same poses; one process, two shards merged, and a run interrupted (SIGINT) then
-resumed give the same files but for the times; a pose the IK does not reach is a failed row with
+`certify` at the same poses; one process, two shards merged, two MPI ranks, and a run interrupted
+(SIGINT) then resumed give the same files but for the times; a pose the IK does not reach is a failed row with
 its reason, the others go on; bad --grid, --shard and --merge are refused with one line."""
 import csv
 import io
@@ -74,6 +74,17 @@ with temporary_directory() as tmp:
     code, out, err = run("map", "--merge", *shards, "--out", merged)
     check(code == 0 and files(merged) == files(whole),
           f"two shards merged give the one-process files: {out.strip()} {err.strip()}")
+
+    # Two MPI ranks (OpenMPI, as root on 2 cores): the same files.
+    ranks = os.path.join(tmp, "ranks")
+    try:
+        p = subprocess.run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", BINARY,
+                            "map", "--case", case, "--grid", GRID, "--out", ranks],
+                           capture_output=True, text=True, timeout=300)
+        check(p.returncode == 0 and "2 ranks" in p.stdout and files(ranks) == files(whole),
+              f"two MPI ranks give the one-process files: {p.stdout.strip()} {p.stderr.strip()[-200:]}")
+    except FileNotFoundError:
+        check(False, "mpirun is missing (scripts/install-deps.sh installs openmpi-bin)")
 
     # Interrupted by SIGINT once a pose is written, then resumed: the same files.
     stopped = os.path.join(tmp, "stopped")
