@@ -34,7 +34,7 @@ gtest_discover_tests(cdpr_tests DISCOVERY_TIMEOUT 60)
 # mutated), stops from outside, properties of random valid cases.
 foreach(script bad_input commands bench hardening mutations interrupt properties map)
   add_test(NAME cli_${script}
-    COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound>
+    COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound> CDPR_MPI=${CDPR_MPI_BUILT}
             python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.py ${PROJECT_SOURCE_DIR}/data)
 endforeach()
 # Layers that point down only: checked from the includes.

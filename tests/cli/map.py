@@ -75,14 +75,20 @@ with temporary_directory() as tmp:
     check(code == 0 and files(merged) == files(whole),
           f"two shards merged give the one-process files: {out.strip()} {err.strip()}")
 
-    # Two MPI ranks (OpenMPI, as root on 2 cores): the same files.
+    # Two MPI ranks (OpenMPI, as root on 2 cores): the same files. A build without MPI (the
+    # sanitized one) refuses the job instead, with its one line.
     ranks = os.path.join(tmp, "ranks")
     try:
         p = subprocess.run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", BINARY,
                             "map", "--case", case, "--grid", GRID, "--out", ranks],
                            capture_output=True, text=True, timeout=300)
-        check(p.returncode == 0 and "2 ranks" in p.stdout and files(ranks) == files(whole),
-              f"two MPI ranks give the one-process files: {p.stdout.strip()} {p.stderr.strip()[-200:]}")
+        if os.environ.get("CDPR_MPI") == "1":
+            check(p.returncode == 0 and "2 ranks" in p.stdout and files(ranks) == files(whole),
+                  f"two MPI ranks give the one-process files: {p.stdout.strip()} "
+                  f"{p.stderr.strip()[-200:]}")
+        else:
+            check(p.returncode != 0 and "this build has no MPI" in p.stderr,
+                  "a build without MPI refuses a job of two ranks")
     except FileNotFoundError:
         check(False, "mpirun is missing (scripts/install-deps.sh installs openmpi-bin)")
 
