@@ -51,17 +51,6 @@ class IntervalInverseKinematics {
   std::vector<Interval> values_;
 };
 
-Eigen::VectorXd scaledUnknowns(const NominalSolution& m) {
-  const int n = static_cast<int>(m.parameters.L0.size());
-  Eigen::VectorXd v(3 * n);
-  for (int i = 0; i < n; ++i) {
-    v[2 * i] = m.configuration.forces(i, 0) / m.scaling.force;
-    v[2 * i + 1] = m.configuration.forces(i, 1) / m.scaling.force;
-    v[2 * n + i] = m.parameters.L0[i] / m.scaling.length;
-  }
-  return v;
-}
-
 std::optional<FamilyEnclosure> proveFamily(const ClosureFamily& family,
                                            const std::vector<Interval>& values) {
   const int r = family.size();
@@ -73,7 +62,7 @@ std::optional<FamilyEnclosure> proveFamily(const ClosureFamily& family,
   } catch (const ModelError&) {
     return std::nullopt;
   }
-  const Eigen::VectorXd vTilde = scaledUnknowns(member);
+  const Eigen::VectorXd vTilde = inverseKinematicsUnknowns(member);
   const int N = static_cast<int>(vTilde.size()), n = N / 3;
   const Scaling& scaling = member.scaling;
 
@@ -93,9 +82,8 @@ std::optional<FamilyEnclosure> proveFamily(const ClosureFamily& family,
   std::vector<Interval> inverseScale(static_cast<std::size_t>(r));
   std::vector<int> row(static_cast<std::size_t>(r));
   for (int k = 0; k < r; ++k) {
-    row[k] = N - static_cast<int>(closure.size()) + family.entry(k);
-    inverseScale[k] =
-        Interval(1.0) / Interval(closureScale(closure[family.entry(k)].kind, scaling));
+    row[k] = family.closureRow(k);
+    inverseScale[k] = Interval(1.0) / Interval(family.closureRowScale(k, scaling));
     dG(row[k], k) = inverseScale[k].mid();
   }
   const Eigen::MatrixXd slope = P * dG;

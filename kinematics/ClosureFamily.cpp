@@ -40,28 +40,26 @@ NominalSolution ClosureFamily::at(const std::vector<double>& values) const {
   return member;
 }
 
+int ClosureFamily::closureRow(int k) const {
+  return 3 * robot_.cableCount() - static_cast<int>(closure_.size()) + entry(k);
+}
+
+double ClosureFamily::closureRowScale(int k, const Scaling& scaling) const {
+  return closureScale(closure_[static_cast<std::size_t>(entry(k))].kind, scaling);
+}
+
 Eigen::MatrixXd ClosureFamily::slope(const NominalSolution& member) const {
   const int n = robot_.cableCount();
-  const Scaling& scaling = member.scaling;
   const InverseKinematicsSystem ik(robot_, member.configuration.pose, closure_, member.parameters.E,
-                                   scaling);
-  Eigen::VectorXd v(3 * n), H;
-  for (int i = 0; i < n; ++i) {
-    v[2 * i] = member.configuration.forces(i, 0) / scaling.force;
-    v[2 * i + 1] = member.configuration.forces(i, 1) / scaling.force;
-    v[2 * n + i] = member.parameters.L0[i] / scaling.length;
-  }
+                                   member.scaling);
+  Eigen::VectorXd H;
   Eigen::MatrixXd J;
-  ik.linearize(v, H, J);
+  ik.linearize(inverseKinematicsUnknowns(member), H, J);
   // Closure row r reads (q(v) - c) / scale: dG/dc is -1 / scale there.
-  Eigen::MatrixXd dG(3 * n, size());
-  dG.setZero();
-  for (int k = 0; k < size(); ++k) {
-    const ClosureKind kind = closure_[static_cast<std::size_t>(entry(k))].kind;
-    dG(3 * n - static_cast<int>(closure_.size()) + entry(k), k) = 1.0 / closureScale(kind, scaling);
-  }
+  Eigen::MatrixXd dG = Eigen::MatrixXd::Zero(3 * n, size());
+  for (int k = 0; k < size(); ++k) dG(closureRow(k), k) = 1.0 / closureRowScale(k, member.scaling);
   const Eigen::MatrixXd dv = J.partialPivLu().solve(dG);
-  return dv.bottomRows(n) * scaling.length;
+  return dv.bottomRows(n) * member.scaling.length;
 }
 
 }  // namespace cdpr

@@ -31,6 +31,11 @@ class ClosureFamily {
   // A number no other family of this process has: what caches of its enclosures are keyed by.
   std::uint64_t serial() const { return serial_; }
 
+  // The IK system's row of varying entry k (its closure equation), and the scale that row is
+  // divided by (InverseKinematicsAssembly.hpp's closureScale).
+  int closureRow(int k) const;
+  double closureRowScale(int k, const Scaling& scaling) const;
+
   // The member whose k-th varying entry has the value values[k] ([m] for L0, [N] otherwise).
   // Throws ModelError when the family ends before (a cable goes slack on the way).
   NominalSolution at(const std::vector<double>& values) const;

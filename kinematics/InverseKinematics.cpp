@@ -185,12 +185,28 @@ NominalSolution solveInverseKinematics(const Robot& robot, const Eigen::VectorXd
   sol.configuration.forces.resize(n, 2);
   sol.parameters.E = moduli(robot);
   sol.parameters.L0.resize(n);
-  for (int i = 0; i < n; ++i) {
-    sol.configuration.forces(i, 0) = v[2 * i] * sol.scaling.force;
-    sol.configuration.forces(i, 1) = v[2 * i + 1] * sol.scaling.force;
-    sol.parameters.L0[i] = v[2 * n + i] * sol.scaling.length;
-  }
+  setFromUnknowns(sol, v);
   return sol;
+}
+
+Eigen::VectorXd inverseKinematicsUnknowns(const NominalSolution& s) {
+  const int n = static_cast<int>(s.parameters.L0.size());
+  Eigen::VectorXd v(3 * n);
+  for (int i = 0; i < n; ++i) {
+    v[2 * i] = s.configuration.forces(i, 0) / s.scaling.force;
+    v[2 * i + 1] = s.configuration.forces(i, 1) / s.scaling.force;
+    v[2 * n + i] = s.parameters.L0[i] / s.scaling.length;
+  }
+  return v;
+}
+
+void setFromUnknowns(NominalSolution& s, const Eigen::VectorXd& v) {
+  const int n = static_cast<int>(s.parameters.L0.size());
+  for (int i = 0; i < n; ++i) {
+    s.configuration.forces(i, 0) = v[2 * i] * s.scaling.force;
+    s.configuration.forces(i, 1) = v[2 * i + 1] * s.scaling.force;
+    s.parameters.L0[i] = v[2 * n + i] * s.scaling.length;
+  }
 }
 
 namespace {
@@ -213,12 +229,7 @@ SegmentEnd followSegment(const Robot& robot, const NominalSolution& from,
   const int n = robot.cableCount();
   const Scaling& scaling = from.scaling;
   SegmentEnd end;
-  end.v.resize(3 * n);
-  for (int i = 0; i < n; ++i) {
-    end.v[2 * i] = from.configuration.forces(i, 0) / scaling.force;
-    end.v[2 * i + 1] = from.configuration.forces(i, 1) / scaling.force;
-    end.v[2 * n + i] = from.parameters.L0[i] / scaling.length;
-  }
+  end.v = inverseKinematicsUnknowns(from);
   double step = 1;
   while (end.t < 1 && step >= kSmallestStep) {
     const double next = std::min(1.0, end.t + step);
@@ -255,15 +266,10 @@ SegmentEnd followSegment(const Robot& robot, const NominalSolution& from,
 
 NominalSolution solutionAt(const NominalSolution& from, const Eigen::VectorXd& pose,
                            const SegmentEnd& end) {
-  const int n = static_cast<int>(from.parameters.L0.size());
   NominalSolution sol = from;
   sol.report = end.report;
   sol.configuration.pose = pose;
-  for (int i = 0; i < n; ++i) {
-    sol.configuration.forces(i, 0) = end.v[2 * i] * sol.scaling.force;
-    sol.configuration.forces(i, 1) = end.v[2 * i + 1] * sol.scaling.force;
-    sol.parameters.L0[i] = end.v[2 * n + i] * sol.scaling.length;
-  }
+  setFromUnknowns(sol, end.v);
   return sol;
 }
 

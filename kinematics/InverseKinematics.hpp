@@ -20,6 +20,11 @@ struct NominalSolution {
   NewtonReport report;
 };
 
+// A solution's unknowns in the IK system's order and scaling (InverseKinematicsSystem: forces /
+// Fs, lengths / Ls), and the solution with its forces and lengths taken from such unknowns.
+Eigen::VectorXd inverseKinematicsUnknowns(const NominalSolution& s);
+void setFromUnknowns(NominalSolution& s, const Eigen::VectorXd& v);
+
 // Starts from the rigid model (straight cables, the tension distribution that the closure fixes,
 // elastic stretch), then solves the full elastic sagging system with every Fx_i > 0 and L0_i > 0.
 // Throws ModelError when the closure is ill-posed, a tension would be negative or Newton fails.

@@ -78,6 +78,8 @@ MapRow mapPose(const MapRequest& request, int k, const PoseStart& start) {
     for (std::size_t j = 0; j < request.targets.size(); ++j) {
       MapValue& v = row.values[j];
       const ExtremumSolution& s = answer.solutions[j];
+      const Target& t = request.targets[j];
+      const std::string what = t.quantity.name + (t.maximize ? " max" : " min") + ": ";
       if (answer.certification) {
         const CertifiedExtremum& e = answer.certification->extrema[j];
         v.hasValue = true;
@@ -85,16 +87,12 @@ MapRow mapPose(const MapRequest& request, int k, const PoseStart& start) {
         v.certified = e.certified;
         v.lower = e.search.lower;
         v.upper = e.search.upper;
-        if (!e.certified && row.reason.empty())
-          row.reason =
-              request.targets[j].quantity.name + (e.maximize ? " max" : " min") + ": " + e.reason;
+        if (!e.certified && row.reason.empty()) row.reason = what + e.reason;
       } else if (s.checked && s.feasible) {
         v.hasValue = true;
         v.value = s.checkedValue;
       } else if (row.reason.empty()) {
-        row.reason = request.targets[j].quantity.name +
-                     (request.targets[j].maximize ? " max" : " min") + ": " +
-                     (s.recheck.empty() ? s.message : s.recheck);
+        row.reason = what + (s.recheck.empty() ? s.message : s.recheck);
       }
       allCertified = allCertified && v.certified;
       anyValue = anyValue || v.hasValue;

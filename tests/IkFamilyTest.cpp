@@ -160,20 +160,8 @@ TEST(IkFamily, CertifiedBoundsHoldTheVerticesAndRandomPoints) {
   std::mt19937 rng(31);
   std::vector<Eigen::VectorXd> errors;
   for (int s = 0; s < 10; ++s) errors.push_back(errorByHand(p, test::randomPointOf(p.box, rng)));
-  for (const CertifiedExtremum& e : c.extrema) {
-    ASSERT_TRUE(e.certified) << e.quantity.name << ": " << e.reason;
-    EXPECT_LE(e.search.upper - e.search.lower, options.alpha);
-    const CoordinateExtrema& v = vertices.extrema[e.quantity.index];
-    const double best = e.maximize ? v.max.value : v.min.value;
-    EXPECT_LE(e.search.lower, best + 1e-12) << e.quantity.name;
-    EXPECT_GE(e.search.upper, best - 1e-12) << e.quantity.name;
-    for (const Eigen::VectorXd& x : errors) {
-      if (e.maximize)
-        EXPECT_LE(x[e.quantity.index], e.search.upper) << e.quantity.name;
-      else
-        EXPECT_GE(x[e.quantity.index], e.search.lower) << e.quantity.name;
-    }
-  }
+  test::expectCertifiedHoldVerticesAndSamples(c, vertices, errors, options.alpha,
+                                              "paper-nitrile-ik-family-1N");
 }
 
 TEST(IkFamily, AFamilyWithoutUncertaintyMovesNothing) {

@@ -38,7 +38,10 @@ class FullSpaceProblem {
   void constraintJacobian(const double* x, double* jacobian);
   // sigma * Hessian of the objective + sum_i lambda_i Hessian of H_i, dense. Not assembled over
   // an IK family (its lengths' second derivatives are not the model's): exactHessian() is false.
-  bool exactHessian() const { return problem_.box.family() == nullptr; }
+  bool exactHessian() const { return exactHessianFor(problem_); }
+  static bool exactHessianFor(const ExtremaProblem& problem) {
+    return problem.box.family() == nullptr;
+  }
   Eigen::MatrixXd lagrangianHessian(const double* x, double sigma, const double* lambda);
 
   // Fills the solution's point, unknowns and value from x.

@@ -154,7 +154,7 @@ class IpoptSolver : public ExtremumSolver {
 ExtremumSolution IpoptSolver::solveOne(const ExtremumQuery& q) const {
   ExtremumSolution s;
   // Over an IK family the Lagrangian's Hessian is not assembled (FullSpaceProblem::exactHessian).
-  const bool exactAvailable = q.problem->box.family() == nullptr;
+  const bool exactAvailable = FullSpaceProblem::exactHessianFor(*q.problem);
   const std::string hessian =
       q.options.choice("hessian", exactAvailable ? "exact" : "limited-memory");
   if (hessian == "exact" && !exactAvailable) {
