@@ -10,6 +10,8 @@ endif()
 # Interval proofs need IEEE arithmetic: never -ffast-math (or -Ofast), and no contraction of a*b+c
 # into FMA behind the code's back.
 add_compile_options(-Wall -Wextra -fno-fast-math -ffp-contract=off)
+# The libraries also go into the Python module, a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(CDPR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CDPR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -37,7 +39,7 @@ add_library(cdpr_model
   model/IrvineCableInverse.cpp
   model/Robot.cpp
   model/SquareSystem.cpp)
-target_include_directories(cdpr_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(cdpr_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(cdpr_model PUBLIC Eigen3::Eigen)
 
 # Newton, the Kantorovich test, IK, DK and continuation.
@@ -171,13 +173,27 @@ else()
   target_sources(cdpr_maps PRIVATE maps/MapRanksAbsent.cpp)
 endif()
 
+# Robot files from CASPR's XML models.
+find_package(tinyxml2 REQUIRED)
+add_library(cdpr_caspr caspr/CasprImport.cpp)
+target_link_libraries(cdpr_caspr PUBLIC cdpr_io PRIVATE tinyxml2::tinyxml2)
+
+# The library's entry points: the operations computed for the command line, and Case (api/Case.hpp),
+# the interface an installed cdprbound and the Python module offer.
+add_library(cdpr_api api/Operations.cpp api/Case.cpp)
+target_link_libraries(cdpr_api PUBLIC cdpr_arena)
+target_include_directories(cdpr_api INTERFACE $<INSTALL_INTERFACE:include>)
+
 add_executable(cdprbound
   cli/main.cpp
   cli/Commands.cpp
   cli/MapCommand.cpp
   cli/StopOnSignals.cpp
   cli/Tables.cpp)
-target_link_libraries(cdprbound PRIVATE cdpr_arena cdpr_maps CLI11::CLI11)
+target_link_libraries(cdprbound PRIVATE cdpr_api cdpr_maps cdpr_caspr CLI11::CLI11)
+
+include(cmake/PythonModule.cmake)
+include(cmake/Install.cmake)
 
 if(CDPR_BUILD_TESTS)
   enable_testing()

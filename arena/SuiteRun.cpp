@@ -87,7 +87,7 @@ SuiteOutcome runSuite(const Suite& suite, const SuiteRunRequest& r, const SuiteP
     writeAll();
   }
   writeAll();
-  return {resultsFile, results["cases"].size(), stopRequested()};
+  return {resultsFile, suite.cases.size(), results["cases"].size(), stopRequested()};
 }
 
 }  // namespace cdpr

@@ -28,6 +28,7 @@ using SuiteProgress = std::function<void(std::size_t, std::size_t, const std::st
 
 struct SuiteOutcome {
   std::string resultsFile;   // out/results.json
+  std::size_t cases = 0;     // in the suite
   std::size_t written = 0;   // cases in it (resumed ones included)
   bool interrupted = false;  // a stop was asked (StopClock.hpp): the case it cut is not written
 };

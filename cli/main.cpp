@@ -14,14 +14,17 @@ namespace {
 // Everything the sub-commands read, filled by the parser.
 struct Arguments {
   bool json = false, namesOnly = false;
-  std::string caseFile, backend = "vertex", compareBackends, compareQuantities = "pose";
+  std::string caseFile;
   std::vector<std::string> at;
-  std::optional<double> alpha;
   cdpr::RunOptions run;
+  cdpr::ExtremaRequest extrema;
+  cdpr::CompareRequest compare;
   cdpr::CertifyRequest certify;
   cdpr::BenchRequest bench;
   cdpr::MapCommandRequest map;
   double x = 0, z = 0, L0 = 0, EA = 0, w = 0;
+  cdpr::CasprImportRequest caspr;
+  std::string casprOut;
 };
 
 using Command = std::pair<CLI::App*, std::function<int()>>;
@@ -54,7 +57,18 @@ std::vector<Command> kinematicsCommands(CLI::App& app, Arguments& a) {
   cable->add_option("--EA", a.EA, "axial stiffness [N]")->required();
   cable->add_option("--w", a.w, "weight per metre [N/m]")->required();
   cable->add_flag("--json", a.json, "print one JSON document on stdout");
-  return {{ik, [&a] { return cdpr::runInverseKinematics(a.caseFile, a.json); }},
+  auto* caspr = app.add_subcommand("import-caspr", "a robot file from a CASPR model (XML)");
+  cdpr::CasprImportRequest& r = a.caspr;
+  caspr->add_option("--bodies", r.bodiesFile, "CASPR's *_bodies.xml (one rigid link)")->required();
+  caspr->add_option("--cables", r.cablesFile, "CASPR's *_cables.xml")->required();
+  caspr->add_option("--cable-set", r.cableSet, "the cable set's id (default: the file's default)");
+  caspr->add_option("--name", r.name, "the robot's name (default: the link's)");
+  caspr->add_option("--diameter", r.diameter, "cable diameter [m]")->required();
+  caspr->add_option("--linear-density", r.linearDensity, "cable mass per metre [kg/m]")->required();
+  caspr->add_option("--E", r.youngModulus, "cable Young modulus [Pa]")->required();
+  caspr->add_option("--out", a.casprOut, "robot file to write (default: stdout)");
+  return {{caspr, [&a] { return cdpr::runImportCaspr(a.caspr, a.casprOut); }},
+          {ik, [&a] { return cdpr::runInverseKinematics(a.caseFile, a.json); }},
           {dk, [&a] { return cdpr::runDirectKinematics(a.caseFile, a.at, a.json); }},
           {cable, [&a] { return cdpr::runCable(a.x, a.z, a.L0, a.EA, a.w, a.json); }}};
 }
@@ -62,8 +76,8 @@ std::vector<Command> kinematicsCommands(CLI::App& app, Arguments& a) {
 std::vector<Command> extremaCommands(CLI::App& app, Arguments& a) {
   auto* extrema = app.add_subcommand("extrema", "min and max of every pose coordinate's error");
   addCase(extrema, a);
-  extrema->add_option("--backend", a.backend, "backend name (see: cdprbound backends)");
-  extrema->add_option("--alpha", a.alpha, "accuracy asked of the extrema [m, rad]");
+  extrema->add_option("--backend", a.extrema.backend, "backend name (see: cdprbound backends)");
+  extrema->add_option("--alpha", a.extrema.alpha, "accuracy asked of the extrema [m, rad]");
   addRun(extrema, a);
   auto* certify = app.add_subcommand("certify", "interval-certified extrema (pose, tensions)");
   addCase(certify, a);
@@ -81,20 +95,19 @@ std::vector<Command> extremaCommands(CLI::App& app, Arguments& a) {
                       "boxes per extremum before giving up (default 20000)");
   certify->add_option("--time-limit", c.seconds,
                       "seconds per extremum before giving up (default 120)");
-  return {
-      {extrema, [&a] { return cdpr::runExtrema(a.caseFile, a.backend, a.alpha, a.run, a.json); }},
-      {certify, [&a] {
-         a.certify.caseFile = a.caseFile;
-         a.certify.json = a.json;
-         return cdpr::runCertify(a.certify);
-       }}};
+  return {{extrema,
+           [&a] {
+             a.extrema.run = a.run;
+             return cdpr::runExtrema(a.caseFile, a.extrema, a.json);
+           }},
+          {certify, [&a] { return cdpr::runCertify(a.caseFile, a.certify, a.json); }}};
 }
 
 std::vector<Command> arenaCommands(CLI::App& app, Arguments& a) {
   auto* compare = app.add_subcommand("compare", "every backend against the certified answer");
   addCase(compare, a);
-  compare->add_option("--backends", a.compareBackends, "comma-separated names (default: all)");
-  compare->add_option("--quantities", a.compareQuantities, "pose (default), tensions or both");
+  compare->add_option("--backends", a.compare.backends, "comma-separated names (default: all)");
+  compare->add_option("--quantities", a.compare.quantities, "pose (default), tensions or both");
   addRun(compare, a);
   auto* bench = app.add_subcommand("bench", "a whole suite through every backend, with reports");
   cdpr::BenchRequest& b = a.bench;
@@ -119,8 +132,8 @@ std::vector<Command> arenaCommands(CLI::App& app, Arguments& a) {
   backends->add_flag("--names", a.namesOnly, "the names alone, one a line (for scripts)");
   return {{compare,
            [&a] {
-             return cdpr::runCompare(a.caseFile, a.compareBackends, a.compareQuantities, a.run,
-                                     a.json);
+             a.compare.run = a.run;
+             return cdpr::runCompare(a.caseFile, a.compare, a.json);
            }},
           {bench,
            [&a] {

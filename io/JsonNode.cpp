@@ -45,13 +45,17 @@ void JsonNode::requireObject() const {
 }
 
 void JsonNode::allowOnly(std::initializer_list<const char*> keys) const {
+  allowOnly(std::vector<std::string>(keys.begin(), keys.end()));
+}
+
+void JsonNode::allowOnly(const std::vector<std::string>& keys) const {
   requireObject();
   for (const auto& item : value_.items()) {
     bool known = false;
-    for (const char* k : keys) known = known || item.key() == k;
+    for (const std::string& k : keys) known = known || item.key() == k;
     if (!known) {
       std::string list;
-      for (const char* k : keys) list += std::string(list.empty() ? "" : ", ") + k;
+      for (const std::string& k : keys) list += (list.empty() ? "" : ", ") + k;
       throw InputError(file_, path_.empty() ? item.key() : path_ + "." + item.key(),
                        "unknown key (expected one of: " + list + ")");
     }

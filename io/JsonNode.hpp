@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace cdpr {
 
@@ -26,6 +27,7 @@ class JsonNode {
   // Objects
   void requireObject() const;
   void allowOnly(std::initializer_list<const char*> keys) const;  // unknown key -> error
+  void allowOnly(const std::vector<std::string>& keys) const;
   bool has(const std::string& key) const;
   JsonNode operator[](const std::string& key) const;  // required member
   std::optional<JsonNode> find(const std::string& key) const;

@@ -20,10 +20,24 @@ void readPerCable(const JsonNode& node, int n, const std::function<void(int, dou
   }
 }
 
+// [lo, hi] for every cable, or a list with one pair per cable [N].
+void readTensionLimits(const JsonNode& node, Robot& robot) {
+  const int n = robot.cableCount();
+  const bool perCable = node.isArray() && node.size() > 0 && node[0].isArray();
+  if (perCable) node.size(n, n);
+  for (int i = 0; i < n; ++i) {
+    const JsonNode pair = perCable ? node[static_cast<std::size_t>(i)] : node;
+    const auto [lo, hi] = pair.range();
+    if (lo < 0) pair.fail("a tension limit must not be negative, found " + pair.raw().dump());
+    robot.cables[i].tensionMin = lo;
+    robot.cables[i].tensionMax = hi;
+  }
+}
+
 }  // namespace
 
 void readCableData(const JsonNode& node, Robot& robot, bool requireAll) {
-  node.allowOnly({"diameter", "linear_density", "E"});
+  node.allowOnly({"diameter", "linear_density", "E", "tension_limits"});
   const int n = robot.cableCount();
   robot.cables.resize(n);
   struct Field {
@@ -41,11 +55,15 @@ void readCableData(const JsonNode& node, Robot& robot, bool requireAll) {
     readPerCable(
         *child, n, [&](int i, double x) { robot.cables[i].*(f.member) = x; }, f.read);
   }
+  if (auto limits = node.find("tension_limits")) readTensionLimits(*limits, robot);
 }
 
 Robot loadRobot(const std::string& file) {
   const nlohmann::ordered_json doc = JsonNode::parseFile(file);
-  const JsonNode root(doc, file);
+  return readRobot(JsonNode(doc, file));
+}
+
+Robot readRobot(const JsonNode& root) {
   root.allowOnly(
       {"name", "description", "kind", "winches", "platform", "cables", "gravity", "assumptions"});
   Robot robot;

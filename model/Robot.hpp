@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct CableProperties {
   double diameter = 0;       // [m]
   double linearDensity = 0;  // mu [kg/m]
   double youngModulus = 0;   // E [Pa]
+  // What the winch and the cable allow [N]: reported against the certified tensions, never a
+  // constraint of the model.
+  double tensionMin = 0, tensionMax = std::numeric_limits<double>::infinity();
 
   double area() const;                                        // A0 = pi d^2 / 4 [m^2]
   double stiffness() const { return youngModulus * area(); }  // EA [N]

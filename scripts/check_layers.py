@@ -27,8 +27,9 @@ LAYERS = [
     ["solvers/certified", "solvers/ipopt", "solvers/nlopt", "solvers/ceres"],
     ["solvers/registry"],
     ["io"],
-    ["arena", "maps"],
-    ["cli", "fuzz"],
+    ["arena", "maps", "caspr"],
+    ["api"],
+    ["cli", "fuzz", "python"],
 ]
 SKIPPED = {"tests", "benches", "build", "scripts", "data", "docs", ".git", ".ci"}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)

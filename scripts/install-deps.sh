@@ -10,6 +10,8 @@ packages=(
   nlohmann-json3-dev libcli11-dev libfmt-dev libmpfr-dev libboost-dev
   clang libclang-rt-14-dev
   libopenmpi-dev openmpi-bin
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib
+  libtinyxml2-dev
 )
 
 missing=()

@@ -37,6 +37,13 @@ foreach(script bad_input commands bench hardening mutations interrupt properties
     COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound> CDPR_MPI=${CDPR_MPI_BUILT}
             python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.py ${PROJECT_SOURCE_DIR}/data)
 endforeach()
+# The Python module with pytest, where the build has it (the system interpreter's pytest).
+if(CDPR_PYTHON_BUILT)
+  add_test(NAME python_module
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+            CDPRBOUND=$<TARGET_FILE:cdprbound> CDPR_DATA=${PROJECT_SOURCE_DIR}/data
+            ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+endif()
 # Layers that point down only: checked from the includes.
 add_test(NAME layers
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/layers.py ${PROJECT_SOURCE_DIR})
