@@ -57,7 +57,8 @@ add_library(cdpr_problem
   problem/BuildProblem.cpp
   problem/Quantity.cpp
   problem/ParameterBox.cpp
-  problem/Reference.cpp)
+  problem/Reference.cpp
+  problem/TensionLimits.cpp)
 target_link_libraries(cdpr_problem PUBLIC cdpr_kinematics)
 
 # Interval arithmetic that is a proof (outward rounding; MPFR for the elementary functions).

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -27,8 +28,11 @@ class XmlFile {
  public:
   explicit XmlFile(std::string file) : file_(std::move(file)) {
     if (document_.LoadFile(file_.c_str()) != tinyxml2::XML_SUCCESS) {
-      const std::string why = document_.ErrorStr() ? document_.ErrorStr() : "cannot be read";
-      throw InputError(file_, "", "not a readable XML file (" + why + ")");
+      const bool missing = document_.ErrorID() == tinyxml2::XML_ERROR_FILE_NOT_FOUND;
+      throw InputError(file_, "",
+                       missing ? "cannot open the file"
+                               : std::string("not a readable XML file (") + document_.ErrorName() +
+                                     " at line " + std::to_string(document_.ErrorLineNum()) + ")");
     }
   }
   const XMLElement* root() const { return document_.RootElement(); }
@@ -206,6 +210,10 @@ Json pointJson(const XmlFile& xml, const std::vector<double>& p, bool spatial,
   return Json{p[0], p[2]};
 }
 
+std::string fileName(const std::string& path) {
+  return std::filesystem::path(path).filename().string();
+}
+
 }  // namespace
 
 nlohmann::ordered_json importCaspr(const CasprImportRequest& r) {
@@ -233,25 +241,25 @@ nlohmann::ordered_json importCaspr(const CasprImportRequest& r) {
                                    [](const Cable& c) { return std::isfinite(c.forceMax); });
   if (bounded) cableData["tension_limits"] = same ? limits.front() : limits;
 
-  Json robot{
-      {"name", !r.name.empty()      ? r.name
-               : !body.name.empty() ? body.name
-                                    : "caspr"},
-      {"description", "Imported from CASPR's model " + r.bodiesFile + " and " + r.cablesFile +
-                          ": winches, platform attachments, mass, centre of mass and the "
-                          "cables' force limits."},
-      {"assumptions",
-       "Cable diameter, linear density and Young modulus are not part of CASPR's "
-       "model; they were given on the command line."},
-      {"kind", body.spatial ? "spatial" : "planar"},
-      {"winches", winches},
-      {"platform",
-       {{"attachments", attachments},
-        {"center_of_mass", pointJson(bodies, body.centerOfMass, body.spatial,
-                                     "links/link_rigid/physical/com_location")},
-        {"mass", body.mass}}},
-      {"cables", cableData},
-      {"gravity", 9.81}};
+  Json robot{{"name", !r.name.empty()      ? r.name
+                      : !body.name.empty() ? body.name
+                                           : "caspr"},
+             {"description", "Imported from CASPR's model " + fileName(r.bodiesFile) + " and " +
+                                 fileName(r.cablesFile) +
+                                 ": winches, platform attachments, mass, centre of mass and the "
+                                 "cables' force limits."},
+             {"assumptions",
+              "Cable diameter, linear density and Young modulus are not part of CASPR's "
+              "model; they were given on the command line."},
+             {"kind", body.spatial ? "spatial" : "planar"},
+             {"winches", winches},
+             {"platform",
+              {{"attachments", attachments},
+               {"center_of_mass", pointJson(bodies, body.centerOfMass, body.spatial,
+                                            "links/link_rigid/physical/com_location")},
+               {"mass", body.mass}}},
+             {"cables", cableData},
+             {"gravity", 9.81}};
   // Whatever the robot reader would refuse (too few cables, E out of range, ...) is refused here,
   // before anything is written; its messages name the flag's value as the robot's field.
   readRobot(JsonNode(robot, "import-caspr"));

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "io/ResultJson.hpp"
+#include "problem/TensionLimits.hpp"
 
 namespace cdpr {
 
@@ -28,6 +29,11 @@ nlohmann::ordered_json extremumJson(const ExtremaProblem& problem, const Certifi
   j["lower"] = number(s.lower);
   j["upper"] = number(s.upper);
   j["certified"] = e.certified;
+  if (const auto limit = tensionLimitOf(problem.robot, {e.quantity, e.maximize})) {
+    j["limit"] = *limit;
+    j["limit_broken"] =
+        limitVerdictName(limitVerdict(*limit, e.maximize, e.certified, s.lower, s.upper));
+  }
   if (!e.certified) {
     j["reason"] = e.reason;
     if (s.unresolved > 0) j["unresolved_boxes"] = s.unresolved;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -84,6 +85,12 @@ MapRow rowOf(const Json& j) {
   return row;
 }
 
+Json limitsJson(const std::vector<double>& limits) {
+  Json j = Json::array();
+  for (double x : limits) j.push_back(std::isnan(x) ? Json(nullptr) : Json(x));
+  return j;
+}
+
 Json descriptionJson(const MapDescription& d) {
   Json axes = Json::array();
   for (const GridAxis& a : d.axes)
@@ -101,6 +108,7 @@ Json descriptionJson(const MapDescription& d) {
           {"axes", axes},
           {"targets", d.targets},
           {"units", d.units},
+          {"limits", limitsJson(d.limits)},
           {"poses", d.poses}};
 }
 
@@ -118,6 +126,11 @@ MapDescription descriptionOf(const Json& j) {
                       a.at("count").get<int>()});
   d.targets = j.at("targets").get<std::vector<std::string>>();
   d.units = j.at("units").get<std::vector<std::string>>();
+  // Maps written before tension limits were read have none.
+  d.limits.assign(d.targets.size(), std::numeric_limits<double>::quiet_NaN());
+  if (j.contains("limits"))
+    for (std::size_t t = 0; t < d.targets.size(); ++t)
+      if (!j.at("limits").at(t).is_null()) d.limits[t] = j.at("limits").at(t).get<double>();
   d.poses = j.at("poses").get<int>();
   return d;
 }
@@ -127,7 +140,7 @@ std::string csvOf(const MapDescription& d, const std::vector<MapRow>& rows) {
   for (const std::string& n : d.poseNames) out << n << ",";
   out << "status,reason";
   for (const std::string& t : d.targets) out << "," << t << "," << t << "_lower," << t << "_upper";
-  out << ",time_s\n";
+  out << ",time_s" << (d.hasLimits() ? ",tension_limits,tension_limit_margin" : "") << "\n";
   for (const MapRow& r : rows) {
     for (int k = 0; k < r.pose.size(); ++k) out << exact(r.pose[k]) << ",";
     out << mapStatusName(r.status) << "," << quoted(r.reason);
@@ -136,7 +149,13 @@ std::string csvOf(const MapDescription& d, const std::vector<MapRow>& rows) {
       out << "," << (v.certified ? exact(v.lower) : "") << ","
           << (v.certified ? exact(v.upper) : "");
     }
-    out << "," << exact(r.seconds) << "\n";
+    out << "," << exact(r.seconds);
+    if (d.hasLimits()) {
+      const RowLimits limits = rowLimits(d, r);
+      out << "," << limitVerdictName(limits.verdict) << ","
+          << (limits.certified ? exact(limits.margin) : "");
+    }
+    out << "\n";
   }
   return out.str();
 }
@@ -155,6 +174,11 @@ std::string jsonOf(const MapDescription& d, const std::vector<MapRow>& rows) {
       j[d.targets[t] + "_upper"] = v.certified ? Json(v.upper) : Json(nullptr);
     }
     j["time_s"] = r.seconds;
+    if (d.hasLimits()) {
+      const RowLimits limits = rowLimits(d, r);
+      j["tension_limits"] = limitVerdictName(limits.verdict);
+      j["tension_limit_margin"] = limits.certified ? Json(limits.margin) : Json(nullptr);
+    }
     all.push_back(j);
   }
   return Json{{"map", descriptionJson(d)}, {"rows", all}}.dump(1) + "\n";
@@ -211,6 +235,25 @@ std::string reportOf(const MapDescription& d, const std::vector<MapRow>& rows) {
     else
       out << "| " << q << " | none certified | |\n";
   }
+  if (d.hasLimits()) {
+    std::map<LimitVerdict, int> verdicts;
+    const MapRow* tightest = nullptr;
+    for (const MapRow& r : rows) {
+      const RowLimits limits = rowLimits(d, r);
+      ++verdicts[limits.verdict];
+      if (limits.certified && (!tightest || limits.margin < rowLimits(d, *tightest).margin))
+        tightest = &r;
+    }
+    out << "\n## Tension limits\n\nPoses where a cable's tension certainly leaves its limits "
+           "somewhere in the box: "
+        << verdicts[LimitVerdict::Broken]
+        << "; that may (the enclosure straddles a limit): " << verdicts[LimitVerdict::Maybe]
+        << "; not certified: " << verdicts[LimitVerdict::Unknown]
+        << "; kept within the limits: " << verdicts[LimitVerdict::Kept] << ".\n";
+    if (tightest)
+      out << "Smallest certified margin: " << exact(rowLimits(d, *tightest).margin) << " N at "
+          << poseText(d, *tightest) << ".\n";
+  }
   std::map<std::string, int> reasons;
   for (const MapRow& r : rows)
     if (r.status != MapStatus::Certified && !r.reason.empty()) ++reasons[r.reason.substr(0, 120)];
@@ -222,6 +265,32 @@ std::string reportOf(const MapDescription& d, const std::vector<MapRow>& rows) {
 }
 
 }  // namespace
+
+bool MapDescription::hasLimits() const {
+  return std::any_of(limits.begin(), limits.end(), [](double x) { return !std::isnan(x); });
+}
+
+RowLimits rowLimits(const MapDescription& d, const MapRow& r) {
+  RowLimits limits;
+  limits.margin = std::numeric_limits<double>::infinity();
+  if (r.status == MapStatus::Failed) {
+    limits.verdict = LimitVerdict::Unknown;
+    limits.certified = false;
+    return limits;
+  }
+  for (std::size_t t = 0; t < d.targets.size(); ++t) {
+    if (std::isnan(d.limits[t])) continue;
+    const bool maximize =
+        d.targets[t].size() > 4 && d.targets[t].substr(d.targets[t].size() - 4) == "_max";
+    const MapValue& v = r.values[t];
+    limits.verdict = std::max(limits.verdict,
+                              limitVerdict(d.limits[t], maximize, v.certified, v.lower, v.upper));
+    if (v.certified)
+      limits.margin = std::min(limits.margin, limitMargin(d.limits[t], maximize, v.lower, v.upper));
+    limits.certified = limits.certified && v.certified;
+  }
+  return limits;
+}
 
 bool MapDescription::operator==(const MapDescription& o) const {
   return descriptionJson(*this) == descriptionJson(o);
@@ -243,6 +312,8 @@ MapDescription describeMap(const MapRequest& request, const std::string& caseNam
     d.units.push_back(t.quantity.kind != QuantityKind::PoseError ? "N"
                       : t.quantity.index < positions             ? "m"
                                                                  : "rad");
+    d.limits.push_back(
+        tensionLimitOf(request.base.robot, t).value_or(std::numeric_limits<double>::quiet_NaN()));
   }
   d.poses = request.grid.size();
   return d;

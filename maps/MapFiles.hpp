@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "maps/MapRun.hpp"
+#include "problem/TensionLimits.hpp"
 
 namespace cdpr {
 
@@ -21,9 +22,22 @@ struct MapDescription {
   std::vector<GridAxis> axes;          // the gridded ones
   std::vector<std::string> targets;    // "x_min", "x_max", "tension_A_1_min", ...
   std::vector<std::string> units;      // of each target: "m", "rad" or "N"
+  // Of each target: the tension limit it is held against [N] (problem/TensionLimits.hpp), NaN
+  // where none (pose errors, a robot without limits).
+  std::vector<double> limits;
+  bool hasLimits() const;
   int poses = 0;
   bool operator==(const MapDescription& o) const;
 };
+
+// A row against the tension limits: the worst verdict over its tension extrema, and the smallest
+// certified margin [N] (meaningful when every one of them is certified).
+struct RowLimits {
+  LimitVerdict verdict = LimitVerdict::Kept;
+  bool certified = true;
+  double margin = 0;
+};
+RowLimits rowLimits(const MapDescription& d, const MapRow& row);
 
 MapDescription describeMap(const MapRequest& request, const std::string& caseName,
                            const std::string& gridText, const std::string& quantities);

@@ -19,6 +19,7 @@ struct Panel {
   std::vector<double> value;  // per cell, meaningful when state is Certified
   std::vector<MapStatus> state;
   std::vector<bool> present;  // a cell with no row yet (a partial map) is left blank
+  bool ringNegative = false;  // a ring on cells whose value is below zero (a limit can be passed)
 };
 
 // Viridis, sampled: perceptually uniform and readable in grey.
@@ -112,6 +113,10 @@ void drawPanel(std::ostringstream& svg, const MapDescription& d, const Panel& p,
           fill ? fill : colourAt(hi > lo ? (p.value[k] - lo) / (hi - lo) : 0.5);
       svg << "<rect x=\"" << x << "\" y=\"" << y << "\" width=\"" << cw + 0.05 << "\" height=\""
           << ch + 0.05 << "\" fill=\"" << colour << "\"/>\n";
+      if (p.ringNegative && p.state[k] == MapStatus::Certified && p.value[k] < 0)
+        svg << "<circle cx=\"" << x + cw / 2 << "\" cy=\"" << y + ch / 2 << "\" r=\""
+            << std::max(1.5, 0.35 * std::min(cw, ch))
+            << "\" fill=\"none\" stroke=\"#e0201b\" stroke-width=\"1.5\"/>\n";
       if (p.state[k] == MapStatus::Failed && cw > 6)
         svg << "<path d=\"M" << x << " " << y << "l" << cw << " " << ch << "M" << x + cw << " " << y
             << "l" << -cw << " " << ch << "\" stroke=\"#c8c8c8\" stroke-width=\"0.6\"/>\n";
@@ -178,6 +183,16 @@ std::string mapSvg(const MapDescription& d, const std::vector<MapRow>& rows) {
     panels.push_back(panelOf(d, rows, "lowest tension, cable " + c, "N", false, bound(false)));
     panels.push_back(panelOf(d, rows, "highest tension, cable " + c, "N", true, bound(true)));
   }
+  if (d.hasLimits()) {
+    Panel margin = panelOf(d, rows, "margin to the tension limits", "N", false,
+                           [&d](const MapRow& r) -> std::optional<double> {
+                             const RowLimits limits = rowLimits(d, r);
+                             if (!limits.certified) return std::nullopt;
+                             return limits.margin;
+                           });
+    margin.ringNegative = true;
+    panels.push_back(std::move(margin));
+  }
   constexpr int kPerRow = 3;
   constexpr double kWidth = 240, kMargin = 70, kTop = 70, kGap = 60;
   const double height =
@@ -199,7 +214,9 @@ std::string mapSvg(const MapDescription& d, const std::vector<MapRow>& rows) {
       << "<text x=\"" << kMargin << "\" y=\"24\" font-size=\"16\">" << escaped(d.caseName)
       << ": worst case over the uncertainty box (backend " << escaped(d.backend) << ")</text>\n"
       << "<text x=\"" << kMargin << "\" y=\"42\" font-size=\"11\">hatched: not certified; dark "
-      << "with a cross: failed (IK or model); further grid axes folded to their worst</text>\n";
+      << "with a cross: failed (IK or model); further grid axes folded to their worst"
+      << (d.hasLimits() ? "; red ring: a tension limit can be passed (margin below 0)" : "")
+      << "</text>\n";
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const double x = kMargin + static_cast<double>(k % kPerRow) * (kWidth + 110);
     const double y = kTop + static_cast<double>(k / kPerRow) * (height + kGap + 20) + 10;

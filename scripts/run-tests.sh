@@ -2,14 +2,15 @@
 # Installs what is missing, builds, and runs every test (GoogleTest and command-line) via ctest.
 #   --sanitize: the same in build-sanitize/, built with AddressSanitizer (leaks included) and
 #   UBSan, every report fatal; nothing is suppressed. That build is made without MPI: OpenMPI
-#   does not free what MPI_Init allocates, which LeakSanitizer would report as the project's.
+#   does not free what MPI_Init allocates, which LeakSanitizer would report as the project's. Nor
+#   the Python module: an instrumented module cannot be loaded by the system's interpreter.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${1:-}" = "--sanitize" ]; then
   bash scripts/install-deps.sh
   flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCDPR_BUILD_BENCHMARKS=OFF \
-    -DCDPR_WITH_MPI=OFF \
+    -DCDPR_WITH_MPI=OFF -DCDPR_BUILD_PYTHON=OFF \
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
     > build-sanitize.log 2>&1 || { cat build-sanitize.log; exit 1; }
   cmake --build build-sanitize -j "$(nproc)" >> build-sanitize.log 2>&1 ||

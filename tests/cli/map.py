@@ -65,6 +65,31 @@ with temporary_directory() as tmp:
                     for q in ("x", "z", "theta") for s in ("min", "max") for b in ("lower", "upper"))
         check(code == 0 and close, f"the map at x = {row['x']}, z = {row['z']} is certify's there")
 
+    # Tension limits (a case's override of the robot's): each row's verdict is the worst of
+    # certify's at that pose, and its margin is recomputed from the row's own bounds.
+    limited = dict(nominal, cables=dict(nominal["cables"], tension_limits=[12, 25]))
+    limited_path = write_case(tmp, "limited", limited)
+    limits_out = os.path.join(tmp, "limits")
+    code, out, err = run("map", "--case", limited_path, "--grid", "x=0:0.1:2,z=-0.2:-0.2:1",
+                         "--quantities", "pose,tensions", "--out", limits_out)
+    limit_rows = json.load(open(os.path.join(limits_out, "map.json")))["rows"]
+    order = ["kept", "maybe", "unknown", "broken"]
+    for row in limit_rows:
+        at = dict(limited, pose={"x": row["x"], "z": row["z"], "theta": row["theta"]})
+        code, out, _ = run("certify", "--case", write_case(tmp, "at", at), "--quantities",
+                           "tensions", "--json")
+        verdicts = [e["limit_broken"] for q in json.loads(out)["extrema"].values()
+                    for e in q.values()]
+        margin = min(min(row[f"tension_{e}_{i}_min_lower"] - 12,
+                         25 - row[f"tension_{e}_{i}_max_upper"]) for e in "AB" for i in range(1, 5))
+        check(row["tension_limits"] == max(verdicts, key=order.index)
+              and abs(row["tension_limit_margin"] - margin) <= 1e-12,
+              f"tension limits at x = {row['x']}: {row['tension_limits']}, margin "
+              f"{row['tension_limit_margin']:.4g} N, as certify says there")
+    check([r["tension_limits"] for r in limit_rows] == ["broken", "broken"]
+          and "margin to the tension limits" in open(os.path.join(limits_out, "map.svg")).read(),
+          "cable 1's 25.6 N at the winch passes 25 N: broken, drawn in the margin panel")
+
     # Two shards, merged: the same files.
     shards = [os.path.join(tmp, f"share{i}") for i in range(2)]
     for i, d in enumerate(shards):
