@@ -5,6 +5,8 @@
 #include "io/CertificationJson.hpp"
 #include "model/CableTerms.hpp"
 #include "model/IrvineCable.hpp"
+#include "model/ModelError.hpp"
+#include "problem/TensionLimits.hpp"
 
 namespace cdpr {
 
@@ -90,10 +92,14 @@ void printCertification(const std::string& caseName, const ExtremaProblem& probl
     const SearchResult& s = e.search;
     const bool pose = e.quantity.kind == QuantityKind::PoseError;
     const std::string name = pose ? "d" + e.quantity.name : e.quantity.name;
-    std::printf("%-13s %-4s %+16.9e %+16.9e %10.2e  %-22s %s\n", name.c_str(),
+    std::string limit;
+    if (const auto l = tensionLimitOf(problem.robot, {e.quantity, e.maximize}))
+      limit = std::string(", limit ") + messageNumber(*l) + " N " +
+              limitVerdictName(limitVerdict(*l, e.maximize, e.certified, s.lower, s.upper));
+    std::printf("%-13s %-4s %+16.9e %+16.9e %10.2e  %-22s %s%s\n", name.c_str(),
                 e.maximize ? "max" : "min", s.lower, s.upper, s.upper - s.lower,
                 s.best.empty() ? "-" : signs(problem.box.signsAt(pointOf(s.best))).c_str(),
-                e.certified ? "certified" : ("NOT CERTIFIED: " + e.reason).c_str());
+                e.certified ? "certified" : ("NOT CERTIFIED: " + e.reason).c_str(), limit.c_str());
   }
 }
 

@@ -90,6 +90,9 @@ Json toJson(const py::handle& value) {
     for (const py::handle& v : value) list.push_back(toJson(v));
     return list;
   }
+  // Paths (os.PathLike) as their text: options such as bench's out.
+  if (py::hasattr(value, "__fspath__"))
+    return py::module_::import("os").attr("fspath")(value).cast<std::string>();
   // numpy arrays and numpy scalars: their Python values.
   if (py::hasattr(value, "tolist")) return toJson(value.attr("tolist")());
   throw py::type_error("cannot pass a " +

@@ -9,7 +9,8 @@
 namespace cdpr {
 
 pybind11::object toPython(const Json& value);
-// dicts, lists, tuples, numpy arrays and scalars, str, bool, None; anything else is a TypeError.
+// dicts, lists, tuples, numpy arrays and scalars, str, paths, bool, None; anything else is a
+// TypeError.
 Json toJson(const pybind11::handle& value);
 
 }  // namespace cdpr

@@ -51,6 +51,11 @@ if(CDPR_PYTHON_BUILT)
     COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
             CDPRBOUND=$<TARGET_FILE:cdprbound> CDPR_DATA=${PROJECT_SOURCE_DIR}/data
             ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  # The documentation's example runs as written.
+  add_test(NAME python_error_budget_example
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+            ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/error_budget.py
+            ${CMAKE_BINARY_DIR}/error-budget.svg)
 endif()
 # Layers that point down only: checked from the includes.
 add_test(NAME layers

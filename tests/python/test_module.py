@@ -141,3 +141,15 @@ def test_backends_lists_the_registry():
     names = {b["name"]: b for b in cb.backends()}
     assert names["certified"]["certified"] and names["certified"]["available"]
     assert names["vertex"]["available"]
+
+
+def test_bench_writes_its_files_and_returns_the_results(tmp_path):
+    suite = tmp_path / "one.json"
+    suite.write_text(json.dumps({"name": "one", "cases": [str(NITRILE)]}))
+    results = cb.bench(suite, backends=["nlopt-slsqp"], out=tmp_path / "out")
+    assert results["suite"] == "one" and results["backends"] == ["nlopt-slsqp"]
+    assert [c["case"] for c in results["cases"]] == ["paper-nitrile-1kg"]
+    for name in ("results.json", "results.csv", "report.md", "profile.svg", "gaps.svg"):
+        assert (tmp_path / "out" / name).exists()
+    with pytest.raises(ValueError, match="backend"):
+        cb.bench(suite, backends=["nlopt-slsqp", "nlopt-slsqp"], out=tmp_path / "out2")
