@@ -210,7 +210,8 @@ class CoverWaves {
 std::optional<std::size_t> linkByContinuation(const ExtremaProblem& problem,
                                               const SquareSystem& system,
                                               const std::vector<SearchCell>& leaves,
-                                              const std::vector<Interval>& nominalPoint) {
+                                              const std::vector<Interval>& nominalPoint,
+                                              const StopClock& clock) {
   constexpr std::size_t kTried = 4;
   const std::vector<Interval> root = problem.box.sides<Interval>();
   // The nominal point clamped into a leaf, and its distance from the nominal (each side relative
@@ -236,12 +237,12 @@ std::optional<std::size_t> linkByContinuation(const ExtremaProblem& problem,
     return a.distance < b.distance || (a.distance == b.distance && a.leaf < b.leaf);
   });
   const CableParameters p0 = nominalOfBox(problem);
-  for (std::size_t k = 0; k < std::min(kTried, order.size()); ++k) {
+  for (std::size_t k = 0; k < std::min(kTried, order.size()) && !clock.expired(); ++k) {
     const SearchCell& leaf = leaves[order[k].leaf];
     const CableParameters target = problem.box.at(p0, order[k].point);
     try {
-      const CertifiedPath path =
-          certifiedContinuation(system, system.toScaled(problem.nominal.configuration), p0, target);
+      const CertifiedPath path = certifiedContinuation(
+          system, system.toScaled(problem.nominal.configuration), p0, target, 1.0 / 1024, &clock);
       if (proofOf(leaf).uniqueAt(system, pointParameters(target), path.end)) return order[k].leaf;
     } catch (const ModelError&) {
       // No proven path to this leaf: try the next one.
@@ -251,9 +252,10 @@ std::optional<std::size_t> linkByContinuation(const ExtremaProblem& problem,
 }
 
 // The cover's second phase: the leaves linked to the nominal solution, then across shared
-// faces; the linked ones are the cover's cells, the others unresolved.
+// faces; the linked ones are the cover's cells, the others unresolved. It runs on the cover's
+// clock: once that expires, the leaves not yet linked stay unresolved.
 void linkToNominal(const ExtremaProblem& problem, const SquareSystem& system,
-                   std::vector<SearchCell> leaves, BranchCover& cover) {
+                   std::vector<SearchCell> leaves, BranchCover& cover, const StopClock& clock) {
   std::vector<char> linked(leaves.size(), 0);
   std::vector<std::size_t> frontier;
   std::vector<Interval> nominalPoint;
@@ -268,13 +270,13 @@ void linkToNominal(const ExtremaProblem& problem, const SquareSystem& system,
     }
   if (frontier.empty()) {
     const std::optional<std::size_t> reached =
-        linkByContinuation(problem, system, leaves, nominalPoint);
+        linkByContinuation(problem, system, leaves, nominalPoint, clock);
     if (reached) {
       linked[*reached] = 1;
       frontier.push_back(*reached);
     }
   }
-  while (!frontier.empty()) {
+  while (!frontier.empty() && !clock.expired()) {
     const std::size_t a = frontier.back();
     frontier.pop_back();
     for (std::size_t b = 0; b < leaves.size(); ++b) {
@@ -296,7 +298,10 @@ void linkToNominal(const ExtremaProblem& problem, const SquareSystem& system,
       cover.poseCells += dynamic_cast<const PoseProof*>(leaves[a].proof.get()) ? 1 : 0;
       cover.cells.push_back(std::move(leaves[a]));
     } else {
-      giveUp(cover, leaves[a].box, "a proven part of the box is not linked to the nominal branch");
+      giveUp(
+          cover, leaves[a].box,
+          std::string("a proven part of the box is not linked to the nominal branch") +
+              (clock.expired() ? std::string(" (") + clock.why() + " of the cover reached)" : ""));
     }
   }
 }
@@ -308,7 +313,7 @@ BranchCover coverBranch(const ExtremaProblem& problem, const SquareSystem& syste
   const StopClock clock(options.seconds);
   BranchCover cover;
   std::vector<SearchCell> leaves = CoverWaves(problem, system, options, cover).run();
-  linkToNominal(problem, system, std::move(leaves), cover);
+  linkToNominal(problem, system, std::move(leaves), cover, clock);
   cover.seconds = clock.elapsed();
   return cover;
 }

@@ -33,7 +33,7 @@ IntervalParameters segment(const CableParameters& a, const CableParameters& b) {
 
 CertifiedPath certifiedContinuation(const SquareSystem& system, const Eigen::VectorXd& start,
                                     const CableParameters& from, const CableParameters& to,
-                                    double minimumStep) {
+                                    double minimumStep, const StopClock* clock) {
   CertifiedPath path;
   const auto first = encloseSolutions(system, start, pointParameters(from));
   if (!first) throw BranchLost("the start could not be proven to be a solution");
@@ -41,6 +41,9 @@ CertifiedPath certifiedContinuation(const SquareSystem& system, const Eigen::Vec
   Eigen::VectorXd u = start;
   double t = 0, dt = 1.0 / 16;
   while (t < 1.0) {
+    if (clock && clock->expired())
+      throw BranchLost(std::string("the proven continuation stopped at t = ") + std::to_string(t) +
+                       ": " + clock->reached());
     const double step = std::min(dt, 1.0 - t);
     if (step < minimumStep) {
       std::ostringstream s;

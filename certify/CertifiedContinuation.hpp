@@ -9,6 +9,7 @@
 
 #include "certify/IntervalSystem.hpp"
 #include "model/SquareSystem.hpp"
+#include "runtime/StopClock.hpp"
 
 namespace cdpr {
 
@@ -20,10 +21,11 @@ struct CertifiedPath {
 };
 
 // From `start`, a solution at `from` (scaled), to `to` along the path of Continuation.hpp.
-// Throws BranchLost when a step cannot be proven even at minimumStep (in t), or when the start
-// cannot be proven to be a solution.
+// Throws BranchLost when a step cannot be proven even at minimumStep (in t), when the start
+// cannot be proven to be a solution, or when `clock` (if given) expires on the way.
 CertifiedPath certifiedContinuation(const SquareSystem& system, const Eigen::VectorXd& start,
                                     const CableParameters& from, const CableParameters& to,
-                                    double minimumStep = 1.0 / 1024);
+                                    double minimumStep = 1.0 / 1024,
+                                    const StopClock* clock = nullptr);
 
 }  // namespace cdpr

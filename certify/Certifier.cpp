@@ -1,5 +1,6 @@
 #include "certify/Certifier.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 
@@ -65,6 +66,12 @@ Certification certifyExtrema(const ExtremaProblem& problem, const std::vector<Ta
     search.alpha = pose ? options.alpha : options.tensionAlpha;
     search.maxBoxes = options.maxBoxes;
     search.seconds = options.seconds;
+    // Where the branch is not enclosed everywhere, one side of the bound stays open whatever the
+    // search does: it only looks for its best point (the seed's and one in every proven cell),
+    // instead of spending its budget on a bound that is then dropped.
+    if (!result.cover.unresolved.empty())
+      search.maxBoxes =
+          std::min(search.maxBoxes, static_cast<long>(std::max<std::size_t>(cells.size(), 1)));
     const BranchQuantity model(problem, system, q, search.alpha, reference ? &*reference : nullptr);
     std::vector<std::vector<double>> seed;
     if (j < seeds.size() && seeds[j].size() > 0) seed.push_back(toVector(seeds[j]));

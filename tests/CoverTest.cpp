@@ -128,6 +128,23 @@ TEST(Cover, KeepsItsBudgets) {
   EXPECT_NE(byTime.reason.find("time limit"), std::string::npos) << byTime.reason;
 }
 
+TEST(Cover, LinkingToTheNominalKeepsTheCoversTimeLimit) {
+  // CoGiRo off the centre, E in [0.8 E, E]: the leaf holding the nominal parameters is not
+  // proven, so the leaves are linked by a proven continuation from the nominal, which took
+  // minutes here; it runs on the cover's clock, and the leaves it could not link stay unresolved.
+  CaseDefinition c = loadCase(test::dataPath("cases/cogiro8-dyneema-E.json"));
+  c.pose[0] = -0.5789473684210527;
+  c.pose[1] = 0.6842105263157894;
+  const ExtremaProblem p = buildProblem(c);
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  CoverOptions options;
+  options.maxBoxes = 64;
+  options.seconds = 4;
+  const BranchCover cover = coverBranch(p, system, options);
+  EXPECT_LT(cover.seconds, 4 + 3.0);  // one proven continuation step past the limit, at most
+  EXPECT_FALSE(cover.unresolved.empty());
+}
+
 }  // namespace
 }  // namespace cdpr
 
