@@ -133,7 +133,6 @@ void checkCertifyRequest(const CertifyRequest& r) {
 }
 
 ExtremaAnswer certificationOf(const ExtremaProblem& problem, const CertifyRequest& r) {
-  checkCertifyRequest(r);
   const QuantityChoice chosen = parseQuantities(r.quantities);
   ExtremaQuery query;
   query.run.limits.seconds = r.seconds;

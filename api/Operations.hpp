@@ -62,7 +62,8 @@ struct CertifyRequest {
   double seconds = 120;             // per extremum
 };
 void checkCertifyRequest(const CertifyRequest& request);
-// The certification itself (ExtremaAnswer::certification holds it).
+// The certification itself (ExtremaAnswer::certification holds it), of a request that
+// checkCertifyRequest has passed.
 ExtremaAnswer certificationOf(const ExtremaProblem& problem, const CertifyRequest& request);
 bool everyExtremumCertified(const Certification& certification);
 

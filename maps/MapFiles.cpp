@@ -238,11 +238,14 @@ std::string reportOf(const MapDescription& d, const std::vector<MapRow>& rows) {
   if (d.hasLimits()) {
     std::map<LimitVerdict, int> verdicts;
     const MapRow* tightest = nullptr;
+    double smallest = std::numeric_limits<double>::infinity();
     for (const MapRow& r : rows) {
       const RowLimits limits = rowLimits(d, r);
       ++verdicts[limits.verdict];
-      if (limits.certified && (!tightest || limits.margin < rowLimits(d, *tightest).margin))
+      if (limits.certified && (!tightest || limits.margin < smallest)) {
         tightest = &r;
+        smallest = limits.margin;
+      }
     }
     out << "\n## Tension limits\n\nPoses where a cable's tension certainly leaves its limits "
            "somewhere in the box: "
@@ -251,8 +254,8 @@ std::string reportOf(const MapDescription& d, const std::vector<MapRow>& rows) {
         << "; not certified: " << verdicts[LimitVerdict::Unknown]
         << "; kept within the limits: " << verdicts[LimitVerdict::Kept] << ".\n";
     if (tightest)
-      out << "Smallest certified margin: " << exact(rowLimits(d, *tightest).margin) << " N at "
-          << poseText(d, *tightest) << ".\n";
+      out << "Smallest certified margin: " << exact(smallest) << " N at " << poseText(d, *tightest)
+          << ".\n";
   }
   std::map<std::string, int> reasons;
   for (const MapRow& r : rows)
@@ -280,8 +283,7 @@ RowLimits rowLimits(const MapDescription& d, const MapRow& r) {
   }
   for (std::size_t t = 0; t < d.targets.size(); ++t) {
     if (std::isnan(d.limits[t])) continue;
-    const bool maximize =
-        d.targets[t].size() > 4 && d.targets[t].substr(d.targets[t].size() - 4) == "_max";
+    const bool maximize = t % 2 == 1;  // every quantity's min, then its max
     const MapValue& v = r.values[t];
     limits.verdict = std::max(limits.verdict,
                               limitVerdict(d.limits[t], maximize, v.certified, v.lower, v.upper));

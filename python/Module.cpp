@@ -15,18 +15,22 @@ std::string pathText(const py::object& path) {
   return py::module_::import("os").attr("fspath")(path).cast<std::string>();
 }
 
-// A call's keyword arguments as its options object, converted before the GIL is released.
-cdpr::Json optionsOf(const py::kwargs& options) { return cdpr::toJson(options); }
-
-// Runs a method of a case without the GIL, and hands back its document as Python values.
-template <class Method>
-py::object answered(const cdpr::Case& c, Method method, const cdpr::Json& options) {
+// Runs a computation without the GIL, and hands back its document as Python values.
+template <class Computation>
+py::object answered(const Computation& compute) {
   cdpr::Json answer;
   {
     py::gil_scoped_release release;
-    answer = (c.*method)(options);
+    answer = compute();
   }
   return cdpr::toPython(answer);
+}
+
+// A method of a case taking its options as keyword arguments (converted while the GIL is held).
+template <cdpr::Json (cdpr::Case::*Method)(const cdpr::Json&) const>
+py::object withKeywords(const cdpr::Case& c, const py::kwargs& keywords) {
+  const cdpr::Json options = cdpr::toJson(keywords);
+  return answered([&] { return (c.*Method)(options); });
 }
 
 }  // namespace
@@ -60,58 +64,29 @@ PYBIND11_MODULE(cdprbound, m) {
           "directory.")
       .def_property_readonly("name", &cdpr::Case::name)
       .def(
-          "ik",
-          [](const cdpr::Case& c) {
-            cdpr::Json answer;
-            {
-              py::gil_scoped_release release;
-              answer = c.ik();
-            }
-            return cdpr::toPython(answer);
-          },
+          "ik", [](const cdpr::Case& c) { return answered([&] { return c.ik(); }); },
           "The nominal pose, rest lengths L0 [m], forces [N] and tensions [N].")
-      .def(
-          "dk",
-          [](const cdpr::Case& c, const py::kwargs& at) {
-            return answered(c, &cdpr::Case::dk, optionsOf(at));
-          },
-          "The pose on the robot's branch at other parameters, one keyword per kind: E, L0, "
-          "platform_mass, external_wrench, winches, attachments, center_of_mass, "
-          "linear_density, ik_closure.")
-      .def(
-          "extrema",
-          [](const cdpr::Case& c, const py::kwargs& options) {
-            return answered(c, &cdpr::Case::extrema, optionsOf(options));
-          },
-          "Min and max of every pose coordinate's error. Keywords: backend, alpha, start, opt, "
-          "max_iterations, time_limit.")
-      .def(
-          "certify",
-          [](const cdpr::Case& c, const py::kwargs& options) {
-            return answered(c, &cdpr::Case::certify, optionsOf(options));
-          },
-          "Interval-certified extrema. Keywords: alpha, tension_alpha, quantities, max_boxes, "
-          "cover_boxes, cover_time_limit, time_limit.")
-      .def(
-          "compare",
-          [](const cdpr::Case& c, const py::kwargs& options) {
-            return answered(c, &cdpr::Case::compare, optionsOf(options));
-          },
-          "Every backend against the certified answer. Keywords: backends, quantities and the "
-          "run options of extrema.")
+      .def("dk", &withKeywords<&cdpr::Case::dk>,
+           "The pose on the robot's branch at other parameters, one keyword per kind: E, L0, "
+           "platform_mass, external_wrench, winches, attachments, center_of_mass, "
+           "linear_density, ik_closure.")
+      .def("extrema", &withKeywords<&cdpr::Case::extrema>,
+           "Min and max of every pose coordinate's error. Keywords: backend, alpha, start, opt, "
+           "max_iterations, time_limit.")
+      .def("certify", &withKeywords<&cdpr::Case::certify>,
+           "Interval-certified extrema. Keywords: alpha, tension_alpha, quantities, max_boxes, "
+           "cover_boxes, cover_time_limit, time_limit.")
+      .def("compare", &withKeywords<&cdpr::Case::compare>,
+           "Every backend against the certified answer. Keywords: backends, quantities and the "
+           "run options of extrema.")
       .def("__repr__", [](const cdpr::Case& c) { return "<cdprbound.Case " + c.name() + ">"; });
 
   m.def(
       "bench",
       [](const py::object& suite, const py::kwargs& options) {
         const std::string path = pathText(suite);
-        const cdpr::Json json = optionsOf(options);
-        cdpr::Json answer;
-        {
-          py::gil_scoped_release release;
-          answer = cdpr::bench(path, json);
-        }
-        return cdpr::toPython(answer);
+        const cdpr::Json json = cdpr::toJson(options);
+        return answered([&] { return cdpr::bench(path, json); });
       },
       "suite"_a,
       "A suite through the backends against the certified answer; writes the files of bench in "
