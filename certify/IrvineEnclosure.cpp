@@ -1,5 +1,8 @@
 #include "certify/IrvineEnclosure.hpp"
 
+#include <cmath>
+#include <vector>
+
 #include "interval/Taylor.hpp"
 
 namespace cdpr {
@@ -117,6 +120,35 @@ template <typename G, int K>
 Dual<Interval, K> mean(G g, const Dual<Interval, K>& C, const Dual<Interval, K>& H) {
   return meanOf(slopeFunction(g, C.v, slopesHull(C.v, H.v)), C, H);
 }
+
+// The mean forms' remainders grow with the slope span h as g''''(S) h^3 over the whole slope hull
+// S, so a cable whose tangent turns far along its length (a sagging one: h = w L0 / Fx near 1) is
+// enclosed ~50 times too wide. The mean over [c - h/2, c + h/2] is the average of the means over
+// m equal spans, centres c + (2j + 1 - m) h / (2m) and span h / m, each with its own narrow hull:
+// spans of at most kSlopeSpan (nitrile off the centre of the workspace: Hessians 50 times
+// tighter, and 31 tubes where 256 did not cover the box).
+constexpr double kSlopeSpan = 0.3;
+int spanCount(const Interval& H) {
+  return H.hi > kSlopeSpan ? static_cast<int>(std::ceil(H.hi / kSlopeSpan)) : 1;
+}
+template <typename T>
+T spanCentre(const T& C, const T& H, int j, int spans) {
+  return spans == 1 ? C : C + H * (2.0 * j + 1 - spans) / (2.0 * spans);  // rounded outward
+}
+// The mean over the slopes in spans; meanOver(j, Cj, Hj) is span j's mean.
+template <typename T, typename MeanOfSpan>
+T meanInSpans(const T& C, const T& H, MeanOfSpan meanOver) {
+  const int spans = spanCount(baseScalar(H));
+  if (spans == 1) return meanOver(0, C, H);
+  const T Hj = H / spans;
+  T sum = meanOver(0, spanCentre(C, H, 0, spans), Hj);
+  for (int j = 1; j < spans; ++j) sum = sum + meanOver(j, spanCentre(C, H, j, spans), Hj);
+  return sum / spans;
+}
+template <typename G, typename T>
+T spanMean(G g, const T& C, const T& H) {
+  return meanInSpans(C, H, [&](int, const T& Cj, const T& Hj) { return mean(g, Cj, Hj); });
+}
 template <typename G>
 Interval range(G g, const Interval& B) {
   return slopeFunction(g, B, B).range;
@@ -139,11 +171,11 @@ void gradientForms(const T& Fx, const T& Fz, const T& L0, const T& EA, double w,
   const T B = (Fz - wL0) / Fx;        // slope at A
   const T compliance = 1.0 / EA;
   const T k = L0 / Fx;
-  gx[0] =
-      L0 * compliance + k * mean([](const auto& s) { return slopeSquaredOverHypotCubed(s); }, C, H);
-  gx[1] = -(k * mean([](const auto& s) { return slopeOverHypotCubed(s); }, C, H));
+  gx[0] = L0 * compliance +
+          k * spanMean([](const auto& s) { return slopeSquaredOverHypotCubed(s); }, C, H);
+  gx[1] = -(k * spanMean([](const auto& s) { return slopeOverHypotCubed(s); }, C, H));
   gz[0] = gx[1];
-  gz[1] = L0 * compliance + k * mean([](const auto& s) { return invHypotCubed(s); }, C, H);
+  gz[1] = L0 * compliance + k * spanMean([](const auto& s) { return invHypotCubed(s); }, C, H);
   gx[2] = Fx * compliance + range([](const auto& s) { return invHypot(s); }, B);
   gz[2] = (Fz - wL0) * compliance + range([](const auto& s) { return sine(s); }, B);
   gx[3] = -(Fx * L0 * (compliance * compliance));
@@ -254,11 +286,19 @@ std::array<std::array<T, 4>, 2> rotatedGradientForms(const T& fx, const T& fz, c
   const Interval qan = Interval(a1) * n1 + Interval(a2) * n2;
   const Interval qnn = sqr(Interval(n1)) + sqr(Interval(n2));
   // The three flexibility integrands share (1 + s^2)^-3/2: its series once, times each factor.
-  const Interval Cv = baseScalar(C);
-  const Interval S = slopesHull(Cv, baseScalar(H));
-  const SlopeSeries base = seriesOf([](const auto& s) { return invHypotCubed(s); }, Cv, S);
+  // Per span of the slopes: its mid slopes, its hull and the shared factor's series there.
+  const int spans = spanCount(baseScalar(H));
+  std::vector<Interval> Cv(spans), S(spans);
+  std::vector<SlopeSeries> base(spans);
+  for (int j = 0; j < spans; ++j) {
+    Cv[j] = baseScalar(spanCentre(C, H, j, spans));
+    S[j] = slopesHull(Cv[j], baseScalar(H) / spans);
+    base[j] = seriesOf([](const auto& s) { return invHypotCubed(s); }, Cv[j], S[j]);
+  }
   auto flexibility = [&](auto factor) {
-    return meanOfSeries(seriesOf(factor, Cv, S) * base, C, H);
+    return meanInSpans(C, H, [&](int j, const T& Cj, const T& Hj) {
+      return meanOfSeries(seriesOf(factor, Cv[j], S[j]) * base[j], Cj, Hj);
+    });
   };
   std::array<std::array<T, 4>, 2> g;
   g[0][0] = l0 * f * T(qaa) + k * flexibility([=](const auto& s) {

@@ -142,9 +142,12 @@ template <typename T, int N>
 Dual<T, N> operator*(double a, const Dual<T, N>& b) {
   return b * a;
 }
+// Each part divided (not multiplied by a rounded 1 / b), so that interval duals stay enclosures.
 template <typename T, int N>
 Dual<T, N> operator/(const Dual<T, N>& a, double b) {
-  return a * (1.0 / b);
+  Dual<T, N> r(a.v / b);
+  for (int k = 0; k < N; ++k) r.d[k] = a.d[k] / b;
+  return r;
 }
 template <typename T, int N>
 Dual<T, N> operator/(double a, const Dual<T, N>& b) {

@@ -145,6 +145,23 @@ TEST(Cover, LinkingToTheNominalKeepsTheCoversTimeLimit) {
   EXPECT_FALSE(cover.unresolved.empty());
 }
 
+TEST(Cover, ASaggingCableOffTheCentreIsCoveredWithinAMapsBudget) {
+  // The nitrile robot at x = -0.3, z = -0.2, E in [0.8 E, E]: cable 3 carries 4 N and its tangent
+  // turns by 20 degrees along it. Its curvature in one slope span was enclosed ~50 times too wide,
+  // and 4096 tubes proved nothing; a map gives each pose 256.
+  CaseDefinition c = loadCase(test::dataPath("cases/paper-nitrile-1kg.json"));
+  c.pose[0] = -0.3;
+  c.pose[1] = -0.2;
+  const ExtremaProblem p = buildProblem(c);
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  CoverOptions options;
+  options.maxBoxes = 256;
+  const BranchCover cover = coverBranch(p, system, options);
+  EXPECT_TRUE(cover.unresolved.empty()) << cover.reason;
+  EXPECT_LT(cover.tubesTried, 256);
+  expectCertifiedAndHolding(p, 1e-5);
+}
+
 }  // namespace
 }  // namespace cdpr
 
