@@ -318,10 +318,15 @@ class TubeProver {
     return 0.5 * g * (k == m ? sqr(d_[k]) : d_[k] * d_[m]);
   }
 
-  // The Krawczyk test on the remainder, inflated while it does not prove.
+  // The Krawczyk test on the remainder, inflated while it does not prove. Each attempt encloses
+  // the second derivatives anew, most of a tube's cost. K grows more slowly than the remainder
+  // (its second-order part does not grow at all), so a remainder inflated to kInflation times
+  // |K| proves in one more attempt where 1.5 times took two or failed (nitrile, E in
+  // [0.8 E, E]: 15 tubes where 31 were tried, and the map in half the time).
   bool contract(std::string& reason) {
     const std::string wide = "the Krawczyk test does not contract (the box is too wide)";
     constexpr int kInflations = 3;
+    constexpr double kInflation = 2.5;
     for (int attempt = 0; attempt < kInflations; ++attempt) {
       const IntervalVector hull = t_.enclosure(P_);
       for (int j : system_.positiveVariables())
@@ -361,7 +366,7 @@ class TubeProver {
         return true;
       }
       for (int i = 0; i < N_; ++i) {
-        const double r = std::max(1.5 * K[i].magnitude(), 2.0 * t_.W[i].magnitude());
+        const double r = std::max(kInflation * K[i].magnitude(), 2.0 * t_.W[i].magnitude());
         t_.W[i] = Interval(-r, r);
       }
     }
