@@ -148,17 +148,24 @@ TEST(Cover, LinkingToTheNominalKeepsTheCoversTimeLimit) {
 TEST(Cover, ASaggingCableOffTheCentreIsCoveredWithinAMapsBudget) {
   // The nitrile robot at x = -0.3, z = -0.2, E in [0.8 E, E]: cable 3 carries 4 N and its tangent
   // turns by 20 degrees along it. Its curvature in one slope span was enclosed ~50 times too wide,
-  // and 4096 tubes proved nothing; a map gives each pose 256.
+  // and 4096 tubes proved nothing; a map gives each pose 256. With the remainder inflated to
+  // 1.5 |K| where a tube did not prove, 127 tubes were tried here and 31 at the nominal pose;
+  // inflated to 2.5 |K|, 63 and 15.
   CaseDefinition c = loadCase(test::dataPath("cases/paper-nitrile-1kg.json"));
+  const ExtremaProblem nominal = buildProblem(c);
   c.pose[0] = -0.3;
   c.pose[1] = -0.2;
   const ExtremaProblem p = buildProblem(c);
-  const SquareSystem system(p.robot, p.nominal.scaling);
   CoverOptions options;
   options.maxBoxes = 256;
+  const SquareSystem system(p.robot, p.nominal.scaling);
   const BranchCover cover = coverBranch(p, system, options);
   EXPECT_TRUE(cover.unresolved.empty()) << cover.reason;
-  EXPECT_LT(cover.tubesTried, 256);
+  EXPECT_LT(cover.tubesTried, 100);
+  const SquareSystem nominalSystem(nominal.robot, nominal.nominal.scaling);
+  const BranchCover atNominal = coverBranch(nominal, nominalSystem, options);
+  EXPECT_TRUE(atNominal.unresolved.empty()) << atNominal.reason;
+  EXPECT_LT(atNominal.tubesTried, 24);
   expectCertifiedAndHolding(p, 1e-5);
 }
 
