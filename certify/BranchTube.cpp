@@ -350,9 +350,10 @@ class TubeProver {
         return false;
       }
       bool inside = true;
-      IntervalVector K(N_);
+      IntervalVector residual(N_), K(N_);
       for (int i = 0; i < N_; ++i) {
-        Interval k = -tubeResidual(i);
+        residual[i] = tubeResidual(i);
+        Interval k = -residual[i];
         for (int j = 0; j < N_; ++j) k += M(i, j) * t_.W[j];
         K[i] = k;
         if (!t_.W[i].containsInInterior(k)) inside = false;
@@ -360,6 +361,7 @@ class TubeProver {
       if (inside) {
         t_.uniqueIn = t_.W;
         t_.W = K;
+        tighten(residual);
         // Only the sensitivities need these: made for proven tubes alone.
         t_.CdHp.resize(N_);
         for (int j = 0; j < N_; ++j) t_.CdHp[j] = times(t_.C, sd.dHp[j]);
@@ -372,6 +374,25 @@ class TubeProver {
     }
     reason = wide;
     return false;
+  }
+
+  // The Krawczyk operator again on the proven remainder, intersected: each solution of the slice
+  // lies in K(W) for any W that holds it. An inflated remainder leaves K wider than the
+  // solutions need (the CoGiRo searches took 10 % more boxes at 2.5 |K|); the second
+  // derivatives, enclosed over the wider hull, still hold, so this costs no new enclosure.
+  // residual is C G(0, P) (tubeResidual), which does not depend on the remainder.
+  void tighten(const IntervalVector& residual) {
+    constexpr int kTightenings = 2;
+    for (int pass = 0; pass < kTightenings; ++pass) {
+      const IntervalMatrix M = contraction(t_, d_);
+      IntervalVector K(N_);
+      for (int i = 0; i < N_; ++i) {
+        Interval k = -residual[i];
+        for (int j = 0; j < N_; ++j) k += M(i, j) * t_.W[j];
+        K[i] = intersect(t_.W[i], k);
+      }
+      t_.W = std::move(K);
+    }
   }
 
   const SquareSystem& system_;

@@ -1,7 +1,8 @@
 #include "certify/IrvineEnclosure.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
-#include <vector>
 
 #include "interval/Taylor.hpp"
 
@@ -127,9 +128,13 @@ Dual<Interval, K> mean(G g, const Dual<Interval, K>& C, const Dual<Interval, K>&
 // m equal spans, centres c + (2j + 1 - m) h / (2m) and span h / m, each with its own narrow hull:
 // spans of at most kSlopeSpan (nitrile off the centre of the workspace: Hessians 50 times
 // tighter, and 31 tubes where 256 did not cover the box).
+// At most kMostSpans: a cable close to slack (h in the tens) is then cut coarser, never
+// unbounded.
 constexpr double kSlopeSpan = 0.3;
+constexpr int kMostSpans = 16;
 int spanCount(const Interval& H) {
-  return H.hi > kSlopeSpan ? static_cast<int>(std::ceil(H.hi / kSlopeSpan)) : 1;
+  if (!(H.hi > kSlopeSpan)) return 1;
+  return static_cast<int>(std::ceil(std::min(H.hi / kSlopeSpan, double{kMostSpans})));
 }
 template <typename T>
 T spanCentre(const T& C, const T& H, int j, int spans) {
@@ -288,8 +293,8 @@ std::array<std::array<T, 4>, 2> rotatedGradientForms(const T& fx, const T& fz, c
   // The three flexibility integrands share (1 + s^2)^-3/2: its series once, times each factor.
   // Per span of the slopes: its mid slopes, its hull and the shared factor's series there.
   const int spans = spanCount(baseScalar(H));
-  std::vector<Interval> Cv(spans), S(spans);
-  std::vector<SlopeSeries> base(spans);
+  std::array<Interval, kMostSpans> Cv, S;  // on the stack: this runs for every tube piece
+  std::array<SlopeSeries, kMostSpans> base;
   for (int j = 0; j < spans; ++j) {
     Cv[j] = baseScalar(spanCentre(C, H, j, spans));
     S[j] = slopesHull(Cv[j], baseScalar(H) / spans);
