@@ -126,10 +126,9 @@ Dual<Interval, K> mean(G g, const Dual<Interval, K>& C, const Dual<Interval, K>&
 // S, so a cable whose tangent turns far along its length (a sagging one: h = w L0 / Fx near 1) is
 // enclosed ~50 times too wide. The mean over [c - h/2, c + h/2] is the average of the means over
 // m equal spans, centres c + (2j + 1 - m) h / (2m) and span h / m, each with its own narrow hull:
-// spans of at most kSlopeSpan (nitrile off the centre of the workspace: Hessians 50 times
-// tighter, and 31 tubes where 256 did not cover the box).
-// At most kMostSpans: a cable close to slack (h in the tens) is then cut coarser, never
-// unbounded.
+// spans of at most kSlopeSpan (nitrile at x = -0.3 m: Hessians 50 times tighter, and 127 tubes
+// where 4096 did not cover the box), at most kMostSpans of them (a cable close to slack, h in
+// the tens, is cut coarser, never into unboundedly many).
 constexpr double kSlopeSpan = 0.3;
 constexpr int kMostSpans = 16;
 int spanCount(const Interval& H) {
