@@ -2,8 +2,8 @@
 example), workspace.json (poses spread over the planar robot's workspace, seeded, with E and L0
 uncertainties of several sizes, some near slack) and spatial.json (the 8-cable robot at several
 poses), sources.json (each uncertainty source beyond E and L0 alone and combined, planar and
-spatial) and regions.json (regions of nominal states: an L0 box of nominal lengths, with an
-uncertainty box on top). Run from the repository root: python3 scripts/make_suites.py"""
+spatial), regions.json (regions of nominal states: an L0 box of nominal lengths, with an
+uncertainty box on top) and interior.json (cases whose worst error lies off the vertices). Run from the repository root: python3 scripts/make_suites.py"""
 import json
 import random
 
@@ -212,7 +212,17 @@ regions = {"name": "regions",
                       "+-5 %", tension=[390.0, 400.0]),
            ]}
 
-for suite in (paper, workspace, spatial, sources, regions):
+# Cases whose worst pose error lies off the vertices of the box, where the vertex enumeration is
+# a local answer only (found by comparing it with the certified extrema over poses, masses and E
+# ranges of the planar robot; tests/cli/interior.py checks them with dk alone).
+interior = {"name": "interior",
+            "description": "Cases whose worst pose error lies off the vertices of the box: the "
+                           "vertex enumeration is judged local there.",
+            "cases": ["../cases/interior-aramid-5kg-wide-E.json",
+                      "../cases/interior-aramid-5kg-wide-E-higher.json",
+                      "../cases/interior-aramid-3kg-wide-E.json"]}
+
+for suite in (paper, workspace, spatial, sources, regions, interior):
     with open(f"data/suites/{suite['name']}.json", "w") as f:
         json.dump(suite, f, indent=1)
         f.write("\n")

@@ -33,7 +33,7 @@ gtest_discover_tests(cdpr_tests DISCOVERY_TIMEOUT 60)
 # The command line as a user meets it: exit codes and one-line errors on bad input, the
 # commands end to end, bench's files, hostile input (and every field of a case or robot file
 # mutated), stops from outside, properties of random valid cases.
-foreach(script bad_input commands bench hardening mutations interrupt properties map caspr)
+foreach(script bad_input commands bench hardening mutations interrupt properties map caspr interior)
   add_test(NAME cli_${script}
     COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound> CDPR_MPI=${CDPR_MPI_BUILT}
             python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.py ${PROJECT_SOURCE_DIR}/data)
