@@ -41,7 +41,8 @@ for entry in suite["cases"]:
                for signs in itertools.product((-1, 1), repeat=len(nominal))]
     at_corners = [pose_error(path, kind, c) for c in corners]
 
-    interior = [(c, s) for c, q in certified.items() for s, e in q.items() if e.get("vertex") is None]
+    interior = [(c, s) for c, q in certified.items() for s, e in q.items()
+                if e.get("vertex") is None]
     check(len(interior) > 0, f"{name}: an extremum off the vertices {interior}")
     for coordinate, sense in interior:
         e = certified[coordinate][sense]
@@ -58,7 +59,8 @@ for entry in suite["cases"]:
               f"of the certified bound {sign * bound:.6g} by more than {SHORT:.0%}")
         row, = [r for r in document["results"]
                 if r["coordinate"] == coordinate and r["sense"] == sense]
-        check(row["status"] == "local" and abs(sign * row["value"] - best_corner) <= 1e-12 * abs(best_corner),
+        same = abs(sign * row["value"] - best_corner) <= 1e-12 * abs(best_corner)
+        check(row["status"] == "local" and same,
               f"{label}: compare judges the vertex enumeration's {row['value']:.6g} "
               f"{row['status']}")
 
