@@ -3,7 +3,8 @@ example), workspace.json (poses spread over the planar robot's workspace, seeded
 uncertainties of several sizes, some near slack) and spatial.json (the 8-cable robot at several
 poses), sources.json (each uncertainty source beyond E and L0 alone and combined, planar and
 spatial), regions.json (regions of nominal states: an L0 box of nominal lengths, with an
-uncertainty box on top) and interior.json (cases whose worst error lies off the vertices). Run from the repository root: python3 scripts/make_suites.py"""
+uncertainty box on top) and interior.json (cases whose worst error lies off the vertices, with
+their case files). Run from the repository root: python3 scripts/make_suites.py"""
 import json
 import random
 
@@ -214,13 +215,32 @@ regions = {"name": "regions",
 
 # Cases whose worst pose error lies off the vertices of the box, where the vertex enumeration is
 # a local answer only (found by comparing it with the certified extrema over poses, masses and E
-# ranges of the planar robot; tests/cli/interior.py checks them with dk alone).
+# ranges of the planar robot; tests/cli/interior.py checks them with dk alone). Written as case
+# files too, so that each can be certified on its own.
+WORN = {"E": {"relative": [-0.7, 0.0]}}
+interior_cases = [
+    planar("interior-aramid-5kg-wide-E", "aramid", 5.0, WORN, 1e-10, (-0.3, -0.2, 0.0),
+           "Aramid cables (E = 1e11 Pa), 5 kg, off the centre at x = -0.3 m, E of every cable in "
+           "[0.3 E, E] (worn or unknown cables). The highest dtheta lies on a face of the box, not "
+           "at a vertex: 1.824e-5 rad at E_1 = 0.444 E, E_3 = 0.3 E (the best vertex 1.695e-5 "
+           "rad, 7.1 % less)."),
+    planar("interior-aramid-5kg-wide-E-higher", "aramid", 5.0, WORN, 1e-10, (-0.3, -0.15, 0.0),
+           "As interior-aramid-5kg-wide-E, 5 cm higher (z = -0.15 m). The highest dz lies on a "
+           "face of the box: 5.393e-6 m at E_4 = 0.558 E, E_3 = 0.3 E (the best vertex 5.252e-6 "
+           "m, 2.6 % less)."),
+    planar("interior-aramid-3kg-wide-E", "aramid", 3.0, WORN, 1e-10, (-0.3, -0.25, 0.0),
+           "As interior-aramid-5kg-wide-E with 3 kg, 5 cm lower (z = -0.25 m). The highest dz "
+           "lies on a face of the box: 2.833e-6 m at E_4 = 0.462 E, E_3 = 0.3 E (the best vertex "
+           "2.792e-6 m, 1.4 % less); 19 tubes prove the branch."),
+]
+for case in interior_cases:
+    with open(f"data/cases/{case['name']}.json", "w") as f:
+        json.dump(case, f, indent=1)
+        f.write("\n")
 interior = {"name": "interior",
             "description": "Cases whose worst pose error lies off the vertices of the box: the "
                            "vertex enumeration is judged local there.",
-            "cases": ["../cases/interior-aramid-5kg-wide-E.json",
-                      "../cases/interior-aramid-5kg-wide-E-higher.json",
-                      "../cases/interior-aramid-3kg-wide-E.json"]}
+            "cases": [f"../cases/{case['name']}.json" for case in interior_cases]}
 
 for suite in (paper, workspace, spatial, sources, regions, interior):
     with open(f"data/suites/{suite['name']}.json", "w") as f:

@@ -32,7 +32,8 @@ gtest_discover_tests(cdpr_tests DISCOVERY_TIMEOUT 60)
 
 # The command line as a user meets it: exit codes and one-line errors on bad input, the
 # commands end to end, bench's files, hostile input (and every field of a case or robot file
-# mutated), stops from outside, properties of random valid cases.
+# mutated), stops from outside, properties of random valid cases, cases whose extrema lie off the
+# vertices.
 foreach(script bad_input commands bench hardening mutations interrupt properties map caspr interior)
   add_test(NAME cli_${script}
     COMMAND ${CMAKE_COMMAND} -E env CDPRBOUND=$<TARGET_FILE:cdprbound> CDPR_MPI=${CDPR_MPI_BUILT}
