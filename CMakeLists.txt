@@ -76,6 +76,7 @@ add_library(cdpr_certify
   certify/CertifiedContinuation.cpp
   certify/BranchTube.cpp
   certify/PoseStiffness.cpp
+  certify/ForceDirections.cpp
   certify/PoseCell.cpp
   certify/PoseCellForms.cpp
   certify/PoseCellProver.cpp

@@ -6,16 +6,22 @@
 // the inverse at the sub-box's centre: a lower bound of what an interval enclosure of I - C J can
 // reach, to choose a formulation by. Then the two proofs themselves on the sub-box around the
 // centre: the tube in the cables' frames (BranchTube) and the pose-only cell (PoseCell), whether
-// each proves and in how long.
+// each proves and in how long. Last the pose cell on slices of the box, thin across the
+// directions the forces change fastest in and spanning central parts of the box along the others.
 //   cdpr_conditioning CASE.json [FRACTION ...]   (sub-boxes of that fraction of every side)
 #include <Eigen/Dense>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <random>
 
 #include "certify/BranchCover.hpp"
+#include "certify/BranchTube.hpp"
 #include "certify/CableFrames.hpp"
+#include "certify/ForceDirections.hpp"
 #include "certify/PoseCell.hpp"
+#include "certify/PoseCellForms.hpp"
+#include "certify/PoseStiffness.hpp"
 #include "io/CaseFile.hpp"
 #include "kinematics/Continuation.hpp"
 #include "problem/BuildProblem.hpp"
@@ -95,6 +101,108 @@ void probe(const ExtremaProblem& p, double fraction, int samples) {
   std::printf("\n");
 }
 
+// Slices of the box around its centre (ForceDirections): thin (the fraction `thin` of the box's
+// reach) across the directions in which the cables' forces change fastest relative to their size,
+// spanning the central fraction `wide` of the box along the others.
+void slice(const ExtremaProblem& p, double thin, double wide) {
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const IntervalParameters P = parametersOf(p, p.box.centralSides<Interval>(wide));
+  const Eigen::VectorXd uc = continueBranch(system, system.toScaled(p.nominal.configuration),
+                                            p.nominal.parameters, midpoint(P));
+  const ForceDirections f = forceDirections(system, P, uc);
+  std::vector<Interval> S;
+  for (int a = 0; a < f.thin; ++a) S.push_back(Interval(-thin, thin) * f.reach(a));
+  const ParameterCell cell = sliceOf(f, S);
+  // What a chord frame fixed over the slice costs a cable's Krawczyk test, against a frame that
+  // turns with the chord: I - C D at points of the slice (the branch by continuation), D in the
+  // centre's chord frame or in the point's own, C the inverse of D at the centre.
+  double fixedFrame = 0, turningFrame = 0;
+  {
+    const int dof = system.dof(), n = system.cableCount(), m = static_cast<int>(f.V.rows());
+    const double Fs = system.scaling().force;
+    auto flexibility = [&](int i, const Eigen::VectorXd& u, const CableParameters& q,
+                           const Eigen::Matrix2d* frame) {
+      const Eigen::Vector2d F = u.segment(dof + 2 * i, 2) * Fs;
+      const Eigen::Matrix2d Q = frame ? *frame : chordFrame(F, p.robot.weightPerLength(i), q.L0[i]);
+      const Eigen::Vector2d an = Q.transpose() * F;
+      return Eigen::Matrix2d(midpoint(rotatedCable(p.robot, i, Interval(an[0]), Interval(an[1]),
+                                                   Interval(q.L0[i]), Interval(1.0 / q.E[i]), Q)
+                                          .D));
+    };
+    std::vector<Eigen::Matrix2d> frames, inverse;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d F = uc.segment(dof + 2 * i, 2) * Fs;
+      frames.push_back(chordFrame(F, p.robot.weightPerLength(i), f.box.centre.L0[i]));
+      inverse.push_back(flexibility(i, uc, f.box.centre, &frames[i]).inverse());
+    }
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (int k = 0, taken = 0; k < 400 && taken < 40; ++k) {
+      Eigen::VectorXd s(f.thin), d(m);
+      for (int a = 0; a < f.thin; ++a) s[a] = S[a].hi * unit(rng);
+      for (int a = 0; a < m; ++a) d[a] = unit(rng);
+      const CableParameters q = f.at(s, d);
+      bool inside = true;
+      for (int i = 0; i < n; ++i) inside = inside && P.L0[i].contains(q.L0[i]);
+      if (!inside) continue;
+      ++taken;
+      const Eigen::VectorXd u = continueBranch(system, uc, f.box.centre, q);
+      for (int i = 0; i < n; ++i) {
+        const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+        auto norm = [](const Eigen::Matrix2d& A) {
+          return A.cwiseAbs().rowwise().sum().maxCoeff();
+        };
+        fixedFrame = std::max(fixedFrame, norm(I - inverse[i] * flexibility(i, u, q, &frames[i])));
+        turningFrame = std::max(turningFrame, norm(I - inverse[i] * flexibility(i, u, q, nullptr)));
+      }
+    }
+  }
+  const auto started = std::chrono::steady_clock::now();
+  TubeFailure failure;
+  const bool proven = provePoseCell(system, cell, uc, &failure).has_value();
+  const double ms =
+      1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::printf(
+      "thin %-6g across %d, wide %-5g I - C D sampled: fixed frame %8.3g, turning %8.3g %8s "
+      "%7.2f %s\n",
+      thin, f.thin, wide, fixedFrame, turningFrame, proven ? "proven" : "no", ms,
+      proven ? "" : failure.reason.c_str());
+}
+
+// Every slice of the whole box `thin` of its reach thick across the fast directions (a grid over
+// their reach; the slices the box's zonotope misses are tried too): how many prove, how long.
+void sliceGrid(const ExtremaProblem& p, double thin) {
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const IntervalParameters P = parametersOf(p, p.box.sides<Interval>());
+  const Eigen::VectorXd uc = continueBranch(system, system.toScaled(p.nominal.configuration),
+                                            p.nominal.parameters, midpoint(P));
+  const ForceDirections f = forceDirections(system, P, uc);
+  const int per = static_cast<int>(std::ceil(1 / thin - 1e-9));
+  long pieces = 1, proven = 0, lost = 0;
+  for (int a = 0; a < f.thin; ++a) pieces *= per;
+  const auto started = std::chrono::steady_clock::now();
+  for (long k = 0; k < pieces; ++k) {
+    std::vector<Interval> S;
+    long rest = k;
+    for (int a = 0; a < f.thin; ++a, rest /= per) {
+      const double lo = -1 + 2.0 * (rest % per) / per;
+      S.push_back(Interval(lo, lo + 2.0 / per) * f.reach(a));
+    }
+    const ParameterCell cell = sliceOf(f, S);
+    try {
+      const Eigen::VectorXd u = continueBranch(system, uc, f.box.centre, cell.centre);
+      proven += provePoseCell(system, cell, u).has_value();
+    } catch (const ModelError&) {
+      ++lost;
+    }
+  }
+  const double s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::printf(
+      "slices %g of the reach across %d: %ld tried, %ld proven, %ld without a branch, %.2f s\n",
+      thin, f.thin, pieces, proven, lost, s);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,6 +218,9 @@ int main(int argc, char** argv) {
     for (int a = 2; a < argc; ++a) fractions.push_back(std::atof(argv[a]));
     if (fractions.empty()) fractions = {1.0, 0.3, 0.1, 0.03};
     for (double f : fractions) probe(p, f, 300);
+    for (double wide : {1.0, 0.5, 0.3, 0.1})
+      for (double f : fractions) slice(p, f, wide);
+    for (double f : fractions) sliceGrid(p, f);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cdpr_conditioning: %s\n", e.what());
     return 1;

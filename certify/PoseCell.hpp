@@ -31,8 +31,34 @@
 
 namespace cdpr {
 
+// Where a pose cell proves the branch: the parameters p~ + M t for every t in T, in the
+// coordinates (L0 [m], kappa [1/Pa]) of every cable (2n of them). An axis-aligned box is M = the
+// unit vectors of its sides that are not points; a parallelotope (M's columns along the robot's
+// self-stress) lets a cell be thin where the forces change fast and wide where they do not.
+struct ParameterCell {
+  IntervalParameters hull;        // encloses the cell; the other parameters are points
+  CableParameters centre;         // p~, where the branch is solved
+  Eigen::MatrixXd directions;     // M: 2n x m
+  std::vector<Interval> extents;  // T (m), around 0
+  // The cell is the part of p~ + M T inside its hull (a slice of a box): M's columns may then be
+  // redundant (the thin directions and the box's own offsets projected off them), and the proof
+  // encloses what is linear in the parameters both along M and over the hull.
+  bool sliced = false;
+};
+// (L0, kappa = 1/E) of every cable.
+std::vector<double> coordinatesOf(const CableParameters& p);
+// The box P as a cell, centred at mid P.
+ParameterCell axisCell(const IntervalParameters& P);
+// The parallelotope p~ + M T (its hull from them), the other parameters as in `base`; with a
+// slice box, the part of it inside that box.
+ParameterCell parallelotopeCell(const IntervalParameters& base, const CableParameters& centre,
+                                const Eigen::MatrixXd& M, const std::vector<Interval>& T,
+                                const IntervalParameters* slice = nullptr);
+
 struct PoseCell {
-  IntervalParameters box;           // P
+  IntervalParameters box;      // P, the hull of the cell
+  Eigen::MatrixXd directions;  // the cell p~ + M t, t in T (ParameterCell)
+  std::vector<Interval> extents;
   std::vector<double> coordinates;  // p~ in (L0, kappa), kappa~ = 1 / E~
   Eigen::VectorXd X;                // X~, the pose at p~ [m, rad]
   Eigen::MatrixXd S;                // dX/dp at p~: dof x 2n, columns L0_1..L0_n, kappa_1..kappa_n
@@ -69,6 +95,11 @@ struct PoseCell {
 // reason in *failure when a cable's or the pose's Krawczyk test does not contract, the slice
 // takes a cable's Fx to 0, or the stiffness is singular.
 std::optional<PoseCell> provePoseCell(const SquareSystem& system, const IntervalParameters& P,
+                                      const Eigen::VectorXd& uTilde,
+                                      TubeFailure* failure = nullptr);
+// The same over a cell of parameters; box() is then the cell's hull, where it holds only on the
+// cell itself.
+std::optional<PoseCell> provePoseCell(const SquareSystem& system, const ParameterCell& cell,
                                       const Eigen::VectorXd& uTilde,
                                       TubeFailure* failure = nullptr);
 

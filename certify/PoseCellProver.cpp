@@ -1,5 +1,6 @@
 #include <Eigen/LU>
 #include <cmath>
+#include <stdexcept>
 
 #include "certify/PoseCell.hpp"
 #include "certify/PoseCellForms.hpp"
@@ -11,25 +12,28 @@ namespace {
 
 class PoseProver {
  public:
-  PoseProver(const SquareSystem& system, const IntervalParameters& P, const Eigen::VectorXd& u)
+  PoseProver(const SquareSystem& system, const ParameterCell& cell, const Eigen::VectorXd& u)
       : system_(system),
         robot_(system.robot()),
-        P_(P),
+        P_(cell.hull),
         n_(system.cableCount()),
         dof_(system.dof()),
         u_(u),
-        mid_(midpoint(P)) {
-    c_.box = P;
-    for (const Interval& E : P.E) kappa_.push_back(1.0 / E);
+        mid_(cell.centre),
+        M_(cell.directions),
+        t_(cell.extents),
+        tZero_(cell.extents.size(), Interval(0.0)) {
+    c_.box = cell.hull;
+    c_.directions = M_;
+    c_.extents = t_;
+    if (cell.sliced) hullOffsets_ = coordinateOffsets(P_, coordinatesOf(mid_));
+    for (const Interval& E : P_.E) kappa_.push_back(1.0 / E);
+    for (int a = 0; a < static_cast<int>(t_.size()); ++a) all_.push_back(a);
   }
 
   std::optional<PoseCell> prove(TubeFailure* failure) {
     std::string why;
     if (centre(why)) {
-      d_ = c_.offsets(P_);
-      zero_.assign(d_.size(), Interval(0.0));
-      for (int k = 0; k < 2 * n_; ++k)
-        if (!exactlyZero(d_[k])) wide_.push_back(k);
       guess();
       if (contract(why)) return std::move(c_);
     }
@@ -52,10 +56,10 @@ class PoseProver {
     }
     toComplianceColumns(Jp, mid_);
     const Eigen::MatrixXd tangent = -lu_.solve(Jp);  // scaled unknowns per unit of (L0, kappa)
-    c_.coordinates.assign(mid_.L0.begin(), mid_.L0.end());
-    for (double E : mid_.E) c_.coordinates.push_back(1.0 / E);
+    c_.coordinates = coordinatesOf(mid_);
     c_.S.resize(dof_, 2 * n_);
     for (int j = 0; j < dof_; ++j) c_.S.row(j) = tangent.row(j) * system_.columnScale(j);
+    St_ = c_.S * M_;
     const double Fs = system_.scaling().force;
     const IntervalVector X = pointBox(c_.X);
     std::vector<CableGeometry> geometry;
@@ -76,6 +80,9 @@ class PoseProver {
       }
       cableC_.push_back(Eigen::Matrix2d(midpoint(rotated.back().D)).inverse());
       frames_.push_back(cable.Q);
+      PoseCell::Cable alongCell = cable;
+      alongCell.S = cable.S * M_;
+      alongCell_.push_back(std::move(alongCell));
       c_.cables.push_back(std::move(cable));
     }
     const PoseStiffness s = poseStiffness(geometry, rotated, frames_);
@@ -85,8 +92,11 @@ class PoseProver {
       return false;
     }
     c_.C = g.inverse();
-    firstOrder_ = times(c_.C, s.alongTangent(c_.S));
-    for (int i = 0; i < n_; ++i) c_.cables[i].T = midpoint(product(s.cables[i].K, s.cables[i].QtJ));
+    firstOrder_ = timesRight(times(c_.C, s.alongTangent(c_.S)), M_);
+    for (int i = 0; i < n_; ++i) {
+      c_.cables[i].T = midpoint(product(s.cables[i].K, s.cables[i].QtJ));
+      alongCell_[i].T = c_.cables[i].T;
+    }
     return true;
   }
 
@@ -96,7 +106,8 @@ class PoseProver {
     const double Fs = system_.scaling().force;
     Eigen::VectorXd poseReach = Eigen::VectorXd::Zero(dof_);
     std::vector<Eigen::Vector2d> cableReach(n_, Eigen::Vector2d::Zero());
-    for (const Eigen::VectorXd& dv : remainderGuessCorners(d_)) {
+    for (const Eigen::VectorXd& corner : remainderGuessCorners(t_)) {
+      const Eigen::VectorXd dv = M_ * corner;
       CableParameters q = mid_;
       for (int i = 0; i < n_; ++i) {
         q.L0[i] += dv[i];
@@ -129,14 +140,36 @@ class PoseProver {
   // The parameter offsets a cable test covers: the whole cell, or its centre alone.
   enum class Span { Cell, Centre };
 
+  // Cable i's rotated forces over the span, for every pose remainder in w and force remainder in
+  // y: along the cell's directions, and where the cell is a slice of its hull, also over the
+  // hull's box (each encloses the same forces: their intersection does too).
+  std::array<Interval, 2> cellForces(int i, Span span, const IntervalVector& w,
+                                     const IntervalVector& y) const {
+    if (span == Span::Centre) return rotatedForces(alongCell_[i], tZero_, w, y);
+    auto an = rotatedForces(alongCell_[i], t_, w, y);
+    if (!hullOffsets_.empty()) {
+      const auto overHull = rotatedForces(c_.cables[i], hullOffsets_, w, y);
+      for (int p = 0; p < 2; ++p) an[p] = intersect(an[p], overHull[p]);
+    }
+    return an;
+  }
+  // The tangent's poses over the cell, X~ + S (p - p~), in the same two ways.
+  IntervalVector cellTangentPoses() const {
+    IntervalVector X = affine(c_.X, St_, t_);
+    if (!hullOffsets_.empty()) {
+      const IntervalVector overHull = affine(c_.X, c_.S, hullOffsets_);
+      for (int j = 0; j < dof_; ++j) X[j] = intersect(X[j], overHull[j]);
+    }
+    return X;
+  }
+
   // The cable's Krawczyk test on its rotated remainder R, for every offset of the span and every
   // pose remainder in w, the poses in Xhull. Returns the enclosure, or nullopt.
   std::optional<IntervalVector> cableTest(int i, Span span, const IntervalVector& w,
                                           const IntervalVector& Xhull,
                                           const IntervalVector& R) const {
     const PoseCell::Cable& c = c_.cables[i];
-    const std::vector<Interval>& d = span == Span::Cell ? d_ : zero_;
-    const auto an = rotatedForces(c_.cables[i], d, w, R);
+    const auto an = cellForces(i, span, w, R);
     const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q);
     if (!rc.valid) return std::nullopt;
     const auto F = axisForces(c.Q, an);
@@ -150,7 +183,7 @@ class PoseProver {
     const IntervalMatrix Mw = product(D, pointMatrix(c.T));
     for (int p = 0; p < 2; ++p) {
       if (span == Span::Cell) {
-        for (int k : wide_) r[p] += centreSlope_[i](p, k) * d[k];
+        for (int a : all_) r[p] += centreSlope_[i](p, a) * t_[a];
         r[p] += secondOrder_[i][p];
       }
       for (int k = 0; k < dof_; ++k) r[p] += (Mw(p, k) - QtJ(p, k)) * w[k];
@@ -189,34 +222,33 @@ class PoseProver {
   // force rates of a stiff cable make wide, by d.
   void prepareCableForms() {
     const IntervalVector noPose(dof_, Interval(0.0)), noRemainder(2, Interval(0.0));
-    const IntervalVector Xt = affine(c_.X, c_.S, d_), X0 = pointBox(c_.X);
+    const IntervalVector Xt = cellTangentPoses(), X0 = pointBox(c_.X);
     for (int i = 0; i < n_; ++i) {
       const PoseCell::Cable& c = c_.cables[i];
-      const auto a0 =
-          rotatedForces(c, std::vector<Interval>(2 * n_, Interval(0.0)), noPose, noRemainder);
+      const PoseCell::Cable& along = alongCell_[i];
+      const auto a0 = rotatedForces(along, tZero_, noPose, noRemainder);
       const auto F0 = axisForces(c.Q, a0);
       const RotatedCable rc0 = rotatedCable(robot_, i, a0[0], a0[1], Interval(mid_.L0[i]),
                                             Interval(c_.coordinates[n_ + i]), c.Q);
       const CableGeometry g0 = cableGeometry(robot_, i, X0, F0[0], F0[1]);
-      centreSlope_.push_back(tangentSlope(i, rc0, g0));
+      centreSlope_.push_back(timesRight(tangentSlope(i, rc0, g0), M_));
       const Interval EA = robot_.cables[i].area() / Interval(c_.coordinates[n_ + i]);
       const CableEndPoint<Interval> e = cableEndPoint(F0[0], F0[1], Interval(mid_.L0[i]), EA,
                                                       Interval(robot_.weightPerLength(i)));
       const Interval ex = e.x - g0.h, ez = e.z - g0.v;
       centreResidual_.push_back({c.Q(0, 0) * ex + c.Q(1, 0) * ez, c.Q(0, 1) * ex + c.Q(1, 1) * ez});
-      const auto an = rotatedForces(c, d_, noPose, noRemainder);
+      const auto an = cellForces(i, Span::Cell, noPose, noRemainder);
       const auto F = axisForces(c.Q, an);
       const RotatedHessians He = hessiansInCompliance(robot_, i, an, P_.L0[i], kappa_[i], c.Q);
       const std::vector<IntervalMatrix> Hg = cableGeometryHessians(robot_, i, Xt, F[0], F[1]);
-      auto direction = [&](int k) {
-        return std::array<Interval, 4>{Interval(c.S(0, k)), Interval(c.S(1, k)),
-                                       Interval(k == i ? 1.0 : 0.0),
-                                       Interval(k == n_ + i ? 1.0 : 0.0)};
+      auto direction = [&](int a) {
+        return std::array<Interval, 4>{Interval(along.S(0, a)), Interval(along.S(1, a)),
+                                       Interval(M_(i, a)), Interval(M_(n_ + i, a))};
       };
-      secondOrder_.push_back(quadraticForm(wide_, d_, 2, [&](std::size_t a, std::size_t b) {
-        const int k = wide_[a], l = wide_[b];
+      secondOrder_.push_back(quadraticForm(all_, t_, 2, [&](std::size_t a, std::size_t b) {
+        const int k = all_[a], l = all_[b];
         const auto rho =
-            residualSecondDerivative(He, Hg, c.Q, direction(k), direction(l), c_.S, k, l);
+            residualSecondDerivative(He, Hg, c.Q, direction(k), direction(l), St_, k, l);
         return IntervalVector{rho[0], rho[1]};
       }));
     }
@@ -239,8 +271,7 @@ class PoseProver {
       }
       if (Y[i].empty()) {
         failingCable_ = i;
-        const auto F = axisForces(
-            c_.cables[i].Q, rotatedForces(c_.cables[i], span == Span::Cell ? d_ : zero_, w, R[i]));
+        const auto F = axisForces(c_.cables[i].Q, cellForces(i, span, w, R[i]));
         why = "the forces of cable " + std::to_string(i + 1) +
               (certainlyPositive(F[0]) ? " are not proven on the box (it is too wide)"
                                        : " reach Fx <= 0 on the box's slice");
@@ -257,7 +288,7 @@ class PoseProver {
   // derivatives over the hull.
   IntervalVector curvature(const IntervalVector& Xhull,
                            const std::vector<IntervalVector>& Y) const {
-    const std::vector<int>& wide = wide_;
+    const std::vector<int>& wide = all_;
     // g''_kl summed over the cables before it meets d_k d_l: the cables' terms cancel (the
     // equilibrium bends little where each cable's forces bend a lot), the product of an interval
     // of either sign with d_k d_l would not.
@@ -268,7 +299,7 @@ class PoseProver {
     std::vector<CableGeometry> geometry;
     std::vector<RotatedCable> rotated;
     for (int i = 0; i < n_; ++i) {
-      const auto an = rotatedForces(c_.cables[i], d_, noPose, Y[i]);
+      const auto an = cellForces(i, Span::Cell, noPose, Y[i]);
       forces.push_back(an);
       const auto F = axisForces(frames_[i], an);
       geometry.push_back(cableGeometry(robot_, i, Xhull, F[0], F[1]));
@@ -284,18 +315,18 @@ class PoseProver {
       const RotatedHessians He =
           hessiansInCompliance(robot_, i, forces[i], P_.L0[i], kappa_[i], c.Q);
       // First derivatives along each parameter: rotated forces y'_k, axis forces F'_k.
-      const IntervalMatrix rates = stiffness.cables[i].forceRates(c_.S);
-      std::vector<std::array<Interval, 4>> v(2 * n_);  // (a', n', L0', kappa')
-      std::vector<std::array<Interval, 2>> Fp(2 * n_);
+      const IntervalMatrix rates = timesRight(stiffness.cables[i].forceRates(c_.S), M_);
+      std::vector<std::array<Interval, 4>> v(m);  // (a', n', L0', kappa') along each direction
+      std::vector<std::array<Interval, 2>> Fp(m);
       for (int k : wide) {
         const Interval y0 = rates(0, k), y1 = rates(1, k);
-        v[k] = {y0, y1, Interval(k == i ? 1.0 : 0.0), Interval(k == n_ + i ? 1.0 : 0.0)};
+        v[k] = {y0, y1, Interval(M_(i, k)), Interval(M_(n_ + i, k))};
         Fp[k] = axisForces(c.Q, {y0, y1});
       }
       for (std::size_t a = 0; a < wide.size(); ++a)
         for (std::size_t b = a; b < wide.size(); ++b) {
           const int k = wide[a], l = wide[b];
-          const auto rho = residualSecondDerivative(He, Hg, c.Q, v[k], v[l], c_.S, k, l);
+          const auto rho = residualSecondDerivative(He, Hg, c.Q, v[k], v[l], St_, k, l);
           const Interval y0 = -(rc.K(0, 0) * rho[0] + rc.K(0, 1) * rho[1]);
           const Interval y1 = -(rc.K(1, 0) * rho[0] + rc.K(1, 1) * rho[1]);
           const auto F2 = axisForces(c.Q, {y0, y1});
@@ -303,15 +334,15 @@ class PoseProver {
             const IntervalMatrix& H = Hg[2 + o];
             Interval w2 = g.wrenchF(o, 0) * F2[0] + g.wrenchF(o, 1) * F2[1];
             for (int x = 0; x < dof_; ++x) {
-              for (int y = 0; y < dof_; ++y) w2 += H(x, y) * (c_.S(x, k) * c_.S(y, l));
-              for (int m = 0; m < 2; ++m)
-                w2 += H(x, dof_ + m) * (c_.S(x, k) * Fp[l][m] + c_.S(x, l) * Fp[k][m]);
+              for (int y = 0; y < dof_; ++y) w2 += H(x, y) * (St_(x, k) * St_(y, l));
+              for (int f = 0; f < 2; ++f)
+                w2 += H(x, dof_ + f) * (St_(x, k) * Fp[l][f] + St_(x, l) * Fp[k][f]);
             }
             pair[a * m + b][o] += w2;
           }
         }
     }
-    return quadraticForm(wide, d_, dof_,
+    return quadraticForm(wide, t_, dof_,
                          [&](std::size_t a, std::size_t b) { return pair[a * m + b]; });
   }
 
@@ -326,7 +357,7 @@ class PoseProver {
     if (!provesCables(Span::Centre, noPose, X0, R0, Y0, why)) return false;
     G0 = appliedWrenchOf(robot_);
     for (int i = 0; i < n_; ++i) {
-      const auto F0 = axisForces(frames_[i], rotatedForces(c_.cables[i], zero_, noPose, Y0[i]));
+      const auto F0 = axisForces(frames_[i], rotatedForces(alongCell_[i], tZero_, noPose, Y0[i]));
       const CableGeometry g0 = cableGeometry(robot_, i, X0, F0[0], F0[1]);
       for (int k = 0; k < dof_; ++k) G0[k] += g0.wrench[k];
     }
@@ -340,21 +371,21 @@ class PoseProver {
     prepareCableForms();
     // The curvature is needed on the tangent's segments only, X~ + t S d, where the pose has no
     // remainder: its own cable proofs there, once, so that it does not grow with W.
-    const IntervalVector Xtangent = affine(c_.X, c_.S, d_);
+    const IntervalVector Xtangent = cellTangentPoses();
     std::vector<IntervalVector> tangentRemainders = remainders_, Yt;
     if (!provesCables(Span::Cell, noPose, Xtangent, tangentRemainders, Yt, why)) return false;
     const IntervalVector curved = curvature(Xtangent, Yt);
     IntervalVector G0;
     if (!centreEquilibrium(G0, why)) return false;
     for (int attempt = 0; attempt < kInflations; ++attempt) {
-      IntervalVector Xhull = affine(c_.X, c_.S, d_);
+      IntervalVector Xhull = cellTangentPoses();
       for (int j = 0; j < dof_; ++j) Xhull[j] += c_.W[j];
       std::vector<IntervalVector> Y;
       if (!provesCables(Span::Cell, c_.W, Xhull, remainders_, Y, why)) return false;
       std::vector<CableGeometry> geometry;
       std::vector<RotatedCable> rotated;
       for (int i = 0; i < n_; ++i) {
-        const auto an = rotatedForces(c_.cables[i], d_, c_.W, Y[i]);
+        const auto an = cellForces(i, Span::Cell, c_.W, Y[i]);
         const auto F = axisForces(frames_[i], an);
         geometry.push_back(cableGeometry(robot_, i, Xhull, F[0], F[1]));
         rotated.push_back(rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], frames_[i]));
@@ -366,8 +397,7 @@ class PoseProver {
       for (int r = 0; r < dof_; ++r) {
         Interval k = Interval(0.0);
         for (int m = 0; m < dof_; ++m) k -= c_.C(r, m) * G0[m];
-        for (int j = 0; j < 2 * n_; ++j)
-          if (!exactlyZero(d_[j])) k -= firstOrder_(r, j) * d_[j];
+        for (int a : all_) k -= firstOrder_(r, a) * t_[a];
         for (int m = 0; m < dof_; ++m) k -= c_.C(r, m) * curved[m];
         for (int m = 0; m < dof_; ++m) k += (Interval(r == m ? 1.0 : 0.0) - CGX(r, m)) * c_.W[m];
         K[r] = k;
@@ -391,14 +421,18 @@ class PoseProver {
   const Eigen::VectorXd u_;
   const CableParameters mid_;  // mid P, where the branch u_ was solved
   PoseCell c_;
-  std::vector<Interval> d_;     // the cell's offsets p - p~
-  std::vector<Interval> zero_;  // the centre's
+  const Eigen::MatrixXd M_;                 // the cell's directions in (L0, kappa)
+  const std::vector<Interval> t_;           // its extents along them
+  const std::vector<Interval> tZero_;       // the centre's
+  std::vector<int> all_;                    // 0 .. m - 1
+  Eigen::MatrixXd St_;                      // the pose's tangent along the directions, S M
+  std::vector<PoseCell::Cable> alongCell_;  // every cable's forces along them: S_i M
+  std::vector<Interval> hullOffsets_;       // a slice's hull, p - p~ (empty for other cells)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   std::vector<Eigen::Matrix2d> cableC_, frames_;
   std::vector<IntervalVector> remainders_;
   std::vector<Interval> kappa_;  // the compliances over P
   IntervalMatrix firstOrder_;    // C (G_X S + G_p) at the centre: zero but for rounding
-  std::vector<int> wide_;        // the offsets that are not points
   std::vector<IntervalVector> centreResidual_;  // every cable's rho at the centre
   std::vector<IntervalMatrix> centreSlope_;     // every cable's tangentSlope at the centre
   std::vector<IntervalVector> secondOrder_;     // every cable's second-order term over the cell
@@ -407,9 +441,63 @@ class PoseProver {
 
 }  // namespace
 
+std::vector<double> coordinatesOf(const CableParameters& p) {
+  std::vector<double> c(p.L0);
+  for (double E : p.E) c.push_back(1.0 / E);
+  return c;
+}
+
+ParameterCell axisCell(const IntervalParameters& P) {
+  ParameterCell cell{P, midpoint(P), {}, {}, false};
+  const std::vector<Interval> d = coordinateOffsets(P, coordinatesOf(cell.centre));
+  std::vector<int> wide;
+  for (int k = 0; k < static_cast<int>(d.size()); ++k)
+    if (!exactlyZero(d[k])) wide.push_back(k);
+  cell.directions =
+      Eigen::MatrixXd::Zero(static_cast<int>(d.size()), static_cast<int>(wide.size()));
+  for (std::size_t a = 0; a < wide.size(); ++a) {
+    cell.directions(wide[a], static_cast<int>(a)) = 1;
+    cell.extents.push_back(d[wide[a]]);
+  }
+  return cell;
+}
+
+ParameterCell parallelotopeCell(const IntervalParameters& base, const CableParameters& centre,
+                                const Eigen::MatrixXd& M, const std::vector<Interval>& T,
+                                const IntervalParameters* slice) {
+  const int n = static_cast<int>(centre.L0.size());
+  ParameterCell cell{base, centre, M, T, false};
+  for (int i = 0; i < n; ++i) {
+    Interval L0(centre.L0[i]), kappa = 1.0 / Interval(centre.E[i]);
+    for (std::size_t a = 0; a < T.size(); ++a) {
+      L0 += M(i, static_cast<int>(a)) * T[a];
+      kappa += M(n + i, static_cast<int>(a)) * T[a];
+    }
+    if (!certainlyPositive(kappa) || !certainlyPositive(L0))
+      throw std::invalid_argument("a parameter cell reaches a rest length or compliance <= 0");
+    cell.hull.L0[i] = L0;
+    cell.hull.E[i] = 1.0 / kappa;
+  }
+  if (slice) {
+    for (int i = 0; i < n; ++i) {
+      cell.hull.L0[i] = intersect(cell.hull.L0[i], slice->L0[i]);
+      cell.hull.E[i] = intersect(cell.hull.E[i], slice->E[i]);
+      if (cell.hull.L0[i].lo > cell.hull.L0[i].hi || cell.hull.E[i].lo > cell.hull.E[i].hi)
+        throw std::invalid_argument("a slice of parameters misses its box");
+    }
+    cell.sliced = true;
+  }
+  return cell;
+}
+
+std::optional<PoseCell> provePoseCell(const SquareSystem& system, const ParameterCell& cell,
+                                      const Eigen::VectorXd& uTilde, TubeFailure* failure) {
+  return PoseProver(system, cell, uTilde).prove(failure);
+}
+
 std::optional<PoseCell> provePoseCell(const SquareSystem& system, const IntervalParameters& P,
                                       const Eigen::VectorXd& uTilde, TubeFailure* failure) {
-  return PoseProver(system, P, uTilde).prove(failure);
+  return provePoseCell(system, axisCell(P), uTilde, failure);
 }
 
 }  // namespace cdpr
