@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <stdexcept>
 
 #include "certify/BranchCover.hpp"
 #include "certify/BranchTube.hpp"
@@ -178,7 +179,7 @@ void sliceGrid(const ExtremaProblem& p, double thin) {
                                             p.nominal.parameters, midpoint(P));
   const ForceDirections f = forceDirections(system, P, uc);
   const int per = static_cast<int>(std::ceil(1 / thin - 1e-9));
-  long pieces = 1, proven = 0, lost = 0;
+  long pieces = 1, proven = 0, lost = 0, outside = 0;
   for (int a = 0; a < f.thin; ++a) pieces *= per;
   const auto started = std::chrono::steady_clock::now();
   for (long k = 0; k < pieces; ++k) {
@@ -188,19 +189,22 @@ void sliceGrid(const ExtremaProblem& p, double thin) {
       const double lo = -1 + 2.0 * (rest % per) / per;
       S.push_back(Interval(lo, lo + 2.0 / per) * f.reach(a));
     }
-    const ParameterCell cell = sliceOf(f, S);
     try {
+      const ParameterCell cell = sliceOf(f, S);
       const Eigen::VectorXd u = continueBranch(system, uc, f.box.centre, cell.centre);
       proven += provePoseCell(system, cell, u).has_value();
     } catch (const ModelError&) {
       ++lost;
+    } catch (const std::invalid_argument&) {
+      ++outside;  // the slice misses the box
     }
   }
   const double s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::printf(
-      "slices %g of the reach across %d: %ld tried, %ld proven, %ld without a branch, %.2f s\n",
-      thin, f.thin, pieces, proven, lost, s);
+      "slices %g of the reach across %d: %ld in the grid, %ld miss the box, %ld proven, %ld "
+      "without a branch, %.2f s\n",
+      thin, f.thin, pieces, outside, proven, lost, s);
 }
 
 }  // namespace
