@@ -170,41 +170,89 @@ void slice(const ExtremaProblem& p, double thin, double wide) {
       proven ? "" : failure.reason.c_str());
 }
 
-// Every slice of the whole box `thin` of its reach thick across the fast directions (a grid over
-// their reach; the slices the box's zonotope misses are tried too): how many prove, how long.
-void sliceGrid(const ExtremaProblem& p, double thin) {
+// Whether the box's fast coordinates reach the rectangle S: the zonotope V_thin^T [-1, 1]^m
+// against S by separating axes (S's own and the normals of the zonotope's generators), for one
+// or two fast directions; more are assumed to meet it.
+bool reaches(const ForceDirections& f, const std::vector<Interval>& S) {
+  const int k = f.thin, m = static_cast<int>(f.V.rows());
+  if (k > 2) return true;
+  std::vector<Eigen::Vector2d> axes{Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1)};
+  if (k == 2)
+    for (int j = 0; j < m; ++j) axes.emplace_back(-f.V(j, 1), f.V(j, 0));
+  for (const Eigen::Vector2d& u : axes) {
+    double zonotope = 0, centre = 0, half = 0;
+    for (int j = 0; j < m; ++j)
+      zonotope += std::abs(u[0] * f.V(j, 0) + (k == 2 ? u[1] * f.V(j, 1) : 0));
+    for (int a = 0; a < k; ++a) {
+      centre += u[a] * S[a].mid();
+      half += std::abs(u[a]) * 0.5 * S[a].width();
+    }
+    if (centre - half > zonotope || centre + half < -zonotope) return false;
+  }
+  return true;
+}
+
+// A cover of the whole box by slices across the fast directions, as a cover would make it:
+// slices +-`coarsest` of the box's reach first, each one that does not prove cut in two across
+// every fast direction, down to +-`finest`; slices the box does not reach are skipped.
+void sliceCover(const ExtremaProblem& p, double coarsest, double finest) {
   const SquareSystem system(p.robot, p.nominal.scaling);
   const IntervalParameters P = parametersOf(p, p.box.sides<Interval>());
   const Eigen::VectorXd uc = continueBranch(system, system.toScaled(p.nominal.configuration),
                                             p.nominal.parameters, midpoint(P));
   const ForceDirections f = forceDirections(system, P, uc);
-  const int per = static_cast<int>(std::ceil(1 / thin - 1e-9));
-  long pieces = 1, proven = 0, lost = 0, outside = 0;
-  for (int a = 0; a < f.thin; ++a) pieces *= per;
-  const auto started = std::chrono::steady_clock::now();
-  for (long k = 0; k < pieces; ++k) {
+  const int k = f.thin;
+  std::vector<std::vector<Interval>> todo;
+  const int per = static_cast<int>(std::ceil(1 / coarsest - 1e-9));
+  long grid = 1;
+  for (int a = 0; a < k; ++a) grid *= per;
+  for (long g = 0; g < grid; ++g) {
     std::vector<Interval> S;
-    long rest = k;
-    for (int a = 0; a < f.thin; ++a, rest /= per) {
+    long rest = g;
+    for (int a = 0; a < k; ++a, rest /= per) {
       const double lo = -1 + 2.0 * (rest % per) / per;
       S.push_back(Interval(lo, lo + 2.0 / per) * f.reach(a));
     }
+    todo.push_back(S);
+  }
+  long tried = 0, proven = 0, missed = 0, skipped = 0;
+  const auto started = std::chrono::steady_clock::now();
+  while (!todo.empty()) {
+    const std::vector<Interval> S = todo.back();
+    todo.pop_back();
+    if (!reaches(f, S)) {
+      ++skipped;
+      continue;
+    }
+    ++tried;
+    bool ok = false;
     try {
       const ParameterCell cell = sliceOf(f, S);
       const Eigen::VectorXd u = continueBranch(system, uc, f.box.centre, cell.centre);
-      proven += provePoseCell(system, cell, u).has_value();
-    } catch (const ModelError&) {
-      ++lost;
-    } catch (const std::invalid_argument&) {
-      ++outside;  // the slice misses the box
+      ok = provePoseCell(system, cell, u).has_value();
+    } catch (const std::exception&) {
+    }
+    if (ok) {
+      ++proven;
+      continue;
+    }
+    if (0.5 * S[0].width() / f.reach(0) <= finest * 1.0001) {
+      ++missed;
+      continue;
+    }
+    for (int c = 0; c < (1 << k); ++c) {
+      std::vector<Interval> half = S;
+      for (int a = 0; a < k; ++a)
+        half[a] = c >> a & 1 ? Interval(S[a].mid(), S[a].hi) : Interval(S[a].lo, S[a].mid());
+      todo.push_back(half);
     }
   }
   const double s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::printf(
-      "slices %g of the reach across %d: %ld in the grid, %ld miss the box, %ld proven, %ld "
-      "without a branch, %.2f s\n",
-      thin, f.thin, pieces, outside, proven, lost, s);
+      "slice cover +-%g down to +-%g of the reach across %d: %ld tried, %ld proven, %ld "
+      "not proven at the finest, %ld outside the box, %.2f s\n",
+      coarsest, finest, k, tried, proven, missed, skipped, s);
 }
 
 }  // namespace
@@ -224,7 +272,7 @@ int main(int argc, char** argv) {
     for (double f : fractions) probe(p, f, 300);
     for (double wide : {1.0, 0.5, 0.3, 0.1})
       for (double f : fractions) slice(p, f, wide);
-    for (double f : fractions) sliceGrid(p, f);
+    for (double f : fractions) sliceCover(p, 0.25, f);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cdpr_conditioning: %s\n", e.what());
     return 1;
