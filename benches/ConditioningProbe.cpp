@@ -13,11 +13,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
 #include "certify/BranchCover.hpp"
-#include "certify/BranchTube.hpp"
 #include "certify/CableFrames.hpp"
 #include "certify/ForceDirections.hpp"
 #include "certify/PoseCell.hpp"
@@ -102,71 +102,82 @@ void probe(const ExtremaProblem& p, double fraction, int samples) {
   std::printf("\n");
 }
 
+// The box's central fraction `wide`, the branch at its centre and its fast directions.
+struct Centred {
+  Centred(const ExtremaProblem& p, double wide)
+      : system(p.robot, p.nominal.scaling),
+        P(parametersOf(p, p.box.centralSides<Interval>(wide))),
+        u(continueBranch(system, system.toScaled(p.nominal.configuration), p.nominal.parameters,
+                         midpoint(P))),
+        f(forceDirections(system, P, u)) {}
+  const SquareSystem system;
+  const IntervalParameters P;
+  const Eigen::VectorXd u;
+  const ForceDirections f;
+};
+
+// What a chord frame fixed over the slice S costs a cable's Krawczyk test, against a frame that
+// turns with the chord: the largest row sum of I - C D over the cables at 40 points of the slice
+// (the branch by continuation), D in the centre's chord frame or in the point's own, C the
+// inverse of D at the centre. Returns (fixed, turning).
+std::pair<double, double> sampledContraction(const ExtremaProblem& p, const Centred& c,
+                                             const std::vector<Interval>& S) {
+  const ForceDirections& f = c.f;
+  const int dof = c.system.dof(), n = c.system.cableCount(), m = static_cast<int>(f.V.rows());
+  const double Fs = c.system.scaling().force;
+  auto flexibility = [&](int i, const Eigen::VectorXd& u, const CableParameters& q,
+                         const Eigen::Matrix2d* frame) {
+    const Eigen::Vector2d F = u.segment(dof + 2 * i, 2) * Fs;
+    const Eigen::Matrix2d Q = frame ? *frame : chordFrame(F, p.robot.weightPerLength(i), q.L0[i]);
+    const Eigen::Vector2d an = Q.transpose() * F;
+    return Eigen::Matrix2d(midpoint(rotatedCable(p.robot, i, Interval(an[0]), Interval(an[1]),
+                                                 Interval(q.L0[i]), Interval(1.0 / q.E[i]), Q)
+                                        .D));
+  };
+  auto rowSum = [](const Eigen::Matrix2d& A) { return A.cwiseAbs().rowwise().sum().maxCoeff(); };
+  std::vector<Eigen::Matrix2d> frames, inverse;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d F = c.u.segment(dof + 2 * i, 2) * Fs;
+    frames.push_back(chordFrame(F, p.robot.weightPerLength(i), f.box.centre.L0[i]));
+    inverse.push_back(flexibility(i, c.u, f.box.centre, &frames[i]).inverse());
+  }
+  double fixed = 0, turning = 0;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int k = 0, taken = 0; k < 400 && taken < 40; ++k) {
+    Eigen::VectorXd s(f.thin), d(m);
+    for (int a = 0; a < f.thin; ++a) s[a] = S[a].hi * unit(rng);
+    for (int a = 0; a < m; ++a) d[a] = unit(rng);
+    const std::optional<CableParameters> q = f.at(s, d);
+    if (!q) continue;
+    ++taken;
+    const Eigen::VectorXd u = continueBranch(c.system, c.u, f.box.centre, *q);
+    const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+    for (int i = 0; i < n; ++i) {
+      fixed = std::max(fixed, rowSum(I - inverse[i] * flexibility(i, u, *q, &frames[i])));
+      turning = std::max(turning, rowSum(I - inverse[i] * flexibility(i, u, *q, nullptr)));
+    }
+  }
+  return {fixed, turning};
+}
+
 // Slices of the box around its centre (ForceDirections): thin (the fraction `thin` of the box's
 // reach) across the directions in which the cables' forces change fastest relative to their size,
 // spanning the central fraction `wide` of the box along the others.
 void slice(const ExtremaProblem& p, double thin, double wide) {
-  const SquareSystem system(p.robot, p.nominal.scaling);
-  const IntervalParameters P = parametersOf(p, p.box.centralSides<Interval>(wide));
-  const Eigen::VectorXd uc = continueBranch(system, system.toScaled(p.nominal.configuration),
-                                            p.nominal.parameters, midpoint(P));
-  const ForceDirections f = forceDirections(system, P, uc);
+  const Centred c(p, wide);
   std::vector<Interval> S;
-  for (int a = 0; a < f.thin; ++a) S.push_back(Interval(-thin, thin) * f.reach(a));
-  const ParameterCell cell = sliceOf(f, S);
-  // What a chord frame fixed over the slice costs a cable's Krawczyk test, against a frame that
-  // turns with the chord: I - C D at points of the slice (the branch by continuation), D in the
-  // centre's chord frame or in the point's own, C the inverse of D at the centre.
-  double fixedFrame = 0, turningFrame = 0;
-  {
-    const int dof = system.dof(), n = system.cableCount(), m = static_cast<int>(f.V.rows());
-    const double Fs = system.scaling().force;
-    auto flexibility = [&](int i, const Eigen::VectorXd& u, const CableParameters& q,
-                           const Eigen::Matrix2d* frame) {
-      const Eigen::Vector2d F = u.segment(dof + 2 * i, 2) * Fs;
-      const Eigen::Matrix2d Q = frame ? *frame : chordFrame(F, p.robot.weightPerLength(i), q.L0[i]);
-      const Eigen::Vector2d an = Q.transpose() * F;
-      return Eigen::Matrix2d(midpoint(rotatedCable(p.robot, i, Interval(an[0]), Interval(an[1]),
-                                                   Interval(q.L0[i]), Interval(1.0 / q.E[i]), Q)
-                                          .D));
-    };
-    std::vector<Eigen::Matrix2d> frames, inverse;
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector2d F = uc.segment(dof + 2 * i, 2) * Fs;
-      frames.push_back(chordFrame(F, p.robot.weightPerLength(i), f.box.centre.L0[i]));
-      inverse.push_back(flexibility(i, uc, f.box.centre, &frames[i]).inverse());
-    }
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    for (int k = 0, taken = 0; k < 400 && taken < 40; ++k) {
-      Eigen::VectorXd s(f.thin), d(m);
-      for (int a = 0; a < f.thin; ++a) s[a] = S[a].hi * unit(rng);
-      for (int a = 0; a < m; ++a) d[a] = unit(rng);
-      const CableParameters q = f.at(s, d);
-      bool inside = true;
-      for (int i = 0; i < n; ++i) inside = inside && P.L0[i].contains(q.L0[i]);
-      if (!inside) continue;
-      ++taken;
-      const Eigen::VectorXd u = continueBranch(system, uc, f.box.centre, q);
-      for (int i = 0; i < n; ++i) {
-        const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
-        auto norm = [](const Eigen::Matrix2d& A) {
-          return A.cwiseAbs().rowwise().sum().maxCoeff();
-        };
-        fixedFrame = std::max(fixedFrame, norm(I - inverse[i] * flexibility(i, u, q, &frames[i])));
-        turningFrame = std::max(turningFrame, norm(I - inverse[i] * flexibility(i, u, q, nullptr)));
-      }
-    }
-  }
+  for (int a = 0; a < c.f.thin; ++a) S.push_back(Interval(-thin, thin) * c.f.reach(a));
+  const auto [fixedFrame, turningFrame] = sampledContraction(p, c, S);
   const auto started = std::chrono::steady_clock::now();
   TubeFailure failure;
-  const bool proven = provePoseCell(system, cell, uc, &failure).has_value();
+  const bool proven = provePoseCell(c.system, sliceOf(c.f, S), c.u, &failure).has_value();
   const double ms =
       1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::printf(
       "thin %-6g across %d, wide %-5g I - C D sampled: fixed frame %8.3g, turning %8.3g %8s "
       "%7.2f %s\n",
-      thin, f.thin, wide, fixedFrame, turningFrame, proven ? "proven" : "no", ms,
+      thin, c.f.thin, wide, fixedFrame, turningFrame, proven ? "proven" : "no", ms,
       proven ? "" : failure.reason.c_str());
 }
 
@@ -196,11 +207,8 @@ bool reaches(const ForceDirections& f, const std::vector<Interval>& S) {
 // slices +-`coarsest` of the box's reach first, each one that does not prove cut in two across
 // every fast direction, down to +-`finest`; slices the box does not reach are skipped.
 void sliceCover(const ExtremaProblem& p, double coarsest, double finest) {
-  const SquareSystem system(p.robot, p.nominal.scaling);
-  const IntervalParameters P = parametersOf(p, p.box.sides<Interval>());
-  const Eigen::VectorXd uc = continueBranch(system, system.toScaled(p.nominal.configuration),
-                                            p.nominal.parameters, midpoint(P));
-  const ForceDirections f = forceDirections(system, P, uc);
+  const Centred c(p, 1.0);
+  const ForceDirections& f = c.f;
   const int k = f.thin;
   std::vector<std::vector<Interval>> todo;
   const int per = static_cast<int>(std::ceil(1 / coarsest - 1e-9));
@@ -228,8 +236,8 @@ void sliceCover(const ExtremaProblem& p, double coarsest, double finest) {
     bool ok = false;
     try {
       const ParameterCell cell = sliceOf(f, S);
-      const Eigen::VectorXd u = continueBranch(system, uc, f.box.centre, cell.centre);
-      ok = provePoseCell(system, cell, u).has_value();
+      const Eigen::VectorXd u = continueBranch(c.system, c.u, f.box.centre, cell.centre);
+      ok = provePoseCell(c.system, cell, u).has_value();
     } catch (const std::exception&) {
     }
     if (ok) {
@@ -240,10 +248,10 @@ void sliceCover(const ExtremaProblem& p, double coarsest, double finest) {
       ++missed;
       continue;
     }
-    for (int c = 0; c < (1 << k); ++c) {
+    for (int corner = 0; corner < (1 << k); ++corner) {
       std::vector<Interval> half = S;
       for (int a = 0; a < k; ++a)
-        half[a] = c >> a & 1 ? Interval(S[a].mid(), S[a].hi) : Interval(S[a].lo, S[a].mid());
+        half[a] = corner >> a & 1 ? Interval(S[a].mid(), S[a].hi) : Interval(S[a].lo, S[a].mid());
       todo.push_back(half);
     }
   }

@@ -16,6 +16,23 @@ std::vector<Interval> tubeCoordinates(const IntervalParameters& P) {
   return p;
 }
 
+std::vector<double> coordinatesOf(const CableParameters& p) {
+  std::vector<double> c(p.L0);
+  for (double E : p.E) c.push_back(1.0 / E);
+  return c;
+}
+
+CableParameters parametersAtOffsets(const CableParameters& centre, const Eigen::VectorXd& dv) {
+  const int n = static_cast<int>(centre.L0.size());
+  CableParameters q = centre;
+  for (int i = 0; i < n; ++i) {
+    q.L0[i] += dv[i];
+    q.E[i] = 1.0 / (1.0 / centre.E[i] + dv[n + i]);
+  }
+  for (int k = 0; 2 * n + k < dv.size(); ++k) offsetAt(q, k) += dv[2 * n + k];
+  return q;
+}
+
 void toComplianceColumns(Eigen::MatrixXd& Hp, const CableParameters& p) {
   const int n = static_cast<int>(p.E.size());
   for (int i = 0; i < n; ++i) Hp.col(n + i) *= -p.E[i] * p.E[i];
@@ -144,8 +161,7 @@ class TubeProver {
   bool centreAndTangent(std::string& reason) {
     const int n = system_.cableCount();
     mid_ = midpoint(P_);
-    t_.center.assign(mid_.L0.begin(), mid_.L0.end());
-    for (double E : mid_.E) t_.center.push_back(1.0 / E);
+    t_.center = coordinatesOf(mid_);
     for (int k = 0; k < offsetCount(mid_); ++k) t_.center.push_back(offsetAt(mid_, k));
     Pc_ = pointParameters(mid_);
     for (int i = 0; i < n; ++i) Pc_.E[i] = 1.0 / Interval(t_.center[n + i]);
@@ -213,16 +229,8 @@ class TubeProver {
     }
   }
 
-  // The parameters at tube offsets dv from the centre (lengths, compliances, then the offsets).
   CableParameters parametersAt(const Eigen::VectorXd& dv) const {
-    const int n = system_.cableCount();
-    CableParameters q = mid_;
-    for (int i = 0; i < n; ++i) {
-      q.L0[i] += dv[i];
-      q.E[i] = 1.0 / (t_.center[n + i] + dv[n + i]);
-    }
-    for (int k = 0; k < offsetCount(q); ++k) offsetAt(q, k) += dv[2 * n + k];
-    return q;
+    return parametersAtOffsets(mid_, dv);
   }
 
   // A tube whose own tangent takes a cable's force to Fx <= 0 on the box cannot hold it: the

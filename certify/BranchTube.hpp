@@ -32,6 +32,11 @@ std::vector<Interval> tubeCoordinates(const IntervalParameters& P);
 // centre has none, or none where it has one) is a logic error, thrown, never read past.
 std::vector<Interval> coordinateOffsets(const IntervalParameters& P,
                                         const std::vector<double>& centre);
+// The point p's lengths and compliances (L0, kappa = 1/E): the first 2n coordinates.
+std::vector<double> coordinatesOf(const CableParameters& p);
+// The parameters at the offsets dv from the point `centre` in those coordinates (2n of them, or
+// with the load's entries after them).
+CableParameters parametersAtOffsets(const CableParameters& centre, const Eigen::VectorXd& dv);
 
 // H_p's E columns (per Pa) turned into compliance columns: dH/dkappa = -E^2 dH/dE at the point p.
 void toComplianceColumns(Eigen::MatrixXd& Hp, const CableParameters& p);

@@ -9,22 +9,14 @@ namespace cdpr {
 
 double ForceDirections::reach(int a) const { return V.col(a).cwiseAbs().sum(); }
 
-namespace {
-
-CableParameters shifted(CableParameters p, const Eigen::VectorXd& offset) {
-  const int n = static_cast<int>(p.L0.size());
-  for (int i = 0; i < n; ++i) {
-    p.L0[i] += offset[i];
-    p.E[i] = 1.0 / (1.0 / p.E[i] + offset[n + i]);
-  }
-  return p;
-}
-
-}  // namespace
-
-CableParameters ForceDirections::at(const Eigen::VectorXd& s, const Eigen::VectorXd& d) const {
+std::optional<CableParameters> ForceDirections::at(const Eigen::VectorXd& s,
+                                                   const Eigen::VectorXd& d) const {
   const Eigen::MatrixXd Vt = V.leftCols(thin);
-  return shifted(box.centre, perHalf * (Vt * s + d - Vt * (Vt.transpose() * d)));
+  const CableParameters p =
+      parametersAtOffsets(box.centre, perHalf * (Vt * s + d - Vt * (Vt.transpose() * d)));
+  for (std::size_t i = 0; i < p.L0.size(); ++i)
+    if (!box.hull.L0[i].contains(p.L0[i])) return std::nullopt;
+  return p;
 }
 
 ForceDirections forceDirections(const SquareSystem& system, const IntervalParameters& P,
@@ -63,8 +55,8 @@ ParameterCell sliceOf(const ForceDirections& f, const std::vector<Interval>& S) 
     T.push_back(S[a] - middle[a]);
   }
   for (int a = 0; a < m; ++a) T.push_back(Interval(-1.0, 1.0));
-  return parallelotopeCell(f.box.hull, shifted(f.box.centre, f.perHalf * (Vt * middle)),
-                           f.perHalf * shape, T, &f.box.hull);
+  return parallelotopeCell(f.box.hull, parametersAtOffsets(f.box.centre, f.perHalf * (Vt * middle)),
+                           f.perHalf * shape, T);
 }
 
 }  // namespace cdpr

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "certify/PoseCell.hpp"
@@ -23,8 +24,8 @@ struct ForceDirections {
   // How far the box reaches along each of V's directions: the sum of |V|'s column (in half sides).
   double reach(int a) const;
   // The parameters at p~ + perHalf (V_thin s + (I - V_thin V_thin^T) d): fast coordinates s,
-  // the box's own offsets d (per half side) off them.
-  CableParameters at(const Eigen::VectorXd& s, const Eigen::VectorXd& d) const;
+  // the box's own offsets d (per half side) off them; nullopt where their lengths leave the box.
+  std::optional<CableParameters> at(const Eigen::VectorXd& s, const Eigen::VectorXd& d) const;
 };
 
 // At the solution u (scaled unknowns) at the box's centre.

@@ -45,20 +45,15 @@ struct ParameterCell {
   // encloses what is linear in the parameters both along M and over the hull.
   bool sliced = false;
 };
-// (L0, kappa = 1/E) of every cable.
-std::vector<double> coordinatesOf(const CableParameters& p);
 // The box P as a cell, centred at mid P.
 ParameterCell axisCell(const IntervalParameters& P);
-// The parallelotope p~ + M T (its hull from them), the other parameters as in `base`; with a
-// slice box, the part of it inside that box.
-ParameterCell parallelotopeCell(const IntervalParameters& base, const CableParameters& centre,
-                                const Eigen::MatrixXd& M, const std::vector<Interval>& T,
-                                const IntervalParameters* slice = nullptr);
+// The part of the parallelotope p~ + M T inside the box `within` (a slice of it), the other
+// parameters as there; invalid_argument when it misses the box.
+ParameterCell parallelotopeCell(const IntervalParameters& within, const CableParameters& centre,
+                                const Eigen::MatrixXd& M, const std::vector<Interval>& T);
 
 struct PoseCell {
-  IntervalParameters box;      // P, the hull of the cell
-  Eigen::MatrixXd directions;  // the cell p~ + M t, t in T (ParameterCell)
-  std::vector<Interval> extents;
+  IntervalParameters box;           // P, the hull of the cell it was proven on (ParameterCell)
   std::vector<double> coordinates;  // p~ in (L0, kappa), kappa~ = 1 / E~
   Eigen::VectorXd X;                // X~, the pose at p~ [m, rad]
   Eigen::MatrixXd S;                // dX/dp at p~: dof x 2n, columns L0_1..L0_n, kappa_1..kappa_n

@@ -24,9 +24,8 @@ class PoseProver {
         t_(cell.extents),
         tZero_(cell.extents.size(), Interval(0.0)) {
     c_.box = cell.hull;
-    c_.directions = M_;
-    c_.extents = t_;
-    if (cell.sliced) hullOffsets_ = coordinateOffsets(P_, coordinatesOf(mid_));
+    c_.coordinates = coordinatesOf(mid_);
+    if (cell.sliced) hullOffsets_ = c_.offsets(P_);
     for (const Interval& E : P_.E) kappa_.push_back(1.0 / E);
     for (int a = 0; a < static_cast<int>(t_.size()); ++a) all_.push_back(a);
   }
@@ -56,7 +55,6 @@ class PoseProver {
     }
     toComplianceColumns(Jp, mid_);
     const Eigen::MatrixXd tangent = -lu_.solve(Jp);  // scaled unknowns per unit of (L0, kappa)
-    c_.coordinates = coordinatesOf(mid_);
     c_.S.resize(dof_, 2 * n_);
     for (int j = 0; j < dof_; ++j) c_.S.row(j) = tangent.row(j) * system_.columnScale(j);
     St_ = c_.S * M_;
@@ -80,9 +78,6 @@ class PoseProver {
       }
       cableC_.push_back(Eigen::Matrix2d(midpoint(rotated.back().D)).inverse());
       frames_.push_back(cable.Q);
-      PoseCell::Cable alongCell = cable;
-      alongCell.S = cable.S * M_;
-      alongCell_.push_back(std::move(alongCell));
       c_.cables.push_back(std::move(cable));
     }
     const PoseStiffness s = poseStiffness(geometry, rotated, frames_);
@@ -94,8 +89,10 @@ class PoseProver {
     c_.C = g.inverse();
     firstOrder_ = timesRight(times(c_.C, s.alongTangent(c_.S)), M_);
     for (int i = 0; i < n_; ++i) {
-      c_.cables[i].T = midpoint(product(s.cables[i].K, s.cables[i].QtJ));
-      alongCell_[i].T = c_.cables[i].T;
+      PoseCell::Cable& cable = c_.cables[i];
+      cable.T = midpoint(product(s.cables[i].K, s.cables[i].QtJ));
+      alongCell_.push_back(cable);
+      alongCell_.back().S = cable.S * M_;
     }
     return true;
   }
@@ -107,12 +104,7 @@ class PoseProver {
     Eigen::VectorXd poseReach = Eigen::VectorXd::Zero(dof_);
     std::vector<Eigen::Vector2d> cableReach(n_, Eigen::Vector2d::Zero());
     for (const Eigen::VectorXd& corner : remainderGuessCorners(t_)) {
-      const Eigen::VectorXd dv = M_ * corner;
-      CableParameters q = mid_;
-      for (int i = 0; i < n_; ++i) {
-        q.L0[i] += dv[i];
-        q.E[i] = 1.0 / (c_.coordinates[n_ + i] + dv[n_ + i]);
-      }
+      const CableParameters q = parametersAtOffsets(mid_, M_ * corner);
       const Eigen::VectorXd predicted = c_.predict(system_, q);
       Eigen::VectorXd r;
       system_.residual(predicted, q, r);
@@ -441,12 +433,6 @@ class PoseProver {
 
 }  // namespace
 
-std::vector<double> coordinatesOf(const CableParameters& p) {
-  std::vector<double> c(p.L0);
-  for (double E : p.E) c.push_back(1.0 / E);
-  return c;
-}
-
 ParameterCell axisCell(const IntervalParameters& P) {
   ParameterCell cell{P, midpoint(P), {}, {}, false};
   const std::vector<Interval> d = coordinateOffsets(P, coordinatesOf(cell.centre));
@@ -462,11 +448,10 @@ ParameterCell axisCell(const IntervalParameters& P) {
   return cell;
 }
 
-ParameterCell parallelotopeCell(const IntervalParameters& base, const CableParameters& centre,
-                                const Eigen::MatrixXd& M, const std::vector<Interval>& T,
-                                const IntervalParameters* slice) {
+ParameterCell parallelotopeCell(const IntervalParameters& within, const CableParameters& centre,
+                                const Eigen::MatrixXd& M, const std::vector<Interval>& T) {
   const int n = static_cast<int>(centre.L0.size());
-  ParameterCell cell{base, centre, M, T, false};
+  ParameterCell cell{within, centre, M, T, true};
   for (int i = 0; i < n; ++i) {
     Interval L0(centre.L0[i]), kappa = 1.0 / Interval(centre.E[i]);
     for (std::size_t a = 0; a < T.size(); ++a) {
@@ -475,17 +460,10 @@ ParameterCell parallelotopeCell(const IntervalParameters& base, const CableParam
     }
     if (!certainlyPositive(kappa) || !certainlyPositive(L0))
       throw std::invalid_argument("a parameter cell reaches a rest length or compliance <= 0");
-    cell.hull.L0[i] = L0;
-    cell.hull.E[i] = 1.0 / kappa;
-  }
-  if (slice) {
-    for (int i = 0; i < n; ++i) {
-      cell.hull.L0[i] = intersect(cell.hull.L0[i], slice->L0[i]);
-      cell.hull.E[i] = intersect(cell.hull.E[i], slice->E[i]);
-      if (cell.hull.L0[i].lo > cell.hull.L0[i].hi || cell.hull.E[i].lo > cell.hull.E[i].hi)
-        throw std::invalid_argument("a slice of parameters misses its box");
-    }
-    cell.sliced = true;
+    cell.hull.L0[i] = intersect(L0, within.L0[i]);
+    cell.hull.E[i] = intersect(1.0 / kappa, within.E[i]);
+    if (cell.hull.L0[i].lo > cell.hull.L0[i].hi || cell.hull.E[i].lo > cell.hull.E[i].hi)
+      throw std::invalid_argument("a slice of parameters misses its box");
   }
   return cell;
 }

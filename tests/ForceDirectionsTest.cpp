@@ -61,7 +61,7 @@ TEST(ForceDirections, ASliceSpanningCoGiRosLengthBoxIsProvenAndHoldsTheBranch) {
   ASSERT_TRUE(cell.has_value());
 
   // Random points of the slice inside the box.
-  const int m = static_cast<int>(f.V.rows()), n = system.cableCount();
+  const int m = static_cast<int>(f.V.rows());
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   int held = 0;
@@ -69,10 +69,9 @@ TEST(ForceDirections, ASliceSpanningCoGiRosLengthBoxIsProvenAndHoldsTheBranch) {
     Eigen::VectorXd s(f.thin), d(m);
     for (int a = 0; a < f.thin; ++a) s[a] = S[a].hi * unit(rng);
     for (int a = 0; a < m; ++a) d[a] = unit(rng);
-    const CableParameters q = f.at(s, d);
-    bool inside = true;
-    for (int i = 0; i < n; ++i) inside = inside && w.P.L0[i].contains(q.L0[i]);
-    if (!inside) continue;
+    const std::optional<CableParameters> point = f.at(s, d);
+    if (!point) continue;
+    const CableParameters& q = *point;
     const Eigen::VectorXd u = continueBranch(system, w.u, f.box.centre, q);
     const IntervalParameters at = pointParameters(q);
     const IntervalVector U = cell->enclosure(system, at);
