@@ -8,7 +8,10 @@
 // centre: the tube in the cables' frames (BranchTube) and the pose-only cell (PoseCell), whether
 // each proves and in how long. Last the pose cell on slices of the box, thin across the
 // directions the forces change fastest in and spanning central parts of the box along the others.
+// With --cover, only a cover of the whole box by parallelotope cells along all the force
+// directions, cut where they fail, for each weight of the fast sides given.
 //   cdpr_conditioning CASE.json [FRACTION ...]   (sub-boxes of that fraction of every side)
+//   cdpr_conditioning CASE.json --cover BUDGET WEIGHT ...
 #include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
@@ -16,6 +19,7 @@
 #include <optional>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 #include "certify/BranchCover.hpp"
 #include "certify/CableFrames.hpp"
@@ -263,11 +267,87 @@ void sliceCover(const ExtremaProblem& p, double coarsest, double finest) {
       coarsest, finest, k, tried, proven, missed, skipped, s);
 }
 
+// A cover of the whole box by parallelotope cells along the force directions V (all of them):
+// cells t in T, p = p~ + perHalf V t, each one that does not prove halved along the side that
+// is widest relative to the box's reach, the fast sides weighted by `fastWeight`; cells that
+// miss the box along one of its sides are skipped (others that miss it are tried and fail).
+// Stops after `budget` cells tried. The proven volume counts the cells whole, in the box or not.
+void parallelotopeCover(const ExtremaProblem& p, double fastWeight, long budget) {
+  const Centred c(p, 1.0);
+  const ForceDirections& f = c.f;
+  const int m = static_cast<int>(f.V.rows());
+  const Eigen::MatrixXd M = f.perHalf * f.V;
+  auto weight = [&](int a) { return (a < f.thin ? fastWeight : 1.0) / f.reach(a); };
+  auto misses = [&](const std::vector<Interval>& T) {
+    for (int j = 0; j < m; ++j) {
+      Interval x(0.0);
+      for (int a = 0; a < m; ++a) x += f.V(j, a) * T[a];
+      if (x.lo > 1 || x.hi < -1) return true;
+    }
+    return false;
+  };
+  std::vector<std::vector<Interval>> todo;
+  std::vector<Interval> whole;
+  for (int a = 0; a < m; ++a) whole.push_back(Interval(-1.0, 1.0) * f.reach(a));
+  todo.push_back(whole);
+  long tried = 0, proven = 0, skipped = 0;
+  double provenVolume = 0, smallestFast = 1, boxVolume = 1;
+  for (int a = 0; a < m; ++a) boxVolume /= f.reach(a);
+  const auto started = std::chrono::steady_clock::now();
+  while (!todo.empty() && tried < budget) {
+    const std::vector<Interval> T = todo.back();
+    todo.pop_back();
+    if (misses(T)) {
+      ++skipped;
+      continue;
+    }
+    ++tried;
+    Eigen::VectorXd mid(m);
+    std::vector<Interval> centred;
+    double volume = 1;
+    for (int a = 0; a < m; ++a) {
+      mid[a] = T[a].mid();
+      centred.push_back(T[a] - mid[a]);
+      volume *= T[a].width() / (2 * f.reach(a));
+    }
+    bool ok = false;
+    try {
+      const ParameterCell cell =
+          parallelotopeCell(f.box.hull, parametersAtOffsets(f.box.centre, M * mid), M, centred);
+      const Eigen::VectorXd u = continueBranch(c.system, c.u, f.box.centre, cell.centre);
+      ok = provePoseCell(c.system, cell, u).has_value();
+    } catch (const std::exception&) {
+    }
+    if (ok) {
+      ++proven;
+      provenVolume += volume;
+      continue;
+    }
+    int cut = 0;
+    for (int a = 1; a < m; ++a)
+      if (T[a].width() * weight(a) > T[cut].width() * weight(cut)) cut = a;
+    if (cut < f.thin) smallestFast = std::min(smallestFast, T[cut].width() / (4 * f.reach(cut)));
+    std::vector<Interval> lower = T, upper = T;
+    lower[cut] = Interval(T[cut].lo, T[cut].mid());
+    upper[cut] = Interval(T[cut].mid(), T[cut].hi);
+    todo.push_back(upper);
+    todo.push_back(lower);
+  }
+  const double s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::printf(
+      "parallelotope cover, fast sides weighted %g: %ld tried, %ld proven (%.3g of the bounding "
+      "volume, the box %.3g of it), %ld skipped, %zu left, finest fast half side %.3g of the "
+      "reach, %.2f s\n",
+      fastWeight, tried, proven, provenVolume, boxVolume, skipped, todo.size(), smallestFast, s);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: cdpr_conditioning CASE.json [FRACTION ...]\n");
+    std::fprintf(stderr,
+                 "usage: cdpr_conditioning CASE.json [FRACTION ...] | --cover BUDGET WEIGHT ...\n");
     return 2;
   }
   try {
@@ -275,6 +355,10 @@ int main(int argc, char** argv) {
     std::printf("%-8s %12s %12s %14s %14s %6s %8s %7s %8s %7s\n", "fraction", "frames", "pose only",
                 "min Fx [N]", "max Fx [N]", "points", "tube", "[ms]", "pose", "[ms]");
     std::vector<double> fractions;
+    if (argc > 2 && std::string(argv[2]) == "--cover") {
+      for (int a = 4; a < argc; ++a) parallelotopeCover(p, std::atof(argv[a]), std::atol(argv[3]));
+      return 0;
+    }
     for (int a = 2; a < argc; ++a) fractions.push_back(std::atof(argv[a]));
     if (fractions.empty()) fractions = {1.0, 0.3, 0.1, 0.03};
     for (double f : fractions) probe(p, f, 300);
