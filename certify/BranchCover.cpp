@@ -1,6 +1,7 @@
 #include "certify/BranchCover.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <deque>
 
@@ -124,9 +125,10 @@ class CoverWaves {
   struct Attempt {
     std::shared_ptr<const BranchProof> proof;
     std::string why;
-    bool late = false;    // not tried: the cover's time was up
-    int column = -1;      // H_p's column that weighed most in the failed proof, if known
-    bool family = false;  // the IK family was not enclosed over the box
+    bool late = false;          // not tried: the cover's time was up
+    int column = -1;            // H_p's column that weighed most in the failed proof, if known
+    std::vector<int> halvings;  // per H_p column, the cuts the failed proof predicts it needs
+    bool family = false;        // the IK family was not enclosed over the box
   };
 
   // One tube around the branch's solution at the box's centre.
@@ -146,6 +148,7 @@ class CoverWaves {
       if (!a.proof) {
         a.why = failure.reason + slackness(system_, problem_, midpoint(P), u, failure);
         a.column = failure.heaviestColumn;
+        a.halvings = std::move(failure.halvings);
       }
     } catch (const ModelError& e) {
       a.why = std::string("the branch was lost: ") + e.what();
@@ -169,26 +172,55 @@ class CoverWaves {
                  " of the cover reached before it was tried)");
       return;
     }
-    const char* limit = c.depth >= options_.maxDepth ? "depth limit"
-                        : cover_.tubesTried + static_cast<long>(todo.size()) + 2 > options_.maxBoxes
-                            ? "box budget"
-                        : clock_.expired() ? clock_.why()
-                                           : nullptr;
+    const std::vector<std::vector<Interval>> pieces = cut(c.box, result);
+    const int depth = c.depth + static_cast<int>(std::log2(pieces.size()) + 0.5);
+    const char* limit =
+        depth > options_.maxDepth ? "depth limit"
+        : cover_.tubesTried + static_cast<long>(todo.size() + pieces.size()) > options_.maxBoxes
+            ? "box budget"
+        : clock_.expired() ? clock_.why()
+                           : nullptr;
     if (limit) {
       giveUp(cover_, c.box,
              std::string("no proof of the branch on part of the box (") + limit +
                  " of the cover reached): " + result.why);
       return;
     }
-    // Along the side that hurt the proof most: halving the others would cost cells for nothing.
+    for (std::vector<Interval> piece : pieces) todo.push_back({std::move(piece), depth});
+  }
+
+  // Where a failed box is cut: into the pieces its proof predicted would prove (each side a
+  // predicted column moves halved that many times), else in two along the side that hurt the
+  // proof most (halving the others would cost cells for nothing).
+  std::vector<std::vector<Interval>> cut(const std::vector<Interval>& box,
+                                         const Attempt& result) const {
+    auto sidesMoving = [&](int column) {
+      std::vector<int> sides;
+      for (int j = 0; j < problem_.box.size(); ++j)
+        if (column >= 0 && problem_.box.moves(j, column)) sides.push_back(j);
+      return sides;
+    };
+    std::vector<std::vector<Interval>> pieces{box};
+    for (int column = 0; column < static_cast<int>(result.halvings.size()); ++column) {
+      const int side = bisector_.side(box, sidesMoving(column));
+      for (int h = 0; h < result.halvings[column]; ++h) {
+        std::vector<std::vector<Interval>> halved;
+        for (const std::vector<Interval>& p : pieces) {
+          auto [low, high] = bisector_.bisect(p, side);
+          halved.push_back(std::move(low));
+          halved.push_back(std::move(high));
+        }
+        pieces = std::move(halved);
+      }
+    }
+    if (pieces.size() > 1) return pieces;
     std::vector<int> hurting;
     for (int j = 0; j < problem_.box.size(); ++j)
       if (result.family ? problem_.box[j].kind == ParameterKind::IkClosure
                         : result.column >= 0 && problem_.box.moves(j, result.column))
         hurting.push_back(j);
-    auto [low, high] = bisector_.bisect(c.box, bisector_.side(c.box, hurting));
-    todo.push_back({std::move(low), c.depth + 1});
-    todo.push_back({std::move(high), c.depth + 1});
+    auto [low, high] = bisector_.bisect(box, bisector_.side(box, hurting));
+    return {std::move(low), std::move(high)};
   }
 
   const ExtremaProblem& problem_;

@@ -76,6 +76,8 @@ std::shared_ptr<const BranchProof> proveBranch(const SquareSystem& system,
     return std::make_shared<TubeProof>(std::move(*tube));
   if (!poseCellWorthTrying(system, P, u)) return nullptr;
   if (auto cell = provePoseCell(system, P, u)) return std::make_shared<PoseProof>(std::move(*cell));
+  // The tube's predicted cuts are a tube's: a pose cell may prove a piece the tube would not.
+  if (failure) failure->halvings.clear();
   return nullptr;
 }
 

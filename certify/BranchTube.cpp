@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -149,6 +150,7 @@ class TubeProver {
       guessRemainder();
       if (tangentKeepsCablesPulling(f) && contract(f.reason)) return std::move(t_);
       f.heaviestColumn = heaviest_;
+      f.halvings = predictedHalvings();
     }
     if (failure) *failure = std::move(f);
     return std::nullopt;
@@ -281,29 +283,87 @@ class TubeProver {
     return sd;
   }
 
-  // The tube coordinate whose offsets weigh most in the Krawczyk test on the first remainder:
-  // its second-order terms in the residual and its share of the contraction, relative to the
-  // remainder, in the row where they weigh most. Cutting the box along it helps the most.
-  int heaviestSide() const {
-    int heaviest = -1;
-    double most = 0;
+  // How much each tube coordinate's offsets weigh in the Krawczyk test on the first remainder:
+  // their second-order terms in the residual and their share of the contraction, relative to
+  // the remainder, in the row where they weigh most (0 for a coordinate the box does not move).
+  // Cutting the box along the heaviest helps the most.
+  std::vector<double> sideWeights() const {
+    std::vector<double> weights(np_, 0.0);
     for (int k = 0; k < np_; ++k) {
       if (exactlyZero(d_[k])) continue;
-      double share = 0;
       for (int i = 0; i < N_; ++i) {
         double row = 0;
         for (int m = 0; m < np_; ++m)
           if (!exactlyZero(d_[m])) row += secondOrderTerm(i, k, m).magnitude();
         for (int j = 0; j < N_; ++j)
           row += (t_.CDu[k](i, j) * d_[k]).magnitude() * t_.W[j].magnitude();
-        share = std::max(share, row / t_.W[i].magnitude());
-      }
-      if (share > most) {
-        most = share;
-        heaviest = k;
+        weights[k] = std::max(weights[k], row / t_.W[i].magnitude());
       }
     }
-    return heaviest;
+    return weights;
+  }
+
+  // The contraction q on a remainder (M, in the remainder's weights) and, in its worst row, the
+  // part of it that the offsets make, C D_k d_k summed over the tube coordinates k (their parts
+  // partly cancel, so at most q); the rest is the remainder's own.
+  struct Contraction {
+    double q = INFINITY;
+    double alongOffsets = 0;
+  };
+  Contraction contractionOf(const IntervalMatrix& M) const {
+    Contraction c;
+    c.q = 0;
+    for (int i = 0; i < N_; ++i) {
+      double row = 0;
+      for (int j = 0; j < N_; ++j) row += M(i, j).magnitude() * t_.W[j].magnitude();
+      row /= t_.W[i].magnitude();
+      if (row <= c.q) continue;
+      c.q = row;
+      double along = 0;
+      for (int k = 0; k < np_; ++k) {
+        if (exactlyZero(d_[k])) continue;
+        for (int j = 0; j < N_; ++j)
+          along += (t_.CDu[k](i, j) * d_[k]).magnitude() * t_.W[j].magnitude();
+      }
+      c.alongOffsets = std::min(row, along / t_.W[i].magnitude());
+    }
+    return c;
+  }
+
+  // How many times to halve each tube coordinate for the contraction, at the remainder where it
+  // was least, to fall to kProving, where the pieces' tubes prove. A halving cuts the offsets'
+  // part by kOffsetsPerHalving (the second derivatives' enclosure narrows with the box too) and
+  // the remainder's part by kRemainderPerHalving (the remainder follows the second-order
+  // residual); the cuts go to the coordinates in proportion to their weight in the first
+  // Krawczyk test (sideWeights), each halving its weight. Empty when q is not clearly above 1
+  // (the residual, not the contraction, failed the tube), when the remainder's part weighs more
+  // than kOffsetsWeigh allows (the rates were measured where the offsets' part led: elsewhere,
+  // on wide moduli ranges, they cut too many pieces), or when one halving is predicted to be
+  // enough (a bisection).
+  std::vector<int> predictedHalvings() const {
+    // Nitrile, E in [0.8 E, E]: q = 1.80 on the whole box (1.53 of it the offsets'), 1.21-1.28
+    // on its halves, 0.77-0.83 on the quarters (which fail) and 0.49-0.58 on the eighths (which
+    // prove).
+    constexpr double kProving = 0.6, kOffsetsPerHalving = 0.67, kRemainderPerHalving = 0.25;
+    constexpr double kClearlyAbove = 1.1, kOffsetsWeigh = 0.6;
+    constexpr int kMostHalvings = 4;
+    const Contraction& c = leastContraction_;
+    if (!(c.q > kClearlyAbove && std::isfinite(c.q)) || c.alongOffsets < kOffsetsWeigh * c.q)
+      return {};
+    int cuts = 0;
+    for (double a = c.alongOffsets, r = c.q - c.alongOffsets; a + r > kProving;
+         a *= kOffsetsPerHalving, r *= kRemainderPerHalving)
+      if (++cuts == kMostHalvings) break;
+    if (cuts < 2) return {};
+    std::vector<int> halvings(np_, 0);
+    for (int h = 0; h < cuts; ++h) {
+      int k = 0;
+      for (int j = 1; j < np_; ++j)
+        if (weights_[j] / std::ldexp(1.0, halvings[j]) > weights_[k] / std::ldexp(1.0, halvings[k]))
+          k = j;
+      ++halvings[k];
+    }
+    return halvings;
   }
 
   // C G(0, P) = C H(u~ + S d, p~ + d) in row i: value, first order (rounding only), second order.
@@ -344,15 +404,17 @@ class TubeProver {
         }
       const SecondDerivatives sd = curvature(hull);
       const IntervalMatrix M = contraction(t_, d_);
-      if (attempt == 0) heaviest_ = heaviestSide();
+      if (attempt == 0) {
+        weights_ = sideWeights();
+        const auto heaviest = std::max_element(weights_.begin(), weights_.end());
+        if (heaviest != weights_.end() && *heaviest > 0)
+          heaviest_ = static_cast<int>(heaviest - weights_.begin());
+      }
       // Contraction in the remainder's own weights: once it is lost, a wider remainder (which
       // only widens M) will not bring it back.
-      double q = 0;
-      for (int i = 0; i < N_; ++i) {
-        double row = 0;
-        for (int j = 0; j < N_; ++j) row += M(i, j).magnitude() * t_.W[j].magnitude();
-        q = std::max(q, row / t_.W[i].magnitude());
-      }
+      Contraction contraction = contractionOf(M);
+      const double q = contraction.q;
+      if (q < leastContraction_.q) leastContraction_ = std::move(contraction);
       if (!(q < 1) && attempt > 0) {
         reason = wide;
         return false;
@@ -414,6 +476,8 @@ class TubeProver {
   IntervalVector CH0_;
   std::vector<Interval> d_;
   int heaviest_ = -1;
+  std::vector<double> weights_;
+  Contraction leastContraction_;
 };
 
 }  // namespace

@@ -85,6 +85,11 @@ struct TubeFailure {
   // When the Krawczyk test did not contract: the tube coordinate (H_p's column) that weighed
   // most in it, the side a cut should halve; -1 when unknown.
   int heaviestColumn = -1;
+  // When it did not contract on the first remainder: how many times to halve each tube
+  // coordinate for its contraction to fall where the tubes of the pieces can prove, predicted to
+  // first order in the offsets (the contraction's part along a coordinate is linear in its
+  // width); empty when no such cut is predicted.
+  std::vector<int> halvings;
 };
 
 // Proves the tube over P around uTilde (a solution at mid P); nullopt when no remainder box tried

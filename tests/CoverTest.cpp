@@ -7,6 +7,7 @@
 
 #include "BoxChecks.hpp"
 #include "TestData.hpp"
+#include "certify/BranchCover.hpp"
 #include "kinematics/Continuation.hpp"
 #include "solvers/vertex/VertexEnumeration.hpp"
 
@@ -167,6 +168,50 @@ TEST(Cover, ASaggingCableOffTheCentreIsCoveredWithinAMapsBudget) {
   EXPECT_TRUE(atNominal.unresolved.empty()) << atNominal.reason;
   EXPECT_LT(atNominal.tubesTried, 24);
   expectCertifiedAndHolding(p, 1e-5);
+}
+
+TEST(Cover, AFailedTubePredictsThePiecesThatProve) {
+  // Nitrile, every E in [0.8 E, E]: the tube on the whole box contracts by 1.8, mostly through
+  // its offsets; it predicts three halvings, and each of the eight pieces they cut proves. The
+  // cover then tries one tube that fails where halving one side at a time tried seven (15 for 8
+  // cells), and certifies as before.
+  const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const IntervalParameters whole = parametersOf(p, p.box.sides<Interval>());
+  const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
+  TubeFailure failure;
+  ASSERT_FALSE(proveTube(
+      system, whole, continueBranch(system, u0, p.nominal.parameters, midpoint(whole)), &failure));
+  int halvings = 0;
+  for (int h : failure.halvings) halvings += h;
+  EXPECT_EQ(halvings, 3);
+
+  const BranchCover cover = coverBranch(p, system, CoverOptions{});
+  ASSERT_TRUE(cover.unresolved.empty()) << cover.reason;
+  EXPECT_EQ(cover.cells.size(), 8u);
+  EXPECT_EQ(cover.tubesTried, 9);
+  for (const SearchCell& cell : cover.cells) {
+    const IntervalParameters P = parametersOf(p, cell.box);
+    EXPECT_TRUE(
+        proveTube(system, P, continueBranch(system, u0, p.nominal.parameters, midpoint(P))));
+  }
+  expectCertifiedAndHolding(p, 1e-5);
+}
+
+TEST(Cover, ATubeFailedOnItsSecondOrderResidualPredictsNoCut) {
+  // Nitrile, every L0 +-0.02 m: the tube on the whole box fails on its remainder's own share of
+  // the contraction (the second-order residual), which the offsets' rates do not describe; the
+  // box is bisected as before.
+  const ExtremaProblem p = test::problemOf("paper-nitrile-L0-0.02-1kg");
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const IntervalParameters whole = parametersOf(p, p.box.sides<Interval>());
+  TubeFailure failure;
+  ASSERT_FALSE(proveTube(system, whole,
+                         continueBranch(system, system.toScaled(p.nominal.configuration),
+                                        p.nominal.parameters, midpoint(whole)),
+                         &failure));
+  EXPECT_TRUE(failure.halvings.empty());
+  EXPECT_GE(failure.heaviestColumn, 0);
 }
 
 }  // namespace
