@@ -105,7 +105,7 @@ class CoverWaves {
 
   // The proven leaves, not yet linked to the nominal branch.
   std::vector<SearchCell> run() {
-    std::deque<Pending> todo{{problem_.box.sides<Interval>(), 0}};
+    std::deque<Pending> todo{{problem_.box.sides<Interval>(), 0, {}}};
     while (!todo.empty()) {
       const std::vector<Pending> wave(todo.begin(), todo.end());
       todo.clear();
@@ -121,14 +121,16 @@ class CoverWaves {
   struct Pending {
     std::vector<Interval> box;
     int depth;
+    RemainderHint hint;  // from the failed tube of the box it was cut from
   };
   struct Attempt {
     std::shared_ptr<const BranchProof> proof;
     std::string why;
-    bool late = false;          // not tried: the cover's time was up
-    int column = -1;            // H_p's column that weighed most in the failed proof, if known
-    std::vector<int> halvings;  // per H_p column, the cuts the failed proof predicts it needs
-    bool family = false;        // the IK family was not enclosed over the box
+    bool late = false;             // not tried: the cover's time was up
+    int column = -1;               // H_p's column that weighed most in the failed proof, if known
+    std::vector<int> halvings;     // per H_p column, the cuts the failed proof predicts it needs
+    std::vector<double> residual;  // the failed tube's, for the pieces' first remainders
+    bool family = false;           // the IK family was not enclosed over the box
   };
 
   // One tube around the branch's solution at the box's centre.
@@ -144,11 +146,12 @@ class CoverWaves {
       const Eigen::VectorXd u =
           continueBranch(system_, u0_, problem_.nominal.parameters, midpoint(P));
       TubeFailure failure;
-      a.proof = proveBranch(system_, P, u, &failure);
+      a.proof = proveBranch(system_, P, u, &failure, &c.hint);
       if (!a.proof) {
         a.why = failure.reason + slackness(system_, problem_, midpoint(P), u, failure);
         a.column = failure.heaviestColumn;
         a.halvings = std::move(failure.halvings);
+        a.residual = std::move(failure.residual);
       }
     } catch (const ModelError& e) {
       a.why = std::string("the branch was lost: ") + e.what();
@@ -186,7 +189,8 @@ class CoverWaves {
                  " of the cover reached): " + result.why);
       return;
     }
-    for (std::vector<Interval> piece : pieces) todo.push_back({std::move(piece), depth});
+    for (std::vector<Interval> piece : pieces)
+      todo.push_back({std::move(piece), depth, {result.residual, depth - c.depth}});
   }
 
   // Where a failed box is cut: into the pieces its proof predicted would prove (each side a

@@ -71,8 +71,9 @@ bool poseCellWorthTrying(const SquareSystem& system, const IntervalParameters& P
 
 std::shared_ptr<const BranchProof> proveBranch(const SquareSystem& system,
                                                const IntervalParameters& P,
-                                               const Eigen::VectorXd& u, TubeFailure* failure) {
-  if (auto tube = proveTube(system, P, u, failure))
+                                               const Eigen::VectorXd& u, TubeFailure* failure,
+                                               const RemainderHint* hint) {
+  if (auto tube = proveTube(system, P, u, failure, hint))
     return std::make_shared<TubeProof>(std::move(*tube));
   if (!poseCellWorthTrying(system, P, u)) return nullptr;
   if (auto cell = provePoseCell(system, P, u)) return std::make_shared<PoseProof>(std::move(*cell));

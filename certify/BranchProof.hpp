@@ -68,7 +68,8 @@ inline const BranchProof& proofOf(const SearchCell& c) {
 std::shared_ptr<const BranchProof> proveBranch(const SquareSystem& system,
                                                const IntervalParameters& P,
                                                const Eigen::VectorXd& u,
-                                               TubeFailure* failure = nullptr);
+                                               TubeFailure* failure = nullptr,
+                                               const RemainderHint* hint = nullptr);
 
 // Whether two proofs follow the same solution at the point q of both boxes: one's enclosure there
 // lies where the other's solution is unique.

@@ -135,9 +135,17 @@ IntervalMatrix contraction(const BranchTube& t, const std::vector<Interval>& d) 
 // quantities), the rigorous quantities at the centre, a first guess of the remainder, the slack
 // test of the tangent, then the Krawczyk test on remainders inflated a few times.
 class TubeProver {
+  // A remainder that did not prove is inflated to kInflation times |K|: K grows more slowly than
+  // the remainder (see contract).
+  static constexpr double kInflation = 2.5;
+  // What a halving of the box leaves of the contraction's part the offsets make (measured, see
+  // predictedHalvings), and of a piece's residual.
+  static constexpr double kOffsetsPerHalving = 0.67;
+
  public:
-  TubeProver(const SquareSystem& system, const IntervalParameters& P, const Eigen::VectorXd& uTilde)
-      : system_(system), P_(P), N_(system.size()), np_(parameterColumns(P)) {
+  TubeProver(const SquareSystem& system, const IntervalParameters& P, const Eigen::VectorXd& uTilde,
+             const RemainderHint* hint)
+      : system_(system), P_(P), N_(system.size()), np_(parameterColumns(P)), hint_(hint) {
     t_.box = P;
     t_.uTilde = uTilde;
   }
@@ -151,6 +159,7 @@ class TubeProver {
       if (tangentKeepsCablesPulling(f) && contract(f.reason)) return std::move(t_);
       f.heaviestColumn = heaviest_;
       f.halvings = predictedHalvings();
+      f.residual = std::move(residual_);
     }
     if (failure) *failure = std::move(f);
     return std::nullopt;
@@ -224,9 +233,12 @@ class TubeProver {
       system_.residual(t_.uTilde + t_.frames.T * (t_.S * dv), q, r);
       reach = reach.cwiseMax((CR_ * r).cwiseAbs());
     }
+    const bool hinted = hint_ && static_cast<int>(hint_->residual.size()) == N_;
+    const double shrunk = hinted ? std::pow(kOffsetsPerHalving, hint_->halvings) : 0;
     t_.W.assign(N_, Interval(0.0));
     for (int j = 0; j < N_; ++j) {
-      const double r = 2.0 * reach[j] + 1e-13 * (1.0 + std::abs(t_.uTilde[j]));
+      double r = 2.0 * reach[j] + 1e-13 * (1.0 + std::abs(t_.uTilde[j]));
+      if (hinted) r = std::max(r, kInflation * shrunk * hint_->residual[j]);
       t_.W[j] = Interval(-r, r);
     }
   }
@@ -344,7 +356,7 @@ class TubeProver {
     // Nitrile, E in [0.8 E, E]: q = 1.80 on the whole box (1.53 of it the offsets'), 1.21-1.28
     // on its halves, 0.77-0.83 on the quarters (which fail) and 0.49-0.58 on the eighths (which
     // prove).
-    constexpr double kProving = 0.6, kOffsetsPerHalving = 0.67, kRemainderPerHalving = 0.25;
+    constexpr double kProving = 0.6, kRemainderPerHalving = 0.25;
     constexpr double kClearlyAbove = 1.1, kOffsetsWeigh = 0.6;
     constexpr int kMostHalvings = 4;
     const Contraction& c = leastContraction_;
@@ -394,7 +406,6 @@ class TubeProver {
   bool contract(std::string& reason) {
     const std::string wide = "the Krawczyk test does not contract (the box is too wide)";
     constexpr int kInflations = 3;
-    constexpr double kInflation = 2.5;
     for (int attempt = 0; attempt < kInflations; ++attempt) {
       const IntervalVector hull = t_.enclosure(P_);
       for (int j : system_.positiveVariables())
@@ -403,6 +414,7 @@ class TubeProver {
           return false;
         }
       const SecondDerivatives sd = curvature(hull);
+      ++t_.enclosures;
       const IntervalMatrix M = contraction(t_, d_);
       if (attempt == 0) {
         weights_ = sideWeights();
@@ -423,6 +435,7 @@ class TubeProver {
       IntervalVector residual(N_), K(N_);
       for (int i = 0; i < N_; ++i) {
         residual[i] = tubeResidual(i);
+        if (attempt == 0) residual_.push_back(residual[i].magnitude());
         Interval k = -residual[i];
         for (int j = 0; j < N_; ++j) k += M(i, j) * t_.W[j];
         K[i] = k;
@@ -478,13 +491,16 @@ class TubeProver {
   int heaviest_ = -1;
   std::vector<double> weights_;
   Contraction leastContraction_;
+  const RemainderHint* hint_;
+  std::vector<double> residual_;  // |C G(0, P)| on the first remainder
 };
 
 }  // namespace
 
 std::optional<BranchTube> proveTube(const SquareSystem& system, const IntervalParameters& P,
-                                    const Eigen::VectorXd& uTilde, TubeFailure* failure) {
-  return TubeProver(system, P, uTilde).prove(failure);
+                                    const Eigen::VectorXd& uTilde, TubeFailure* failure,
+                                    const RemainderHint* hint) {
+  return TubeProver(system, P, uTilde, hint).prove(failure);
 }
 
 namespace {

@@ -57,6 +57,7 @@ struct BranchTube {
   Eigen::MatrixXd S;  // tangent in the frames: N x 2n
   IntervalVector W;   // proven remainder, in the frames: every solution of the slice lies here
   IntervalVector uniqueIn;  // the remainder box Krawczyk was applied to: one solution only there
+  int enclosures = 0;       // of the second derivatives, made to prove it (most of its cost)
   // What sensitivities over sub-boxes reuse (all in the frames, H_u meaning R H_u T):
   Eigen::MatrixXd C;                 // ~ H_u(u~, p~)^-1
   IntervalMatrix identityMinusCJ;    // I - C H_u(u~, p~)
@@ -90,13 +91,26 @@ struct TubeFailure {
   // first order in the offsets (the contraction's part along a coordinate is linear in its
   // width); empty when no such cut is predicted.
   std::vector<int> halvings;
+  // When its Krawczyk test ran: the magnitude of its residual C G(0, P) per unknown (in its
+  // cables' frames), which a piece of the box can take for the shape of its first remainder.
+  std::vector<double> residual;
+};
+
+// The first remainder of a tube on a piece of a box whose tube failed: that tube's residual and
+// how many times the box was halved to make the piece. The corners' Newton corrections guess a
+// remainder the interval residual exceeds by a factor that differs between unknowns; the failed
+// tube's residual has the right shape, and its size falls with every halving.
+struct RemainderHint {
+  std::vector<double> residual;
+  int halvings = 0;
 };
 
 // Proves the tube over P around uTilde (a solution at mid P); nullopt when no remainder box tried
 // is proven, with the reason in *failure if given: the tangent takes a cable's Fx to 0 on the box,
 // a Krawczyk test that does not contract (box too wide), singular H_u.
 std::optional<BranchTube> proveTube(const SquareSystem& system, const IntervalParameters& P,
-                                    const Eigen::VectorXd& uTilde, TubeFailure* failure = nullptr);
+                                    const Eigen::VectorXd& uTilde, TubeFailure* failure = nullptr,
+                                    const RemainderHint* hint = nullptr);
 
 // Whether the set S lies, at the point q of the tube's box, where the tube has proven its solution
 // unique (u~ + T (S d(q) + uniqueIn)): then the one solution in S, if any, is the tube's. S is

@@ -174,7 +174,7 @@ TEST(Cover, AFailedTubePredictsThePiecesThatProve) {
   // Nitrile, every E in [0.8 E, E]: the tube on the whole box contracts by 1.8, mostly through
   // its offsets; it predicts three halvings, and each of the eight pieces they cut proves. The
   // cover then tries one tube that fails where halving one side at a time tried seven (15 for 8
-  // cells), and certifies as before.
+  // cells), and certifies as before. The pieces start from the failed tube's residual.
   const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
   const SquareSystem system(p.robot, p.nominal.scaling);
   const IntervalParameters whole = parametersOf(p, p.box.sides<Interval>());
@@ -190,10 +190,17 @@ TEST(Cover, AFailedTubePredictsThePiecesThatProve) {
   ASSERT_TRUE(cover.unresolved.empty()) << cover.reason;
   EXPECT_EQ(cover.cells.size(), 8u);
   EXPECT_EQ(cover.tubesTried, 9);
+  // Every piece proves on its own first remainder after a second enclosure of the second
+  // derivatives; from the failed tube's residual, on the first.
+  const RemainderHint hint{failure.residual, halvings};
   for (const SearchCell& cell : cover.cells) {
     const IntervalParameters P = parametersOf(p, cell.box);
-    EXPECT_TRUE(
-        proveTube(system, P, continueBranch(system, u0, p.nominal.parameters, midpoint(P))));
+    const Eigen::VectorXd u = continueBranch(system, u0, p.nominal.parameters, midpoint(P));
+    const std::optional<BranchTube> alone = proveTube(system, P, u);
+    const std::optional<BranchTube> hinted = proveTube(system, P, u, nullptr, &hint);
+    ASSERT_TRUE(alone && hinted);
+    EXPECT_EQ(alone->enclosures, 2);
+    EXPECT_EQ(hinted->enclosures, 1);
   }
   expectCertifiedAndHolding(p, 1e-5);
 }
