@@ -86,10 +86,9 @@ struct TubeFailure {
   // When the Krawczyk test did not contract: the tube coordinate (H_p's column) that weighed
   // most in it, the side a cut should halve; -1 when unknown.
   int heaviestColumn = -1;
-  // When it did not contract on the first remainder: how many times to halve each tube
-  // coordinate for its contraction to fall where the tubes of the pieces can prove, predicted to
-  // first order in the offsets (the contraction's part along a coordinate is linear in its
-  // width); empty when no such cut is predicted.
+  // When it did not contract: how many times to halve each tube coordinate for its contraction
+  // to fall where the tubes of the pieces prove, predicted from the least contraction it met at
+  // rates measured per halving; empty when no cut beyond a bisection is predicted.
   std::vector<int> halvings;
   // When its Krawczyk test ran: the magnitude of its residual C G(0, P) per unknown (in its
   // cables' frames), which a piece of the box can take for the shape of its first remainder.
