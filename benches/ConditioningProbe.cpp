@@ -352,13 +352,13 @@ int main(int argc, char** argv) {
   }
   try {
     const ExtremaProblem p = buildProblem(loadCase(argv[1]));
-    std::printf("%-8s %12s %12s %14s %14s %6s %8s %7s %8s %7s\n", "fraction", "frames", "pose only",
-                "min Fx [N]", "max Fx [N]", "points", "tube", "[ms]", "pose", "[ms]");
-    std::vector<double> fractions;
     if (argc > 2 && std::string(argv[2]) == "--cover") {
       for (int a = 4; a < argc; ++a) parallelotopeCover(p, std::atof(argv[a]), std::atol(argv[3]));
       return 0;
     }
+    std::printf("%-8s %12s %12s %14s %14s %6s %8s %7s %8s %7s\n", "fraction", "frames", "pose only",
+                "min Fx [N]", "max Fx [N]", "points", "tube", "[ms]", "pose", "[ms]");
+    std::vector<double> fractions;
     for (int a = 2; a < argc; ++a) fractions.push_back(std::atof(argv[a]));
     if (fractions.empty()) fractions = {1.0, 0.3, 0.1, 0.03};
     for (double f : fractions) probe(p, f, 300);

@@ -126,11 +126,9 @@ class CoverWaves {
   struct Attempt {
     std::shared_ptr<const BranchProof> proof;
     std::string why;
-    bool late = false;             // not tried: the cover's time was up
-    int column = -1;               // H_p's column that weighed most in the failed proof, if known
-    std::vector<int> halvings;     // per H_p column, the cuts the failed proof predicts it needs
-    std::vector<double> residual;  // the failed tube's, for the pieces' first remainders
-    bool family = false;           // the IK family was not enclosed over the box
+    bool late = false;    // not tried: the cover's time was up
+    TubeFailure failure;  // where the proof failed: the side it weighed, its predicted cuts
+    bool family = false;  // the IK family was not enclosed over the box
   };
 
   // One tube around the branch's solution at the box's centre.
@@ -145,14 +143,9 @@ class CoverWaves {
       const IntervalParameters P = parametersOf(problem_, c.box);
       const Eigen::VectorXd u =
           continueBranch(system_, u0_, problem_.nominal.parameters, midpoint(P));
-      TubeFailure failure;
-      a.proof = proveBranch(system_, P, u, &failure, &c.hint);
-      if (!a.proof) {
-        a.why = failure.reason + slackness(system_, problem_, midpoint(P), u, failure);
-        a.column = failure.heaviestColumn;
-        a.halvings = std::move(failure.halvings);
-        a.residual = std::move(failure.residual);
-      }
+      a.proof = proveBranch(system_, P, u, &a.failure, &c.hint);
+      if (!a.proof)
+        a.why = a.failure.reason + slackness(system_, problem_, midpoint(P), u, a.failure);
     } catch (const ModelError& e) {
       a.why = std::string("the branch was lost: ") + e.what();
     } catch (const FamilyNotEnclosed& e) {
@@ -190,7 +183,7 @@ class CoverWaves {
       return;
     }
     for (std::vector<Interval> piece : pieces)
-      todo.push_back({std::move(piece), depth, {result.residual, depth - c.depth}});
+      todo.push_back({std::move(piece), depth, {result.failure.residual, depth - c.depth}});
   }
 
   // Where a failed box is cut: into the pieces its proof predicted would prove (each side a
@@ -198,16 +191,11 @@ class CoverWaves {
   // proof most (halving the others would cost cells for nothing).
   std::vector<std::vector<Interval>> cut(const std::vector<Interval>& box,
                                          const Attempt& result) const {
-    auto sidesMoving = [&](int column) {
-      std::vector<int> sides;
-      for (int j = 0; j < problem_.box.size(); ++j)
-        if (column >= 0 && problem_.box.moves(j, column)) sides.push_back(j);
-      return sides;
-    };
+    const std::vector<int>& halvings = result.failure.halvings;
     std::vector<std::vector<Interval>> pieces{box};
-    for (int column = 0; column < static_cast<int>(result.halvings.size()); ++column) {
+    for (int column = 0; column < static_cast<int>(halvings.size()); ++column) {
       const int side = bisector_.side(box, sidesMoving(column));
-      for (int h = 0; h < result.halvings[column]; ++h) {
+      for (int h = 0; h < halvings[column]; ++h) {
         std::vector<std::vector<Interval>> halved;
         for (const std::vector<Interval>& p : pieces) {
           auto [low, high] = bisector_.bisect(p, side);
@@ -219,12 +207,22 @@ class CoverWaves {
     }
     if (pieces.size() > 1) return pieces;
     std::vector<int> hurting;
-    for (int j = 0; j < problem_.box.size(); ++j)
-      if (result.family ? problem_.box[j].kind == ParameterKind::IkClosure
-                        : result.column >= 0 && problem_.box.moves(j, result.column))
-        hurting.push_back(j);
+    if (result.family) {
+      for (int j = 0; j < problem_.box.size(); ++j)
+        if (problem_.box[j].kind == ParameterKind::IkClosure) hurting.push_back(j);
+    } else {
+      hurting = sidesMoving(result.failure.heaviestColumn);
+    }
     auto [low, high] = bisector_.bisect(box, bisector_.side(box, hurting));
     return {std::move(low), std::move(high)};
+  }
+
+  // The box's sides that move H_p's column (none for -1, an unknown column).
+  std::vector<int> sidesMoving(int column) const {
+    std::vector<int> sides;
+    for (int j = 0; j < problem_.box.size(); ++j)
+      if (column >= 0 && problem_.box.moves(j, column)) sides.push_back(j);
+    return sides;
   }
 
   const ExtremaProblem& problem_;

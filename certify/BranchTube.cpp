@@ -1,6 +1,7 @@
 #include "certify/BranchTube.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -157,7 +158,7 @@ class TubeProver {
       d_ = t_.offsets(P_);
       guessRemainder();
       if (tangentKeepsCablesPulling(f) && contract(f.reason)) return std::move(t_);
-      f.heaviestColumn = heaviest_;
+      f.heaviestColumn = heaviestColumn();
       f.halvings = predictedHalvings();
       f.residual = std::move(residual_);
     }
@@ -315,6 +316,15 @@ class TubeProver {
     return weights;
   }
 
+  // The tube coordinate that weighed most in the first Krawczyk test, the side a bisection should
+  // halve; -1 when none did (or the test was not reached).
+  int heaviestColumn() const {
+    const auto heaviest = std::max_element(weights_.begin(), weights_.end());
+    return heaviest != weights_.end() && *heaviest > 0
+               ? static_cast<int>(heaviest - weights_.begin())
+               : -1;
+  }
+
   // The contraction q on a remainder (M, in the remainder's weights) and, in its worst row, the
   // part of it that the offsets make, C D_k d_k summed over the tube coordinates k (their parts
   // partly cancel, so at most q); the rest is the remainder's own.
@@ -416,12 +426,7 @@ class TubeProver {
       const SecondDerivatives sd = curvature(hull);
       ++t_.enclosures;
       const IntervalMatrix M = contraction(t_, d_);
-      if (attempt == 0) {
-        weights_ = sideWeights();
-        const auto heaviest = std::max_element(weights_.begin(), weights_.end());
-        if (heaviest != weights_.end() && *heaviest > 0)
-          heaviest_ = static_cast<int>(heaviest - weights_.begin());
-      }
+      if (attempt == 0) weights_ = sideWeights();
       // Contraction in the remainder's own weights: once it is lost, a wider remainder (which
       // only widens M) will not bring it back.
       Contraction contraction = contractionOf(M);
@@ -488,7 +493,6 @@ class TubeProver {
   Eigen::MatrixXd CR_;
   IntervalVector CH0_;
   std::vector<Interval> d_;
-  int heaviest_ = -1;
   std::vector<double> weights_;
   Contraction leastContraction_;
   const RemainderHint* hint_;

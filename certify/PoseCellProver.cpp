@@ -36,7 +36,11 @@ class PoseProver {
       guess();
       if (contract(why)) return std::move(c_);
     }
-    if (failure) *failure = TubeFailure{why, failingCable_, {}, -1, {}, {}};
+    if (failure) {
+      *failure = TubeFailure{};
+      failure->reason = why;
+      failure->cable = failingCable_;
+    }
     return std::nullopt;
   }
 
