@@ -82,7 +82,15 @@ std::vector<Interval> coordinateOffsets(const IntervalParameters& P,
 }
 
 std::vector<Interval> BranchTube::offsets(const IntervalParameters& Q) const {
-  return coordinateOffsets(Q, center);
+  std::vector<Interval> d = coordinateOffsets(Q, center);
+  // A modulus the tube's box holds at a point is its centre's exactly (the tube is evaluated
+  // there, not at 1 / kappa~): no offset, where 1/E minus kappa~ would leave one of rounding
+  // width and make the column count as varying.
+  const int n = static_cast<int>(box.E.size());
+  for (int i = 0; i < n; ++i)
+    if (box.E[i].isPoint() && Q.E[i].lo == box.E[i].lo && Q.E[i].hi == box.E[i].hi)
+      d[n + i] = Interval(0.0);
+  return d;
 }
 
 IntervalVector BranchTube::enclosure(const IntervalParameters& Q) const {
@@ -125,10 +133,11 @@ void addScaled(IntervalMatrix& A, const IntervalMatrix& B, const Scale& c) {
 }
 
 // The matrix of the Krawczyk operator on the tube over the offsets d: I - C H_u.
+// A point box's tube has no derivatives: its I - C H_u holds over its remainder already.
 IntervalMatrix contraction(const BranchTube& t, const std::vector<Interval>& d) {
   IntervalMatrix M = t.identityMinusCJ;
-  for (std::size_t k = 0; k < d.size(); ++k) addScaled(M, t.CDu[k], -d[k]);
-  for (std::size_t j = 0; j < t.W.size(); ++j) addScaled(M, t.CdHu[j], -t.W[j]);
+  for (std::size_t k = 0; k < t.CDu.size(); ++k) addScaled(M, t.CDu[k], -d[k]);
+  for (std::size_t j = 0; j < t.CdHu.size(); ++j) addScaled(M, t.CdHu[j], -t.W[j]);
   return M;
 }
 
@@ -154,13 +163,17 @@ class TubeProver {
   std::optional<BranchTube> prove(TubeFailure* failure) {
     TubeFailure f;
     if (centreAndTangent(f.reason)) {
-      pointEnclosures();
-      d_ = t_.offsets(P_);
-      guessRemainder();
-      if (tangentKeepsCablesPulling(f) && contract(f.reason)) return std::move(t_);
-      f.heaviestColumn = heaviestColumn();
-      f.halvings = predictedHalvings();
-      f.residual = std::move(residual_);
+      if (isPointBox()) {
+        if (provePoint(f.reason)) return std::move(t_);
+      } else {
+        pointEnclosures();
+        d_ = t_.offsets(P_);
+        guessRemainder();
+        if (tangentKeepsCablesPulling(f) && contract(f.reason)) return std::move(t_);
+        f.heaviestColumn = heaviestColumn();
+        f.halvings = predictedHalvings();
+        f.residual = std::move(residual_);
+      }
     }
     if (failure) *failure = std::move(f);
     return std::nullopt;
@@ -168,7 +181,8 @@ class TubeProver {
 
  private:
   // The centre: mid P's lengths, and the compliances of mid P's moduli, as doubles; the model is
-  // evaluated there with E = 1 / kappa~ enclosed. Everything after it is in the cables' frames:
+  // evaluated there with E = 1 / kappa~ enclosed, or at P's modulus where P holds it at a point
+  // (that column then has no offset at all). Everything after it is in the cables' frames:
   // rows R H, unknowns v with u = u~ + T v.
   bool centreAndTangent(std::string& reason) {
     const int n = system_.cableCount();
@@ -176,7 +190,8 @@ class TubeProver {
     t_.center = coordinatesOf(mid_);
     for (int k = 0; k < offsetCount(mid_); ++k) t_.center.push_back(offsetAt(mid_, k));
     Pc_ = pointParameters(mid_);
-    for (int i = 0; i < n; ++i) Pc_.E[i] = 1.0 / Interval(t_.center[n + i]);
+    for (int i = 0; i < n; ++i)
+      if (!P_.E[i].isPoint()) Pc_.E[i] = 1.0 / Interval(t_.center[n + i]);
 
     t_.frames = CableFrames::at(system_, t_.uTilde, midpoint(Pc_));
     Eigen::VectorXd h;
@@ -191,6 +206,70 @@ class TubeProver {
     t_.C = lu.inverse();
     t_.S = -t_.C * (t_.frames.R * Jp);
     return true;
+  }
+
+  bool isPointBox() const {
+    for (int c = 0; c < np_; ++c)
+      if (variesColumn(P_, c)) return false;
+    return true;
+  }
+
+  // A point of the parameters: Krawczyk's test with H_u enclosed over the remainder's hull
+  // (first derivatives only, evaluated at P itself), the remainder inflated while it does not
+  // prove, as on a box.
+  bool provePoint(std::string& reason) {
+    const int n = system_.cableCount();
+    const Eigen::MatrixXd& T = t_.frames.T;
+    const Eigen::MatrixXd CR = t_.C * t_.frames.R;
+    const IntervalVector H0 = residualEnclosure(system_, pointBox(t_.uTilde), P_);
+    IntervalVector residual(N_, Interval(0.0));
+    for (int i = 0; i < N_; ++i)
+      for (int j = 0; j < N_; ++j) residual[i] += CR(i, j) * H0[j];
+    t_.W.assign(N_, Interval(0.0));
+    for (int j = 0; j < N_; ++j) {
+      const double r = 2 * residual[j].magnitude() + 1e-13 * (1.0 + std::abs(t_.uTilde[j]));
+      t_.W[j] = Interval(-r, r);
+    }
+    constexpr int kInflations = 3;
+    for (int attempt = 0; attempt < kInflations; ++attempt) {
+      const IntervalVector hull = t_.enclosure(P_);
+      for (int j : system_.positiveVariables())
+        if (!(hull[j].lo > 0)) {
+          reason = "the remainder of the solution reaches Fx <= 0";
+          return false;
+        }
+      IntervalMatrix Jp;
+      IntervalMatrix M = times(CR, jacobianEnclosure(system_, hull, P_, &Jp));
+      M = timesRight(M, T);
+      for (int r = 0; r < N_; ++r)
+        for (int c = 0; c < N_; ++c) M(r, c) = Interval(r == c ? 1.0 : 0.0) - M(r, c);
+      IntervalVector K(N_);
+      bool inside = true;
+      for (int i = 0; i < N_; ++i) {
+        K[i] = -residual[i];
+        for (int j = 0; j < N_; ++j) K[i] += M(i, j) * t_.W[j];
+        if (!t_.W[i].containsInInterior(K[i])) inside = false;
+      }
+      if (!inside) {
+        for (int i = 0; i < N_; ++i) {
+          const double r = std::max(kInflation * K[i].magnitude(), 2.0 * t_.W[i].magnitude());
+          t_.W[i] = Interval(-r, r);
+        }
+        continue;
+      }
+      t_.uniqueIn = t_.W;
+      t_.W = K;
+      t_.identityMinusCJ = M;
+      tighten(residual);
+      for (int i = 0; i < n; ++i) {
+        const Interval chain = -sqr(P_.E[i]);  // per unit of compliance
+        for (int r = 0; r < N_; ++r) Jp(r, n + i) = Jp(r, n + i) * chain;
+      }
+      t_.CJp = times(CR, Jp);
+      return true;
+    }
+    reason = "the Krawczyk test does not contract at the point";
+    return false;
   }
 
   // Rigorous point quantities at (u~, p~): I - C H_u, C H_p, the first-order residual of the
@@ -594,12 +673,11 @@ bool followsBranch(const BranchTube& inner, const BranchTube& outer) {
 
 std::optional<IntervalMatrix> sensitivityEnclosure(const BranchTube& t,
                                                    const IntervalParameters& Q) {
-  const int N = static_cast<int>(t.W.size()), np = static_cast<int>(t.S.cols());
   const std::vector<Interval> d = t.offsets(Q);
   const IntervalMatrix M = contraction(t, d);
   IntervalMatrix CHp = t.CJp;
-  for (int k = 0; k < np; ++k) addScaled(CHp, t.CDp[k], d[k]);
-  for (int j = 0; j < N; ++j) addScaled(CHp, t.CdHp[j], t.W[j]);
+  for (std::size_t k = 0; k < t.CDp.size(); ++k) addScaled(CHp, t.CDp[k], d[k]);
+  for (std::size_t j = 0; j < t.CdHp.size(); ++j) addScaled(CHp, t.CdHp[j], t.W[j]);
 
   auto Y = linearKrawczyk(M, CHp, t.S);
   if (!Y) return std::nullopt;

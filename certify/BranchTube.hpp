@@ -58,10 +58,12 @@ struct BranchTube {
   IntervalVector W;   // proven remainder, in the frames: every solution of the slice lies here
   IntervalVector uniqueIn;  // the remainder box Krawczyk was applied to: one solution only there
   int enclosures = 0;       // of the second derivatives, made to prove it (most of its cost)
-  // What sensitivities over sub-boxes reuse (all in the frames, H_u meaning R H_u T):
+  // What sensitivities over sub-boxes reuse (all in the frames, H_u meaning R H_u T). A tube of
+  // a point box encloses H_u and H_p over its whole remainder instead, and has no derivatives:
+  // the second derivatives serve the offsets in the parameters, of which a point has none.
   Eigen::MatrixXd C;                 // ~ H_u(u~, p~)^-1
-  IntervalMatrix identityMinusCJ;    // I - C H_u(u~, p~)
-  IntervalMatrix CJp;                // C H_p(u~, p~)
+  IntervalMatrix identityMinusCJ;    // I - C H_u(u~, p~); over u~ + T uniqueIn for a point
+  IntervalMatrix CJp;                // C H_p(u~, p~); over u~ + T uniqueIn for a point
   std::vector<IntervalMatrix> CDu;   // C d(H_u)/d(direction k of the tangent), k < 2n
   std::vector<IntervalMatrix> CDp;   // C d(H_p)/d(direction k)
   std::vector<IntervalMatrix> CdHu;  // C d(H_u)/du_j, j < N

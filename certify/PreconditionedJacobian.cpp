@@ -225,12 +225,12 @@ SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const Inter
   SecondDerivatives s;
   s.dHu.assign(V, IntervalMatrix(N, N));
   s.dHp.assign(V, IntervalMatrix(N, np));
+  // A parameter P does not vary has a zero tube offset (the tube's centre is its value), so its
+  // derivatives only ever meet zero: they are left zero, and a box varying a few of its many
+  // columns (the geometry's, or the lengths of a box of moduli) pays for those alone.
+  auto fixed = [&](int v) { return v >= N && !variesColumn(P, v - N); };
   for (int v = 0; v < V; ++v) {
-    // An offset P does not vary has a zero tube offset (the tube's centre is its value, its
-    // coordinate the value itself), so its derivatives only ever meet zero: they are left zero,
-    // and a box varying a few of the geometry's many columns pays for those alone. (A point E
-    // is no such column: its tube coordinate 1/E is an interval of rounding width.)
-    if (v >= N + 2 * n && !variesColumn(P, v - N)) continue;
+    if (fixed(v)) continue;
     IntervalMatrix du(N, N), dp(N, np);
     for (int w = 0; w < V; ++w) {
       const double t = v < N && w < N ? frames.T(w, v) : (v == w ? 1.0 : 0.0);
@@ -288,6 +288,7 @@ SecondDerivatives secondDerivativesInFrames(const SquareSystem& sys, const Inter
       const double rs = sys.rowScale(r);
       for (int m = 0; m < locals; ++m) {
         const int global = m < 2 ? column[m] : N + column[m];
+        if (fixed(global)) continue;
         for (int q = 0; q < 2; ++q) s.dHu[global](r, cx + q) += h[o][q][m] * (Fs * scale[m] / rs);
         for (int q = 2; q < locals; ++q)
           s.dHp[global](r, column[q]) += h[o][q][m] * (scale[q] * scale[m] / rs);

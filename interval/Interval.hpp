@@ -65,13 +65,19 @@ inline double roundDown(double x) {
   return stepBits(x, false);
 }
 
+// A sum that comes out 0 is exact (with subnormals, x + y rounds to 0 only when x = -y), so it
+// takes no outward step: a point minus itself, a box's side minus its own centre, stays exactly
+// 0, which the proofs test for to skip the parameters a box does not vary.
+inline double sumDown(double s) { return s == 0 ? 0.0 : roundDown(s); }
+inline double sumUp(double s) { return s == 0 ? 0.0 : roundUp(s); }
+
 inline Interval operator+(const Interval& a, const Interval& b) {
   if (b.lo == 0 && b.hi == 0) return a;  // exact
   if (a.lo == 0 && a.hi == 0) return b;
-  return {roundDown(a.lo + b.lo), roundUp(a.hi + b.hi)};
+  return {sumDown(a.lo + b.lo), sumUp(a.hi + b.hi)};
 }
 inline Interval operator-(const Interval& a, const Interval& b) {
-  return {roundDown(a.lo - b.hi), roundUp(a.hi - b.lo)};
+  return {sumDown(a.lo - b.hi), sumUp(a.hi - b.lo)};
 }
 inline Interval operator-(const Interval& a) { return {-a.hi, -a.lo}; }
 

@@ -81,6 +81,68 @@ INSTANTIATE_TEST_SUITE_P(Cases, BranchTubes,
                            return std::string(info.param.name).substr(6, 6);
                          });
 
+TEST(BranchTube, AtAPointEnclosesTheSolutionAndItsSensitivityWithoutSecondDerivatives) {
+  const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const CableParameters& q = p.nominal.parameters;
+  const Eigen::VectorXd u = system.toScaled(p.nominal.configuration);
+  const IntervalParameters P = pointParameters(q);
+  const auto tube = proveTube(system, P, u);
+  ASSERT_TRUE(tube.has_value());
+  EXPECT_EQ(tube->enclosures, 0);
+  const IntervalVector U = tube->enclosure(P);
+  for (int j = 0; j < system.size(); ++j) {
+    EXPECT_TRUE(U[j].contains(u[j])) << j;
+    EXPECT_LT(U[j].width(), 1e-9 * (1 + std::abs(u[j]))) << j;
+  }
+  // du/dE by central differences of the branch, inside the tube's enclosure of it.
+  const auto Y = sensitivityEnclosure(*tube, P);
+  ASSERT_TRUE(Y.has_value());
+  const int n = system.cableCount();
+  for (int i = 0; i < n; ++i) {
+    const double h = 1e-5 * q.E[i];
+    CableParameters a = q, b = q;
+    a.E[i] -= h;
+    b.E[i] += h;
+    const Eigen::VectorXd du = continueBranch(system, u, q, b) - continueBranch(system, u, q, a);
+    for (int j = 0; j < system.dof(); ++j) {
+      const Interval& y = (*Y)(j, n + i);
+      const double fd = du[j] / (2 * h), slack = 1e-6 * y.magnitude();
+      EXPECT_LE(y.lo - slack, fd) << i << " " << j;
+      EXPECT_GE(y.hi + slack, fd) << i << " " << j;
+      EXPECT_LT(y.width(), 1e-6 * y.magnitude()) << i << " " << j;
+    }
+  }
+}
+
+TEST(BranchTube, HasNoOffsetAlongTheParametersItsBoxHoldsAtAPoint) {
+  const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
+  const int n = system.cableCount();
+  IntervalParameters moduli = pointParameters(p.nominal.parameters), lengths = moduli;
+  for (auto& E : moduli.E) E = Interval(0.98 * E.lo, E.lo);
+  for (auto& L0 : lengths.L0) L0 = Interval(L0.lo - 1e-4, L0.lo + 1e-4);
+  for (const IntervalParameters* P : {&moduli, &lengths}) {
+    const Eigen::VectorXd u = continueBranch(system, u0, p.nominal.parameters, midpoint(*P));
+    const auto tube = proveTube(system, *P, u);
+    ASSERT_TRUE(tube.has_value());
+    const std::vector<Interval> d = tube->offsets(*P);
+    for (int k = 0; k < 2 * n; ++k) {
+      const bool fixed = k < n ? P->L0[k].isPoint() : P->E[k - n].isPoint();
+      EXPECT_EQ(fixed, exactlyZero(d[k])) << k << " " << d[k];
+    }
+  }
+  // A vertex of the moduli's box is a point whose compliance is not the centre's.
+  IntervalParameters vertex = moduli;
+  for (auto& E : vertex.E) E = Interval(E.lo);
+  const Eigen::VectorXd u = continueBranch(system, u0, p.nominal.parameters, midpoint(moduli));
+  const auto tube = proveTube(system, moduli, u);
+  ASSERT_TRUE(tube.has_value());
+  const std::vector<Interval> d = tube->offsets(vertex);
+  for (int i = 0; i < n; ++i) EXPECT_GT(d[n + i].lo, 0) << i;
+}
+
 TEST(BranchTube, RefusesABoxWhereTheLowerCablesMayGoSlack) {
   // The lower cables of the stiff robot up to 20 cm longer: no proof (a tube would have to hold
   // Fx <= 0), never a claim.

@@ -181,6 +181,23 @@ TEST(Interval, PointResultsAreTight) {
   EXPECT_EQ(cos(Interval(3.0, 3.2)).lo, -1.0);  // contains pi
 }
 
+TEST(Interval, ASumThatCancelsIsExactlyZero) {
+  // x + y rounds to 0 only when it is 0: no outward step there, elsewhere one.
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  for (double x : {0.3, -7.25e200, 3.5e-310, tiny}) {
+    const Interval d = Interval(x) - x, s = Interval(-x) + Interval(x);
+    EXPECT_TRUE(d.lo == 0 && d.hi == 0) << x << " " << d;
+    EXPECT_TRUE(s.lo == 0 && s.hi == 0) << x << " " << s;
+  }
+  const Interval near = Interval(1.0 + std::numeric_limits<double>::epsilon()) - 1.0;
+  EXPECT_LT(near.lo, std::numeric_limits<double>::epsilon());
+  EXPECT_GT(near.hi, std::numeric_limits<double>::epsilon());
+  const Interval side(0.25, 0.75);
+  const Interval centred = side - side.mid();
+  EXPECT_EQ(centred.lo, std::nextafter(-0.25, -1.0));
+  EXPECT_EQ(centred.hi, std::nextafter(0.25, 1.0));
+}
+
 TEST(Interval, OutwardRoundingStepsOneUlpLikeNextafter) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   for (double x : {0.0, -0.0, 1.0, -1.0, std::numeric_limits<double>::denorm_min(),
