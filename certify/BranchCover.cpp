@@ -170,16 +170,17 @@ class CoverWaves {
     }
     const std::vector<std::vector<Interval>> pieces = cut(c.box, result);
     const int depth = c.depth + static_cast<int>(std::log2(pieces.size()) + 0.5);
-    const char* limit =
-        depth > options_.maxDepth ? "depth limit"
-        : cover_.tubesTried + static_cast<long>(todo.size() + pieces.size()) > options_.maxBoxes
-            ? "box budget"
-        : clock_.expired() ? clock_.why()
-                           : nullptr;
-    if (limit) {
+    // The limit reached, with its value where raising it is the user's remedy.
+    std::string limit;
+    if (depth > options_.maxDepth)
+      limit = "depth limit of the cover reached, " + std::to_string(options_.maxDepth);
+    else if (cover_.tubesTried + static_cast<long>(todo.size() + pieces.size()) > options_.maxBoxes)
+      limit = "box budget of the cover reached, " + std::to_string(options_.maxBoxes) + " tubes";
+    else if (clock_.expired())
+      limit = std::string(clock_.why()) + " of the cover reached";
+    if (!limit.empty()) {
       giveUp(cover_, c.box,
-             std::string("no proof of the branch on part of the box (") + limit +
-                 " of the cover reached): " + result.why);
+             "no proof of the branch on part of the box (" + limit + "): " + result.why);
       return;
     }
     for (std::vector<Interval> piece : pieces)

@@ -121,7 +121,9 @@ TEST(Cover, KeepsItsBudgets) {
   boxes.maxBoxes = 64;
   const BranchCover byBoxes = coverBranch(p, system, boxes);
   EXPECT_LE(byBoxes.tubesTried, 64);
-  EXPECT_NE(byBoxes.reason.find("box budget"), std::string::npos) << byBoxes.reason;
+  // The budget by its value, so that whoever reads the refusal knows what to raise.
+  EXPECT_NE(byBoxes.reason.find("box budget of the cover reached, 64 tubes"), std::string::npos)
+      << byBoxes.reason;
   CoverOptions time;
   time.seconds = 0.2;
   const BranchCover byTime = coverBranch(p, system, time);
