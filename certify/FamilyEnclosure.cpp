@@ -24,32 +24,96 @@ class IntervalInverseKinematics {
   int size() const { return 3 * family_.start().parameters.L0.size(); }
   IntervalVector residual(const IntervalVector& V) const {
     IntervalVector G(size());
-    evaluate(V, G.data(), nullptr);
+    evaluate(V.data(), values_.data(), G.data(), static_cast<Interval*>(nullptr));
     return G;
   }
   IntervalMatrix jacobian(const IntervalVector& V) const {
     IntervalVector G(size());
     IntervalMatrix J(size(), size());
-    evaluate(V, G.data(), J.a.data());
+    evaluate(V.data(), values_.data(), G.data(), J.a.data());
     return J;
+  }
+  // The derivative of G_v over V along each column l of Y (at most kDirections): dG_v[l].
+  static constexpr int kDirections = 3;
+  std::vector<IntervalMatrix> jacobianAlong(const IntervalVector& V,
+                                            const IntervalMatrix& Y) const {
+    using S = Dual<Interval, kDirections>;
+    const int N = size();
+    std::vector<S> v(N), G(N), J(static_cast<std::size_t>(N) * N);
+    for (int j = 0; j < N; ++j) {
+      v[j] = S(V[j]);
+      for (int l = 0; l < Y.cols; ++l) v[j].d[l] = Y(j, l);
+    }
+    const std::vector<S> values(values_.begin(), values_.end());
+    evaluate(v.data(), values.data(), G.data(), J.data());
+    std::vector<IntervalMatrix> dJ(Y.cols, IntervalMatrix(N, N));
+    for (int l = 0; l < Y.cols; ++l)
+      for (std::size_t e = 0; e < J.size(); ++e) dJ[l].a[e] = J[e].d[l];
+    return dJ;
   }
 
  private:
-  void evaluate(const IntervalVector& V, Interval* G, Interval* J) const {
+  template <typename S>
+  void evaluate(const S* V, const S* values, S* G, S* J) const {
     const NominalSolution& s = family_.start();
     const Robot& robot = family_.robot();
     if (robot.dof() == 3)
-      assembleInverseKinematics<3, Interval>(robot, s.configuration.pose, family_.closure(),
-                                             values_.data(), s.parameters.E, s.scaling, V.data(), G,
-                                             J);
+      assembleInverseKinematics<3, S>(robot, s.configuration.pose, family_.closure(), values,
+                                      s.parameters.E, s.scaling, V, G, J);
     else
-      assembleInverseKinematics<6, Interval>(robot, s.configuration.pose, family_.closure(),
-                                             values_.data(), s.parameters.E, s.scaling, V.data(), G,
-                                             J);
+      assembleInverseKinematics<6, S>(robot, s.configuration.pose, family_.closure(), values,
+                                      s.parameters.E, s.scaling, V, G, J);
   }
   const ClosureFamily& family_;
   std::vector<Interval> values_;
 };
+
+std::optional<FamilyEnclosure> proveFamily(const ClosureFamily& family,
+                                           const std::vector<Interval>& values);
+
+// Narrows the slope Y = dv/dc over V (scaled unknowns per closure unit) by its centred form,
+// Y(c) in Y(c~) + Z (c - c~): the slope at the centre's member, proven at that point where the
+// Krawczyk matrix is of rounding size, and its derivative Z along the family, G_v Z_kl =
+// -G_vv[Y_k, Y_l] (the closure rows are linear in c), by the linear Krawczyk iteration over V.
+// The slope over V alone is wide in the rows of small entries: there M's rows meet the large
+// entries of the others (the rest lengths' slope of CoGiRo's family, a quarter wide on boxes of
+// 0.04 N), where the centred form's width falls with the box.
+void centreSlope(const ClosureFamily& family, const IntervalInverseKinematics& ik,
+                 const std::vector<Interval>& values, const std::vector<double>& centre,
+                 const IntervalVector& V, const IntervalMatrix& M, const Eigen::MatrixXd& P,
+                 double lengthScale, IntervalMatrix& Y) {
+  const int r = Y.cols, N = Y.rows;
+  bool point = true;
+  for (const Interval& c : values) point = point && c.isPoint();
+  if (point || r > IntervalInverseKinematics::kDirections) return;
+  std::vector<Interval> at;
+  for (double c : centre) at.emplace_back(c);
+  const auto member = proveFamily(family, at);
+  if (!member) return;
+  const std::vector<IntervalMatrix> dJ = ik.jacobianAlong(V, Y);
+  IntervalMatrix PH(N, r * r);  // P G_vv[Y_k, Y_l], column k r + l
+  for (int k = 0; k < r; ++k)
+    for (int l = 0; l < r; ++l) {
+      IntervalVector H(N, Interval(0.0));
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) H[i] += dJ[l](i, j) * Y(j, k);
+      for (int i = 0; i < N; ++i) {
+        Interval x(0.0);
+        for (int j = 0; j < N; ++j) x += P(i, j) * H[j];
+        PH(i, k * r + l) = x;
+      }
+    }
+  const auto Z = linearKrawczyk(M, PH, -midpoint(PH));
+  if (!Z) return;
+  // The rows the enclosure keeps, the rest lengths' (the member's slope is in metres).
+  const int n = N / 3;
+  for (int k = 0; k < r; ++k)
+    for (int i = 0; i < n; ++i) {
+      Interval y = member->slope[k * n + i] / lengthScale;
+      for (int l = 0; l < r; ++l) y += (*Z)(2 * n + i, k * r + l) * (values[l] - centre[l]);
+      Y(2 * n + i, k) = intersect(Y(2 * n + i, k), y);
+    }
+}
 
 std::optional<FamilyEnclosure> proveFamily(const ClosureFamily& family,
                                            const std::vector<Interval>& values) {
@@ -139,8 +203,9 @@ std::optional<FamilyEnclosure> proveFamily(const ClosureFamily& family,
     IntervalMatrix minusPdG(N, r);
     for (int k = 0; k < r; ++k)
       for (int i = 0; i < N; ++i) minusPdG(i, k) = -(P(i, row[k]) * inverseScale[k]);
-    const auto Y = linearKrawczyk(M, minusPdG, slope);
+    auto Y = linearKrawczyk(M, minusPdG, slope);
     if (!Y) return std::nullopt;
+    centreSlope(family, ik, values, centre, V, M, P, scaling.length, *Y);
     FamilyEnclosure e;
     for (int i = 0; i < n; ++i)
       e.lengths.push_back(intersect(K[2 * n + i], V[2 * n + i]) * scaling.length);

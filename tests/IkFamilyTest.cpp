@@ -118,6 +118,28 @@ TEST(IkFamily, TheEnclosureHoldsEveryMemberAndItsSlope) {
   EXPECT_LT(e->lengths[2].width(), 1.5 * spread);
 }
 
+TEST(IkFamily, TheSlopesEnclosureNarrowsWithTheBox) {
+  // The slope over a box is centred on the member at its middle: its width falls with the box
+  // (a first-order form in the closure value), and it holds the members' slopes at both ends.
+  const ExtremaProblem p = test::problemOf("paper-nitrile-ik-family");
+  const ClosureFamily& family = *p.box.family();
+  std::vector<double> widths;
+  for (double h : {1.0, 0.1, 0.01}) {
+    const auto e = encloseFamily(family, {Interval(-17.0, -17.0 + h)});
+    ASSERT_TRUE(e.has_value());
+    for (double fz : {-17.0, -17.0 + h / 2, -17.0 + h}) {
+      const Eigen::MatrixXd slope = family.slope(family.at({fz}));
+      for (int i = 0; i < 4; ++i) EXPECT_TRUE(e->slope[i].contains(slope(i, 0))) << h << " " << i;
+    }
+    double w = 0;
+    for (int i = 0; i < 4; ++i) w = std::max(w, e->slope[i].width() / e->slope[i].magnitude());
+    widths.push_back(w);
+  }
+  // Measured: 4.1 %, 5.1 % and 0.065 % (over V alone: 39 %, 49 % and 6.1 %).
+  EXPECT_LT(widths[2], 0.05 * widths[0]);
+  EXPECT_LT(widths[2], 5e-3);
+}
+
 TEST(IkFamily, VertexExtremaAreThoseOfTheRobotBuiltAtEachEndOfTheFamily) {
   const ExtremaProblem p = test::problemOf("paper-nitrile-ik-family");
   const ExtremaResult family = enumerateVertices(p, {});
