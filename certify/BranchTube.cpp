@@ -72,25 +72,36 @@ std::vector<Eigen::VectorXd> remainderGuessCorners(const std::vector<Interval>& 
 }
 
 std::vector<Interval> coordinateOffsets(const IntervalParameters& P,
-                                        const std::vector<double>& centre) {
+                                        const std::vector<double>& centre,
+                                        const IntervalParameters& proven) {
   std::vector<Interval> d = tubeCoordinates(P);
   if (d.size() != centre.size())
     throw std::logic_error("a proof over " + std::to_string(centre.size()) +
                            " parameter coordinates asked about " + std::to_string(d.size()));
   for (std::size_t k = 0; k < d.size(); ++k) d[k] = d[k] - centre[k];
+  const int n = static_cast<int>(P.E.size());
+  for (int i = 0; i < n; ++i)
+    if (proven.E[i].isPoint() && P.E[i].lo == proven.E[i].lo && P.E[i].hi == proven.E[i].hi)
+      d[n + i] = Interval(0.0);
   return d;
 }
 
+Interval centreCompliance(const IntervalParameters& proven, const std::vector<double>& centre,
+                          int cable) {
+  const int n = static_cast<int>(proven.E.size());
+  return proven.E[cable].isPoint() ? 1.0 / proven.E[cable] : Interval(centre[n + cable]);
+}
+
+void toComplianceColumns(IntervalMatrix& Y, const IntervalParameters& P) {
+  const int n = static_cast<int>(P.E.size());
+  for (int i = 0; i < n; ++i) {
+    const Interval chain = -sqr(P.E[i]);
+    for (int j = 0; j < Y.rows; ++j) Y(j, n + i) = Y(j, n + i) * chain;
+  }
+}
+
 std::vector<Interval> BranchTube::offsets(const IntervalParameters& Q) const {
-  std::vector<Interval> d = coordinateOffsets(Q, center);
-  // A modulus the tube's box holds at a point is its centre's exactly (the tube is evaluated
-  // there, not at 1 / kappa~): no offset, where 1/E minus kappa~ would leave one of rounding
-  // width and make the column count as varying.
-  const int n = static_cast<int>(box.E.size());
-  for (int i = 0; i < n; ++i)
-    if (box.E[i].isPoint() && Q.E[i].lo == box.E[i].lo && Q.E[i].hi == box.E[i].hi)
-      d[n + i] = Interval(0.0);
-  return d;
+  return coordinateOffsets(Q, center, box);
 }
 
 IntervalVector BranchTube::enclosure(const IntervalParameters& Q) const {
@@ -218,7 +229,6 @@ class TubeProver {
   // (first derivatives only, evaluated at P itself), the remainder inflated while it does not
   // prove, as on a box.
   bool provePoint(std::string& reason) {
-    const int n = system_.cableCount();
     const Eigen::MatrixXd& T = t_.frames.T;
     const Eigen::MatrixXd CR = t_.C * t_.frames.R;
     const IntervalVector H0 = residualEnclosure(system_, pointBox(t_.uTilde), P_);
@@ -233,11 +243,10 @@ class TubeProver {
     constexpr int kInflations = 3;
     for (int attempt = 0; attempt < kInflations; ++attempt) {
       const IntervalVector hull = t_.enclosure(P_);
-      for (int j : system_.positiveVariables())
-        if (!(hull[j].lo > 0)) {
-          reason = "the remainder of the solution reaches Fx <= 0";
-          return false;
-        }
+      if (!pullsEverywhere(hull)) {
+        reason = "the remainder of the solution reaches Fx <= 0";
+        return false;
+      }
       IntervalMatrix Jp;
       IntervalMatrix M = times(CR, jacobianEnclosure(system_, hull, P_, &Jp));
       M = timesRight(M, T);
@@ -251,20 +260,14 @@ class TubeProver {
         if (!t_.W[i].containsInInterior(K[i])) inside = false;
       }
       if (!inside) {
-        for (int i = 0; i < N_; ++i) {
-          const double r = std::max(kInflation * K[i].magnitude(), 2.0 * t_.W[i].magnitude());
-          t_.W[i] = Interval(-r, r);
-        }
+        inflate(K);
         continue;
       }
       t_.uniqueIn = t_.W;
       t_.W = K;
       t_.identityMinusCJ = M;
       tighten(residual);
-      for (int i = 0; i < n; ++i) {
-        const Interval chain = -sqr(P_.E[i]);  // per unit of compliance
-        for (int r = 0; r < N_; ++r) Jp(r, n + i) = Jp(r, n + i) * chain;
-      }
+      toComplianceColumns(Jp, P_);
       t_.CJp = times(CR, Jp);
       return true;
     }
@@ -275,16 +278,12 @@ class TubeProver {
   // Rigorous point quantities at (u~, p~): I - C H_u, C H_p, the first-order residual of the
   // tangent (zero but for rounding) and C H.
   void pointEnclosures() {
-    const int n = system_.cableCount();
     const Eigen::MatrixXd& T = t_.frames.T;
     const Eigen::MatrixXd& R = t_.frames.R;
     const IntervalVector Ut = pointBox(t_.uTilde);
     IntervalMatrix Jc, Jpc;
     Jc = timesRight(times(R, jacobianEnclosure(system_, Ut, Pc_, &Jpc)), T);
-    for (int i = 0; i < n; ++i) {
-      const Interval chain = -sqr(Pc_.E[i]);
-      for (int r = 0; r < N_; ++r) Jpc(r, n + i) = Jpc(r, n + i) * chain;
-    }
+    toComplianceColumns(Jpc, Pc_);
     Jpc = times(R, Jpc);
     t_.identityMinusCJ = times(t_.C, Jc);
     for (int r = 0; r < N_; ++r)
@@ -497,11 +496,10 @@ class TubeProver {
     constexpr int kInflations = 3;
     for (int attempt = 0; attempt < kInflations; ++attempt) {
       const IntervalVector hull = t_.enclosure(P_);
-      for (int j : system_.positiveVariables())
-        if (!(hull[j].lo > 0)) {
-          reason = wide;
-          return false;
-        }
+      if (!pullsEverywhere(hull)) {
+        reason = wide;
+        return false;
+      }
       const SecondDerivatives sd = curvature(hull);
       ++t_.enclosures;
       const IntervalMatrix M = contraction(t_, d_);
@@ -534,13 +532,26 @@ class TubeProver {
         for (int j = 0; j < N_; ++j) t_.CdHp[j] = times(t_.C, sd.dHp[j]);
         return true;
       }
-      for (int i = 0; i < N_; ++i) {
-        const double r = std::max(kInflation * K[i].magnitude(), 2.0 * t_.W[i].magnitude());
-        t_.W[i] = Interval(-r, r);
-      }
+      inflate(K);
     }
     reason = wide;
     return false;
+  }
+
+  // Whether every horizontal force of the hull of unknowns is positive.
+  bool pullsEverywhere(const IntervalVector& hull) const {
+    for (int j : system_.positiveVariables())
+      if (!(hull[j].lo > 0)) return false;
+    return true;
+  }
+
+  // The remainder after a Krawczyk test that did not prove: kInflation times its image K, at
+  // least twice itself.
+  void inflate(const IntervalVector& K) {
+    for (int i = 0; i < N_; ++i) {
+      const double r = std::max(kInflation * K[i].magnitude(), 2.0 * t_.W[i].magnitude());
+      t_.W[i] = Interval(-r, r);
+    }
   }
 
   // The Krawczyk operator again on the proven remainder, intersected: each solution of the slice

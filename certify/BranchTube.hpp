@@ -28,10 +28,21 @@ namespace cdpr {
 // nearly exact along them and their second derivatives carry no interval width), then the load's
 // entries when P has one.
 std::vector<Interval> tubeCoordinates(const IntervalParameters& P);
-// P's offsets from a centre given in those coordinates; a P of another layout (a load where the
-// centre has none, or none where it has one) is a logic error, thrown, never read past.
+// P's offsets from the centre (given in those coordinates) of a proof over the box `proven`; a
+// P of another layout (a load where the centre has none, or none where it has one) is a logic
+// error, thrown, never read past. A modulus `proven` holds at a point is the centre's exactly
+// (the proofs evaluate it there, not at 1 / kappa~): where P holds the same, its offset is 0, not
+// 1/E - kappa~ of rounding width, which would make the column count as varying.
 std::vector<Interval> coordinateOffsets(const IntervalParameters& P,
-                                        const std::vector<double>& centre);
+                                        const std::vector<double>& centre,
+                                        const IntervalParameters& proven);
+// The compliance 1/E [1/Pa] at which a proof over `proven` evaluates its centre: `proven`'s own
+// where it holds E at a point, else the centre's kappa~ (a double, exact as a coordinate).
+Interval centreCompliance(const IntervalParameters& proven, const std::vector<double>& centre,
+                          int cable);
+// A derivative's modulus columns (per Pa) turned into compliance columns over P:
+// d/dkappa = -E^2 d/dE (toModulusColumns's inverse).
+void toComplianceColumns(IntervalMatrix& Y, const IntervalParameters& P);
 // The point p's lengths and compliances (L0, kappa = 1/E): the first 2n coordinates.
 std::vector<double> coordinatesOf(const CableParameters& p);
 // The parameters at the offsets dv from the point `centre` in those coordinates (2n of them, or

@@ -9,7 +9,7 @@
 namespace cdpr {
 
 std::vector<Interval> PoseCell::offsets(const IntervalParameters& Q) const {
-  return coordinateOffsets(Q, coordinates);
+  return coordinateOffsets(Q, coordinates, box);
 }
 
 IntervalVector PoseCell::pose(const IntervalParameters& Q) const {

@@ -74,8 +74,8 @@ class PoseProver {
       cable.S = cable.Q.transpose() * tangent.middleRows(dof_ + 2 * i, 2) * Fs;
       const auto Fc = axisForces(cable.Q, {Interval(cable.A[0]), Interval(cable.A[1])});
       geometry.push_back(cableGeometry(robot_, i, X, Fc[0], Fc[1]));
-      rotated.push_back(
-          rotatedCable(robot_, i, cable.A[0], cable.A[1], mid_.L0[i], centreKappa(i), cable.Q));
+      rotated.push_back(rotatedCable(robot_, i, cable.A[0], cable.A[1], mid_.L0[i],
+                                     centreCompliance(P_, c_.coordinates, i), cable.Q));
       if (!rotated.back().valid) {
         why = "the flexibility of cable " + std::to_string(i + 1) + " is not proven positive";
         return false;
@@ -131,12 +131,6 @@ class PoseProver {
       remainders_[i] = {symmetric(2 * cableReach[i][0] + scale),
                         symmetric(2 * cableReach[i][1] + scale)};
     }
-  }
-
-  // The centre's compliance of cable i: kappa~, or 1 / E itself where the box holds E at a point
-  // (the cell has no offset along it then, not one of rounding width).
-  Interval centreKappa(int i) const {
-    return P_.E[i].isPoint() ? kappa_[i] : Interval(c_.coordinates[n_ + i]);
   }
 
   // The parameter offsets a cable test covers: the whole cell, or its centre alone.
@@ -230,11 +224,11 @@ class PoseProver {
       const PoseCell::Cable& along = alongCell_[i];
       const auto a0 = rotatedForces(along, tZero_, noPose, noRemainder);
       const auto F0 = axisForces(c.Q, a0);
-      const RotatedCable rc0 =
-          rotatedCable(robot_, i, a0[0], a0[1], Interval(mid_.L0[i]), centreKappa(i), c.Q);
+      const RotatedCable rc0 = rotatedCable(robot_, i, a0[0], a0[1], Interval(mid_.L0[i]),
+                                            centreCompliance(P_, c_.coordinates, i), c.Q);
       const CableGeometry g0 = cableGeometry(robot_, i, X0, F0[0], F0[1]);
       centreSlope_.push_back(timesRight(tangentSlope(i, rc0, g0), M_));
-      const Interval EA = robot_.cables[i].area() / centreKappa(i);
+      const Interval EA = robot_.cables[i].area() / centreCompliance(P_, c_.coordinates, i);
       const CableEndPoint<Interval> e = cableEndPoint(F0[0], F0[1], Interval(mid_.L0[i]), EA,
                                                       Interval(robot_.weightPerLength(i)));
       const Interval ex = e.x - g0.h, ez = e.z - g0.v;
@@ -445,11 +439,10 @@ class PoseProver {
 
 ParameterCell axisCell(const IntervalParameters& P) {
   ParameterCell cell{P, midpoint(P), {}, {}, false};
-  const std::vector<Interval> d = coordinateOffsets(P, coordinatesOf(cell.centre));
+  const std::vector<Interval> d = coordinateOffsets(P, coordinatesOf(cell.centre), P);
   std::vector<int> wide;
-  // The sides P varies: a point modulus is the centre's own (the prover evaluates it there).
   for (int k = 0; k < static_cast<int>(d.size()); ++k)
-    if (variesColumn(P, k)) wide.push_back(k);
+    if (!exactlyZero(d[k])) wide.push_back(k);
   cell.directions =
       Eigen::MatrixXd::Zero(static_cast<int>(d.size()), static_cast<int>(wide.size()));
   for (std::size_t a = 0; a < wide.size(); ++a) {
