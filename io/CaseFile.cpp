@@ -237,12 +237,7 @@ CaseDefinition readCase(const JsonNode& root, const std::string& defaultName) {
   c.file = file;
   c.name = root.has("name") ? root["name"].string() : defaultName;
   if (c.name.empty()) root["name"].fail("a case's name must not be empty");
-  const JsonNode robotField = root["robot"];
-  const std::filesystem::path robotPath =
-      std::filesystem::path(file).parent_path() / robotField.string();
-  if (!std::filesystem::exists(robotPath))
-    robotField.fail("no robot file at " + robotPath.string());
-  c.robot = loadRobot(robotPath.string());
+  c.robot = loadRobot(root["robot"].relativeFile("robot"));
   const int n = c.robot.cableCount();
   if (auto cables = root.find("cables")) readCableData(*cables, c.robot, false);
   if (auto m = root.find("platform_mass")) c.robot.mass = m->nonNegative();

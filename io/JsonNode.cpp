@@ -13,6 +13,14 @@ namespace cdpr {
 JsonNode::JsonNode(const nlohmann::ordered_json& value, std::string file, std::string path)
     : value_(value), file_(std::move(file)), path_(std::move(path)) {}
 
+std::string JsonNode::relativeFile(const std::string& what) const {
+  const std::filesystem::path path = std::filesystem::path(file_).parent_path() / string();
+  std::error_code error;
+  if (!std::filesystem::exists(path, error))
+    fail("no " + what + " file at " + path.string() + (error ? " (" + error.message() + ")" : ""));
+  return path.string();
+}
+
 nlohmann::ordered_json JsonNode::parseFile(const std::string& file) {
   std::error_code error;
   if (std::filesystem::is_directory(file, error))

@@ -23,6 +23,10 @@ class JsonNode {
   const nlohmann::ordered_json& raw() const { return value_; }
 
   [[noreturn]] void fail(const std::string& problem) const;
+  // This string field as the path of a file, relative to this JSON file's folder: the path, or a
+  // failure naming the field when no such file is there or the path cannot even be looked at (a
+  // name too long for the file system, say). `what` names the file's kind ("robot", "case").
+  std::string relativeFile(const std::string& what) const;
 
   // Objects
   void requireObject() const;

@@ -23,9 +23,7 @@ Suite loadSuite(const std::string& file) {
     if (entry.isObject()) {
       c = readCase(entry, s.name + "-" + std::to_string(i + 1));
     } else {
-      const std::filesystem::path path = std::filesystem::path(file).parent_path() / entry.string();
-      if (!std::filesystem::exists(path)) entry.fail("no case file at " + path.string());
-      c = loadCase(path.string());
+      c = loadCase(entry.relativeFile("case"));
     }
     if (!names.insert(c.name).second) entry.fail("a second case named \"" + c.name + "\"");
     s.cases.push_back(std::move(c));

@@ -114,6 +114,19 @@ with temporary_directory() as tmp:
             "--at", "E = 1e-300 Pa is outside the moduli")
     code, out, _ = run("dk", "--case", case, "--at", "E=1e3,5e6,5e6,1e13")
     check(code in (0, 1) and "vertical" not in out, "dk at the ends of the accepted moduli runs")
+    # A file name too long for the file system: refused naming the field, not thrown past main.
+    long_name = "x" * 300 + ".json"
+    far = os.path.join(tmp, "far.json")
+    with open(far, "w") as f:
+        json.dump(dict(nitrile, robot=long_name), f)
+    refused("a robot file name too long to look at", ["ik", "--case", far], "far.json",
+            '"robot"', "no robot file", "too long")
+    far_suite = os.path.join(tmp, "far-suite.json")
+    with open(far_suite, "w") as f:
+        json.dump({"name": "far", "cases": [long_name]}, f)
+    refused("a suite's case file name too long to look at",
+            ["bench", "--suite", far_suite, "--out", os.path.join(tmp, "far-bench")],
+            "far-suite.json", '"cases[0]"', "no case file", "too long")
     unnamed = write_case(tmp, "unnamed", dict(nitrile, name=""))
     refused("an empty case name", ["ik", "--case", unnamed], "unnamed.json", '"name"', "empty")
     absurd = write_case(tmp, "absurd", dict(nitrile, ik_closure=[{"cable": 1, "Fz": -1e300}]))
