@@ -48,23 +48,30 @@ namespace {
 // the regime where the pose-only cell proves boxes the tube cannot.
 constexpr double kStiffStrain = 0.01;
 
-// Whether the pose-only cell is worth its time on P after the tube failed: measured, it proves
-// wider boxes than the tube only with length uncertainty on stiff cables (for soft cables or
-// moduli alone the tube proves the wider boxes, and the cell's attempt is time lost).
-bool poseCellWorthTrying(const SquareSystem& system, const IntervalParameters& P,
-                         const Eigen::VectorXd& u) {
+// Where the pose-only cell is worth its time on P, and whether before the tube: measured, it
+// proves wider boxes than the tube only with length uncertainty on stiff cables (for soft cables
+// or moduli alone the tube proves the wider boxes, and the cell's attempt is time lost). With
+// lengths alone it proves boxes about twice as wide as the tube's, and a tube that fails costs
+// more than a cell (CoGiRo, every L0 +-2 mm, the central 30 to 50 %: a failing tube 14 to 23 ms,
+// a cell 9 ms), so it goes alone there; with moduli too the tube's boxes are the wider ones.
+enum class PoseCellOrder { Never, AfterTube, Alone };
+
+PoseCellOrder poseCellOrder(const SquareSystem& system, const IntervalParameters& P,
+                            const Eigen::VectorXd& u) {
   // The pose cell's coordinates are the cables' (lengths and compliances) alone.
-  if (offsetCount(P) > 0) return false;
-  bool lengths = false;
+  if (offsetCount(P) > 0) return PoseCellOrder::Never;
+  bool lengths = false, moduli = false;
   for (const Interval& L0 : P.L0) lengths = lengths || !L0.isPoint();
-  if (!lengths) return false;
+  for (const Interval& E : P.E) moduli = moduli || !E.isPoint();
+  if (!lengths) return PoseCellOrder::Never;
   const Configuration c = system.fromScaled(u);
   const Robot& robot = system.robot();
   for (int i = 0; i < system.cableCount(); ++i) {
     const double tension = std::hypot(c.forces(i, 0), c.forces(i, 1));
-    if (!(tension < kStiffStrain * P.E[i].mid() * robot.cables[i].area())) return false;
+    if (!(tension < kStiffStrain * P.E[i].mid() * robot.cables[i].area()))
+      return PoseCellOrder::Never;
   }
-  return true;
+  return moduli ? PoseCellOrder::AfterTube : PoseCellOrder::Alone;
 }
 
 }  // namespace
@@ -73,12 +80,18 @@ std::shared_ptr<const BranchProof> proveBranch(const SquareSystem& system,
                                                const IntervalParameters& P,
                                                const Eigen::VectorXd& u, TubeFailure* failure,
                                                const RemainderHint* hint) {
+  const PoseCellOrder order = poseCellOrder(system, P, u);
+  if (order == PoseCellOrder::Alone) {
+    auto cell = provePoseCell(system, P, u, failure);
+    return cell ? std::make_shared<PoseProof>(std::move(*cell)) : nullptr;
+  }
   if (auto tube = proveTube(system, P, u, failure, hint))
     return std::make_shared<TubeProof>(std::move(*tube));
-  if (!poseCellWorthTrying(system, P, u)) return nullptr;
-  if (auto cell = provePoseCell(system, P, u)) return std::make_shared<PoseProof>(std::move(*cell));
+  if (order == PoseCellOrder::AfterTube)
+    if (auto cell = provePoseCell(system, P, u))
+      return std::make_shared<PoseProof>(std::move(*cell));
   // The tube's predicted cuts are a tube's: a pose cell may prove a piece the tube would not.
-  if (failure) failure->halvings.clear();
+  if (failure && order == PoseCellOrder::AfterTube) failure->halvings.clear();
   return nullptr;
 }
 

@@ -1,5 +1,6 @@
 #include "certify/PoseCellForms.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 
 namespace cdpr {
@@ -53,6 +54,26 @@ IntervalVector inflated(const IntervalVector& K, const IntervalVector& W) {
   IntervalVector r(W.size());
   for (std::size_t j = 0; j < W.size(); ++j)
     r[j] = symmetric(std::max(1.5 * K[j].magnitude(), 2.0 * W[j].magnitude()));
+  return r;
+}
+
+IntervalVector inflated(const IntervalVector& K, const IntervalVector& W,
+                        const IntervalVector& fixed, const IntervalMatrix& E) {
+  const int n = static_cast<int>(W.size());
+  Eigen::MatrixXd A(n, n);
+  Eigen::VectorXd b(n);
+  for (int r = 0; r < n; ++r) {
+    b[r] = fixed[r].magnitude();
+    for (int c = 0; c < n; ++c) A(r, c) = (r == c ? 1.0 : 0.0) - E(r, c).magnitude();
+  }
+  const Eigen::VectorXd x = A.fullPivLu().solve(b);
+  // A nonnegative solution of a nonsingular M-matrix system: every principal minor positive,
+  // checked through the solution of the system and of its unit right-hand sides.
+  const Eigen::MatrixXd inverse = A.fullPivLu().inverse();
+  const bool mMatrix = inverse.allFinite() && (inverse.array() >= 0).all() && x.allFinite();
+  if (!mMatrix) return inflated(K, W);
+  IntervalVector r(W.size());
+  for (int j = 0; j < n; ++j) r[j] = symmetric(1.25 * x[j] + 1e-300);
   return r;
 }
 

@@ -31,6 +31,14 @@ Eigen::Matrix2d chordFrame(const Eigen::Vector2d& F, double w, double L0);
 bool insideInterior(const IntervalVector& inner, const IntervalVector& outer);
 // The next remainder tried after a Krawczyk image K of W that is not inside W.
 IntervalVector inflated(const IntervalVector& K, const IntervalVector& W);
+// The same for an image K = fixed + E W: the remainder the linear model predicts to hold,
+// 1.25 (I - |E|)^-1 |fixed| (|.| the magnitudes), where I - |E| is a nonsingular M-matrix (its
+// inverse nonnegative); the rule above elsewhere. Growing every side by the same factor
+// instead makes the sides that E couples strongly (a stiff cable's across-chord force, whose
+// column of I - C D holds the along-chord flexibility's ratio to the across one) far wider
+// than they need be, and the test then fails on them.
+IntervalVector inflated(const IntervalVector& K, const IntervalVector& W,
+                        const IntervalVector& fixed, const IntervalMatrix& E);
 
 // The cable's rotated Hessians with respect to (a, n, L0, kappa) over the rotated force box an.
 RotatedHessians hessiansInCompliance(const Robot& robot, int i, const std::array<Interval, 2>& an,

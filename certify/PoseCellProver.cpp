@@ -39,7 +39,16 @@ class PoseProver {
     if (failure) {
       *failure = TubeFailure{};
       failure->reason = why;
-      failure->cable = failingCable_;
+      if (slackCable_ >= 0) {
+        // As a tube reports it: the cable, and the corner of the cell where the tangent puts its
+        // Fx lowest, for the caller to tell a slack cable from a cell too wide.
+        const int i = slackCable_;
+        const Eigen::RowVectorXd slope = c_.cables[i].Q.row(0) * alongCell_[i].S;
+        Eigen::VectorXd corner(static_cast<int>(t_.size()));
+        for (int a = 0; a < corner.size(); ++a) corner[a] = slope[a] > 0 ? t_[a].lo : t_[a].hi;
+        failure->cable = i;
+        failure->lowestCorner = parametersAtOffsets(mid_, M_ * corner);
+      }
     }
     return std::nullopt;
   }
@@ -159,11 +168,16 @@ class PoseProver {
     return X;
   }
 
+  // A Krawczyk image K = fixed + E R of a remainder R.
+  struct Image {
+    IntervalVector K, fixed;
+    IntervalMatrix E;
+  };
+
   // The cable's Krawczyk test on its rotated remainder R, for every offset of the span and every
-  // pose remainder in w, the poses in Xhull. Returns the enclosure, or nullopt.
-  std::optional<IntervalVector> cableTest(int i, Span span, const IntervalVector& w,
-                                          const IntervalVector& Xhull,
-                                          const IntervalVector& R) const {
+  // pose remainder in w, the poses in Xhull. Returns the image, or nullopt.
+  std::optional<Image> cableTest(int i, Span span, const IntervalVector& w,
+                                 const IntervalVector& Xhull, const IntervalVector& R) const {
     const PoseCell::Cable& c = c_.cables[i];
     const auto an = cellForces(i, span, w, R);
     const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q);
@@ -185,16 +199,17 @@ class PoseProver {
       for (int k = 0; k < dof_; ++k) r[p] += (Mw(p, k) - QtJ(p, k)) * w[k];
     }
     const Eigen::Matrix2d& C = cableC_[i];
-    IntervalVector K(2);
+    Image image{IntervalVector(2), IntervalVector(2), IntervalMatrix(2, 2)};
     for (int p = 0; p < 2; ++p) {
-      Interval k = -(C(p, 0) * r[0] + C(p, 1) * r[1]);
+      image.fixed[p] = -(C(p, 0) * r[0] + C(p, 1) * r[1]);
+      Interval k = image.fixed[p];
       for (int m = 0; m < 2; ++m) {
-        Interval a = Interval(p == m ? 1.0 : 0.0) - (C(p, 0) * D(0, m) + C(p, 1) * D(1, m));
-        k += a * R[m];
+        image.E(p, m) = Interval(p == m ? 1.0 : 0.0) - (C(p, 0) * D(0, m) + C(p, 1) * D(1, m));
+        k += image.E(p, m) * R[m];
       }
-      K[p] = k;
+      image.K[p] = k;
     }
-    return K;
+    return image;
   }
 
   // rho's slope along the tangent, D S' - Q^T J S + the cable's own rates (2 x 2n).
@@ -241,13 +256,36 @@ class PoseProver {
         return std::array<Interval, 4>{Interval(along.S(0, a)), Interval(along.S(1, a)),
                                        Interval(M_(i, a)), Interval(M_(n_ + i, a))};
       };
-      secondOrder_.push_back(quadraticForm(all_, t_, 2, [&](std::size_t a, std::size_t b) {
-        const int k = all_[a], l = all_[b];
-        const auto rho =
-            residualSecondDerivative(He, Hg, c.Q, direction(k), direction(l), St_, k, l);
-        return IntervalVector{rho[0], rho[1]};
-      }));
+      // The wrench's second derivatives take the forces' point rates too, Q S' (2 x m).
+      const Eigen::MatrixXd rates = c.Q * along.S;
+      LineForms forms;
+      for (std::size_t a = 0; a < all_.size(); ++a)
+        for (std::size_t b = a; b < all_.size(); ++b) {
+          const int k = all_[a], l = all_[b];
+          const auto rho =
+              residualSecondDerivative(He, Hg, c.Q, direction(k), direction(l), St_, k, l);
+          forms.rho.push_back({rho[0], rho[1]});
+          IntervalVector w2(dof_, Interval(0.0));
+          for (int o = 0; o < dof_; ++o) {
+            const IntervalMatrix& H = Hg[2 + o];
+            for (int x = 0; x < dof_; ++x) {
+              for (int y = 0; y < dof_; ++y) w2[o] += H(x, y) * (St_(x, k) * St_(y, l));
+              for (int f = 0; f < 2; ++f)
+                w2[o] += H(x, dof_ + f) * (St_(x, k) * rates(f, l) + St_(x, l) * rates(f, k));
+            }
+          }
+          forms.wrench.push_back(std::move(w2));
+        }
+      secondOrder_.push_back(quadraticForm(
+          all_, t_, 2, [&](std::size_t a, std::size_t b) { return forms.rho[pairIndex(a, b)]; }));
+      lineForms_.push_back(std::move(forms));
     }
+  }
+
+  // The pairs a <= b of the cell's directions, in the order prepareCableForms stores them.
+  std::size_t pairIndex(std::size_t a, std::size_t b) const {
+    const std::size_t m = all_.size();
+    return a * m - a * (a - 1) / 2 + (b - a);
   }
 
   // Every cable's test, inflating its remainder a few times; the enclosures in Y.
@@ -258,88 +296,68 @@ class PoseProver {
     Y.assign(n_, IntervalVector());
     for (int i = 0; i < n_; ++i) {
       for (int attempt = 0; attempt < kInflations && Y[i].empty(); ++attempt) {
-        const auto K = cableTest(i, span, w, Xhull, R[i]);
-        if (!K) break;
-        if (insideInterior(*K, R[i]))
-          Y[i] = *K;
+        const std::optional<Image> image = cableTest(i, span, w, Xhull, R[i]);
+        if (!image) break;
+        if (insideInterior(image->K, R[i]))
+          Y[i] = image->K;
         else
-          R[i] = inflated(*K, R[i]);
+          R[i] = inflated(image->K, R[i], image->fixed, image->E);
       }
       if (Y[i].empty()) {
-        failingCable_ = i;
         const auto F = axisForces(c_.cables[i].Q, cellForces(i, span, w, R[i]));
+        const bool pulls = certainlyPositive(F[0]);
+        if (!pulls) slackCable_ = i;
         why = "the forces of cable " + std::to_string(i + 1) +
-              (certainlyPositive(F[0]) ? " are not proven on the box (it is too wide)"
-                                       : " reach Fx <= 0 on the box's slice");
+              (pulls ? " are not proven on the box (it is too wide)"
+                     : " reach Fx <= 0 on the box's slice");
         return false;
       }
     }
     return true;
   }
 
-  // The second-order term of the equilibrium along the tangent, over the slice's hull:
-  //   1/2 sum_kl g''_kl d_k d_l,  g(d) = G(X~ + S d, p~ + d),
-  // every cable's forces differentiated twice through its inverse (y' = K z, y'' = -K rho''),
-  // so that the remainder is the branch's own curvature rather than the widths of first
-  // derivatives over the hull.
-  IntervalVector curvature(const IntervalVector& Xhull,
-                           const std::vector<IntervalVector>& Y) const {
-    const std::vector<int>& wide = all_;
-    // g''_kl summed over the cables before it meets d_k d_l: the cables' terms cancel (the
-    // equilibrium bends little where each cable's forces bend a lot), the product of an interval
-    // of either sign with d_k d_l would not.
-    const std::size_t m = wide.size();
-    std::vector<IntervalVector> pair(m * m, IntervalVector(dof_, Interval(0.0)));
+  // The second-order term of the equilibrium along the tangent, g(d) = G(X~ + S d, p~ + d), over
+  // the slice. On the tangent's line each cable's forces are F~ + F' d + Q y (F' its rates at the
+  // centre, y in Yt its proven remainder there), and y = -K rho(d): rho the cable's residual at
+  // the forces F~ + F' d, whose second derivatives take point directions, K its stiffness
+  // between those forces and the solution's. The wrench is linear in the forces, so
+  //   g(d) - g(0) - g'(0) d in 1/2 sum_kl (w''_kl - sum_i w_F Q K rho''_kl) d_k d_l
+  //                             - sum_i w_F Q K (rho(0) + rho'(0) d),
+  // the cables' terms summed before they meet d_k d_l: they cancel (the equilibrium bends little
+  // where each cable's forces bend a lot), the product of an interval of either sign with
+  // d_k d_l would not. No force rate over the cell enters: in a chord frame fixed over the cell
+  // it meets the chord's turning times the along-chord stiffness, and the cables' Hessians then
+  // meet those rates' widths (CoGiRo, every L0 +-2 mm, the central 40 %: 2.8 to 5.7 N on each
+  // component of the wrench that way, 0.9 to 2.3 N this way).
+  std::optional<IntervalVector> curvature(const IntervalVector& Xline,
+                                          const std::vector<IntervalVector>& Yt) const {
+    const std::size_t pairs = lineForms_.empty() ? 0 : lineForms_[0].rho.size();
+    std::vector<IntervalVector> pair(pairs, IntervalVector(dof_, Interval(0.0)));
     const IntervalVector noPose(dof_, Interval(0.0));
-    std::vector<std::array<Interval, 2>> forces;
-    std::vector<CableGeometry> geometry;
-    std::vector<RotatedCable> rotated;
+    IntervalVector total(dof_, Interval(0.0));
     for (int i = 0; i < n_; ++i) {
-      const auto an = cellForces(i, Span::Cell, noPose, Y[i]);
-      forces.push_back(an);
-      const auto F = axisForces(frames_[i], an);
-      geometry.push_back(cableGeometry(robot_, i, Xhull, F[0], F[1]));
-      rotated.push_back(rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], frames_[i]));
+      const Eigen::Matrix2d& Q = frames_[i];
+      const auto an = cellForces(i, Span::Cell, noPose, Yt[i]);
+      const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], Q);
+      if (!rc.valid) return std::nullopt;
+      const auto F = axisForces(Q, an);
+      const CableGeometry g = cableGeometry(robot_, i, Xline, F[0], F[1]);
+      // w_F Q K: the wrench per unit of the cable's residual (dof x 2).
+      const IntervalMatrix WK = product(product(g.wrenchF, pointMatrix(Q)), rc.K);
+      IntervalVector rho = centreResidual_[i];
+      for (int p = 0; p < 2; ++p)
+        for (int a : all_) rho[p] += centreSlope_[i](p, a) * t_[a];
+      for (int o = 0; o < dof_; ++o) total[o] -= WK(o, 0) * rho[0] + WK(o, 1) * rho[1];
+      const LineForms& forms = lineForms_[i];
+      for (std::size_t ab = 0; ab < pairs; ++ab)
+        for (int o = 0; o < dof_; ++o)
+          pair[ab][o] +=
+              forms.wrench[ab][o] - (WK(o, 0) * forms.rho[ab][0] + WK(o, 1) * forms.rho[ab][1]);
     }
-    const PoseStiffness stiffness = poseStiffness(geometry, rotated, frames_);
-    for (int i = 0; i < n_; ++i) {
-      const PoseCell::Cable& c = c_.cables[i];
-      const CableGeometry& g = geometry[i];
-      const RotatedCable& rc = rotated[i];
-      const auto F = axisForces(c.Q, forces[i]);
-      const std::vector<IntervalMatrix> Hg = cableGeometryHessians(robot_, i, Xhull, F[0], F[1]);
-      const RotatedHessians He =
-          hessiansInCompliance(robot_, i, forces[i], P_.L0[i], kappa_[i], c.Q);
-      // First derivatives along each parameter: rotated forces y'_k, axis forces F'_k.
-      const IntervalMatrix rates = timesRight(stiffness.cables[i].forceRates(c_.S), M_);
-      std::vector<std::array<Interval, 4>> v(m);  // (a', n', L0', kappa') along each direction
-      std::vector<std::array<Interval, 2>> Fp(m);
-      for (int k : wide) {
-        const Interval y0 = rates(0, k), y1 = rates(1, k);
-        v[k] = {y0, y1, Interval(M_(i, k)), Interval(M_(n_ + i, k))};
-        Fp[k] = axisForces(c.Q, {y0, y1});
-      }
-      for (std::size_t a = 0; a < wide.size(); ++a)
-        for (std::size_t b = a; b < wide.size(); ++b) {
-          const int k = wide[a], l = wide[b];
-          const auto rho = residualSecondDerivative(He, Hg, c.Q, v[k], v[l], St_, k, l);
-          const Interval y0 = -(rc.K(0, 0) * rho[0] + rc.K(0, 1) * rho[1]);
-          const Interval y1 = -(rc.K(1, 0) * rho[0] + rc.K(1, 1) * rho[1]);
-          const auto F2 = axisForces(c.Q, {y0, y1});
-          for (int o = 0; o < dof_; ++o) {
-            const IntervalMatrix& H = Hg[2 + o];
-            Interval w2 = g.wrenchF(o, 0) * F2[0] + g.wrenchF(o, 1) * F2[1];
-            for (int x = 0; x < dof_; ++x) {
-              for (int y = 0; y < dof_; ++y) w2 += H(x, y) * (St_(x, k) * St_(y, l));
-              for (int f = 0; f < 2; ++f)
-                w2 += H(x, dof_ + f) * (St_(x, k) * Fp[l][f] + St_(x, l) * Fp[k][f]);
-            }
-            pair[a * m + b][o] += w2;
-          }
-        }
-    }
-    return quadraticForm(wide, t_, dof_,
-                         [&](std::size_t a, std::size_t b) { return pair[a * m + b]; });
+    const IntervalVector q = quadraticForm(
+        all_, t_, dof_, [&](std::size_t a, std::size_t b) { return pair[pairIndex(a, b)]; });
+    for (int o = 0; o < dof_; ++o) total[o] += q[o];
+    return total;
   }
 
   // The equilibrium at the centre, with the forces that solve the cables there.
@@ -370,7 +388,11 @@ class PoseProver {
     const IntervalVector Xtangent = cellTangentPoses();
     std::vector<IntervalVector> tangentRemainders = remainders_, Yt;
     if (!provesCables(Span::Cell, noPose, Xtangent, tangentRemainders, Yt, why)) return false;
-    const IntervalVector curved = curvature(Xtangent, Yt);
+    const std::optional<IntervalVector> curved = curvature(Xtangent, Yt);
+    if (!curved) {
+      why = "the flexibility of a cable is not proven positive on the tangent's line";
+      return false;
+    }
     IntervalVector G0;
     if (!centreEquilibrium(G0, why)) return false;
     for (int attempt = 0; attempt < kInflations; ++attempt) {
@@ -389,13 +411,18 @@ class PoseProver {
       const PoseStiffness s = poseStiffness(geometry, rotated, frames_);
       // K = -C (G0 + (G_X S + G_p)(centre) d + curvature) + (I - C G_X) W.
       const IntervalMatrix CGX = times(c_.C, s.GX);
-      IntervalVector K(dof_);
+      IntervalVector K(dof_), fixed(dof_);
+      IntervalMatrix E(dof_, dof_);
       for (int r = 0; r < dof_; ++r) {
         Interval k = Interval(0.0);
         for (int m = 0; m < dof_; ++m) k -= c_.C(r, m) * G0[m];
         for (int a : all_) k -= firstOrder_(r, a) * t_[a];
-        for (int m = 0; m < dof_; ++m) k -= c_.C(r, m) * curved[m];
-        for (int m = 0; m < dof_; ++m) k += (Interval(r == m ? 1.0 : 0.0) - CGX(r, m)) * c_.W[m];
+        for (int m = 0; m < dof_; ++m) k -= c_.C(r, m) * (*curved)[m];
+        fixed[r] = k;
+        for (int m = 0; m < dof_; ++m) {
+          E(r, m) = Interval(r == m ? 1.0 : 0.0) - CGX(r, m);
+          k += E(r, m) * c_.W[m];
+        }
         K[r] = k;
       }
       if (insideInterior(K, c_.W)) {
@@ -404,7 +431,7 @@ class PoseProver {
         for (int i = 0; i < n_; ++i) c_.cables[i].Y = Y[i];
         return true;
       }
-      c_.W = inflated(K, c_.W);
+      c_.W = inflated(K, c_.W, fixed, E);
     }
     why = "the pose's Krawczyk test does not contract (the box is too wide)";
     return false;
@@ -432,7 +459,13 @@ class PoseProver {
   std::vector<IntervalVector> centreResidual_;  // every cable's rho at the centre
   std::vector<IntervalMatrix> centreSlope_;     // every cable's tangentSlope at the centre
   std::vector<IntervalVector> secondOrder_;     // every cable's second-order term over the cell
-  int failingCable_ = -1;
+  // Every cable's second derivatives along the tangent's line, for each pair of directions
+  // a <= b: its residual's (2) and its wrench's at the line's forces (dof).
+  struct LineForms {
+    std::vector<IntervalVector> rho, wrench;
+  };
+  std::vector<LineForms> lineForms_;
+  int slackCable_ = -1;  // a cable whose forces' box reached Fx <= 0 where its test failed
 };
 
 }  // namespace

@@ -85,6 +85,35 @@ TEST(PoseCell, ProvesAStiffLengthBoxTheTubeCannotAndHoldsTheBranch) {
   }
 }
 
+TEST(PoseCell, ProvesNearlyHalfOfCoGiRosTwoMillimetreLengthBox) {
+  // CoGiRo, every L0 +-0.002 m: the central 45 % of every side, where the forces range over
+  // 254-464 N. The equilibrium's remainder along the tangent, taken with the cables' forces on
+  // the tangent's line eliminated through their own residuals, and remainders grown as the
+  // linear model of each Krawczyk test predicts, prove it; with the force rates over the cell
+  // and remainders grown evenly no cell past 30 % proved.
+  const Sub s = subBox("cogiro8-dyneema-L0-2mm", 0.45);
+  const SquareSystem system(s.problem.robot, s.problem.nominal.scaling);
+  const auto cell = provePoseCell(system, s.P, s.u);
+  ASSERT_TRUE(cell.has_value());
+  const IntervalVector U = cell->enclosure(system, s.P);
+  const int dof = system.dof();
+  Eigen::VectorXd low = Eigen::VectorXd::Constant(dof, INFINITY), high = -low;
+  atPointsOf(s, system, 24, [&](const CableParameters& q, const Eigen::VectorXd& u) {
+    const IntervalVector Uq = cell->enclosure(system, pointParameters(q));
+    for (int j = 0; j < system.size(); ++j) {
+      EXPECT_TRUE(Uq[j].contains(u[j])) << "unknown " << j;
+      EXPECT_TRUE(U[j].contains(u[j])) << "unknown " << j;
+    }
+    low = low.cwiseMin(u.head(dof));
+    high = high.cwiseMax(u.head(dof));
+  });
+  // The pose's remainder is a small part of its motion over the cell (measured: 7 to 10 %, with
+  // the true remainder, from the Newton corrections at the corners, some 30 times smaller).
+  for (int j = 0; j < dof; ++j)
+    EXPECT_LT(cell->W[j].width(), 0.15 * (high[j] - low[j]) * system.columnScale(j))
+        << "pose coordinate " << j;
+}
+
 TEST(PoseCell, SensitivitiesHoldTheBranchsDerivativesAndTheTubeAgrees) {
   // CoGiRo with E of every cable in [0.8 E, E]: the central 10 % (8 parameters, 6 pose unknowns).
   const Sub s = subBox("cogiro8-dyneema-E", 0.1);
@@ -125,6 +154,16 @@ TEST(PoseCell, RefusesWhereTheSliceTakesACableSlackAndNamesIt) {
   EXPECT_GE(failure.cable, 0);
   EXPECT_NE(failure.reason.find("cable " + std::to_string(failure.cable + 1)), std::string::npos)
       << failure.reason;
+  // The corner where the tangent puts that cable's Fx lowest, for the cover to look at the
+  // branch there: a corner of the box.
+  const int n = system.cableCount();
+  ASSERT_EQ(static_cast<int>(failure.lowestCorner.L0.size()), n);
+  for (int i = 0; i < n; ++i) {
+    const Interval& side = s.P.L0[i];
+    EXPECT_TRUE(std::abs(failure.lowestCorner.L0[i] - side.lo) < 1e-12 ||
+                std::abs(failure.lowestCorner.L0[i] - side.hi) < 1e-12)
+        << "cable " << i + 1;
+  }
 }
 
 }  // namespace
