@@ -70,7 +70,7 @@ std::optional<IntervalMatrix> poseSensitivity(const SquareSystem& system, const 
                                               const IntervalParameters& Q) {
   const Robot& robot = system.robot();
   const int n = system.cableCount(), dof = system.dof(), N = system.size();
-  const IntervalVector x = cell.pose(Q);
+  const PoseGeometry poses(robot, cell.pose(Q));
   const std::vector<Interval> d = cell.offsets(Q);
   std::vector<CableGeometry> geometry;
   std::vector<RotatedCable> rotated;
@@ -79,7 +79,7 @@ std::optional<IntervalMatrix> poseSensitivity(const SquareSystem& system, const 
     const PoseCell::Cable& c = cell.cables[i];
     const auto an = rotatedForces(c, d, cell.W, c.Y);
     const auto f = axisForces(c.Q, an);
-    geometry.push_back(cableGeometry(robot, i, x, f[0], f[1]));
+    geometry.push_back(poses.cable(i, f[0], f[1]));
     rotated.push_back(rotatedCable(robot, i, an[0], an[1], Q.L0[i], 1.0 / Q.E[i], c.Q));
     if (!rotated.back().valid) return std::nullopt;
     frames.push_back(cell.cables[i].Q);

@@ -72,7 +72,7 @@ class PoseProver {
     for (int j = 0; j < dof_; ++j) c_.S.row(j) = tangent.row(j) * system_.columnScale(j);
     St_ = c_.S * M_;
     const double Fs = system_.scaling().force;
-    const IntervalVector X = pointBox(c_.X);
+    atCentre_.emplace(robot_, pointBox(c_.X));
     std::vector<CableGeometry> geometry;
     std::vector<RotatedCable> rotated;
     for (int i = 0; i < n_; ++i) {
@@ -82,7 +82,7 @@ class PoseProver {
       cable.A = cable.Q.transpose() * F;
       cable.S = cable.Q.transpose() * tangent.middleRows(dof_ + 2 * i, 2) * Fs;
       const auto Fc = axisForces(cable.Q, {Interval(cable.A[0]), Interval(cable.A[1])});
-      geometry.push_back(cableGeometry(robot_, i, X, Fc[0], Fc[1]));
+      geometry.push_back(atCentre_->cable(i, Fc[0], Fc[1]));
       rotated.push_back(rotatedCable(robot_, i, cable.A[0], cable.A[1], mid_.L0[i],
                                      centreCompliance(P_, c_.coordinates, i), cable.Q));
       if (!rotated.back().valid) {
@@ -175,15 +175,15 @@ class PoseProver {
   };
 
   // The cable's Krawczyk test on its rotated remainder R, for every offset of the span and every
-  // pose remainder in w, the poses in Xhull. Returns the image, or nullopt.
+  // pose remainder in w, the poses in `poses`. Returns the image, or nullopt.
   std::optional<Image> cableTest(int i, Span span, const IntervalVector& w,
-                                 const IntervalVector& Xhull, const IntervalVector& R) const {
+                                 const PoseGeometry& poses, const IntervalVector& R) const {
     const PoseCell::Cable& c = c_.cables[i];
     const auto an = cellForces(i, span, w, R);
     const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q);
     if (!rc.valid) return std::nullopt;
     const auto F = axisForces(c.Q, an);
-    const CableGeometry g = cableGeometry(robot_, i, Xhull, F[0], F[1]);
+    const CableGeometry g = poses.cable(i, F[0], F[1]);
     // rho = Q^T (e(F; L0, E A) - (h, v)(X)) at the centre, then its centred form in (d, w).
     IntervalVector r = centreResidual_[i];
     const IntervalMatrix QtJ = times(c.Q.transpose(), g.J);
@@ -233,7 +233,7 @@ class PoseProver {
   // force rates of a stiff cable make wide, by d.
   void prepareCableForms() {
     const IntervalVector noPose(dof_, Interval(0.0)), noRemainder(2, Interval(0.0));
-    const IntervalVector Xt = cellTangentPoses(), X0 = pointBox(c_.X);
+    alongLine_.emplace(robot_, cellTangentPoses(), true);
     for (int i = 0; i < n_; ++i) {
       const PoseCell::Cable& c = c_.cables[i];
       const PoseCell::Cable& along = alongCell_[i];
@@ -241,7 +241,7 @@ class PoseProver {
       const auto F0 = axisForces(c.Q, a0);
       const RotatedCable rc0 = rotatedCable(robot_, i, a0[0], a0[1], Interval(mid_.L0[i]),
                                             centreCompliance(P_, c_.coordinates, i), c.Q);
-      const CableGeometry g0 = cableGeometry(robot_, i, X0, F0[0], F0[1]);
+      const CableGeometry g0 = atCentre_->cable(i, F0[0], F0[1]);
       centreSlope_.push_back(timesRight(tangentSlope(i, rc0, g0), M_));
       const Interval EA = robot_.cables[i].area() / centreCompliance(P_, c_.coordinates, i);
       const CableEndPoint<Interval> e = cableEndPoint(F0[0], F0[1], Interval(mid_.L0[i]), EA,
@@ -251,7 +251,7 @@ class PoseProver {
       const auto an = cellForces(i, Span::Cell, noPose, noRemainder);
       const auto F = axisForces(c.Q, an);
       const RotatedHessians He = hessiansInCompliance(robot_, i, an, P_.L0[i], kappa_[i], c.Q);
-      const std::vector<IntervalMatrix> Hg = cableGeometryHessians(robot_, i, Xt, F[0], F[1]);
+      const std::vector<IntervalMatrix> Hg = alongLine_->hessians(i, F[0], F[1]);
       auto direction = [&](int a) {
         return std::array<Interval, 4>{Interval(along.S(0, a)), Interval(along.S(1, a)),
                                        Interval(M_(i, a)), Interval(M_(n_ + i, a))};
@@ -289,14 +289,14 @@ class PoseProver {
   }
 
   // Every cable's test, inflating its remainder a few times; the enclosures in Y.
-  bool provesCables(Span span, const IntervalVector& w, const IntervalVector& Xhull,
+  bool provesCables(Span span, const IntervalVector& w, const PoseGeometry& poses,
                     std::vector<IntervalVector>& R, std::vector<IntervalVector>& Y,
                     std::string& why) {
     constexpr int kInflations = 4;
     Y.assign(n_, IntervalVector());
     for (int i = 0; i < n_; ++i) {
       for (int attempt = 0; attempt < kInflations && Y[i].empty(); ++attempt) {
-        const std::optional<Image> image = cableTest(i, span, w, Xhull, R[i]);
+        const std::optional<Image> image = cableTest(i, span, w, poses, R[i]);
         if (!image) break;
         if (insideInterior(image->K, R[i]))
           Y[i] = image->K;
@@ -329,8 +329,7 @@ class PoseProver {
   // it meets the chord's turning times the along-chord stiffness, and the cables' Hessians then
   // meet those rates' widths (CoGiRo, every L0 +-2 mm, the central 40 %: 2.8 to 5.7 N on each
   // component of the wrench that way, 0.9 to 2.3 N this way).
-  std::optional<IntervalVector> curvature(const IntervalVector& Xline,
-                                          const std::vector<IntervalVector>& Yt) const {
+  std::optional<IntervalVector> curvature(const std::vector<IntervalVector>& Yt) const {
     const std::size_t pairs = lineForms_.empty() ? 0 : lineForms_[0].rho.size();
     std::vector<IntervalVector> pair(pairs, IntervalVector(dof_, Interval(0.0)));
     const IntervalVector noPose(dof_, Interval(0.0));
@@ -341,7 +340,7 @@ class PoseProver {
       const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], Q);
       if (!rc.valid) return std::nullopt;
       const auto F = axisForces(Q, an);
-      const CableGeometry g = cableGeometry(robot_, i, Xline, F[0], F[1]);
+      const CableGeometry g = alongLine_->cable(i, F[0], F[1]);
       // w_F Q K: the wrench per unit of the cable's residual (dof x 2).
       const IntervalMatrix WK = product(product(g.wrenchF, pointMatrix(Q)), rc.K);
       IntervalVector rho = centreResidual_[i];
@@ -362,17 +361,17 @@ class PoseProver {
 
   // The equilibrium at the centre, with the forces that solve the cables there.
   bool centreEquilibrium(IntervalVector& G0, std::string& why) {
-    const IntervalVector noPose(dof_, Interval(0.0)), X0 = pointBox(c_.X);
+    const IntervalVector noPose(dof_, Interval(0.0));
     std::vector<IntervalVector> R0(n_), Y0;
     for (int i = 0; i < n_; ++i) {
       const double r = 1e-9 * (1 + c_.cables[i].A.norm());
       R0[i] = {symmetric(r), symmetric(r)};
     }
-    if (!provesCables(Span::Centre, noPose, X0, R0, Y0, why)) return false;
+    if (!provesCables(Span::Centre, noPose, *atCentre_, R0, Y0, why)) return false;
     G0 = appliedWrenchOf(robot_);
     for (int i = 0; i < n_; ++i) {
       const auto F0 = axisForces(frames_[i], rotatedForces(alongCell_[i], tZero_, noPose, Y0[i]));
-      const CableGeometry g0 = cableGeometry(robot_, i, X0, F0[0], F0[1]);
+      const CableGeometry g0 = atCentre_->cable(i, F0[0], F0[1]);
       for (int k = 0; k < dof_; ++k) G0[k] += g0.wrench[k];
     }
     return true;
@@ -385,10 +384,9 @@ class PoseProver {
     prepareCableForms();
     // The curvature is needed on the tangent's segments only, X~ + t S d, where the pose has no
     // remainder: its own cable proofs there, once, so that it does not grow with W.
-    const IntervalVector Xtangent = cellTangentPoses();
     std::vector<IntervalVector> tangentRemainders = remainders_, Yt;
-    if (!provesCables(Span::Cell, noPose, Xtangent, tangentRemainders, Yt, why)) return false;
-    const std::optional<IntervalVector> curved = curvature(Xtangent, Yt);
+    if (!provesCables(Span::Cell, noPose, *alongLine_, tangentRemainders, Yt, why)) return false;
+    const std::optional<IntervalVector> curved = curvature(Yt);
     if (!curved) {
       why = "the flexibility of a cable is not proven positive on the tangent's line";
       return false;
@@ -398,14 +396,15 @@ class PoseProver {
     for (int attempt = 0; attempt < kInflations; ++attempt) {
       IntervalVector Xhull = cellTangentPoses();
       for (int j = 0; j < dof_; ++j) Xhull[j] += c_.W[j];
+      const PoseGeometry poses(robot_, Xhull);
       std::vector<IntervalVector> Y;
-      if (!provesCables(Span::Cell, c_.W, Xhull, remainders_, Y, why)) return false;
+      if (!provesCables(Span::Cell, c_.W, poses, remainders_, Y, why)) return false;
       std::vector<CableGeometry> geometry;
       std::vector<RotatedCable> rotated;
       for (int i = 0; i < n_; ++i) {
         const auto an = cellForces(i, Span::Cell, c_.W, Y[i]);
         const auto F = axisForces(frames_[i], an);
-        geometry.push_back(cableGeometry(robot_, i, Xhull, F[0], F[1]));
+        geometry.push_back(poses.cable(i, F[0], F[1]));
         rotated.push_back(rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], frames_[i]));
       }
       const PoseStiffness s = poseStiffness(geometry, rotated, frames_);
@@ -465,6 +464,8 @@ class PoseProver {
     std::vector<IntervalVector> rho, wrench;
   };
   std::vector<LineForms> lineForms_;
+  // The cables' geometry at the centre's pose and over the tangent's poses X~ + S d.
+  std::optional<PoseGeometry> atCentre_, alongLine_;
   int slackCable_ = -1;  // a cable whose forces' box reached Fx <= 0 where its test failed
 };
 

@@ -1,5 +1,8 @@
 #include "certify/PoseStiffness.hpp"
 
+#include <optional>
+#include <stdexcept>
+
 #include "certify/PreconditionedJacobian.hpp"
 #include "model/CableTerms.hpp"
 
@@ -7,24 +10,44 @@ namespace cdpr {
 
 namespace {
 
-// Cable i's terms with its end point at the winch, in the local variables (pose, then Fx, Fz)
-// seeded by `variable`: the residuals are then minus the end point's geometry.
+template <int Dof>
+using FirstOrder = Dual<Interval, Dof + 2>;
+template <int Dof>
+using SecondOrder = Dual<FirstOrder<Dof>, Dof + 2>;
+
+// The local variables (pose, then Fx, Fz) seeded at index k, to first and second order.
+template <int Dof>
+FirstOrder<Dof> firstOrderVariable(const Interval& x, int k) {
+  return FirstOrder<Dof>::variable(x, k);
+}
+template <int Dof>
+SecondOrder<Dof> secondOrderVariable(const Interval& x, int k) {
+  SecondOrder<Dof> r(FirstOrder<Dof>::variable(x, k));
+  r.d[k] = FirstOrder<Dof>(Interval(1.0));
+  return r;
+}
+
 template <int Dof, typename D, typename Seed>
-CableTerms<Dof, D> geometryTerms(const Robot& robot, int i, const IntervalVector& X,
-                                 const Interval& Fx, const Interval& Fz, Seed variable) {
+PlatformPlacement<D> placementOf(const Robot& robot, const IntervalVector& X, Seed variable) {
   D pose[Dof];
   for (int j = 0; j < Dof; ++j) pose[j] = variable(X[j], j);
-  const auto placement = placePlatform<Dof>(robot, pose);
+  return placePlatform<Dof>(robot, pose);
+}
+
+// Cable i's terms with its end point at the winch: the residuals are then minus the end point's
+// geometry.
+template <int Dof, typename D, typename Seed>
+CableTerms<Dof, D> geometryTerms(const Robot& robot, int i, const PlatformPlacement<D>& placement,
+                                 const Interval& Fx, const Interval& Fz, Seed variable) {
   const CableEndPoint<D> origin{D(0.0), D(0.0)};
   return cableTermsAround<Dof, D>(robot, i, placement, variable(Fx, Dof), variable(Fz, Dof + 1),
                                   origin);
 }
 
 template <int Dof>
-CableGeometry geometryOf(const Robot& robot, int i, const IntervalVector& X, const Interval& Fx,
-                         const Interval& Fz) {
-  using D = Dual<Interval, Dof + 2>;
-  const auto t = geometryTerms<Dof, D>(robot, i, X, Fx, Fz, &D::variable);
+CableGeometry geometryOf(const Robot& robot, int i, const PlatformPlacement<FirstOrder<Dof>>& x,
+                         const Interval& Fx, const Interval& Fz) {
+  const auto t = geometryTerms<Dof>(robot, i, x, Fx, Fz, &firstOrderVariable<Dof>);
   CableGeometry g;
   g.h = -t.residualX.v;
   g.v = -t.residualZ.v;
@@ -46,19 +69,13 @@ CableGeometry geometryOf(const Robot& robot, int i, const IntervalVector& X, con
 }
 
 template <int Dof>
-std::vector<IntervalMatrix> geometryHessiansOf(const Robot& robot, int i, const IntervalVector& X,
+std::vector<IntervalMatrix> geometryHessiansOf(const Robot& robot, int i,
+                                               const PlatformPlacement<SecondOrder<Dof>>& x,
                                                const Interval& Fx, const Interval& Fz) {
   constexpr int K = Dof + 2;
-  using D1 = Dual<Interval, K>;
-  using D2 = Dual<D1, K>;
-  auto variable = [](const Interval& x, int k) {
-    D2 r(D1::variable(x, k));
-    r.d[k] = D1(Interval(1.0));
-    return r;
-  };
-  const auto t = geometryTerms<Dof, D2>(robot, i, X, Fx, Fz, variable);
+  const auto t = geometryTerms<Dof>(robot, i, x, Fx, Fz, &secondOrderVariable<Dof>);
   std::vector<IntervalMatrix> h(2 + Dof, IntervalMatrix(K, K));
-  auto fill = [&](IntervalMatrix& m, const D2& y, double sign) {
+  auto fill = [&](IntervalMatrix& m, const SecondOrder<Dof>& y, double sign) {
     for (int a = 0; a < K; ++a)
       for (int b = 0; b < K; ++b) m(a, b) = sign * y.d[a].d[b];
   };
@@ -68,18 +85,54 @@ std::vector<IntervalMatrix> geometryHessiansOf(const Robot& robot, int i, const 
   return h;
 }
 
+template <int Dof>
+struct PlacementsOf {
+  PlatformPlacement<FirstOrder<Dof>> first;
+  std::optional<PlatformPlacement<SecondOrder<Dof>>> second;
+};
+
 }  // namespace
 
-std::vector<IntervalMatrix> cableGeometryHessians(const Robot& robot, int i,
-                                                  const IntervalVector& X, const Interval& Fx,
-                                                  const Interval& Fz) {
-  return robot.dof() == 3 ? geometryHessiansOf<3>(robot, i, X, Fx, Fz)
-                          : geometryHessiansOf<6>(robot, i, X, Fx, Fz);
+struct PoseGeometry::Placements {
+  const Robot& robot;
+  std::optional<PlacementsOf<3>> planar;
+  std::optional<PlacementsOf<6>> spatial;
+};
+
+namespace {
+
+template <int Dof>
+PlacementsOf<Dof> placementsOf(const Robot& robot, const IntervalVector& X, bool withHessians) {
+  PlacementsOf<Dof> p{placementOf<Dof, FirstOrder<Dof>>(robot, X, &firstOrderVariable<Dof>), {}};
+  if (withHessians)
+    p.second = placementOf<Dof, SecondOrder<Dof>>(robot, X, &secondOrderVariable<Dof>);
+  return p;
 }
 
-CableGeometry cableGeometry(const Robot& robot, int i, const IntervalVector& X, const Interval& Fx,
-                            const Interval& Fz) {
-  return robot.dof() == 3 ? geometryOf<3>(robot, i, X, Fx, Fz) : geometryOf<6>(robot, i, X, Fx, Fz);
+}  // namespace
+
+PoseGeometry::PoseGeometry(const Robot& robot, const IntervalVector& X, bool withHessians) {
+  auto p = std::make_shared<Placements>(Placements{robot, {}, {}});
+  if (robot.dof() == 3)
+    p->planar = placementsOf<3>(robot, X, withHessians);
+  else
+    p->spatial = placementsOf<6>(robot, X, withHessians);
+  placements_ = std::move(p);
+}
+
+CableGeometry PoseGeometry::cable(int i, const Interval& Fx, const Interval& Fz) const {
+  const Placements& p = *placements_;
+  return p.planar ? geometryOf<3>(p.robot, i, p.planar->first, Fx, Fz)
+                  : geometryOf<6>(p.robot, i, p.spatial->first, Fx, Fz);
+}
+
+std::vector<IntervalMatrix> PoseGeometry::hessians(int i, const Interval& Fx,
+                                                   const Interval& Fz) const {
+  const Placements& p = *placements_;
+  if (p.planar ? !p.planar->second : !p.spatial->second)
+    throw std::logic_error("PoseGeometry::hessians needs the placement's second derivatives");
+  return p.planar ? geometryHessiansOf<3>(p.robot, i, *p.planar->second, Fx, Fz)
+                  : geometryHessiansOf<6>(p.robot, i, *p.spatial->second, Fx, Fz);
 }
 
 RotatedCable rotatedCable(const Robot& robot, int i, const Interval& a, const Interval& n,

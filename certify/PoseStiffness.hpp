@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "certify/IntervalSystem.hpp"
@@ -19,14 +20,24 @@ struct CableGeometry {
   IntervalMatrix wrenchF;  // dof x 2: d(wrench)/d(Fx, Fz)
   IntervalVector wrench;   // dof
 };
-CableGeometry cableGeometry(const Robot& robot, int i, const IntervalVector& X, const Interval& Fx,
-                            const Interval& Fz);
 
-// Second derivatives of cable i's end-point geometry and wrench with respect to (X, Fx, Fz) over
-// the boxes: (dof + 2) x (dof + 2) matrices for h, v, then each wrench component.
-std::vector<IntervalMatrix> cableGeometryHessians(const Robot& robot, int i,
-                                                  const IntervalVector& X, const Interval& Fx,
-                                                  const Interval& Fz);
+// Every cable's geometry over one box X of poses. The platform's placement, whose rotation
+// (interval sines and cosines with their derivatives) costs most of a cable's geometry, is made
+// once for all cables and all their force boxes.
+class PoseGeometry {
+ public:
+  // withHessians: also the placement's second derivatives, for hessians().
+  PoseGeometry(const Robot& robot, const IntervalVector& X, bool withHessians = false);
+  CableGeometry cable(int i, const Interval& Fx, const Interval& Fz) const;
+  // Second derivatives of cable i's end-point geometry and wrench with respect to (X, Fx, Fz):
+  // (dof + 2) x (dof + 2) matrices for h, v, then each wrench component.
+  std::vector<IntervalMatrix> hessians(int i, const Interval& Fx, const Interval& Fz) const;
+
+  struct Placements;  // the placement in first- and second-order duals, per dof
+
+ private:
+  std::shared_ptr<const Placements> placements_;
+};
 
 // Cable i over a box of its forces (a, n) in the chord frame Q ((Fx, Fz) = Q (a, n)) and of its
 // parameters:
