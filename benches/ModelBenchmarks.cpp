@@ -90,6 +90,10 @@ BENCHMARK_CAPTURE(VertexEnumeration, aramid16, "paper-aramid-1kg")->Unit(benchma
 BENCHMARK_CAPTURE(VertexEnumeration, ikFamily32, "paper-nitrile-ik-family")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, cogiro256, "cogiro8-dyneema-E")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VertexEnumeration, cogiroL0_1mm, "cogiro8-dyneema-L0-1mm")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VertexEnumeration, cogiroL0_2mm, "cogiro8-dyneema-L0-2mm")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, winches256, "paper-nitrile-winches-1mm")
     ->Unit(benchmark::kMillisecond);
 // The vertices of E with L0 +-5 mm (256): the price of that box's proof is measured against it.
@@ -160,6 +164,8 @@ BENCHMARK_CAPTURE(CentralBoxProof, cogiroL0tube10pct, "cogiro8-dyneema-L0-2mm", 
 BENCHMARK_CAPTURE(CentralBoxProof, cogiroL0pose10pct, "cogiro8-dyneema-L0-2mm", 0.1, true)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(CentralBoxProof, cogiroL0pose30pct, "cogiro8-dyneema-L0-2mm", 0.3, true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(CentralBoxProof, cogiroL0pose45pct, "cogiro8-dyneema-L0-2mm", 0.45, true)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(CentralBoxProof, aramidL0pose1pct, "paper-aramid-L0-0.01-100kg", 0.01, true)
     ->Unit(benchmark::kMillisecond);
@@ -237,6 +243,11 @@ BENCHMARK_CAPTURE(Certification, regionWithL0, "paper-nitrile-region-L0")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(Certification, nitrileEL0_5mm, "paper-nitrile-E-L0-5mm")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+// CoGiRo's Dyneema cables with every L0 +-1 mm, proven in the pose alone (against
+// VertexEnumeration/cogiroL0_1mm).
+BENCHMARK_CAPTURE(Certification, cogiroL0_1mm, "cogiro8-dyneema-L0-1mm")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 // The IK family with Fz_1 in [-20, -19] N under E in [0.8 E, E]: each cell's lengths enclosed by

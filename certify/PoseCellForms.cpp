@@ -93,18 +93,10 @@ RotatedHessians hessiansInCompliance(const Robot& robot, int i, const std::array
 }
 
 std::array<Interval, 2> residualSecondDerivative(const RotatedHessians& He,
-                                                 const std::vector<IntervalMatrix>& Hg,
+                                                 const std::array<Interval, 2>& geo,
                                                  const Eigen::Matrix2d& Q,
                                                  const std::array<Interval, 4>& vk,
-                                                 const std::array<Interval, 4>& vl,
-                                                 const Eigen::MatrixXd& S, int k, int l) {
-  const int dof = static_cast<int>(S.rows());
-  Interval geo[2];
-  for (int o = 0; o < 2; ++o) {
-    geo[o] = Interval(0.0);
-    for (int x = 0; x < dof; ++x)
-      for (int y = 0; y < dof; ++y) geo[o] += Hg[o](x, y) * (S(x, k) * S(y, l));
-  }
+                                                 const std::array<Interval, 4>& vl) {
   std::array<Interval, 2> rho;
   for (int p = 0; p < 2; ++p) {
     Interval e = Interval(0.0);
@@ -116,6 +108,38 @@ std::array<Interval, 2> residualSecondDerivative(const RotatedHessians& He,
     rho[p] = e - (Q(0, p) * geo[0] + Q(1, p) * geo[1]);
   }
   return rho;
+}
+
+std::vector<Interval> pairSecondDerivatives(const IntervalMatrix& H, const Eigen::MatrixXd& S,
+                                            const Eigen::MatrixXd& Fp) {
+  const int dof = static_cast<int>(S.rows()), m = static_cast<int>(S.cols());
+  const bool forces = Fp.cols() > 0;
+  // XX S + XF F' column by column, and XF F' alone for the pair's other order.
+  IntervalMatrix HS(dof, m), HF(dof, m);
+  for (int x = 0; x < dof; ++x)
+    for (int k = 0; k < m; ++k) {
+      Interval s(0.0), f(0.0);
+      for (int y = 0; y < dof; ++y)
+        if (S(y, k) != 0) s += H(x, y) * S(y, k);
+      if (forces)
+        for (int g = 0; g < 2; ++g)
+          if (Fp(g, k) != 0) f += H(x, dof + g) * Fp(g, k);
+      HS(x, k) = s + f;
+      HF(x, k) = f;
+    }
+  // S_k^T (XX S_l + XF F'_l) + S_l^T XF F'_k.
+  std::vector<Interval> pairs;
+  pairs.reserve(static_cast<std::size_t>(m) * (m + 1) / 2);
+  for (int k = 0; k < m; ++k)
+    for (int l = k; l < m; ++l) {
+      Interval v(0.0);
+      for (int x = 0; x < dof; ++x) {
+        if (S(x, k) != 0) v += S(x, k) * HS(x, l);
+        if (forces && S(x, l) != 0) v += S(x, l) * HF(x, k);
+      }
+      pairs.push_back(v);
+    }
+  return pairs;
 }
 
 }  // namespace cdpr

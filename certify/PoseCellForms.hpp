@@ -46,13 +46,22 @@ RotatedHessians hessiansInCompliance(const Robot& robot, int i, const std::array
                                      const Eigen::Matrix2d& Q);
 
 // The second derivative of a cable's residual rho = Q^T (e(a, n, L0, kappa) - (h, v)(X)) along
-// two directions: vk, vl of the cable's own arguments, columns k, l of S for the pose.
+// two directions: vk, vl of the cable's own arguments; geo the end point's (h, v) along the
+// pose's two directions (pairSecondDerivatives of its Hessians).
 std::array<Interval, 2> residualSecondDerivative(const RotatedHessians& He,
-                                                 const std::vector<IntervalMatrix>& Hg,
+                                                 const std::array<Interval, 2>& geo,
                                                  const Eigen::Matrix2d& Q,
                                                  const std::array<Interval, 4>& vk,
-                                                 const std::array<Interval, 4>& vl,
-                                                 const Eigen::MatrixXd& S, int k, int l);
+                                                 const std::array<Interval, 4>& vl);
+
+// A function's second derivative along (S_k, F'_k) and (S_l, F'_l) for every pair k <= l of the
+// m columns, in the order (0, 0), (0, 1), ..., (0, m - 1), (1, 1), ...: H its Hessian over
+// (X, F) ((dof + 2) square), S (dof x m) and F' (2 x m, or no columns where the function does not
+// depend on F); the second derivatives in F are not taken (the wrench and the end point are
+// linear in the forces or do not depend on them). H S is formed once, so that each pair costs
+// dof products instead of dof^2.
+std::vector<Interval> pairSecondDerivatives(const IntervalMatrix& H, const Eigen::MatrixXd& S,
+                                            const Eigen::MatrixXd& Fp);
 
 // 1/2 sum_kl v_kl d_k d_l over the wide offsets, from the pairs k <= l (value(a, b) gives v for
 // the pair of wide offsets a <= b; a pair k != l stands for both its orders).

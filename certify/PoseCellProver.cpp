@@ -258,22 +258,20 @@ class PoseProver {
       };
       // The wrench's second derivatives take the forces' point rates too, Q S' (2 x m).
       const Eigen::MatrixXd rates = c.Q * along.S;
+      const Eigen::MatrixXd none(2, 0);
+      const std::vector<Interval> h = pairSecondDerivatives(Hg[0], St_, none);
+      const std::vector<Interval> v = pairSecondDerivatives(Hg[1], St_, none);
+      std::vector<std::vector<Interval>> wrench;
+      for (int o = 0; o < dof_; ++o) wrench.push_back(pairSecondDerivatives(Hg[2 + o], St_, rates));
       LineForms forms;
       for (std::size_t a = 0; a < all_.size(); ++a)
         for (std::size_t b = a; b < all_.size(); ++b) {
-          const int k = all_[a], l = all_[b];
-          const auto rho =
-              residualSecondDerivative(He, Hg, c.Q, direction(k), direction(l), St_, k, l);
+          const std::size_t ab = pairIndex(a, b);
+          const auto rho = residualSecondDerivative(He, {h[ab], v[ab]}, c.Q, direction(all_[a]),
+                                                    direction(all_[b]));
           forms.rho.push_back({rho[0], rho[1]});
-          IntervalVector w2(dof_, Interval(0.0));
-          for (int o = 0; o < dof_; ++o) {
-            const IntervalMatrix& H = Hg[2 + o];
-            for (int x = 0; x < dof_; ++x) {
-              for (int y = 0; y < dof_; ++y) w2[o] += H(x, y) * (St_(x, k) * St_(y, l));
-              for (int f = 0; f < 2; ++f)
-                w2[o] += H(x, dof_ + f) * (St_(x, k) * rates(f, l) + St_(x, l) * rates(f, k));
-            }
-          }
+          IntervalVector w2(dof_);
+          for (int o = 0; o < dof_; ++o) w2[o] = wrench[o][ab];
           forms.wrench.push_back(std::move(w2));
         }
       secondOrder_.push_back(quadraticForm(
