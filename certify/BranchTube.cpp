@@ -53,17 +53,17 @@ namespace {
 constexpr int kGuessCornerBits = 8;
 }  // namespace
 
-std::vector<Eigen::VectorXd> remainderGuessCorners(const std::vector<Interval>& d) {
+std::vector<Eigen::VectorXd> remainderGuessCorners(const std::vector<Interval>& d, int bits) {
   std::vector<int> wide;
   for (std::size_t k = 0; k < d.size(); ++k)
     if (!(d[k].lo == 0 && d[k].hi == 0)) wide.push_back(static_cast<int>(k));
-  const int corners = 1 << std::min<int>(static_cast<int>(wide.size()), kGuessCornerBits);
+  const int corners = 1 << std::min<int>(static_cast<int>(wide.size()), bits);
   std::vector<Eigen::VectorXd> out;
   for (int v = 0; v < corners; ++v) {
     Eigen::VectorXd dv = Eigen::VectorXd::Zero(static_cast<int>(d.size()));
     for (std::size_t b = 0; b < wide.size(); ++b) {
       const int k = wide[b];
-      const bool up = b < static_cast<std::size_t>(kGuessCornerBits) ? (v >> b & 1) : (v + b) & 1;
+      const bool up = b < static_cast<std::size_t>(bits) ? (v >> b & 1) : (v + b) & 1;
       dv[k] = up ? d[k].hi : d[k].lo;
     }
     out.push_back(std::move(dv));
@@ -306,7 +306,7 @@ class TubeProver {
   // box (point evaluations, so a guess: the proof decides).
   void guessRemainder() {
     Eigen::VectorXd reach = Eigen::VectorXd::Zero(N_);
-    for (const Eigen::VectorXd& dv : remainderGuessCorners(d_)) {
+    for (const Eigen::VectorXd& dv : remainderGuessCorners(d_, kGuessCornerBits)) {
       const CableParameters q = parametersAt(dv);
       Eigen::VectorXd r;
       system_.residual(t_.uTilde + t_.frames.T * (t_.S * dv), q, r);

@@ -55,9 +55,9 @@ void toComplianceColumns(Eigen::MatrixXd& Hp, const CableParameters& p);
 // d/dE = -kappa^2 d/dkappa.
 void toModulusColumns(IntervalMatrix& Y, const IntervalParameters& Q);
 
-// The corners of the offsets box d tried for a first remainder: every corner of its first 8
-// sides that are not points, the others alternating (at most 256 corners).
-std::vector<Eigen::VectorXd> remainderGuessCorners(const std::vector<Interval>& d);
+// The corners of the offsets box d tried for a first remainder: every corner of its first `bits`
+// sides that are not points, the others alternating (at most 2^bits corners).
+std::vector<Eigen::VectorXd> remainderGuessCorners(const std::vector<Interval>& d, int bits);
 
 struct BranchTube {
   IntervalParameters box;      // P

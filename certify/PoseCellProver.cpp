@@ -10,6 +10,8 @@ namespace cdpr {
 
 namespace {
 
+constexpr int kGuessCornerBits = 4;
+
 class PoseProver {
  public:
   PoseProver(const SquareSystem& system, const ParameterCell& cell, const Eigen::VectorXd& u)
@@ -111,12 +113,14 @@ class PoseProver {
   }
 
   // First remainders: twice the Newton correction of the tangent's prediction at the corners
-  // (a guess: the proof decides).
+  // (a guess: the proof decides). Sixteen corners: a failed test grows the remainder its own
+  // linear model predicts, so more only cost their residuals (256 of them were a tenth of a
+  // cell's time; CoGiRo +-2 mm 8.8 s against 7.6 s, one cell more).
   void guess() {
     const double Fs = system_.scaling().force;
     Eigen::VectorXd poseReach = Eigen::VectorXd::Zero(dof_);
     std::vector<Eigen::Vector2d> cableReach(n_, Eigen::Vector2d::Zero());
-    for (const Eigen::VectorXd& corner : remainderGuessCorners(t_)) {
+    for (const Eigen::VectorXd& corner : remainderGuessCorners(t_, kGuessCornerBits)) {
       const CableParameters q = parametersAtOffsets(mid_, M_ * corner);
       const Eigen::VectorXd predicted = c_.predict(system_, q);
       Eigen::VectorXd r;
@@ -182,8 +186,7 @@ class PoseProver {
     const auto an = cellForces(i, span, w, R);
     const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q);
     if (!rc.valid) return std::nullopt;
-    const auto F = axisForces(c.Q, an);
-    const CableGeometry g = poses.cable(i, F[0], F[1]);
+    const CableEnd& g = poses.end(i);
     // rho = Q^T (e(F; L0, E A) - (h, v)(X)) at the centre, then its centred form in (d, w).
     IntervalVector r = centreResidual_[i];
     const IntervalMatrix QtJ = times(c.Q.transpose(), g.J);
@@ -213,7 +216,7 @@ class PoseProver {
   }
 
   // rho's slope along the tangent, D S' - Q^T J S + the cable's own rates (2 x 2n).
-  IntervalMatrix tangentSlope(int i, const RotatedCable& rc, const CableGeometry& g) const {
+  IntervalMatrix tangentSlope(int i, const RotatedCable& rc, const CableEnd& g) const {
     const PoseCell::Cable& c = c_.cables[i];
     const IntervalMatrix& D = rc.D;
     IntervalMatrix M = product(D, pointMatrix(c.S));
@@ -241,7 +244,7 @@ class PoseProver {
       const auto F0 = axisForces(c.Q, a0);
       const RotatedCable rc0 = rotatedCable(robot_, i, a0[0], a0[1], Interval(mid_.L0[i]),
                                             centreCompliance(P_, c_.coordinates, i), c.Q);
-      const CableGeometry g0 = atCentre_->cable(i, F0[0], F0[1]);
+      const CableEnd& g0 = atCentre_->end(i);
       centreSlope_.push_back(timesRight(tangentSlope(i, rc0, g0), M_));
       const Interval EA = robot_.cables[i].area() / centreCompliance(P_, c_.coordinates, i);
       const CableEndPoint<Interval> e = cableEndPoint(F0[0], F0[1], Interval(mid_.L0[i]), EA,

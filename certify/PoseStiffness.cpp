@@ -118,7 +118,13 @@ PoseGeometry::PoseGeometry(const Robot& robot, const IntervalVector& X, bool wit
   else
     p->spatial = placementsOf<6>(robot, X, withHessians);
   placements_ = std::move(p);
+  for (int i = 0; i < robot.cableCount(); ++i) {
+    CableGeometry g = cable(i, Interval(0.0), Interval(0.0));
+    ends_.push_back({g.h, g.v, std::move(g.J)});
+  }
 }
+
+const CableEnd& PoseGeometry::end(int i) const { return ends_[static_cast<std::size_t>(i)]; }
 
 CableGeometry PoseGeometry::cable(int i, const Interval& Fx, const Interval& Fz) const {
   const Placements& p = *placements_;

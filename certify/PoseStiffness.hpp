@@ -12,6 +12,12 @@
 
 namespace cdpr {
 
+// Cable i's end point with the pose in X.
+struct CableEnd {
+  Interval h, v;     // from the winch: horizontal distance, height [m]
+  IntervalMatrix J;  // 2 x dof: d(h, v)/dX
+};
+
 // Cable i with the pose in X and its forces at B in (Fx, Fz).
 struct CableGeometry {
   Interval h, v;           // its end point from the winch: horizontal distance, height [m]
@@ -29,6 +35,8 @@ class PoseGeometry {
   // withHessians: also the placement's second derivatives, for hessians().
   PoseGeometry(const Robot& robot, const IntervalVector& X, bool withHessians = false);
   CableGeometry cable(int i, const Interval& Fx, const Interval& Fz) const;
+  // Its end point alone, which does not depend on the forces: made once per cable.
+  const CableEnd& end(int i) const;
   // Second derivatives of cable i's end-point geometry and wrench with respect to (X, Fx, Fz):
   // (dof + 2) x (dof + 2) matrices for h, v, then each wrench component.
   std::vector<IntervalMatrix> hessians(int i, const Interval& Fx, const Interval& Fz) const;
@@ -37,6 +45,7 @@ class PoseGeometry {
 
  private:
   std::shared_ptr<const Placements> placements_;
+  std::vector<CableEnd> ends_;
 };
 
 // Cable i over a box of its forces (a, n) in the chord frame Q ((Fx, Fz) = Q (a, n)) and of its
