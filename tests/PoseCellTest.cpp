@@ -10,6 +10,7 @@
 #include "TestData.hpp"
 #include "certify/BranchCover.hpp"
 #include "certify/PoseCell.hpp"
+#include "certify/PoseCellForms.hpp"
 #include "kinematics/Continuation.hpp"
 
 namespace cdpr {
@@ -164,6 +165,39 @@ TEST(PoseCell, RefusesWhereTheSliceTakesACableSlackAndNamesIt) {
                 std::abs(failure.lowestCorner.L0[i] - side.hi) < 1e-12)
         << "cable " << i + 1;
   }
+}
+
+TEST(PoseCell, AFailedTestGrowsItsRemainderAsItsLinearModelPredicts) {
+  // A stiff cable's test: its along-chord image takes 3 times the across-chord remainder, which
+  // grown evenly would decide it. From K = fixed + E R the next remainder is
+  // 1.25 (I - |E|)^-1 |fixed|: here (1.25 * 34 / 23, 1.25 * 11 / 69), solved by hand.
+  const IntervalVector fixed{Interval(-1.0, 1.0), Interval(-0.1, 0.1)};
+  IntervalMatrix E(2, 2);
+  E(0, 0) = Interval(0.0);
+  E(0, 1) = Interval(-3.0, 3.0);
+  E(1, 0) = Interval(-0.01, 0.01);
+  E(1, 1) = Interval(-0.28, 0.28);
+  const IntervalVector R{Interval(-0.5, 0.5), Interval(-0.5, 0.5)};
+  IntervalVector K(2);
+  for (int p = 0; p < 2; ++p) K[p] = fixed[p] + E(p, 0) * R[0] + E(p, 1) * R[1];
+  const IntervalVector next = inflated(K, R, fixed, E);
+  EXPECT_NEAR(next[0].hi, 1.25 * 34.0 / 23.0, 1e-12);
+  EXPECT_NEAR(next[1].hi, 1.25 * 11.0 / 69.0, 1e-12);
+  EXPECT_EQ(next[0].lo, -next[0].hi);
+  // That remainder's image lies inside it.
+  for (int p = 0; p < 2; ++p) {
+    const Interval image = fixed[p] + E(p, 0) * next[0] + E(p, 1) * next[1];
+    EXPECT_TRUE(next[p].containsInInterior(image)) << p;
+  }
+  // Where the magnitudes do not contract (spectral radius of |E| above 1), the sides grow
+  // evenly: max(1.5 |K|, 2 |R|).
+  E(0, 0) = E(1, 1) = Interval(-0.5, 0.5);
+  E(0, 1) = Interval(-2.0, 2.0);
+  E(1, 0) = Interval(-1.0, 1.0);
+  for (int p = 0; p < 2; ++p) K[p] = fixed[p] + E(p, 0) * R[0] + E(p, 1) * R[1];
+  const IntervalVector even = inflated(K, R, fixed, E);
+  for (int p = 0; p < 2; ++p)
+    EXPECT_DOUBLE_EQ(even[p].hi, std::max(1.5 * K[p].magnitude(), 2 * R[p].magnitude())) << p;
 }
 
 }  // namespace
