@@ -66,13 +66,15 @@ IntervalVector inflated(const IntervalVector& K, const IntervalVector& W,
     b[r] = fixed[r].magnitude();
     for (int c = 0; c < n; ++c) A(r, c) = (r == c ? 1.0 : 0.0) - E(r, c).magnitude();
   }
-  const Eigen::VectorXd x = A.fullPivLu().solve(b);
-  // A nonnegative solution of a nonsingular M-matrix system: every principal minor positive,
-  // checked through the solution of the system and of its unit right-hand sides.
-  const Eigen::MatrixXd inverse = A.fullPivLu().inverse();
-  const bool mMatrix = inverse.allFinite() && (inverse.array() >= 0).all() && x.allFinite();
-  if (!mMatrix) return inflated(K, W);
+  // A's off-diagonal entries are <= 0, so it is a nonsingular M-matrix (the magnitudes contract)
+  // exactly when it is invertible with a nonnegative inverse.
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
+  if (!lu.isInvertible()) return inflated(K, W);
+  const Eigen::MatrixXd inverse = lu.inverse();
+  if (!inverse.allFinite() || (inverse.array() < 0).any()) return inflated(K, W);
+  const Eigen::VectorXd x = inverse * b;
   IntervalVector r(W.size());
+  // A tiny positive term keeps a side the model puts at 0 an interval with an interior.
   for (int j = 0; j < n; ++j) r[j] = symmetric(1.25 * x[j] + 1e-300);
   return r;
 }

@@ -114,8 +114,8 @@ class PoseProver {
 
   // First remainders: twice the Newton correction of the tangent's prediction at the corners
   // (a guess: the proof decides). Sixteen corners: a failed test grows the remainder its own
-  // linear model predicts, so more only cost their residuals (256 of them were a tenth of a
-  // cell's time; CoGiRo +-2 mm 8.8 s against 7.6 s, one cell more).
+  // linear model predicts, so more corners only cost their residuals (256 of them were a tenth
+  // of a cell's time; CoGiRo +-2 mm in 7.6 s with 16 against 8.8 s with 256, one cell more).
   void guess() {
     const double Fs = system_.scaling().force;
     Eigen::VectorXd poseReach = Eigen::VectorXd::Zero(dof_);
