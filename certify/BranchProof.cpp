@@ -51,9 +51,12 @@ constexpr double kStiffStrain = 0.01;
 // Where the pose-only cell is worth its time on P, and whether before the tube: measured, it
 // proves wider boxes than the tube only with length uncertainty on stiff cables (for soft cables
 // or moduli alone the tube proves the wider boxes, and the cell's attempt is time lost). With
-// lengths alone it proves boxes about twice as wide as the tube's, and a tube that fails costs
-// more than a cell (CoGiRo, every L0 +-2 mm, the central 30 to 50 %: a failing tube 14 to 23 ms,
-// a cell 9 ms), so it goes alone there; with moduli too the tube's boxes are the wider ones.
+// lengths alone on taut cables, whose flexibility along the chord is mostly elastic (the sag's
+// share w^2 L^3 / (12 T^3) below L / EA: 0.001 of it on CoGiRo, 0 on aramid at 100 kg), it
+// proves boxes about twice as wide as the tube's, and a tube that fails costs more than a cell
+// (CoGiRo, every L0 +-2 mm, the central 30 to 50 %: a failing tube 14 to 23 ms, a cell 9 ms), so
+// it goes alone there. With moduli too the tube's boxes are the wider ones, and where the sag
+// dominates (aramid at 1 kg: 86 to 330 times the elastic part) only the tube proves.
 enum class PoseCellOrder { Never, AfterTube, Alone };
 
 PoseCellOrder poseCellOrder(const SquareSystem& system, const IntervalParameters& P,
@@ -66,21 +69,25 @@ PoseCellOrder poseCellOrder(const SquareSystem& system, const IntervalParameters
   if (!lengths) return PoseCellOrder::Never;
   const Configuration c = system.fromScaled(u);
   const Robot& robot = system.robot();
+  bool elastic = true;  // every cable's flexibility along its chord mostly elastic
   for (int i = 0; i < system.cableCount(); ++i) {
     const double tension = std::hypot(c.forces(i, 0), c.forces(i, 1));
-    if (!(tension < kStiffStrain * P.E[i].mid() * robot.cables[i].area()))
-      return PoseCellOrder::Never;
+    const double EA = P.E[i].mid() * robot.cables[i].area(), L = P.L0[i].mid();
+    if (!(tension < kStiffStrain * EA)) return PoseCellOrder::Never;
+    const double w = robot.weightPerLength(i);
+    elastic = elastic && w * w * L * L * L / (12 * tension * tension * tension) < L / EA;
   }
-  return moduli ? PoseCellOrder::AfterTube : PoseCellOrder::Alone;
+  return moduli || !elastic ? PoseCellOrder::AfterTube : PoseCellOrder::Alone;
 }
 
 }  // namespace
 
-std::shared_ptr<const BranchProof> proveBranch(const SquareSystem& system,
-                                               const IntervalParameters& P,
-                                               const Eigen::VectorXd& u, TubeFailure* failure,
-                                               const RemainderHint* hint) {
-  const PoseCellOrder order = poseCellOrder(system, P, u);
+namespace {
+
+std::shared_ptr<const BranchProof> proveInOrder(const SquareSystem& system,
+                                                const IntervalParameters& P,
+                                                const Eigen::VectorXd& u, TubeFailure* failure,
+                                                const RemainderHint* hint, PoseCellOrder order) {
   if (order == PoseCellOrder::Alone) {
     auto cell = provePoseCell(system, P, u, failure);
     return cell ? std::make_shared<PoseProof>(std::move(*cell)) : nullptr;
@@ -93,6 +100,15 @@ std::shared_ptr<const BranchProof> proveBranch(const SquareSystem& system,
   // The tube's predicted cuts are a tube's: a pose cell may prove a piece the tube would not.
   if (failure && order == PoseCellOrder::AfterTube) failure->halvings.clear();
   return nullptr;
+}
+
+}  // namespace
+
+std::shared_ptr<const BranchProof> proveBranch(const SquareSystem& system,
+                                               const IntervalParameters& P,
+                                               const Eigen::VectorXd& u, TubeFailure* failure,
+                                               const RemainderHint* hint) {
+  return proveInOrder(system, P, u, failure, hint, poseCellOrder(system, P, u));
 }
 
 bool sameBranchAt(const SquareSystem& system, const BranchProof& a, const BranchProof& b,
@@ -114,7 +130,13 @@ std::shared_ptr<const BranchProof> proveWithin(const SquareSystem& system, const
   const CableParameters at = midpoint(Q);
   Eigen::VectorXd u = outer.predict(system, at);
   if (!solveDirectKinematics(system, at, u).converged) return nullptr;
-  auto proof = proveBranch(system, Q, u);
+  // A piece of a tube is proven by a tube first: the search's bounds on a region are the
+  // differences of a cell's enclosures and its reference's, which a pose cell's remainder widens
+  // (CoGiRo's region of lengths +-5e-5 m with E: 4.97 s by tubes, past 200 s by pose cells).
+  PoseCellOrder order = poseCellOrder(system, Q, u);
+  if (order == PoseCellOrder::Alone && !dynamic_cast<const PoseProof*>(&outer))
+    order = PoseCellOrder::AfterTube;
+  auto proof = proveInOrder(system, Q, u, nullptr, nullptr, order);
   if (!proof || !followsBranch(system, *proof, outer)) return nullptr;
   return proof;
 }

@@ -8,16 +8,18 @@
 #include "BoxChecks.hpp"
 #include "TestData.hpp"
 #include "certify/BranchCover.hpp"
+#include "certify/BranchProof.hpp"
 #include "kinematics/Continuation.hpp"
 #include "solvers/vertex/VertexEnumeration.hpp"
 
 namespace cdpr {
 namespace {
 
-// The nitrile case with every cable's E in [(1 + lo) E, (1 + hi) E], or its L0 offset by
-// [lo, hi] m.
-ExtremaProblem withBox(ParameterKind kind, double lo, double hi) {
-  ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
+// A case (the nitrile one unless named) with every cable's E in [(1 + lo) E, (1 + hi) E], or its
+// L0 offset by [lo, hi] m.
+ExtremaProblem withBox(ParameterKind kind, double lo, double hi,
+                       const char* name = "paper-nitrile-1kg") {
+  ExtremaProblem p = test::problemOf(name);
   std::vector<BoxCoordinate> box;
   for (int i = 0; i < p.robot.cableCount(); ++i) {
     const double n =
@@ -82,6 +84,41 @@ TEST(Cover, StiffCablesWithLengthErrorsAreCertifiedInThePose) {
   expectCertifiedAndHolding(test::problemOf("cogiro8-dyneema-L0-1mm"), 1e-9, &c);
   EXPECT_GT(c.cover.poseCells, 0);
   EXPECT_LT(c.cover.tubesTried, 200);
+}
+
+TEST(Cover, SaggingStiffCablesWithLengthErrorsAreCertifiedByTubes) {
+  // Aramid at 1 kg, every L0 +-0.1 mm: stiff by their strain, but at ~10 N the sag makes 86 to
+  // 330 times the elastic part of each cable's flexibility along its chord. There a tube proves
+  // 10 % of the box and a pose cell 1 %: the pose cell alone (as on taut stiff cables) left the
+  // cover at its budget.
+  Certification c;
+  expectCertifiedAndHolding(withBox(ParameterKind::L0, -1e-4, 1e-4, "paper-aramid-1kg"), 1e-10, &c);
+  EXPECT_EQ(c.cover.poseCells, 0);
+}
+
+TEST(Cover, APieceOfATubeIsProvenByATubeFirst) {
+  // CoGiRo, every L0 within 5 % of +-1 mm: a box of lengths on taut stiff cables, which the cover
+  // proves by a pose cell alone. A piece of a tube is proven by a tube first (the search's bounds
+  // over a region are differences of enclosures, which a pose cell's remainder widens), a piece
+  // of a pose cell by a pose cell.
+  const ExtremaProblem p = test::problemOf("cogiro8-dyneema-L0-1mm");
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const IntervalParameters P = parametersOf(p, p.box.centralSides<Interval>(0.05));
+  const IntervalParameters Q = parametersOf(p, p.box.centralSides<Interval>(0.025));
+  const Eigen::VectorXd u = continueBranch(system, system.toScaled(p.nominal.configuration),
+                                           p.nominal.parameters, midpoint(P));
+  const auto whole = proveBranch(system, P, u);
+  ASSERT_NE(whole, nullptr);
+  ASSERT_NE(dynamic_cast<const PoseProof*>(whole.get()), nullptr);
+  auto tube = proveTube(system, P, u);
+  ASSERT_TRUE(tube.has_value());
+  const TubeProof outer(std::move(*tube));
+  const auto ofTube = proveWithin(system, outer, Q);
+  ASSERT_NE(ofTube, nullptr);
+  EXPECT_NE(dynamic_cast<const TubeProof*>(ofTube.get()), nullptr);
+  const auto ofCell = proveWithin(system, *whole, Q);
+  ASSERT_NE(ofCell, nullptr);
+  EXPECT_NE(dynamic_cast<const PoseProof*>(ofCell.get()), nullptr);
 }
 
 TEST(Cover, VeryThinBoxesAreCertified) {
