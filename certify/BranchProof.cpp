@@ -80,10 +80,6 @@ PoseCellOrder poseCellOrder(const SquareSystem& system, const IntervalParameters
   return moduli || !elastic ? PoseCellOrder::AfterTube : PoseCellOrder::Alone;
 }
 
-}  // namespace
-
-namespace {
-
 std::shared_ptr<const BranchProof> proveInOrder(const SquareSystem& system,
                                                 const IntervalParameters& P,
                                                 const Eigen::VectorXd& u, TubeFailure* failure,
