@@ -179,14 +179,14 @@ class PoseProver {
   };
 
   // The cable's Krawczyk test on its rotated remainder R, for every offset of the span and every
-  // pose remainder in w, the poses in `poses`. Returns the image, or nullopt.
-  std::optional<Image> cableTest(int i, Span span, const IntervalVector& w,
-                                 const PoseGeometry& poses, const IntervalVector& R) const {
+  // pose remainder in w, the cable's end point over the poses in `g`. Returns the image, or
+  // nullopt.
+  std::optional<Image> cableTest(int i, Span span, const IntervalVector& w, const CableEnd& g,
+                                 const IntervalVector& R) const {
     const PoseCell::Cable& c = c_.cables[i];
     const auto an = cellForces(i, span, w, R);
     const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q);
     if (!rc.valid) return std::nullopt;
-    const CableEnd& g = poses.end(i);
     // rho = Q^T (e(F; L0, E A) - (h, v)(X)) at the centre, then its centred form in (d, w).
     IntervalVector r = centreResidual_[i];
     const IntervalMatrix QtJ = times(c.Q.transpose(), g.J);
@@ -244,7 +244,7 @@ class PoseProver {
       const auto F0 = axisForces(c.Q, a0);
       const RotatedCable rc0 = rotatedCable(robot_, i, a0[0], a0[1], Interval(mid_.L0[i]),
                                             centreCompliance(P_, c_.coordinates, i), c.Q);
-      const CableEnd& g0 = atCentre_->end(i);
+      const CableEnd g0 = atCentre_->end(i);
       centreSlope_.push_back(timesRight(tangentSlope(i, rc0, g0), M_));
       const Interval EA = robot_.cables[i].area() / centreCompliance(P_, c_.coordinates, i);
       const CableEndPoint<Interval> e = cableEndPoint(F0[0], F0[1], Interval(mid_.L0[i]), EA,
@@ -296,8 +296,9 @@ class PoseProver {
     constexpr int kInflations = 4;
     Y.assign(n_, IntervalVector());
     for (int i = 0; i < n_; ++i) {
+      const CableEnd end = poses.end(i);
       for (int attempt = 0; attempt < kInflations && Y[i].empty(); ++attempt) {
-        const std::optional<Image> image = cableTest(i, span, w, poses, R[i]);
+        const std::optional<Image> image = cableTest(i, span, w, end, R[i]);
         if (!image) break;
         if (insideInterior(image->K, R[i]))
           Y[i] = image->K;

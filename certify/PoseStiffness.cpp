@@ -49,15 +49,15 @@ CableGeometry geometryOf(const Robot& robot, int i, const PlatformPlacement<Firs
                          const Interval& Fx, const Interval& Fz) {
   const auto t = geometryTerms<Dof>(robot, i, x, Fx, Fz, &firstOrderVariable<Dof>);
   CableGeometry g;
-  g.h = -t.residualX.v;
-  g.v = -t.residualZ.v;
-  g.J = IntervalMatrix(2, Dof);
+  g.end.h = -t.residualX.v;
+  g.end.v = -t.residualZ.v;
+  g.end.J = IntervalMatrix(2, Dof);
   g.wrenchX = IntervalMatrix(Dof, Dof);
   g.wrenchF = IntervalMatrix(Dof, 2);
   g.wrench.resize(Dof);
   for (int j = 0; j < Dof; ++j) {
-    g.J(0, j) = -t.residualX.d[j];
-    g.J(1, j) = -t.residualZ.d[j];
+    g.end.J(0, j) = -t.residualX.d[j];
+    g.end.J(1, j) = -t.residualZ.d[j];
   }
   for (int k = 0; k < Dof; ++k) {
     g.wrench[k] = t.wrench[k].v;
@@ -118,13 +118,9 @@ PoseGeometry::PoseGeometry(const Robot& robot, const IntervalVector& X, bool wit
   else
     p->spatial = placementsOf<6>(robot, X, withHessians);
   placements_ = std::move(p);
-  for (int i = 0; i < robot.cableCount(); ++i) {
-    CableGeometry g = cable(i, Interval(0.0), Interval(0.0));
-    ends_.push_back({g.h, g.v, std::move(g.J)});
-  }
 }
 
-const CableEnd& PoseGeometry::end(int i) const { return ends_[static_cast<std::size_t>(i)]; }
+CableEnd PoseGeometry::end(int i) const { return cable(i, Interval(0.0), Interval(0.0)).end; }
 
 CableGeometry PoseGeometry::cable(int i, const Interval& Fx, const Interval& Fz) const {
   const Placements& p = *placements_;
@@ -200,7 +196,7 @@ IntervalMatrix pointMatrix(const Eigen::MatrixXd& A) {
 PoseStiffness poseStiffness(const std::vector<CableGeometry>& geometry,
                             const std::vector<RotatedCable>& cables,
                             const std::vector<Eigen::Matrix2d>& frames) {
-  const int n = static_cast<int>(geometry.size()), dof = geometry.front().J.cols;
+  const int n = static_cast<int>(geometry.size()), dof = geometry.front().end.J.cols;
   PoseStiffness s;
   s.GX = IntervalMatrix(dof, dof);
   s.Gp = IntervalMatrix(dof, 2 * n);
@@ -209,7 +205,7 @@ PoseStiffness poseStiffness(const std::vector<CableGeometry>& geometry,
     const RotatedCable& c = cables[i];
     const IntervalMatrix& K = c.K;
     const IntervalMatrix A = timesRight(g.wrenchF, frames[i]);  // wrenchF Q
-    const IntervalMatrix QtJ = times(frames[i].transpose(), g.J);
+    const IntervalMatrix QtJ = times(frames[i].transpose(), g.end.J);
     const IntervalMatrix B = product(K, QtJ);  // K Q^T J
     const IntervalMatrix AB = product(A, B);
     for (std::size_t e = 0; e < s.GX.a.size(); ++e) s.GX.a[e] += g.wrenchX.a[e] + AB.a[e];

@@ -20,8 +20,7 @@ struct CableEnd {
 
 // Cable i with the pose in X and its forces at B in (Fx, Fz).
 struct CableGeometry {
-  Interval h, v;           // its end point from the winch: horizontal distance, height [m]
-  IntervalMatrix J;        // 2 x dof: d(h, v)/dX
+  CableEnd end;
   IntervalMatrix wrenchX;  // dof x dof: d(wrench)/dX at fixed forces
   IntervalMatrix wrenchF;  // dof x 2: d(wrench)/d(Fx, Fz)
   IntervalVector wrench;   // dof
@@ -35,8 +34,9 @@ class PoseGeometry {
   // withHessians: also the placement's second derivatives, for hessians().
   PoseGeometry(const Robot& robot, const IntervalVector& X, bool withHessians = false);
   CableGeometry cable(int i, const Interval& Fx, const Interval& Fz) const;
-  // Its end point alone, which does not depend on the forces: made once per cable.
-  const CableEnd& end(int i) const;
+  // Its end point alone, which does not depend on the forces: for the cable's tests, which try
+  // several force boxes at one box of poses.
+  CableEnd end(int i) const;
   // Second derivatives of cable i's end-point geometry and wrench with respect to (X, Fx, Fz):
   // (dof + 2) x (dof + 2) matrices for h, v, then each wrench component.
   std::vector<IntervalMatrix> hessians(int i, const Interval& Fx, const Interval& Fz) const;
@@ -45,7 +45,6 @@ class PoseGeometry {
 
  private:
   std::shared_ptr<const Placements> placements_;
-  std::vector<CableEnd> ends_;
 };
 
 // Cable i over a box of its forces (a, n) in the chord frame Q ((Fx, Fz) = Q (a, n)) and of its
