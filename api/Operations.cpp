@@ -127,7 +127,7 @@ void checkCertifyRequest(const CertifyRequest& r) {
   if (!(r.maxBoxes > 0 && r.maxBoxes <= kLargestBudget))
     throw InputError("--max-boxes", "", "must be a whole number from 1 to 1e12");
   positiveOption(r.seconds, "--time-limit");
-  if (!(r.coverBoxes > 0 && r.coverBoxes <= kLargestBudget))
+  if (r.coverBoxes && !(*r.coverBoxes > 0 && *r.coverBoxes <= kLargestBudget))
     throw InputError("--cover-boxes", "", "must be a whole number from 1 to 1e12");
   positiveOption(r.coverSeconds, "--cover-time-limit");
 }
@@ -137,7 +137,7 @@ ExtremaAnswer certificationOf(const ExtremaProblem& problem, const CertifyReques
   ExtremaQuery query;
   query.run.limits.seconds = r.seconds;
   query.run.options.setNumber("max_boxes", static_cast<double>(r.maxBoxes));
-  query.run.options.setNumber("cover_boxes", static_cast<double>(r.coverBoxes));
+  if (r.coverBoxes) query.run.options.setNumber("cover_boxes", static_cast<double>(*r.coverBoxes));
   query.run.options.setNumber("cover_seconds", r.coverSeconds);
   if (r.tensionAlpha) query.run.options.setNumber("tension_alpha", *r.tensionAlpha);
   query.problem = &problem;

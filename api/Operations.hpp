@@ -57,7 +57,7 @@ struct CertifyRequest {
   std::optional<double> alpha, tensionAlpha;
   std::string quantities = "pose";  // comma-separated: pose, tensions
   long maxBoxes = 20000;            // per extremum
-  long coverBoxes = 4096;           // tubes the cover may try
+  std::optional<long> coverBoxes;   // tubes the cover may try; without, a budget that grows
   double coverSeconds = 60;         // the cover's time
   double seconds = 120;             // per extremum
 };

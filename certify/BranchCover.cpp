@@ -174,8 +174,8 @@ class CoverWaves {
     std::string limit;
     if (depth > options_.maxDepth)
       limit = "depth limit of the cover reached, " + std::to_string(options_.maxDepth);
-    else if (cover_.tubesTried + static_cast<long>(todo.size() + pieces.size()) > options_.maxBoxes)
-      limit = "box budget of the cover reached, " + std::to_string(options_.maxBoxes) + " tubes";
+    else if (cover_.tubesTried + static_cast<long>(todo.size() + pieces.size()) > budget())
+      limit = "box budget of the cover reached, " + budgetText();
     else if (clock_.expired())
       limit = std::string(clock_.why()) + " of the cover reached";
     if (!limit.empty()) {
@@ -185,6 +185,18 @@ class CoverWaves {
     }
     for (std::vector<Interval> piece : pieces)
       todo.push_back({std::move(piece), depth, {result.failure.residual, depth - c.depth}});
+  }
+
+  // The tries allowed so far: the base budget and what the cells proven have earned.
+  long budget() const {
+    return options_.maxBoxes + options_.triesPerCell * static_cast<long>(leaves_.size());
+  }
+  std::string budgetText() const {
+    std::string text = std::to_string(budget()) + " tubes";
+    if (options_.triesPerCell == 0) return text;
+    return text + " (" + std::to_string(options_.maxBoxes) + ", and " +
+           std::to_string(options_.triesPerCell) + " for each of the " +
+           std::to_string(leaves_.size()) + " cells proven by then)";
   }
 
   // Where a failed box is cut: into the pieces its proof predicted would prove (each side a

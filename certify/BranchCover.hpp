@@ -34,8 +34,13 @@ std::vector<Interval> familySlopeOver(const ExtremaProblem& problem,
                                       const std::vector<Interval>& box);
 struct CoverOptions {
   int maxDepth = 24;
-  long maxBoxes = 4096;  // boxes tried, proven or not
-  double seconds = 60;   // then every box still waiting is unresolved
+  long maxBoxes = 4096;  // boxes tried, proven or not, before the budget grows
+  // Tries the budget gains for every cell proven. Where failed boxes are halved, the boxes tried
+  // and waiting are 1 + 2 x the failed tries, so with 2 the budget stops a cover only once its
+  // failures outnumber its proven cells by half of maxBoxes: a cover that proves as much as it
+  // fails goes on to its time and depth limits, one that does not stops soon. 0: a fixed budget.
+  long triesPerCell = 2;
+  double seconds = 60;  // then every box still waiting is unresolved
 };
 
 struct BranchCover {

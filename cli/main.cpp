@@ -88,7 +88,8 @@ std::vector<Command> extremaCommands(CLI::App& app, Arguments& a) {
   certify->add_option("--quantities", c.quantities,
                       "what to certify: pose, tensions or pose,tensions (default pose)");
   certify->add_option("--cover-boxes", c.coverBoxes,
-                      "tubes the cover of the branch may try (default 4096)");
+                      "tubes the cover of the branch may try (default 4096 and two more for "
+                      "every cell it proves)");
   certify->add_option("--cover-time-limit", c.coverSeconds,
                       "seconds the cover of the branch may take (default 60)");
   certify->add_option("--max-boxes", c.maxBoxes,

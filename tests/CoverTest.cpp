@@ -168,6 +168,29 @@ TEST(Cover, KeepsItsBudgets) {
   EXPECT_NE(byTime.reason.find("time limit"), std::string::npos) << byTime.reason;
 }
 
+TEST(Cover, ItsBudgetGrowsWithTheCellsItProves) {
+  // Aramid at 100 kg, every L0 +-0.5 mm: 17 cells from 33 tries, the first 15 tries (depths 0-3)
+  // proving one cell. A budget fixed at 28 refuses at depth 4 (15 tried, 14 waiting); one that
+  // starts at 28 and gains two tries per cell proven finishes.
+  const ExtremaProblem p = withBox(ParameterKind::L0, -5e-4, 5e-4, "paper-aramid-L0-0.01-100kg");
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  CoverOptions fixed;
+  fixed.maxBoxes = 28;
+  fixed.triesPerCell = 0;
+  const BranchCover refused = coverBranch(p, system, fixed);
+  EXPECT_FALSE(refused.unresolved.empty());
+  EXPECT_LE(refused.tubesTried, 28);
+  EXPECT_NE(refused.reason.find("box budget of the cover reached, 28 tubes)"), std::string::npos)
+      << refused.reason;
+  CoverOptions growing = fixed;
+  growing.triesPerCell = 2;
+  const BranchCover finished = coverBranch(p, system, growing);
+  EXPECT_TRUE(finished.unresolved.empty()) << finished.reason;
+  // Every box that failed was halved: one try fewer than twice the cells.
+  EXPECT_EQ(finished.cells.size(), 17u);
+  EXPECT_EQ(finished.tubesTried, 33);
+}
+
 TEST(Cover, LinkingToTheNominalKeepsTheCoversTimeLimit) {
   // CoGiRo off the centre, E in [0.8 E, E]: the leaf holding the nominal parameters is not
   // proven, so the leaves are linked by a proven continuation from the nominal, which took

@@ -11,6 +11,7 @@
 #include "solvers/PoseExtrema.hpp"
 #include "solvers/Recheck.hpp"
 #include "solvers/Starts.hpp"
+#include "solvers/certified/CertifiedSolver.hpp"
 #include "solvers/registry/Registry.hpp"
 
 namespace cdpr {
@@ -56,6 +57,18 @@ TEST(Options, EachBackendChecksItsOwn) {
   refused(ipopt, {{"tol", "1e400"}}, "must be a number");
   refused(candidateSolver(), {{"tol", "1"}}, "(it takes none)");
   EXPECT_EQ(referenceSolver().parseOptions({{"max_boxes", "50"}}).number("max_boxes", 0), 50);
+}
+
+TEST(Options, ACoverBudgetGivenStaysFixedAndTheDefaultOneGrows) {
+  const ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
+  RunSettings run;
+  const CertifyOptions byDefault = certifyOptionsOf(p, run);
+  EXPECT_EQ(byDefault.cover.maxBoxes, 4096);
+  EXPECT_EQ(byDefault.cover.triesPerCell, 2);
+  run.options = referenceSolver().parseOptions({{"cover_boxes", "65536"}});
+  const CertifyOptions given = certifyOptionsOf(p, run);
+  EXPECT_EQ(given.cover.maxBoxes, 65536);
+  EXPECT_EQ(given.cover.triesPerCell, 0);
 }
 
 TEST(Starts, RulesAndPoints) {

@@ -23,7 +23,11 @@ CertifyOptions certifyOptionsOf(const ExtremaProblem& problem, const RunSettings
   o.tensionAlpha = run.options.number("tension_alpha", o.tensionAlpha);
   o.maxBoxes = countOption(run.options, "max_boxes", o.maxBoxes);
   o.seconds = run.limits.seconds;
-  o.cover.maxBoxes = countOption(run.options, "cover_boxes", o.cover.maxBoxes);
+  // A budget given is kept as given; the default one grows with the cells proven.
+  if (run.options.has("cover_boxes")) {
+    o.cover.maxBoxes = countOption(run.options, "cover_boxes", o.cover.maxBoxes);
+    o.cover.triesPerCell = 0;
+  }
   o.cover.seconds = run.options.number("cover_seconds", o.cover.seconds);
   return o;
 }
