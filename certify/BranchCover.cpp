@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <optional>
 
 #include "certify/CertifiedContinuation.hpp"
 #include "certify/FamilyEnclosure.hpp"
@@ -105,7 +106,8 @@ class CoverWaves {
 
   // The proven leaves, not yet linked to the nominal branch.
   std::vector<SearchCell> run() {
-    std::deque<Pending> todo{{problem_.box.sides<Interval>(), 0, {}}};
+    std::deque<Pending> todo{
+        {problem_.box.sides<Interval>(), 0, {}, {u0_, problem_.nominal.parameters}}};
     while (!todo.empty()) {
       const std::vector<Pending> wave(todo.begin(), todo.end());
       todo.clear();
@@ -118,10 +120,16 @@ class CoverWaves {
   }
 
  private:
+  // A solution on the branch, where the continuation to a box's centre starts.
+  struct BranchPoint {
+    Eigen::VectorXd u;
+    CableParameters parameters;
+  };
   struct Pending {
     std::vector<Interval> box;
     int depth;
     RemainderHint hint;  // from the failed tube of the box it was cut from
+    BranchPoint start;   // the centre of that box (a short path), else the nominal solution
   };
   struct Attempt {
     std::shared_ptr<const BranchProof> proof;
@@ -129,6 +137,7 @@ class CoverWaves {
     bool late = false;    // not tried: the cover's time was up
     TubeFailure failure;  // where the proof failed: the side it weighed, its predicted cuts
     bool family = false;  // the IK family was not enclosed over the box
+    std::optional<BranchPoint> centre;  // the branch at the box's centre, once reached
   };
 
   // One tube around the branch's solution at the box's centre.
@@ -141,8 +150,9 @@ class CoverWaves {
     }
     try {
       const IntervalParameters P = parametersOf(problem_, c.box);
-      const Eigen::VectorXd u =
-          continueBranch(system_, u0_, problem_.nominal.parameters, midpoint(P));
+      const CableParameters centre = midpoint(P);
+      const Eigen::VectorXd u = continueBranch(system_, c.start.u, c.start.parameters, centre);
+      a.centre = BranchPoint{u, centre};
       a.proof = proveBranch(system_, P, u, &a.failure, &c.hint);
       if (!a.proof)
         a.why = a.failure.reason + slackness(system_, problem_, midpoint(P), u, a.failure);
@@ -183,8 +193,11 @@ class CoverWaves {
              "no proof of the branch on part of the box (" + limit + "): " + result.why);
       return;
     }
+    // The pieces continue the branch from the failed box's centre; where it was lost on the way
+    // there, from where that box started.
+    const BranchPoint& start = result.centre ? *result.centre : c.start;
     for (std::vector<Interval> piece : pieces)
-      todo.push_back({std::move(piece), depth, {result.failure.residual, depth - c.depth}});
+      todo.push_back({std::move(piece), depth, {result.failure.residual, depth - c.depth}, start});
   }
 
   // The tries allowed so far: the base budget and what the cells proven have earned.

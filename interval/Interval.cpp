@@ -2,6 +2,8 @@
 
 #include <mpfr.h>
 
+#include <array>
+
 namespace cdpr {
 
 namespace {
@@ -26,6 +28,26 @@ double directed(MpfrFunction f, double value, mpfr_rnd_t direction) {
   mpfr_set_d(in.x, value, MPFR_RNDN);  // exact: 53 bits hold a double
   f(out.x, in.x, direction);
   return mpfr_get_d(out.x, direction);
+}
+
+// Bounds of f(value) from one evaluation rounded down: an inexact result (a ternary value other
+// than 0) has the exact one strictly between it and the next double up. That holds where the
+// result is a normal double; for arguments below 1e-300, whose sine or asinh may be subnormal
+// (losing bits in the conversion), both roundings are made.
+struct Bounds {
+  double lo, hi;
+};
+Bounds boundsOf(mpfr_srcptr result, int ternary) {
+  const double down = mpfr_get_d(result, MPFR_RNDD);
+  return {down, ternary == 0 ? down : roundUp(down)};
+}
+Bounds directedBoth(MpfrFunction f, double value) {
+  if (value != 0 && std::abs(value) < 1e-300)
+    return {directed(f, value, MPFR_RNDD), directed(f, value, MPFR_RNDU)};
+  thread_local Mpfr53 in, out;
+  mpfr_set_d(in.x, value, MPFR_RNDN);
+  const int ternary = f(out.x, in.x, MPFR_RNDD);
+  return boundsOf(out.x, ternary);
 }
 
 // Whether [lo, hi] may contain a point c + 2 k pi for some integer k. Errs towards yes, which
@@ -75,25 +97,49 @@ Interval abs(const Interval& x) {
 }
 
 Interval asinh(const Interval& x) {
-  return {directed(mpfr_asinh, x.lo, MPFR_RNDD), directed(mpfr_asinh, x.hi, MPFR_RNDU)};
+  return {directedBoth(mpfr_asinh, x.lo).lo, directedBoth(mpfr_asinh, x.hi).hi};
 }
+
+namespace {
+
+// sin or cos over x from their bounds at its endpoints, widened to 1 where x may hold a maximum
+// (at top + 2 k pi) and to -1 where it may hold a minimum (at top + pi + 2 k pi).
+Interval periodic(const Interval& x, Bounds a, Bounds b, double top) {
+  double lo = std::min(a.lo, b.lo), hi = std::max(a.hi, b.hi);
+  if (mayContainPeriodic(x.lo, x.hi, top)) hi = 1.0;
+  if (mayContainPeriodic(x.lo, x.hi, top - M_PI)) lo = -1.0;
+  return {std::max(lo, -1.0), std::min(hi, 1.0)};
+}
+
+}  // namespace
 
 Interval sin(const Interval& x) {
   if (!x.isFinite() || x.width() >= 2 * M_PI) return {-1.0, 1.0};
-  double lo = std::min(directed(mpfr_sin, x.lo, MPFR_RNDD), directed(mpfr_sin, x.hi, MPFR_RNDD));
-  double hi = std::max(directed(mpfr_sin, x.lo, MPFR_RNDU), directed(mpfr_sin, x.hi, MPFR_RNDU));
-  if (mayContainPeriodic(x.lo, x.hi, M_PI / 2)) hi = 1.0;
-  if (mayContainPeriodic(x.lo, x.hi, -M_PI / 2)) lo = -1.0;
-  return {std::max(lo, -1.0), std::min(hi, 1.0)};
+  return periodic(x, directedBoth(mpfr_sin, x.lo), directedBoth(mpfr_sin, x.hi), M_PI / 2);
 }
 
 Interval cos(const Interval& x) {
   if (!x.isFinite() || x.width() >= 2 * M_PI) return {-1.0, 1.0};
-  double lo = std::min(directed(mpfr_cos, x.lo, MPFR_RNDD), directed(mpfr_cos, x.hi, MPFR_RNDD));
-  double hi = std::max(directed(mpfr_cos, x.lo, MPFR_RNDU), directed(mpfr_cos, x.hi, MPFR_RNDU));
-  if (mayContainPeriodic(x.lo, x.hi, 0.0)) hi = 1.0;
-  if (mayContainPeriodic(x.lo, x.hi, M_PI)) lo = -1.0;
-  return {std::max(lo, -1.0), std::min(hi, 1.0)};
+  return periodic(x, directedBoth(mpfr_cos, x.lo), directedBoth(mpfr_cos, x.hi), 0.0);
+}
+
+SinCos<Interval> sinCos(const Interval& x) {
+  if (!x.isFinite() || x.width() >= 2 * M_PI) return {{-1.0, 1.0}, {-1.0, 1.0}};
+  const bool tiny = [](double a, double b) {
+    return (a != 0 && std::abs(a) < 1e-300) || (b != 0 && std::abs(b) < 1e-300);
+  }(x.lo, x.hi);
+  if (tiny) return {sin(x), cos(x)};
+  // mpfr_sin_cos's ternary value is 0 only when both are exact: else both are taken as inexact,
+  // which only widens.
+  thread_local Mpfr53 in, s, c;
+  std::array<Bounds, 2> sines, cosines;
+  for (int k = 0; k < 2; ++k) {
+    mpfr_set_d(in.x, k == 0 ? x.lo : x.hi, MPFR_RNDN);
+    const int ternary = mpfr_sin_cos(s.x, c.x, in.x, MPFR_RNDD);
+    sines[k] = boundsOf(s.x, ternary);
+    cosines[k] = boundsOf(c.x, ternary);
+  }
+  return {periodic(x, sines[0], sines[1], M_PI / 2), periodic(x, cosines[0], cosines[1], 0.0)};
 }
 
 std::ostream& operator<<(std::ostream& o, const Interval& x) {

@@ -138,6 +138,8 @@ Interval abs(const Interval& x);
 Interval asinh(const Interval& x);
 Interval sin(const Interval& x);
 Interval cos(const Interval& x);
+// Both at once: one directed evaluation of the pair per endpoint instead of four of each.
+SinCos<Interval> sinCos(const Interval& x);
 
 // The smallest interval containing both.
 inline Interval hull(const Interval& a, const Interval& b) {

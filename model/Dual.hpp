@@ -166,6 +166,25 @@ Dual<T, N> asinh(const Dual<T, N>& x) {
   using std::sqrt;
   return chain(x, asinh(x.v), T(1.0) / sqrt(T(1.0) + x.v * x.v));
 }
+// The sine and cosine of one angle together: a scalar whose sin and cos cost a directed-rounding
+// evaluation each (an interval) computes them once, and a dual builds both from one pair of its
+// value's, where sin and cos apart would evaluate the pair twice at every level of nesting.
+template <typename T>
+struct SinCos {
+  T sin, cos;
+};
+template <typename T>
+SinCos<T> sinCos(const T& x) {
+  using std::cos;
+  using std::sin;
+  return {sin(x), cos(x)};
+}
+template <typename T, int N>
+SinCos<Dual<T, N>> sinCos(const Dual<T, N>& x) {
+  const SinCos<T> v = sinCos(x.v);
+  return {chain(x, v.sin, v.cos), chain(x, v.cos, -v.sin)};
+}
+
 template <typename T, int N>
 Dual<T, N> sin(const Dual<T, N>& x) {
   using std::cos;

@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 
+#include "model/Dual.hpp"
 #include "model/Robot.hpp"
 
 namespace cdpr {
@@ -23,15 +24,13 @@ using Mat3 = std::array<T, 9>;
 
 template <int Dof, typename T>
 Mat3<T> platformRotation(const T* pose) {
-  using std::cos;
-  using std::sin;
   if constexpr (Dof == 3) {
-    const T c = cos(pose[2]), s = sin(pose[2]);
+    const SinCos<T> t = sinCos(pose[2]);
+    const T &c = t.cos, &s = t.sin;
     return {c, T(0.0), -s, T(0.0), T(1.0), T(0.0), s, T(0.0), c};
   } else {
-    const T cr = cos(pose[3]), sr = sin(pose[3]);
-    const T cp = cos(pose[4]), sp = sin(pose[4]);
-    const T cy = cos(pose[5]), sy = sin(pose[5]);
+    const SinCos<T> r = sinCos(pose[3]), p = sinCos(pose[4]), y = sinCos(pose[5]);
+    const T &cr = r.cos, &sr = r.sin, &cp = p.cos, &sp = p.sin, &cy = y.cos, &sy = y.sin;
     return {cy * cp,
             cy * sp * sr - sy * cr,
             cy * sp * cr + sy * sr,

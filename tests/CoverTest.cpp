@@ -169,7 +169,7 @@ TEST(Cover, KeepsItsBudgets) {
 }
 
 TEST(Cover, ItsBudgetGrowsWithTheCellsItProves) {
-  // Aramid at 100 kg, every L0 +-0.5 mm: 17 cells from 33 tries, the first 15 tries (depths 0-3)
+  // Aramid at 100 kg, every L0 +-0.5 mm: 21 cells from 41 tries, the first 15 tries (depths 0-3)
   // proving one cell. A budget fixed at 28 refuses at depth 4 (15 tried, 14 waiting); one that
   // starts at 28 and gains two tries per cell proven finishes.
   const ExtremaProblem p = withBox(ParameterKind::L0, -5e-4, 5e-4, "paper-aramid-L0-0.01-100kg");
@@ -186,9 +186,10 @@ TEST(Cover, ItsBudgetGrowsWithTheCellsItProves) {
   growing.triesPerCell = 2;
   const BranchCover finished = coverBranch(p, system, growing);
   EXPECT_TRUE(finished.unresolved.empty()) << finished.reason;
+  EXPECT_GT(finished.tubesTried, 28);
   // Every box that failed was halved: one try fewer than twice the cells.
-  EXPECT_EQ(finished.cells.size(), 17u);
-  EXPECT_EQ(finished.tubesTried, 33);
+  EXPECT_EQ(finished.tubesTried, 2 * static_cast<long>(finished.cells.size()) - 1);
+  expectCertifiedAndHolding(p, 1e-9);
 }
 
 TEST(Cover, LinkingToTheNominalKeepsTheCoversTimeLimit) {

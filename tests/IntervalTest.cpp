@@ -141,6 +141,28 @@ TEST(Interval, SineAndCosineEncloseTheExactValues) {
   checkUnary([](const Interval& a) { return cos(a); }, mpfr_cos,
              [](DoubleSource& s) { return s.any(); }, 11);
 }
+TEST(Interval, SineAndCosineTogetherEncloseBothWithinAnUlpAtAPoint) {
+  for (double scale : {1.0, 10.0, 1e6}) {
+    checkUnary([](const Interval& a) { return sinCos(a).sin; }, mpfr_sin,
+               [scale](DoubleSource& s) { return s.moderate(scale); }, 13);
+    checkUnary([](const Interval& a) { return sinCos(a).cos; }, mpfr_cos,
+               [scale](DoubleSource& s) { return s.moderate(scale); }, 14);
+  }
+  checkUnary([](const Interval& a) { return sinCos(a).sin; }, mpfr_sin,
+             [](DoubleSource& s) { return s.any(); }, 15);
+  // One evaluation per endpoint still gives the tightest bounds: a point's are one ulp apart
+  // (the exact value is irrational) or equal (sin 0, cos 0).
+  for (double x : {0.3, -2.5, 1e-5, 7.0, 1e6}) {
+    const SinCos<Interval> sc = sinCos(Interval(x));
+    EXPECT_EQ(sc.sin.hi, std::nextafter(sc.sin.lo, 2.0)) << x;
+    EXPECT_EQ(sc.cos.hi, std::nextafter(sc.cos.lo, 2.0)) << x;
+  }
+  const SinCos<Interval> zero = sinCos(Interval(0.0));
+  EXPECT_EQ(zero.sin.lo, 0.0);
+  EXPECT_EQ(zero.sin.hi, 0.0);
+  EXPECT_EQ(zero.cos.lo, 1.0);
+  EXPECT_EQ(zero.cos.hi, 1.0);
+}
 
 TEST(Interval, SquareEnclosesAndIsTighterThanAProduct) {
   checkUnary([](const Interval& a) { return sqr(a); },
