@@ -207,6 +207,9 @@ class CoverWaves {
   std::string budgetText() const {
     std::string text = std::to_string(budget()) + " tubes";
     if (options_.triesPerCell == 0) return text;
+    if (leaves_.empty())
+      return text + " (it grows by " + std::to_string(options_.triesPerCell) +
+             " for each cell proven; none was)";
     return text + " (" + std::to_string(options_.maxBoxes) + ", and " +
            std::to_string(options_.triesPerCell) + " for each of the " +
            std::to_string(leaves_.size()) + " cells proven by then)";
