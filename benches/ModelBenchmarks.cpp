@@ -250,6 +250,12 @@ BENCHMARK_CAPTURE(Certification, nitrileEL0_5mm, "paper-nitrile-E-L0-5mm")
 BENCHMARK_CAPTURE(Certification, cogiroL0_1mm, "cogiro8-dyneema-L0-1mm")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+// The same with every L0 +-2 mm, thousands of cells, within the default budget that grows with the
+// cells proven (against VertexEnumeration/cogiroL0_2mm); one run takes seconds.
+BENCHMARK_CAPTURE(Certification, cogiroL0_2mm, "cogiro8-dyneema-L0-2mm")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 // The IK family with Fz_1 in [-20, -19] N under E in [0.8 E, E]: each cell's lengths enclosed by
 // a proof of the IK system; against the box at its start member alone (paper-nitrile-1kg).
 BENCHMARK_CAPTURE(Certification, ikFamily1N, "paper-nitrile-ik-family-1N")
