@@ -1,4 +1,5 @@
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -187,24 +188,16 @@ class PoseProver {
     const auto an = cellForces(i, span, w, R);
     const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q);
     if (!rc.valid) return std::nullopt;
-    // rho = Q^T (e(F; L0, E A) - (h, v)(X)) at the centre, then its centred form in (d, w).
-    IntervalVector r = centreResidual_[i];
+    IntervalVector r = residualOnLine(i, span);
     const IntervalMatrix QtJ = times(c.Q.transpose(), g.J);
     const IntervalMatrix& D = rc.D;
-    // In d to second order along the slice's centre line (its forms made once per cell), in w by
-    // the slope D T - Q^T J over the hull.
+    // In w by the slope D T - Q^T J over the hull.
     const IntervalMatrix Mw = product(D, pointMatrix(c.T));
-    for (int p = 0; p < 2; ++p) {
-      if (span == Span::Cell) {
-        for (int a : all_) r[p] += centreSlope_[i](p, a) * t_[a];
-        r[p] += secondOrder_[i][p];
-      }
+    for (int p = 0; p < 2; ++p)
       for (int k = 0; k < dof_; ++k) r[p] += (Mw(p, k) - QtJ(p, k)) * w[k];
-    }
+    Image image{IntervalVector(2), preconditioned(i, r), IntervalMatrix(2, 2)};
     const Eigen::Matrix2d& C = cableC_[i];
-    Image image{IntervalVector(2), IntervalVector(2), IntervalMatrix(2, 2)};
     for (int p = 0; p < 2; ++p) {
-      image.fixed[p] = -(C(p, 0) * r[0] + C(p, 1) * r[1]);
       Interval k = image.fixed[p];
       for (int m = 0; m < 2; ++m) {
         image.E(p, m) = Interval(p == m ? 1.0 : 0.0) - (C(p, 0) * D(0, m) + C(p, 1) * D(1, m));
@@ -213,6 +206,25 @@ class PoseProver {
       image.K[p] = k;
     }
     return image;
+  }
+
+  // rho = Q^T (e(F; L0, E A) - (h, v)(X)) at the centre, then its centred form in d along the
+  // slice's centre line, to second order (its forms made once per cell): the pose's remainder
+  // w = 0.
+  IntervalVector residualOnLine(int i, Span span) const {
+    IntervalVector r = centreResidual_[i];
+    if (span == Span::Cell)
+      for (int p = 0; p < 2; ++p) {
+        for (int a : all_) r[p] += centreSlope_[i](p, a) * t_[a];
+        r[p] += secondOrder_[i][p];
+      }
+    return r;
+  }
+  // -C r, the cable's preconditioned residual: the part of its image that its remainder does not
+  // move.
+  IntervalVector preconditioned(int i, const IntervalVector& r) const {
+    const Eigen::Matrix2d& C = cableC_[i];
+    return {-(C(0, 0) * r[0] + C(0, 1) * r[1]), -(C(1, 0) * r[0] + C(1, 1) * r[1])};
   }
 
   // rho's slope along the tangent, D S' - Q^T J S + the cable's own rates (2 x 2n).
@@ -295,8 +307,20 @@ class PoseProver {
                     std::string& why) {
     constexpr int kInflations = 4;
     Y.assign(n_, IntervalVector());
+    const bool onLine =
+        std::all_of(w.begin(), w.end(), [](const Interval& x) { return exactlyZero(x); });
     for (int i = 0; i < n_; ++i) {
       const CableEnd end = poses.end(i);
+      // Without a pose remainder the image's fixed part is known before any test: a remainder
+      // that does not hold it would fail for certain (the corners' guess did for 56 000 of 57 000
+      // cables on CoGiRo's +-2 mm cover), so it starts at 1.5 times it.
+      if (onLine) {
+        const IntervalVector fixed = preconditioned(i, residualOnLine(i, span));
+        if (!(R[i][0].magnitude() > fixed[0].magnitude() &&
+              R[i][1].magnitude() > fixed[1].magnitude()))
+          for (int p = 0; p < 2; ++p)
+            R[i][p] = symmetric(std::max(R[i][p].magnitude(), 1.5 * fixed[p].magnitude()));
+      }
       for (int attempt = 0; attempt < kInflations && Y[i].empty(); ++attempt) {
         const std::optional<Image> image = cableTest(i, span, w, end, R[i]);
         if (!image) break;
@@ -388,6 +412,12 @@ class PoseProver {
     // remainder: its own cable proofs there, once, so that it does not grow with W.
     std::vector<IntervalVector> tangentRemainders = remainders_, Yt;
     if (!provesCables(Span::Cell, noPose, *alongLine_, tangentRemainders, Yt, why)) return false;
+    // The cables' tests over the pose's remainder start from what the line proved, half as wide
+    // again (their first remainder, the corners' guess, failed for 92 % of the cables).
+    for (int i = 0; i < n_; ++i)
+      for (int p = 0; p < 2; ++p)
+        remainders_[i][p] =
+            symmetric(std::max(remainders_[i][p].magnitude(), 1.5 * Yt[i][p].magnitude()));
     const std::optional<IntervalVector> curved = curvature(Yt);
     if (!curved) {
       why = "the flexibility of a cable is not proven positive on the tangent's line";

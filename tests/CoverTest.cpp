@@ -169,7 +169,7 @@ TEST(Cover, KeepsItsBudgets) {
 }
 
 TEST(Cover, ItsBudgetGrowsWithTheCellsItProves) {
-  // Aramid at 100 kg, every L0 +-0.5 mm: 21 cells from 41 tries, the first 15 tries (depths 0-3)
+  // Aramid at 100 kg, every L0 +-0.5 mm: 17 cells from 33 tries, the first 15 tries (depths 0-3)
   // proving one cell. A budget fixed at 28 refuses at depth 4 (15 tried, 14 waiting); one that
   // starts at 28 and gains two tries per cell proven finishes.
   const ExtremaProblem p = withBox(ParameterKind::L0, -5e-4, 5e-4, "paper-aramid-L0-0.01-100kg");
