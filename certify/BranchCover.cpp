@@ -114,7 +114,12 @@ class CoverWaves {
       std::vector<Attempt> results(wave.size());
       parallelFor(wave.size(), [&](std::size_t k) { results[k] = attempt(wave[k]); });
       for (const Attempt& a : results) cover_.tubesTried += a.late ? 0 : 1;
-      for (std::size_t k = 0; k < wave.size(); ++k) settle(wave[k], results[k], todo);
+      // The wave's cells first, so that the budget its failed boxes meet counts all of them.
+      std::vector<std::size_t> order;
+      for (const bool proven : {true, false})
+        for (std::size_t k = 0; k < wave.size(); ++k)
+          if ((results[k].proof != nullptr) == proven) order.push_back(k);
+      for (const std::size_t k : order) settle(wave[k], results[k], todo);
     }
     return std::move(leaves_);
   }
@@ -165,7 +170,7 @@ class CoverWaves {
     return a;
   }
 
-  // In the wave's order, each box is a leaf, given up at a limit, or cut in two.
+  // Each box is a leaf, given up at a limit, or cut.
   void settle(const Pending& c, Attempt& result, std::deque<Pending>& todo) {
     cover_.depth = std::max(cover_.depth, c.depth);
     if (result.proof) {
@@ -215,24 +220,30 @@ class CoverWaves {
            std::to_string(leaves_.size()) + " cells proven by then)";
   }
 
-  // Where a failed box is cut: into the pieces its proof predicted would prove (each side a
-  // predicted column moves halved that many times), else in two along the side that hurt the
-  // proof most (halving the others would cost cells for nothing).
+  // Where a failed box is cut: into the pieces its proof predicted would prove (halved that many
+  // times along the widest sides where it failed far from holding, or each side a predicted
+  // column moves halved that many times), else in two along the side that hurt the proof most
+  // (halving the others would cost cells for nothing).
   std::vector<std::vector<Interval>> cut(const std::vector<Interval>& box,
                                          const Attempt& result) const {
-    const std::vector<int>& halvings = result.failure.halvings;
     std::vector<std::vector<Interval>> pieces{box};
+    auto halveAll = [&](auto side) {
+      std::vector<std::vector<Interval>> halved;
+      for (const std::vector<Interval>& p : pieces) {
+        auto [low, high] = bisector_.bisect(p, side(p));
+        halved.push_back(std::move(low));
+        halved.push_back(std::move(high));
+      }
+      pieces = std::move(halved);
+    };
+    for (int h = 0; h < result.failure.widestHalvings; ++h)
+      halveAll([&](const std::vector<Interval>& p) { return bisector_.side(p); });
+    if (pieces.size() > 1) return pieces;
+    const std::vector<int>& halvings = result.failure.halvings;
     for (int column = 0; column < static_cast<int>(halvings.size()); ++column) {
       const int side = bisector_.side(box, sidesMoving(column));
-      for (int h = 0; h < halvings[column]; ++h) {
-        std::vector<std::vector<Interval>> halved;
-        for (const std::vector<Interval>& p : pieces) {
-          auto [low, high] = bisector_.bisect(p, side);
-          halved.push_back(std::move(low));
-          halved.push_back(std::move(high));
-        }
-        pieces = std::move(halved);
-      }
+      for (int h = 0; h < halvings[column]; ++h)
+        halveAll([side](const std::vector<Interval>&) { return side; });
     }
     if (pieces.size() > 1) return pieces;
     std::vector<int> hurting;

@@ -5,7 +5,8 @@
 // Cover: a proof (BranchProof: a tube, else a pose-only cell) is tried on the box; where it
 // fails, the box is bisected along the side that weighed most in the failed Krawczyk test (the
 // tube says which: a modulus box with soft cables is cut in E, not in the lengths that cost it
-// little), else along its widest side (relative to the whole box), down to a depth limit.
+// little), else along its widest side (relative to the whole box), down to a depth limit; a proof
+// that failed far from holding asks for several halvings at once.
 // Connection: the leaf holding the nominal parameters is linked when the nominal solution's own
 // proven enclosure lies in the leaf's slice there; two leaves sharing a face are linked when the
 // proven solution at the centre of the shared part lies in both slices (each slice holds one
@@ -35,10 +36,11 @@ std::vector<Interval> familySlopeOver(const ExtremaProblem& problem,
 struct CoverOptions {
   int maxDepth = 24;
   long maxBoxes = 4096;  // boxes tried, proven or not, before the budget grows
-  // Tries the budget gains for every cell proven. Where failed boxes are halved, the boxes tried
-  // and waiting are 1 + 2 x the failed tries, so with 2 the budget stops a cover only once its
-  // failures outnumber its proven cells by half of maxBoxes: a cover that proves as much as it
-  // fails goes on to its time and depth limits, one that does not stops soon. 0: a fixed budget.
+  // Tries the budget gains for every cell proven: a finished cover tried at most two boxes per
+  // cell. Where failed boxes are halved, the boxes tried and waiting are 1 + 2 x the failed
+  // tries, so with 2 the budget stops a cover only once its failures outnumber its proven cells
+  // by half of maxBoxes: a cover that proves as much as it fails goes on to its time and depth
+  // limits, one that does not stops soon. 0: a fixed budget.
   long triesPerCell = 2;
   double seconds = 60;  // then every box still waiting is unresolved
 };

@@ -103,6 +103,10 @@ struct TubeFailure {
   // to fall where the tubes of the pieces prove, predicted from the least contraction it met at
   // rates measured per halving; empty when no cut beyond a bisection is predicted.
   std::vector<int> halvings;
+  // When the proof failed far from holding (a pose cell whose cables fail on the tangent's line,
+  // before any remainder of the pose): how many times to halve the box at once, each piece along
+  // its own widest side; 0: one bisection, as the fields above choose it.
+  int widestHalvings = 0;
   // When its Krawczyk test ran: the magnitude of its residual C G(0, P) per unknown (in its
   // cables' frames), which a piece of the box can take for the shape of its first remainder.
   std::vector<double> residual;

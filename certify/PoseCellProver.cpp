@@ -42,6 +42,12 @@ class PoseProver {
     if (failure) {
       *failure = TubeFailure{};
       failure->reason = why;
+      // A cell whose cables fail on the tangent's line alone is far too wide: its halves fail
+      // too. Halving it at once about 3/8 as many times as it has sides skips those tries
+      // (CoGiRo, every L0 +-2 mm, 8 sides: 7599 tries in 6.2 s cutting in two; 6867, 6301 and
+      // 6615 tries in 5.5, 5.2 and 5.5 s halving 2, 3 and 4 times; aramid +-0.5 mm, 4 sides,
+      // 33 tries and 17 cells in two, 25 and 19 halving twice, 47 and 39 three times).
+      if (lineFailed_) failure->widestHalvings = (3 * static_cast<int>(t_.size()) + 7) / 8;
       if (slackCable_ >= 0) {
         // As a tube reports it: the cable, and the corner of the cell where the tangent puts its
         // Fx lowest, for the caller to tell a slack cable from a cell too wide.
@@ -411,7 +417,10 @@ class PoseProver {
     // The curvature is needed on the tangent's segments only, X~ + t S d, where the pose has no
     // remainder: its own cable proofs there, once, so that it does not grow with W.
     std::vector<IntervalVector> tangentRemainders = remainders_, Yt;
-    if (!provesCables(Span::Cell, noPose, *alongLine_, tangentRemainders, Yt, why)) return false;
+    if (!provesCables(Span::Cell, noPose, *alongLine_, tangentRemainders, Yt, why)) {
+      lineFailed_ = true;
+      return false;
+    }
     // The cables' tests over the pose's remainder start from what the line proved, half as wide
     // again (their first remainder, the corners' guess, failed for 92 % of the cables).
     for (int i = 0; i < n_; ++i)
@@ -512,7 +521,8 @@ class PoseProver {
   std::vector<LineForms> lineForms_;
   // The cables' geometry at the centre's pose and over the tangent's poses X~ + S d.
   std::optional<PoseGeometry> atCentre_, alongLine_;
-  int slackCable_ = -1;  // a cable whose forces' box reached Fx <= 0 where its test failed
+  int slackCable_ = -1;      // a cable whose forces' box reached Fx <= 0 where its test failed
+  bool lineFailed_ = false;  // a cable's test failed on the tangent's line
 };
 
 }  // namespace

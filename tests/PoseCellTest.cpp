@@ -115,6 +115,25 @@ TEST(PoseCell, ProvesNearlyHalfOfCoGiRosTwoMillimetreLengthBox) {
         << "pose coordinate " << j;
 }
 
+TEST(PoseCell, ACellWhoseCablesFailOnTheTangentsLineAsksForSeveralHalvings) {
+  // CoGiRo, every L0 +-0.002 m: on the whole box the cables' tests fail on the tangent's line
+  // already (the cover's boxes failed so down to a thousandth of its volume); the cell asks for
+  // three halvings at once (3/8 of its 8 sides).
+  const Sub whole = subBox("cogiro8-dyneema-L0-2mm", 1.0);
+  const SquareSystem system(whole.problem.robot, whole.problem.nominal.scaling);
+  TubeFailure failure;
+  EXPECT_FALSE(provePoseCell(system, whole.P, whole.u, &failure).has_value());
+  EXPECT_EQ(failure.widestHalvings, 3) << failure.reason;
+  EXPECT_NE(failure.reason.find("are not proven on the box"), std::string::npos) << failure.reason;
+  // On the central 55 % the line holds and the cables fail over the pose's remainder: one
+  // bisection.
+  const Sub wider = subBox("cogiro8-dyneema-L0-2mm", 0.55);
+  TubeFailure later;
+  EXPECT_FALSE(provePoseCell(system, wider.P, wider.u, &later).has_value());
+  EXPECT_EQ(later.widestHalvings, 0) << later.reason;
+  EXPECT_FALSE(later.reason.empty());
+}
+
 TEST(PoseCell, SensitivitiesHoldTheBranchsDerivativesAndTheTubeAgrees) {
   // CoGiRo with E of every cable in [0.8 E, E]: the central 10 % (8 parameters, 6 pose unknowns).
   const Sub s = subBox("cogiro8-dyneema-E", 0.1);
