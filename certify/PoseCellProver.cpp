@@ -318,8 +318,8 @@ class PoseProver {
     for (int i = 0; i < n_; ++i) {
       const CableEnd end = poses.end(i);
       // Without a pose remainder the image's fixed part is known before any test: a remainder
-      // that does not hold it would fail for certain (the corners' guess did for 56 000 of 57 000
-      // cables on CoGiRo's +-2 mm cover), so it starts at 1.5 times it.
+      // that does not hold it would fail for certain (the corners' guess failed its first test
+      // for all but 45 of 57 358 cables on CoGiRo's +-2 mm cover), so it starts at 1.5 times it.
       if (onLine) {
         const IntervalVector fixed = preconditioned(i, residualOnLine(i, span));
         if (!(R[i][0].magnitude() > fixed[0].magnitude() &&

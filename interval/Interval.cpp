@@ -37,13 +37,13 @@ double directed(MpfrFunction f, double value, mpfr_rnd_t direction) {
 struct Bounds {
   double lo, hi;
 };
+bool mayUnderflow(double value) { return value != 0 && std::abs(value) < 1e-300; }
 Bounds boundsOf(mpfr_srcptr result, int ternary) {
   const double down = mpfr_get_d(result, MPFR_RNDD);
   return {down, ternary == 0 ? down : roundUp(down)};
 }
 Bounds directedBoth(MpfrFunction f, double value) {
-  if (value != 0 && std::abs(value) < 1e-300)
-    return {directed(f, value, MPFR_RNDD), directed(f, value, MPFR_RNDU)};
+  if (mayUnderflow(value)) return {directed(f, value, MPFR_RNDD), directed(f, value, MPFR_RNDU)};
   thread_local Mpfr53 in, out;
   mpfr_set_d(in.x, value, MPFR_RNDN);
   const int ternary = f(out.x, in.x, MPFR_RNDD);
@@ -125,10 +125,7 @@ Interval cos(const Interval& x) {
 
 SinCos<Interval> sinCos(const Interval& x) {
   if (!x.isFinite() || x.width() >= 2 * M_PI) return {{-1.0, 1.0}, {-1.0, 1.0}};
-  const bool tiny = [](double a, double b) {
-    return (a != 0 && std::abs(a) < 1e-300) || (b != 0 && std::abs(b) < 1e-300);
-  }(x.lo, x.hi);
-  if (tiny) return {sin(x), cos(x)};
+  if (mayUnderflow(x.lo) || mayUnderflow(x.hi)) return {sin(x), cos(x)};
   // mpfr_sin_cos's ternary value is 0 only when both are exact: else both are taken as inexact,
   // which only widens.
   thread_local Mpfr53 in, s, c;
