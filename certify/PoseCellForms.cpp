@@ -79,6 +79,25 @@ IntervalVector inflated(const IntervalVector& K, const IntervalVector& W,
   return r;
 }
 
+namespace {
+
+constexpr double kFirstRemainderFactor = 1.5;
+
+}  // namespace
+
+IntervalVector atLeastAround(const IntervalVector& R, const IntervalVector& proven) {
+  IntervalVector r(R.size());
+  for (std::size_t j = 0; j < R.size(); ++j)
+    r[j] = symmetric(std::max(R[j].magnitude(), kFirstRemainderFactor * proven[j].magnitude()));
+  return r;
+}
+
+IntervalVector holdingFixed(const IntervalVector& R, const IntervalVector& fixed) {
+  for (std::size_t j = 0; j < R.size(); ++j)
+    if (!(R[j].magnitude() > fixed[j].magnitude())) return atLeastAround(R, fixed);
+  return R;
+}
+
 RotatedHessians hessiansInCompliance(const Robot& robot, int i, const std::array<Interval, 2>& an,
                                      const Interval& L0, const Interval& kappa,
                                      const Eigen::Matrix2d& Q) {

@@ -41,6 +41,15 @@ IntervalVector inflated(const IntervalVector& K, const IntervalVector& W,
                         const IntervalVector& fixed, const IntervalMatrix& E);
 
 // The cable's rotated Hessians with respect to (a, n, L0, kappa) over the rotated force box an.
+// The first remainder tried where an image's fixed part is known before the test: R itself
+// when its magnitudes exceed the fixed part's on every side, else each side at least 1.5 times
+// the fixed part's (a remainder that cannot hold it fails its test for certain, and the corners'
+// guess fell short by 10 to 100 times on CoGiRo's +-2 mm cover).
+IntervalVector holdingFixed(const IntervalVector& R, const IntervalVector& fixed);
+// R widened where it is narrower than 1.5 times a remainder proven nearby (the cables' tests over
+// the pose's remainder start from what the tangent's line proved).
+IntervalVector atLeastAround(const IntervalVector& R, const IntervalVector& proven);
+
 RotatedHessians hessiansInCompliance(const Robot& robot, int i, const std::array<Interval, 2>& an,
                                      const Interval& L0, const Interval& kappa,
                                      const Eigen::Matrix2d& Q);

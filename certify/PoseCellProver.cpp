@@ -317,16 +317,9 @@ class PoseProver {
         std::all_of(w.begin(), w.end(), [](const Interval& x) { return exactlyZero(x); });
     for (int i = 0; i < n_; ++i) {
       const CableEnd end = poses.end(i);
-      // Without a pose remainder the image's fixed part is known before any test: a remainder
-      // that does not hold it would fail for certain (the corners' guess failed its first test
-      // for all but 45 of 57 358 cables on CoGiRo's +-2 mm cover), so it starts at 1.5 times it.
-      if (onLine) {
-        const IntervalVector fixed = preconditioned(i, residualOnLine(i, span));
-        if (!(R[i][0].magnitude() > fixed[0].magnitude() &&
-              R[i][1].magnitude() > fixed[1].magnitude()))
-          for (int p = 0; p < 2; ++p)
-            R[i][p] = symmetric(std::max(R[i][p].magnitude(), 1.5 * fixed[p].magnitude()));
-      }
+      // Without a pose remainder the image's fixed part is known before any test (the corners'
+      // guess failed its first test for all but 45 of 57 358 cables on CoGiRo's +-2 mm cover).
+      if (onLine) R[i] = holdingFixed(R[i], preconditioned(i, residualOnLine(i, span)));
       for (int attempt = 0; attempt < kInflations && Y[i].empty(); ++attempt) {
         const std::optional<Image> image = cableTest(i, span, w, end, R[i]);
         if (!image) break;
@@ -421,12 +414,9 @@ class PoseProver {
       lineFailed_ = true;
       return false;
     }
-    // The cables' tests over the pose's remainder start from what the line proved, half as wide
-    // again (their first remainder, the corners' guess, failed for 92 % of the cables).
-    for (int i = 0; i < n_; ++i)
-      for (int p = 0; p < 2; ++p)
-        remainders_[i][p] =
-            symmetric(std::max(remainders_[i][p].magnitude(), 1.5 * Yt[i][p].magnitude()));
+    // The cables' tests over the pose's remainder start from what the line proved (their first
+    // remainder, the corners' guess, failed for 92 % of the cables).
+    for (int i = 0; i < n_; ++i) remainders_[i] = atLeastAround(remainders_[i], Yt[i]);
     const std::optional<IntervalVector> curved = curvature(Yt);
     if (!curved) {
       why = "the flexibility of a cable is not proven positive on the tangent's line";
@@ -435,23 +425,18 @@ class PoseProver {
     IntervalVector G0;
     if (!centreEquilibrium(G0, why)) return false;
     // The part of the image that does not depend on the remainder, -C (G0 + (G_X S + G_p) d +
-    // curvature). A remainder that does not hold it fails its test for certain: the guess from
-    // the corners was 10 to 100 times too small, and nearly every cell spent a test on it. Such a
-    // remainder starts at 1.5 |fixed| instead (CoGiRo +-2 mm: the first test then proves 3322 of
-    // 3801 cells; with 1.25 |fixed| 362 of 3770; with 1.75 3874 of 3897, the wider remainders
-    // failing more boxes).
+    // curvature), and the first remainder made to hold it: nearly every cell spent a test on the
+    // corners' guess before (CoGiRo +-2 mm: the first test now proves 3322 of 3801 cells; starting
+    // at 1.25 |fixed| 362 of 3770; at 1.75 |fixed| 3874 of 3897, the wider remainders failing more
+    // boxes).
     IntervalVector fixed(dof_);
-    bool holdsFixed = true;
     for (int r = 0; r < dof_; ++r) {
       Interval k = Interval(0.0);
       for (int m = 0; m < dof_; ++m) k -= c_.C(r, m) * (G0[m] + (*curved)[m]);
       for (int a : all_) k -= firstOrder_(r, a) * t_[a];
       fixed[r] = k;
-      holdsFixed = holdsFixed && c_.W[r].magnitude() > k.magnitude();
     }
-    if (!holdsFixed)
-      for (int r = 0; r < dof_; ++r)
-        c_.W[r] = symmetric(std::max(c_.W[r].magnitude(), 1.5 * fixed[r].magnitude()));
+    c_.W = holdingFixed(c_.W, fixed);
     for (int attempt = 0; attempt < kInflations; ++attempt) {
       IntervalVector Xhull = cellTangentPoses();
       for (int j = 0; j < dof_; ++j) Xhull[j] += c_.W[j];
