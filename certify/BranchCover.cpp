@@ -156,7 +156,8 @@ class CoverWaves {
     try {
       const IntervalParameters P = parametersOf(problem_, c.box);
       const CableParameters centre = midpoint(P);
-      const Eigen::VectorXd u = continueBranch(system_, c.start.u, c.start.parameters, centre);
+      const Eigen::VectorXd u = continueBranch(system_, c.start.u, c.start.parameters, centre,
+                                               c.depth > 0 ? fromParent_ : ContinuationOptions{});
       a.centre = BranchPoint{u, centre};
       a.proof = proveBranch(system_, P, u, &a.failure, &c.hint);
       if (!a.proof)
@@ -273,6 +274,15 @@ class CoverWaves {
   const Eigen::VectorXd u0_;
   const StopClock clock_{options_.seconds};
   std::vector<SearchCell> leaves_;
+  // A box's centre is only where its proof starts: the proof and the links across shared faces
+  // tie each cell to the nominal branch. So the short continuation from the centre of the box a
+  // piece was cut from skips its Kantorovich tests (the whole box's, from the nominal solution,
+  // keeps them).
+  const ContinuationOptions fromParent_ = [] {
+    ContinuationOptions o;
+    o.kantorovichSteps = false;
+    return o;
+  }();
 };
 
 // When no proven leaf holds the nominal parameters (a box that does not contain them: worn

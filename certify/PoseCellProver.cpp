@@ -103,13 +103,14 @@ class PoseProver {
       c_.cables.push_back(std::move(cable));
     }
     const PoseStiffness s = poseStiffness(geometry, rotated, frames_);
+    atCentreCables_ = rotated;
     const Eigen::PartialPivLU<Eigen::MatrixXd> g(midpoint(s.GX));
     if (!(g.rcond() > 1e-15)) {
       why = "the robot's stiffness is singular at the box's centre";
       return false;
     }
     c_.C = g.inverse();
-    firstOrder_ = timesRight(times(c_.C, s.alongTangent(c_.S)), M_);
+    firstOrder_ = times(c_.C, s.alongTangent(c_.S, M_));
     for (int i = 0; i < n_; ++i) {
       PoseCell::Cable& cable = c_.cables[i];
       cable.T = midpoint(product(s.cables[i].K, s.cables[i].QtJ));
@@ -254,14 +255,16 @@ class PoseProver {
   // force rates of a stiff cable make wide, by d.
   void prepareCableForms() {
     const IntervalVector noPose(dof_, Interval(0.0)), noRemainder(2, Interval(0.0));
-    alongLine_.emplace(robot_, cellTangentPoses(), true);
+    const bool seeded = all_.size() <= static_cast<std::size_t>(PoseGeometry::maxDirections(dof_));
+    if (seeded)
+      alongLine_.emplace(robot_, cellTangentPoses(), St_);
+    else
+      alongLine_.emplace(robot_, cellTangentPoses(), true);
     for (int i = 0; i < n_; ++i) {
       const PoseCell::Cable& c = c_.cables[i];
       const PoseCell::Cable& along = alongCell_[i];
-      const auto a0 = rotatedForces(along, tZero_, noPose, noRemainder);
-      const auto F0 = axisForces(c.Q, a0);
-      const RotatedCable rc0 = rotatedCable(robot_, i, a0[0], a0[1], Interval(mid_.L0[i]),
-                                            centreCompliance(P_, c_.coordinates, i), c.Q);
+      const auto F0 = axisForces(c.Q, rotatedForces(along, tZero_, noPose, noRemainder));
+      const RotatedCable& rc0 = atCentreCables_[i];
       const CableEnd g0 = atCentre_->end(i);
       centreSlope_.push_back(timesRight(tangentSlope(i, rc0, g0), M_));
       const Interval EA = robot_.cables[i].area() / centreCompliance(P_, c_.coordinates, i);
@@ -272,18 +275,25 @@ class PoseProver {
       const auto an = cellForces(i, Span::Cell, noPose, noRemainder);
       const auto F = axisForces(c.Q, an);
       const RotatedHessians He = hessiansInCompliance(robot_, i, an, P_.L0[i], kappa_[i], c.Q);
-      const std::vector<IntervalMatrix> Hg = alongLine_->hessians(i, F[0], F[1]);
       auto direction = [&](int a) {
         return std::array<Interval, 4>{Interval(along.S(0, a)), Interval(along.S(1, a)),
                                        Interval(M_(i, a)), Interval(M_(n_ + i, a))};
       };
       // The wrench's second derivatives take the forces' point rates too, Q S' (2 x m).
       const Eigen::MatrixXd rates = c.Q * along.S;
-      const Eigen::MatrixXd none(2, 0);
-      const std::vector<Interval> h = pairSecondDerivatives(Hg[0], St_, none);
-      const std::vector<Interval> v = pairSecondDerivatives(Hg[1], St_, none);
-      std::vector<std::vector<Interval>> wrench;
-      for (int o = 0; o < dof_; ++o) wrench.push_back(pairSecondDerivatives(Hg[2 + o], St_, rates));
+      std::vector<std::vector<Interval>> geometry;  // h, v, then the wrench's components
+      if (seeded) {
+        geometry = alongLine_->pairDerivatives(i, F[0], F[1], rates);
+      } else {
+        const std::vector<IntervalMatrix> Hg = alongLine_->hessians(i, F[0], F[1]);
+        const Eigen::MatrixXd none(2, 0);
+        geometry = {pairSecondDerivatives(Hg[0], St_, none),
+                    pairSecondDerivatives(Hg[1], St_, none)};
+        for (int o = 0; o < dof_; ++o)
+          geometry.push_back(pairSecondDerivatives(Hg[2 + o], St_, rates));
+      }
+      const std::vector<Interval>& h = geometry[0];
+      const std::vector<Interval>& v = geometry[1];
       LineForms forms;
       for (std::size_t a = 0; a < all_.size(); ++a)
         for (std::size_t b = a; b < all_.size(); ++b) {
@@ -292,7 +302,7 @@ class PoseProver {
                                                     direction(all_[b]));
           forms.rho.push_back({rho[0], rho[1]});
           IntervalVector w2(dof_);
-          for (int o = 0; o < dof_; ++o) w2[o] = wrench[o][ab];
+          for (int o = 0; o < dof_; ++o) w2[o] = geometry[2 + o][ab];
           forms.wrench.push_back(std::move(w2));
         }
       secondOrder_.push_back(quadraticForm(
@@ -506,6 +516,7 @@ class PoseProver {
   std::vector<LineForms> lineForms_;
   // The cables' geometry at the centre's pose and over the tangent's poses X~ + S d.
   std::optional<PoseGeometry> atCentre_, alongLine_;
+  std::vector<RotatedCable> atCentreCables_;  // every cable at the centre's forces (A, L0~, kappa~)
   int slackCable_ = -1;      // a cable whose forces' box reached Fx <= 0 where its test failed
   bool lineFailed_ = false;  // a cable's test failed on the tangent's line
 };

@@ -27,6 +27,18 @@ SecondOrder<Dof> secondOrderVariable(const Interval& x, int k) {
   return r;
 }
 
+// A variable that moves along point rates, rates[a] per unit of direction a (m of them), to
+// second order: its second derivatives vanish.
+template <int Dof>
+SecondOrder<Dof> alongRates(const Interval& x, const Eigen::Ref<const Eigen::RowVectorXd>& rates) {
+  SecondOrder<Dof> r{FirstOrder<Dof>(x)};
+  for (int a = 0; a < static_cast<int>(rates.size()); ++a) {
+    r.v.d[a] = Interval(rates[a]);
+    r.d[a] = FirstOrder<Dof>(Interval(rates[a]));
+  }
+  return r;
+}
+
 template <int Dof, typename D, typename Seed>
 PlatformPlacement<D> placementOf(const Robot& robot, const IntervalVector& X, Seed variable) {
   D pose[Dof];
@@ -86,6 +98,28 @@ std::vector<IntervalMatrix> geometryHessiansOf(const Robot& robot, int i,
 }
 
 template <int Dof>
+std::vector<std::vector<Interval>> pairDerivativesOf(const Robot& robot, int i,
+                                                     const PlatformPlacement<SecondOrder<Dof>>& x,
+                                                     const Interval& Fx, const Interval& Fz,
+                                                     const Eigen::MatrixXd& forceRates) {
+  const int m = static_cast<int>(forceRates.cols());
+  auto forces = [&](const Interval& F, int k) {
+    return alongRates<Dof>(F, forceRates.row(k - Dof));
+  };
+  const auto t = geometryTerms<Dof>(robot, i, x, Fx, Fz, forces);
+  auto pairs = [&](const SecondOrder<Dof>& y, double sign) {
+    std::vector<Interval> p;
+    p.reserve(static_cast<std::size_t>(m) * (m + 1) / 2);
+    for (int a = 0; a < m; ++a)
+      for (int b = a; b < m; ++b) p.push_back(sign * y.d[a].d[b]);
+    return p;
+  };
+  std::vector<std::vector<Interval>> r{pairs(t.residualX, -1.0), pairs(t.residualZ, -1.0)};
+  for (int k = 0; k < Dof; ++k) r.push_back(pairs(t.wrench[k], 1.0));
+  return r;
+}
+
+template <int Dof>
 struct PlacementsOf {
   PlatformPlacement<FirstOrder<Dof>> first;
   std::optional<PlatformPlacement<SecondOrder<Dof>>> second;
@@ -97,6 +131,7 @@ struct PoseGeometry::Placements {
   const Robot& robot;
   std::optional<PlacementsOf<3>> planar;
   std::optional<PlacementsOf<6>> spatial;
+  int directions = -1;  // m where the second-order placement moves along m directions
 };
 
 namespace {
@@ -109,7 +144,29 @@ PlacementsOf<Dof> placementsOf(const Robot& robot, const IntervalVector& X, bool
   return p;
 }
 
+template <int Dof>
+PlacementsOf<Dof> placementsAlong(const Robot& robot, const IntervalVector& X,
+                                  const Eigen::MatrixXd& directions) {
+  PlacementsOf<Dof> p{placementOf<Dof, FirstOrder<Dof>>(robot, X, &firstOrderVariable<Dof>), {}};
+  p.second = placementOf<Dof, SecondOrder<Dof>>(
+      robot, X, [&](const Interval& x, int j) { return alongRates<Dof>(x, directions.row(j)); });
+  return p;
+}
+
 }  // namespace
+
+PoseGeometry::PoseGeometry(const Robot& robot, const IntervalVector& X,
+                           const Eigen::MatrixXd& directions) {
+  if (directions.cols() > maxDirections(robot.dof()))
+    throw std::logic_error("PoseGeometry: more directions than its duals hold");
+  auto p =
+      std::make_shared<Placements>(Placements{robot, {}, {}, static_cast<int>(directions.cols())});
+  if (robot.dof() == 3)
+    p->planar = placementsAlong<3>(robot, X, directions);
+  else
+    p->spatial = placementsAlong<6>(robot, X, directions);
+  placements_ = std::move(p);
+}
 
 PoseGeometry::PoseGeometry(const Robot& robot, const IntervalVector& X, bool withHessians) {
   auto p = std::make_shared<Placements>(Placements{robot, {}, {}});
@@ -131,10 +188,20 @@ CableGeometry PoseGeometry::cable(int i, const Interval& Fx, const Interval& Fz)
 std::vector<IntervalMatrix> PoseGeometry::hessians(int i, const Interval& Fx,
                                                    const Interval& Fz) const {
   const Placements& p = *placements_;
-  if (p.planar ? !p.planar->second : !p.spatial->second)
+  if ((p.planar ? !p.planar->second : !p.spatial->second) || p.directions >= 0)
     throw std::logic_error("PoseGeometry::hessians needs the placement's second derivatives");
   return p.planar ? geometryHessiansOf<3>(p.robot, i, *p.planar->second, Fx, Fz)
                   : geometryHessiansOf<6>(p.robot, i, *p.spatial->second, Fx, Fz);
+}
+
+std::vector<std::vector<Interval>> PoseGeometry::pairDerivatives(
+    int i, const Interval& Fx, const Interval& Fz, const Eigen::MatrixXd& forceRates) const {
+  const Placements& p = *placements_;
+  if (p.directions != forceRates.cols())
+    throw std::logic_error(
+        "PoseGeometry::pairDerivatives needs the placement along its directions");
+  return p.planar ? pairDerivativesOf<3>(p.robot, i, *p.planar->second, Fx, Fz, forceRates)
+                  : pairDerivativesOf<6>(p.robot, i, *p.spatial->second, Fx, Fz, forceRates);
 }
 
 RotatedCable rotatedCable(const Robot& robot, int i, const Interval& a, const Interval& n,
@@ -227,29 +294,38 @@ PoseStiffness poseStiffness(const std::vector<CableGeometry>& geometry,
   return s;
 }
 
-IntervalMatrix PoseStiffness::Cable::stretchRates(IntervalMatrix z) const {
-  const int n = z.cols / 2;
+IntervalMatrix PoseStiffness::Cable::stretchRates(IntervalMatrix z,
+                                                  const Eigen::MatrixXd* directions) const {
+  const int n = directions ? static_cast<int>(directions->rows()) / 2 : z.cols / 2;
   for (int p = 0; p < 2; ++p) {
-    z(p, index) -= dL0[p];
-    z(p, n + index) -= dKappa[p];
+    if (!directions) {
+      z(p, index) -= dL0[p];
+      z(p, n + index) -= dKappa[p];
+      continue;
+    }
+    for (int a = 0; a < z.cols; ++a)
+      z(p, a) -= dL0[p] * (*directions)(index, a) + dKappa[p] * (*directions)(n + index, a);
   }
   return product(K, z);
 }
 
 IntervalMatrix PoseStiffness::Cable::forceRates(const Eigen::MatrixXd& dX) const {
-  return stretchRates(timesRight(QtJ, dX));
+  return stretchRates(timesRight(QtJ, dX), nullptr);
 }
 
 IntervalMatrix PoseStiffness::Cable::forceRates(const IntervalMatrix& dX) const {
-  return stretchRates(product(QtJ, dX));
+  return stretchRates(product(QtJ, dX), nullptr);
 }
 
-IntervalMatrix PoseStiffness::alongTangent(const Eigen::MatrixXd& S) const {
-  const int n = static_cast<int>(cables.size()), dof = static_cast<int>(S.rows());
-  IntervalMatrix M(dof, 2 * n);
+IntervalMatrix PoseStiffness::alongTangent(const Eigen::MatrixXd& S,
+                                           const Eigen::MatrixXd& directions) const {
+  const int dof = static_cast<int>(S.rows());
+  const Eigen::MatrixXd SM = S * directions;
+  IntervalMatrix M(dof, static_cast<int>(directions.cols()));
   for (const Cable& c : cables) {
-    const IntervalMatrix term = product(c.wrenchFQ, c.forceRates(S));
-    const IntervalMatrix own = timesRight(c.wrenchX, S);
+    const IntervalMatrix term =
+        product(c.wrenchFQ, c.stretchRates(timesRight(c.QtJ, SM), &directions));
+    const IntervalMatrix own = timesRight(c.wrenchX, SM);
     for (std::size_t e = 0; e < M.a.size(); ++e) M.a[e] += term.a[e] + own.a[e];
   }
   return M;

@@ -41,6 +41,17 @@ class PoseGeometry {
   // (dof + 2) x (dof + 2) matrices for h, v, then each wrench component.
   std::vector<IntervalMatrix> hessians(int i, const Interval& Fx, const Interval& Fz) const;
 
+  // The placement's second derivatives along the columns of `directions` (dof x m, at most
+  // maxDirections(dof) of them: the duals' size), for pairDerivatives().
+  PoseGeometry(const Robot& robot, const IntervalVector& X, const Eigen::MatrixXd& directions);
+  static int maxDirections(int dof) { return dof + 2; }
+  // Cable i's second derivatives along every pair a <= b of those directions, its forces moving
+  // along forceRates (2 x m [N per unit]): for h, v, then each wrench component, the pairs in the
+  // order (0, 0), (0, 1), ..., (0, m - 1), (1, 1), ... Seeding the duals along the directions
+  // gives them at the cost of the Hessians above, without contracting those with the directions.
+  std::vector<std::vector<Interval>> pairDerivatives(int i, const Interval& Fx, const Interval& Fz,
+                                                     const Eigen::MatrixXd& forceRates) const;
+
   struct Placements;  // the placement in first- and second-order duals, per dof
 
  private:
@@ -69,11 +80,12 @@ RotatedCable rotatedCable(const Robot& robot, int i, const Interval& a, const In
 // unit of pose).
 struct PoseStiffness {
   IntervalMatrix GX, Gp;
-  // G_X S + G_p for a point tangent S (dof x 2n), summed cable by cable as
-  //   sum_i wrenchX_i S + (wrenchF_i Q_i) K_i (Q_i^T J_i S - the cable's own rates):
+  // (G_X S + G_p) M for a point tangent S (dof x 2n) along the parameter directions M (2n x m,
+  // a cell's), summed cable by cable as
+  //   sum_i wrenchX_i S M + (wrenchF_i Q_i) K_i (Q_i^T J_i S M - the cable's own rates along M):
   // the product G_X S and G_p nearly cancel at the centre, and each cable's bracket is what
   // stays of the cable's stretch along the tangent, so the intervals widen a small term only.
-  IntervalMatrix alongTangent(const Eigen::MatrixXd& S) const;
+  IntervalMatrix alongTangent(const Eigen::MatrixXd& S, const Eigen::MatrixXd& M) const;
 
   struct Cable {
     int index = 0;  // i
@@ -85,7 +97,10 @@ struct PoseStiffness {
     IntervalMatrix forceRates(const IntervalMatrix& dX) const;
 
    private:
-    IntervalMatrix stretchRates(IntervalMatrix z) const;
+    friend struct PoseStiffness;
+    // K (z - the cable's own rates), its own rates along the parameter directions (the unit
+    // vectors where there are none: z has a column per parameter then).
+    IntervalMatrix stretchRates(IntervalMatrix z, const Eigen::MatrixXd* directions) const;
   };
   std::vector<Cable> cables;
 };

@@ -217,12 +217,14 @@ class BranchFollower {
     if (!(lu_.rcond() > options_.newton.singularRcond))
       return "singular Jacobian at the prediction";
     NormFrame frame;
-    const KantorovichTest test =
-        kantorovich(u0, p, H0, Eigen::VectorXd((tNew - t_) * tangent_), frame);
-    if (!test.passed()) {
-      std::ostringstream s;
-      s << "Kantorovich test failed, h = " << test.h;
-      return s.str();
+    KantorovichTest test;
+    if (options_.kantorovichSteps) {
+      test = kantorovich(u0, p, H0, Eigen::VectorXd((tNew - t_) * tangent_), frame);
+      if (!test.passed()) {
+        std::ostringstream s;
+        s << "Kantorovich test failed, h = " << test.h;
+        return s.str();
+      }
     }
     // Corrector: the chord method with H_u(u0), already factored; the Kantorovich theorem
     // covers it as well as Newton's method. Newton takes over if it is slow.
@@ -232,8 +234,9 @@ class BranchFollower {
       stats_.newtonIterations += report.iterations;
       if (!report.converged) return "Newton did not converge: " + report.message;
     }
-    if (frame.toFrame(Eigen::VectorXd(candidate - u0)).lpNorm<Eigen::Infinity>() >
-        test.existenceRadius() * (1 + 1e-6) + 1e-14)
+    if (options_.kantorovichSteps &&
+        frame.toFrame(Eigen::VectorXd(candidate - u0)).lpNorm<Eigen::Infinity>() >
+            test.existenceRadius() * (1 + 1e-6) + 1e-14)
       return "Newton left the Kantorovich ball";
     if (const auto [cable, fx] = slackest(system_, candidate); fx <= 0) {
       throw BranchLost("cable " + std::to_string(cable + 1) +
@@ -243,7 +246,7 @@ class BranchFollower {
     u_ = candidate;
     t_ = tNew;
     ++stats_.acceptedSteps;
-    stats_.largestH = std::max(stats_.largestH, test.h);
+    if (options_.kantorovichSteps) stats_.largestH = std::max(stats_.largestH, test.h);
     if (step == dt_) dt_ *= 2.0;
     if (t_ < 1.0) computeTangent(p);
     return "";

@@ -35,6 +35,10 @@ struct ContinuationOptions {
   // smallest weight relative to the largest) and the best is kept: soft cables prefer a high
   // floor, stiff ones a low one.
   std::vector<double> frameFloors{1e-1, 1e-3};
+  // Whether each prediction must pass the Kantorovich test. Without it the corrector's
+  // convergence alone accepts a step: for callers that prove the branch themselves and tie
+  // each proof to the nominal branch (the certifier's cover), where the test is a cost only.
+  bool kantorovichSteps = true;
   NewtonOptions newton;
 };
 

@@ -11,6 +11,7 @@
 #include "certify/BranchCover.hpp"
 #include "certify/PoseCell.hpp"
 #include "certify/PoseCellForms.hpp"
+#include "certify/PoseStiffness.hpp"
 #include "kinematics/Continuation.hpp"
 
 namespace cdpr {
@@ -132,6 +133,54 @@ TEST(PoseCell, ACellWhoseCablesFailOnTheTangentsLineAsksForSeveralHalvings) {
   EXPECT_FALSE(provePoseCell(system, wider.P, wider.u, &later).has_value());
   EXPECT_EQ(later.widestHalvings, 0) << later.reason;
   EXPECT_FALSE(later.reason.empty());
+}
+
+TEST(PoseCell, SecondDerivativesAlongTheCellsDirectionsAreTheHessiansContracted) {
+  // The geometry's second derivatives along pairs of directions, from duals seeded along them,
+  // against the Hessians in (X, Fx, Fz) contracted with the same directions: the same exact
+  // values, so the enclosures meet at a point pose and over a box of poses. There the seeded
+  // ones are narrower in all (a pair's width was 0.21 to 1.24 times the other's, median 0.76:
+  // the products with the directions are taken before the intervals widen).
+  double seededWidth = 0, contractedWidth = 0;
+  for (const std::string name : {"cogiro8-dyneema-L0-2mm", "paper-aramid-L0-0.01-100kg"}) {
+    const ExtremaProblem problem = test::problemOf(name);
+    const int dof = problem.robot.dof(), m = PoseGeometry::maxDirections(dof);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    Eigen::MatrixXd S(dof, m), rates(2, m);
+    for (int a = 0; a < m; ++a) {
+      for (int j = 0; j < dof; ++j) S(j, a) = 0.01 * unit(rng);
+      rates(0, a) = 50 * unit(rng);
+      rates(1, a) = 5 * unit(rng);
+    }
+    const Eigen::VectorXd X = problem.nominal.configuration.pose;
+    for (double half : {0.0, 1e-3}) {
+      IntervalVector box;
+      for (int j = 0; j < dof; ++j) box.push_back(Interval(X[j] - half, X[j] + half));
+      const PoseGeometry seeded(problem.robot, box, S), unitSeeds(problem.robot, box, true);
+      const Interval Fx(300, 300 + 400 * half), Fz(-120, -120 + 400 * half);
+      for (int i = 0; i < problem.robot.cableCount(); ++i) {
+        const auto along = seeded.pairDerivatives(i, Fx, Fz, rates);
+        const std::vector<IntervalMatrix> H = unitSeeds.hessians(i, Fx, Fz);
+        ASSERT_EQ(along.size(), H.size());
+        for (std::size_t o = 0; o < H.size(); ++o) {
+          const std::vector<Interval> contracted =
+              pairSecondDerivatives(H[o], S, o < 2 ? Eigen::MatrixXd(2, 0) : rates);
+          ASSERT_EQ(along[o].size(), contracted.size());
+          for (std::size_t ab = 0; ab < contracted.size(); ++ab) {
+            const Interval &x = along[o][ab], &y = contracted[ab];
+            EXPECT_LE(std::max(x.lo, y.lo), std::min(x.hi, y.hi))
+                << name << " cable " << i << " output " << o << " pair " << ab;
+            const double scale = 1e-12 * (1 + y.magnitude());
+            EXPECT_LE(x.width(), 1.3 * y.width() + scale) << name << " output " << o;
+            seededWidth += x.width();
+            contractedWidth += y.width();
+          }
+        }
+      }
+    }
+  }
+  EXPECT_LT(seededWidth, 0.9 * contractedWidth);
 }
 
 TEST(PoseCell, SensitivitiesHoldTheBranchsDerivativesAndTheTubeAgrees) {
