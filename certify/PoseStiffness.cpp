@@ -5,6 +5,7 @@
 
 #include "certify/PreconditionedJacobian.hpp"
 #include "model/CableTerms.hpp"
+#include "model/SecondOrderJet.hpp"
 
 namespace cdpr {
 
@@ -14,6 +15,9 @@ template <int Dof>
 using FirstOrder = Dual<Interval, Dof + 2>;
 template <int Dof>
 using SecondOrder = Dual<FirstOrder<Dof>, Dof + 2>;
+// Second order along directions: the same derivatives, each mixed one stored once.
+template <int Dof>
+using AlongDirections = SecondOrderJet<Interval, Dof + 2>;
 
 // The local variables (pose, then Fx, Fz) seeded at index k, to first and second order.
 template <int Dof>
@@ -30,12 +34,10 @@ SecondOrder<Dof> secondOrderVariable(const Interval& x, int k) {
 // A variable that moves along point rates, rates[a] per unit of direction a (m of them), to
 // second order: its second derivatives vanish.
 template <int Dof>
-SecondOrder<Dof> alongRates(const Interval& x, const Eigen::Ref<const Eigen::RowVectorXd>& rates) {
-  SecondOrder<Dof> r{FirstOrder<Dof>(x)};
-  for (int a = 0; a < static_cast<int>(rates.size()); ++a) {
-    r.v.d[a] = Interval(rates[a]);
-    r.d[a] = FirstOrder<Dof>(Interval(rates[a]));
-  }
+AlongDirections<Dof> alongRates(const Interval& x,
+                                const Eigen::Ref<const Eigen::RowVectorXd>& rates) {
+  AlongDirections<Dof> r(x);
+  for (int a = 0; a < static_cast<int>(rates.size()); ++a) r.g[a] = Interval(rates[a]);
   return r;
 }
 
@@ -98,20 +100,19 @@ std::vector<IntervalMatrix> geometryHessiansOf(const Robot& robot, int i,
 }
 
 template <int Dof>
-std::vector<std::vector<Interval>> pairDerivativesOf(const Robot& robot, int i,
-                                                     const PlatformPlacement<SecondOrder<Dof>>& x,
-                                                     const Interval& Fx, const Interval& Fz,
-                                                     const Eigen::MatrixXd& forceRates) {
+std::vector<std::vector<Interval>> pairDerivativesOf(
+    const Robot& robot, int i, const PlatformPlacement<AlongDirections<Dof>>& x, const Interval& Fx,
+    const Interval& Fz, const Eigen::MatrixXd& forceRates) {
   const int m = static_cast<int>(forceRates.cols());
   auto forces = [&](const Interval& F, int k) {
     return alongRates<Dof>(F, forceRates.row(k - Dof));
   };
   const auto t = geometryTerms<Dof>(robot, i, x, Fx, Fz, forces);
-  auto pairs = [&](const SecondOrder<Dof>& y, double sign) {
+  auto pairs = [&](const AlongDirections<Dof>& y, double sign) {
     std::vector<Interval> p;
     p.reserve(static_cast<std::size_t>(m) * (m + 1) / 2);
     for (int a = 0; a < m; ++a)
-      for (int b = a; b < m; ++b) p.push_back(sign * y.d[a].d[b]);
+      for (int b = a; b < m; ++b) p.push_back(sign * y.h[AlongDirections<Dof>::pair(a, b)]);
     return p;
   };
   std::vector<std::vector<Interval>> r{pairs(t.residualX, -1.0), pairs(t.residualZ, -1.0)};
@@ -123,6 +124,7 @@ template <int Dof>
 struct PlacementsOf {
   PlatformPlacement<FirstOrder<Dof>> first;
   std::optional<PlatformPlacement<SecondOrder<Dof>>> second;
+  std::optional<PlatformPlacement<AlongDirections<Dof>>> along;
 };
 
 }  // namespace
@@ -138,7 +140,8 @@ namespace {
 
 template <int Dof>
 PlacementsOf<Dof> placementsOf(const Robot& robot, const IntervalVector& X, bool withHessians) {
-  PlacementsOf<Dof> p{placementOf<Dof, FirstOrder<Dof>>(robot, X, &firstOrderVariable<Dof>), {}};
+  PlacementsOf<Dof> p{
+      placementOf<Dof, FirstOrder<Dof>>(robot, X, &firstOrderVariable<Dof>), {}, {}};
   if (withHessians)
     p.second = placementOf<Dof, SecondOrder<Dof>>(robot, X, &secondOrderVariable<Dof>);
   return p;
@@ -147,8 +150,9 @@ PlacementsOf<Dof> placementsOf(const Robot& robot, const IntervalVector& X, bool
 template <int Dof>
 PlacementsOf<Dof> placementsAlong(const Robot& robot, const IntervalVector& X,
                                   const Eigen::MatrixXd& directions) {
-  PlacementsOf<Dof> p{placementOf<Dof, FirstOrder<Dof>>(robot, X, &firstOrderVariable<Dof>), {}};
-  p.second = placementOf<Dof, SecondOrder<Dof>>(
+  PlacementsOf<Dof> p{
+      placementOf<Dof, FirstOrder<Dof>>(robot, X, &firstOrderVariable<Dof>), {}, {}};
+  p.along = placementOf<Dof, AlongDirections<Dof>>(
       robot, X, [&](const Interval& x, int j) { return alongRates<Dof>(x, directions.row(j)); });
   return p;
 }
@@ -188,7 +192,7 @@ CableGeometry PoseGeometry::cable(int i, const Interval& Fx, const Interval& Fz)
 std::vector<IntervalMatrix> PoseGeometry::hessians(int i, const Interval& Fx,
                                                    const Interval& Fz) const {
   const Placements& p = *placements_;
-  if ((p.planar ? !p.planar->second : !p.spatial->second) || p.directions >= 0)
+  if (p.planar ? !p.planar->second : !p.spatial->second)
     throw std::logic_error("PoseGeometry::hessians needs the placement's second derivatives");
   return p.planar ? geometryHessiansOf<3>(p.robot, i, *p.planar->second, Fx, Fz)
                   : geometryHessiansOf<6>(p.robot, i, *p.spatial->second, Fx, Fz);
@@ -197,11 +201,11 @@ std::vector<IntervalMatrix> PoseGeometry::hessians(int i, const Interval& Fx,
 std::vector<std::vector<Interval>> PoseGeometry::pairDerivatives(
     int i, const Interval& Fx, const Interval& Fz, const Eigen::MatrixXd& forceRates) const {
   const Placements& p = *placements_;
-  if (p.directions != forceRates.cols())
+  if ((p.planar ? !p.planar->along : !p.spatial->along) || p.directions != forceRates.cols())
     throw std::logic_error(
         "PoseGeometry::pairDerivatives needs the placement along its directions");
-  return p.planar ? pairDerivativesOf<3>(p.robot, i, *p.planar->second, Fx, Fz, forceRates)
-                  : pairDerivativesOf<6>(p.robot, i, *p.spatial->second, Fx, Fz, forceRates);
+  return p.planar ? pairDerivativesOf<3>(p.robot, i, *p.planar->along, Fx, Fz, forceRates)
+                  : pairDerivativesOf<6>(p.robot, i, *p.spatial->along, Fx, Fz, forceRates);
 }
 
 RotatedCable rotatedCable(const Robot& robot, int i, const Interval& a, const Interval& n,

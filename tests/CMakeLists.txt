@@ -21,6 +21,7 @@ add_executable(cdpr_tests
   CaseFileTest.cpp
   CoverTest.cpp
   PoseCellTest.cpp
+  SecondOrderJetTest.cpp
   ForceDirectionsTest.cpp
   PlatformLoadTest.cpp
   GeometryParametersTest.cpp
