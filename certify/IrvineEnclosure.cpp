@@ -276,7 +276,8 @@ Dual<Interval, K> meanOfSeries(const SlopeSeries& t, const Dual<Interval, K>& C,
 template <typename T>
 std::array<std::array<T, 4>, 2> rotatedGradientForms(const T& fx, const T& fz, const T& ratio,
                                                      const std::array<T, 2>& rotated, const T& l0,
-                                                     const T& f, double w, const double Q[2][2]) {
+                                                     const T& f, double w, const double Q[2][2],
+                                                     bool parameterRates = true) {
   // Every quantity both from the ratio and the rotated forces and from the axis forces, and the
   // two enclosures intersected: neither is always the tighter.
   const T wL0 = w * l0;
@@ -316,6 +317,10 @@ std::array<std::array<T, 4>, 2> rotatedGradientForms(const T& fx, const T& fz, c
                                 const auto wn = n1 * s - n2;
                                 return wn * wn;
                               });
+  if (!parameterRates) {
+    for (int p = 0; p < 2; ++p) g[p][2] = g[p][3] = T(Interval::entire());
+    return g;
+  }
   const double q1[2] = {a1, n1}, q2[2] = {a2, n2};
   for (int p = 0; p < 2; ++p) {
     const double c1 = q1[p], c2 = q2[p];
@@ -353,13 +358,15 @@ RotatedForceBox axisForceBox(const Interval& Fx, const Interval& Fz, const doubl
 }
 
 RotatedGradient rotatedIrvineGradient(const RotatedForceBox& F, const Interval& L0,
-                                      const Interval& compliance, double w, const double Q[2][2]) {
+                                      const Interval& compliance, double w, const double Q[2][2],
+                                      bool parameterRates) {
   RotatedGradient g;
   if (!certainlyPositive(F.Fx)) {
     for (auto& row : g) row.fill(Interval::entire());
     return g;
   }
-  return rotatedGradientForms(F.Fx, F.Fz, F.ratio, {F.a, F.n}, L0, compliance, w, Q);
+  return rotatedGradientForms(F.Fx, F.Fz, F.ratio, {F.a, F.n}, L0, compliance, w, Q,
+                              parameterRates);
 }
 
 RotatedHessians rotatedIrvineHessians(const RotatedForceBox& F, const Interval& L0,

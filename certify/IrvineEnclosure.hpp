@@ -67,10 +67,13 @@ RotatedHessians rotatedIrvineHessians(const RotatedForceBox& F, const Interval& 
 
 // The same rotated outputs' first derivatives over the box, [output][argument]: the cable's
 // flexibility in its own frame (a stiff cable's small along-chord entry as a mean of a small
-// function) and its rates in length and compliance.
+// function) and its rates in length and compliance. Without parameterRates those rates are left
+// as the whole line: a cable's Krawczyk test needs the flexibility alone, and the length rate's
+// slope function is a good part of the cost.
 using RotatedGradient = std::array<std::array<Interval, 4>, 2>;
 RotatedGradient rotatedIrvineGradient(const RotatedForceBox& F, const Interval& L0,
-                                      const Interval& compliance, double w, const double Q[2][2]);
+                                      const Interval& compliance, double w, const double Q[2][2],
+                                      bool parameterRates = true);
 
 // The largest width of the box's arguments relative to their magnitude: it chooses the form.
 double relativeWidth(const Interval& Fx, const Interval& Fz, const Interval& L0,

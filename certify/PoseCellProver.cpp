@@ -193,7 +193,8 @@ class PoseProver {
                                  const IntervalVector& R) const {
     const PoseCell::Cable& c = c_.cables[i];
     const auto an = cellForces(i, span, w, R);
-    const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q);
+    const RotatedCable rc =
+        rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q, false);  // D alone
     if (!rc.valid) return std::nullopt;
     IntervalVector r = residualOnLine(i, span);
     const IntervalMatrix QtJ = times(c.Q.transpose(), g.J);
@@ -372,7 +373,8 @@ class PoseProver {
     for (int i = 0; i < n_; ++i) {
       const Eigen::Matrix2d& Q = frames_[i];
       const auto an = cellForces(i, Span::Cell, noPose, Yt[i]);
-      const RotatedCable rc = rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], Q);
+      const RotatedCable rc =
+          rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], Q, false);  // K alone
       if (!rc.valid) return std::nullopt;
       const auto F = axisForces(Q, an);
       const CableGeometry g = alongLine_->cable(i, F[0], F[1]);
@@ -459,7 +461,9 @@ class PoseProver {
         const auto an = cellForces(i, Span::Cell, c_.W, Y[i]);
         const auto F = axisForces(frames_[i], an);
         geometry.push_back(poses.cable(i, F[0], F[1]));
-        rotated.push_back(rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], frames_[i]));
+        // G_X alone is wanted: no parameter rates (G_p comes out as the whole line).
+        rotated.push_back(
+            rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], frames_[i], false));
       }
       const PoseStiffness s = poseStiffness(geometry, rotated, frames_);
       // K = -C (G0 + (G_X S + G_p)(centre) d + curvature) + (I - C G_X) W.
