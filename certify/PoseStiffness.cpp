@@ -181,7 +181,29 @@ PoseGeometry::PoseGeometry(const Robot& robot, const IntervalVector& X, bool wit
   placements_ = std::move(p);
 }
 
-CableEnd PoseGeometry::end(int i) const { return cable(i, Interval(0.0), Interval(0.0)).end; }
+namespace {
+
+// Cable i's end point (h, v) and its Jacobian in the pose, without the wrench.
+template <int Dof>
+CableEnd endOf(const Robot& robot, int i, const PlatformPlacement<FirstOrder<Dof>>& x) {
+  const CableChord<FirstOrder<Dof>> c = cableChord<Dof>(robotMounting(robot, i), i, x);
+  CableEnd e;
+  e.h = c.horizontal.v;
+  e.v = c.dz.v;
+  e.J = IntervalMatrix(2, Dof);
+  for (int j = 0; j < Dof; ++j) {
+    e.J(0, j) = c.horizontal.d[j];
+    e.J(1, j) = c.dz.d[j];
+  }
+  return e;
+}
+
+}  // namespace
+
+CableEnd PoseGeometry::end(int i) const {
+  const Placements& p = *placements_;
+  return p.planar ? endOf<3>(p.robot, i, p.planar->first) : endOf<6>(p.robot, i, p.spatial->first);
+}
 
 CableGeometry PoseGeometry::cable(int i, const Interval& Fx, const Interval& Fz) const {
   const Placements& p = *placements_;

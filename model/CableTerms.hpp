@@ -128,41 +128,55 @@ std::array<T, Dof> wrenchAtAttachment(const PlatformPlacement<T>& placement, con
   }
 }
 
+// Cable i's chord in its vertical plane: the attachment B_i's offset from the winch A_i, the
+// horizontal distance between them and the rise dz [m], and R b_i, B_i's offset from P.
+template <typename T>
+struct CableChord {
+  Vec3<T> rb;
+  T dx, dy, dz, horizontal;
+};
+template <int Dof, typename T, typename G>
+CableChord<T> cableChord(const CableMounting<G>& mounting, int i,
+                         const PlatformPlacement<T>& placement) {
+  using std::sqrt;
+  const Vec3<T>& P = placement.P;
+  CableChord<T> c;
+  c.rb = rotate(placement.R, mounting.b);
+  const Vec3<G>& A = mounting.A;
+  c.dx = P[0] + c.rb[0] - A[0];
+  c.dy = P[1] + c.rb[1] - A[1];
+  c.dz = P[2] + c.rb[2] - A[2];
+  if constexpr (Dof == 3)
+    c.horizontal = (certainlyNegative(baseScalar(c.dx)) ? -1.0 : 1.0) * c.dx;
+  else
+    c.horizontal = sqrt(c.dx * c.dx + c.dy * c.dy);
+  if (!certainlyPositive(baseScalar(c.horizontal - kVerticalCableTolerance))) throwVerticalCable(i);
+  return c;
+}
+
 // The terms of cable i around a given end point of its Irvine functions: what the geometry of the
 // pose and the forces contribute (the certifier adds the Irvine part itself, in its own frame).
 template <int Dof, typename T, typename G>
 CableTerms<Dof, T> cableTermsAround(const CableMounting<G>& mounting, int i,
                                     const PlatformPlacement<T>& placement, const T& Fx, const T& Fz,
                                     const CableEndPoint<T>& end) {
-  using std::sqrt;
-  const Vec3<T>& P = placement.P;
-  const Vec3<T> rb = rotate(placement.R, mounting.b);
-  const Vec3<G>& A = mounting.A;
-  const T dx = P[0] + rb[0] - A[0];
-  const T dy = P[1] + rb[1] - A[1];
-  const T dz = P[2] + rb[2] - A[2];
-
-  // Horizontal unit vector e from A towards B, and the horizontal distance.
-  T horizontal, ex, ey;
+  const CableChord<T> c = cableChord<Dof>(mounting, i, placement);
+  // Horizontal unit vector e from A towards B.
+  T ex, ey;
   if constexpr (Dof == 3) {
-    ex = T(certainlyNegative(baseScalar(dx)) ? -1.0 : 1.0);
+    ex = T(certainlyNegative(baseScalar(c.dx)) ? -1.0 : 1.0);
     ey = T(0.0);
-    horizontal = ex * dx;
   } else {
-    horizontal = sqrt(dx * dx + dy * dy);
-  }
-  if (!certainlyPositive(baseScalar(horizontal - kVerticalCableTolerance))) throwVerticalCable(i);
-  if constexpr (Dof == 6) {
-    ex = dx / horizontal;
-    ey = dy / horizontal;
+    ex = c.dx / c.horizontal;
+    ey = c.dy / c.horizontal;
   }
 
   CableTerms<Dof, T> terms;
-  terms.residualX = end.x - horizontal;
-  terms.residualZ = end.z - dz;
+  terms.residualX = end.x - c.horizontal;
+  terms.residualZ = end.z - c.dz;
 
   // Force of the cable on the platform: f = -(Fx e, Fz), at B_i.
-  terms.wrench = wrenchAtAttachment<Dof>(placement, rb, Vec3<T>{-(Fx * ex), -(Fx * ey), -Fz});
+  terms.wrench = wrenchAtAttachment<Dof>(placement, c.rb, Vec3<T>{-(Fx * ex), -(Fx * ey), -Fz});
   return terms;
 }
 
