@@ -82,6 +82,21 @@ CableGeometry geometryOf(const Robot& robot, int i, const PlatformPlacement<Firs
   return g;
 }
 
+// Cable i's end point (h, v) and its Jacobian in the pose, without the wrench.
+template <int Dof>
+CableEnd endOf(const Robot& robot, int i, const PlatformPlacement<FirstOrder<Dof>>& x) {
+  const CableChord<FirstOrder<Dof>> c = cableChord<Dof>(robotMounting(robot, i), i, x);
+  CableEnd e;
+  e.h = c.horizontal.v;
+  e.v = c.dz.v;
+  e.J = IntervalMatrix(2, Dof);
+  for (int j = 0; j < Dof; ++j) {
+    e.J(0, j) = c.horizontal.d[j];
+    e.J(1, j) = c.dz.d[j];
+  }
+  return e;
+}
+
 template <int Dof>
 std::vector<IntervalMatrix> geometryHessiansOf(const Robot& robot, int i,
                                                const PlatformPlacement<SecondOrder<Dof>>& x,
@@ -150,8 +165,7 @@ PlacementsOf<Dof> placementsOf(const Robot& robot, const IntervalVector& X, bool
 template <int Dof>
 PlacementsOf<Dof> placementsAlong(const Robot& robot, const IntervalVector& X,
                                   const Eigen::MatrixXd& directions) {
-  PlacementsOf<Dof> p{
-      placementOf<Dof, FirstOrder<Dof>>(robot, X, &firstOrderVariable<Dof>), {}, {}};
+  PlacementsOf<Dof> p = placementsOf<Dof>(robot, X, false);
   p.along = placementOf<Dof, AlongDirections<Dof>>(
       robot, X, [&](const Interval& x, int j) { return alongRates<Dof>(x, directions.row(j)); });
   return p;
@@ -180,25 +194,6 @@ PoseGeometry::PoseGeometry(const Robot& robot, const IntervalVector& X, bool wit
     p->spatial = placementsOf<6>(robot, X, withHessians);
   placements_ = std::move(p);
 }
-
-namespace {
-
-// Cable i's end point (h, v) and its Jacobian in the pose, without the wrench.
-template <int Dof>
-CableEnd endOf(const Robot& robot, int i, const PlatformPlacement<FirstOrder<Dof>>& x) {
-  const CableChord<FirstOrder<Dof>> c = cableChord<Dof>(robotMounting(robot, i), i, x);
-  CableEnd e;
-  e.h = c.horizontal.v;
-  e.v = c.dz.v;
-  e.J = IntervalMatrix(2, Dof);
-  for (int j = 0; j < Dof; ++j) {
-    e.J(0, j) = c.horizontal.d[j];
-    e.J(1, j) = c.dz.d[j];
-  }
-  return e;
-}
-
-}  // namespace
 
 CableEnd PoseGeometry::end(int i) const {
   const Placements& p = *placements_;
