@@ -34,21 +34,22 @@ class PoseGeometry {
   // withHessians: also the placement's second derivatives, for hessians().
   PoseGeometry(const Robot& robot, const IntervalVector& X, bool withHessians = false);
   CableGeometry cable(int i, const Interval& Fx, const Interval& Fz) const;
-  // Its end point alone, which does not depend on the forces: for the cable's tests, which try
-  // several force boxes at one box of poses.
+  // Its end point alone (no wrench), which does not depend on the forces: for the cable's
+  // tests, which try several force boxes at one box of poses.
   CableEnd end(int i) const;
   // Second derivatives of cable i's end-point geometry and wrench with respect to (X, Fx, Fz):
   // (dof + 2) x (dof + 2) matrices for h, v, then each wrench component.
   std::vector<IntervalMatrix> hessians(int i, const Interval& Fx, const Interval& Fz) const;
 
   // The placement's second derivatives along the columns of `directions` (dof x m, at most
-  // maxDirections(dof) of them: the duals' size), for pairDerivatives().
+  // maxDirections(dof) of them: the jets' size), for pairDerivatives().
   PoseGeometry(const Robot& robot, const IntervalVector& X, const Eigen::MatrixXd& directions);
   static int maxDirections(int dof) { return dof + 2; }
   // Cable i's second derivatives along every pair a <= b of those directions, its forces moving
   // along forceRates (2 x m [N per unit]): for h, v, then each wrench component, the pairs in the
-  // order (0, 0), (0, 1), ..., (0, m - 1), (1, 1), ... Seeding the duals along the directions
-  // gives them at the cost of the Hessians above, without contracting those with the directions.
+  // order (0, 0), (0, 1), ..., (0, m - 1), (1, 1), ... Second-order jets seeded along the
+  // directions give them directly: cheaper than the Hessians above, and narrower than those
+  // contracted with the directions.
   std::vector<std::vector<Interval>> pairDerivatives(int i, const Interval& Fx, const Interval& Fz,
                                                      const Eigen::MatrixXd& forceRates) const;
 
