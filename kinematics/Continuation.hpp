@@ -37,7 +37,7 @@ struct ContinuationOptions {
   std::vector<double> frameFloors{1e-1, 1e-3};
   // Whether each prediction must pass the Kantorovich test. Without it the corrector's
   // convergence alone accepts a step: for callers that prove the branch themselves and tie
-  // each proof to the nominal branch (the certifier's cover), where the test is a cost only.
+  // each proof to the nominal branch, for whom the test is a cost only.
   bool kantorovichSteps = true;
   NewtonOptions newton;
 };

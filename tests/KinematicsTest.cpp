@@ -216,6 +216,31 @@ TEST(Continuation, ThereAndBackIsTheIdentityAndMatchesADirectSolve) {
   EXPECT_LT(H.cwiseAbs().maxCoeff(), 1e-12);
 }
 
+TEST(Continuation, WithoutKantorovichStepsReachesTheSameSolution) {
+  // The cover's short moves from a box's centre to a piece's: the corrector alone accepts the
+  // steps, and the solution is the one the tested continuation reaches (CoGiRo, every L0 moved
+  // by a quarter of the +-2 mm box, and the paper's nitrile robot).
+  for (const std::string name : {"cogiro8-dyneema-L0-2mm", "paper-nitrile-1kg"}) {
+    const ExtremaProblem p = test::problemOf(name);
+    const SquareSystem system(p.robot, p.nominal.scaling);
+    const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
+    CableParameters target = p.nominal.parameters;
+    for (std::size_t i = 0; i < target.L0.size(); ++i) target.L0[i] += (i % 2 ? 5e-4 : -5e-4);
+    ContinuationOptions untested;
+    untested.kantorovichSteps = false;
+    ContinuationStats stats;
+    const Eigen::VectorXd tested = continueBranch(system, u0, p.nominal.parameters, target);
+    const Eigen::VectorXd u =
+        continueBranch(system, u0, p.nominal.parameters, target, untested, &stats);
+    EXPECT_LT((u - tested).cwiseAbs().maxCoeff(), 1e-11) << name;
+    EXPECT_GT(stats.acceptedSteps, 0) << name;
+    EXPECT_EQ(stats.largestH, 0.0) << name;  // no test was made
+    Eigen::VectorXd H;
+    system.residual(u, target, H);
+    EXPECT_LT(H.cwiseAbs().maxCoeff(), 1e-12) << name;
+  }
+}
+
 TEST(Continuation, ReportsASlackCableAsABranchLost) {
   // Stiff massless cables: the other three cables hold the platform nearly still, so a lower
   // cable 5 cm longer than its chord is slack, and no solution with Fx > 0 exists there.
