@@ -461,7 +461,7 @@ class PoseProver {
         const auto an = cellForces(i, Span::Cell, c_.W, Y[i]);
         const auto F = axisForces(frames_[i], an);
         geometry.push_back(poses.cable(i, F[0], F[1]));
-        // G_X alone is wanted: no parameter rates (G_p comes out as the whole line).
+        // G_X alone is wanted: no parameter rates.
         rotated.push_back(
             rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], frames_[i], false));
       }

@@ -288,7 +288,6 @@ PoseStiffness poseStiffness(const std::vector<CableGeometry>& geometry,
   const int n = static_cast<int>(geometry.size()), dof = geometry.front().end.J.cols;
   PoseStiffness s;
   s.GX = IntervalMatrix(dof, dof);
-  s.Gp = IntervalMatrix(dof, 2 * n);
   for (int i = 0; i < n; ++i) {
     const CableGeometry& g = geometry[i];
     const RotatedCable& c = cables[i];
@@ -308,9 +307,6 @@ PoseStiffness poseStiffness(const std::vector<CableGeometry>& geometry,
       kept.dL0[p] = c.dL0[p];
       kept.dKappa[p] = c.dKappa[p];
     }
-    // G_p: the cable's own rates alone (the pose held).
-    const IntervalMatrix own = product(A, kept.forceRates(Eigen::MatrixXd::Zero(dof, 2 * n)));
-    for (std::size_t e = 0; e < s.Gp.a.size(); ++e) s.Gp.a[e] += own.a[e];
     s.cables.push_back(std::move(kept));
   }
   return s;
@@ -337,6 +333,17 @@ IntervalMatrix PoseStiffness::Cable::forceRates(const Eigen::MatrixXd& dX) const
 
 IntervalMatrix PoseStiffness::Cable::forceRates(const IntervalMatrix& dX) const {
   return stretchRates(product(QtJ, dX), nullptr);
+}
+
+IntervalMatrix PoseStiffness::Gp() const {
+  const int n = static_cast<int>(cables.size()), dof = GX.rows;
+  IntervalMatrix G(dof, 2 * n);
+  for (const Cable& c : cables) {
+    // The cable's own rates alone (the pose held).
+    const IntervalMatrix own = product(c.wrenchFQ, c.forceRates(Eigen::MatrixXd::Zero(dof, 2 * n)));
+    for (std::size_t e = 0; e < G.a.size(); ++e) G.a[e] += own.a[e];
+  }
+  return G;
 }
 
 IntervalMatrix PoseStiffness::alongTangent(const Eigen::MatrixXd& S,

@@ -82,7 +82,10 @@ RotatedCable rotatedCable(const Robot& robot, int i, const Interval& a, const In
 // and what each cable's force rates are made of (its rotated forces move by K_i Q_i^T J_i per
 // unit of pose).
 struct PoseStiffness {
-  IntervalMatrix GX, Gp;
+  IntervalMatrix GX;
+  // G_p, formed on demand from the cables kept below (the pose cell's sensitivities want it;
+  // its tests do not).
+  IntervalMatrix Gp() const;
   // (G_X S + G_p) M for a point tangent S (dof x 2n) along the parameter directions M (2n x m,
   // a cell's), summed cable by cable as
   //   sum_i wrenchX_i S M + (wrenchF_i Q_i) K_i (Q_i^T J_i S M - the cable's own rates along M):

@@ -53,26 +53,33 @@ SecondOrderJet<T, N> chain(const SecondOrderJet<T, N>& x, const T& f0, const T& 
   return r;
 }
 
+// f applied to every part of a (value, first and second derivatives), or of a and b together.
+template <typename T, int N, typename F>
+SecondOrderJet<T, N> eachPart(const SecondOrderJet<T, N>& a, F f) {
+  SecondOrderJet<T, N> r(f(a.v));
+  for (int k = 0; k < N; ++k) r.g[k] = f(a.g[k]);
+  for (int k = 0; k < r.kPairs; ++k) r.h[k] = f(a.h[k]);
+  return r;
+}
+template <typename T, int N, typename F>
+SecondOrderJet<T, N> eachPart(const SecondOrderJet<T, N>& a, const SecondOrderJet<T, N>& b, F f) {
+  SecondOrderJet<T, N> r(f(a.v, b.v));
+  for (int k = 0; k < N; ++k) r.g[k] = f(a.g[k], b.g[k]);
+  for (int k = 0; k < r.kPairs; ++k) r.h[k] = f(a.h[k], b.h[k]);
+  return r;
+}
+
 template <typename T, int N>
 SecondOrderJet<T, N> operator+(const SecondOrderJet<T, N>& a, const SecondOrderJet<T, N>& b) {
-  SecondOrderJet<T, N> r(a.v + b.v);
-  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] + b.g[k];
-  for (int k = 0; k < r.kPairs; ++k) r.h[k] = a.h[k] + b.h[k];
-  return r;
+  return eachPart(a, b, [](const T& x, const T& y) { return x + y; });
 }
 template <typename T, int N>
 SecondOrderJet<T, N> operator-(const SecondOrderJet<T, N>& a, const SecondOrderJet<T, N>& b) {
-  SecondOrderJet<T, N> r(a.v - b.v);
-  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] - b.g[k];
-  for (int k = 0; k < r.kPairs; ++k) r.h[k] = a.h[k] - b.h[k];
-  return r;
+  return eachPart(a, b, [](const T& x, const T& y) { return x - y; });
 }
 template <typename T, int N>
 SecondOrderJet<T, N> operator-(const SecondOrderJet<T, N>& a) {
-  SecondOrderJet<T, N> r(-a.v);
-  for (int k = 0; k < N; ++k) r.g[k] = -a.g[k];
-  for (int k = 0; k < r.kPairs; ++k) r.h[k] = -a.h[k];
-  return r;
+  return eachPart(a, [](const T& x) { return -x; });
 }
 template <typename T, int N>
 SecondOrderJet<T, N> operator*(const SecondOrderJet<T, N>& a, const SecondOrderJet<T, N>& b) {
@@ -115,10 +122,7 @@ SecondOrderJet<T, N> operator-(double a, const SecondOrderJet<T, N>& b) {
 }
 template <typename T, int N>
 SecondOrderJet<T, N> operator*(const SecondOrderJet<T, N>& a, double b) {
-  SecondOrderJet<T, N> r(a.v * b);
-  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] * b;
-  for (int k = 0; k < r.kPairs; ++k) r.h[k] = a.h[k] * b;
-  return r;
+  return eachPart(a, [b](const T& x) { return x * b; });
 }
 template <typename T, int N>
 SecondOrderJet<T, N> operator*(double a, const SecondOrderJet<T, N>& b) {
@@ -127,10 +131,7 @@ SecondOrderJet<T, N> operator*(double a, const SecondOrderJet<T, N>& b) {
 // Each part divided (not multiplied by a rounded 1 / b), so that interval jets stay enclosures.
 template <typename T, int N>
 SecondOrderJet<T, N> operator/(const SecondOrderJet<T, N>& a, double b) {
-  SecondOrderJet<T, N> r(a.v / b);
-  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] / b;
-  for (int k = 0; k < r.kPairs; ++k) r.h[k] = a.h[k] / b;
-  return r;
+  return eachPart(a, [b](const T& x) { return x / b; });
 }
 template <typename T, int N>
 SecondOrderJet<T, N> operator/(double a, const SecondOrderJet<T, N>& b) {
