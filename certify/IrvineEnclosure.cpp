@@ -335,14 +335,15 @@ std::array<std::array<T, 4>, 2> rotatedGradientForms(const T& fx, const T& fz, c
 
 }  // namespace
 
-RotatedForceBox rotatedForceBox(const Interval& a, const Interval& n, const double Q[2][2]) {
+RotatedForceBox rotatedForceBox(const Interval& a, const Interval& n, const double Q[2][2],
+                                const Interval& direction) {
   RotatedForceBox box{Q[0][0] * a + Q[0][1] * n, Q[1][0] * a + Q[1][1] * n, Interval(), a, n};
   box.ratio = box.Fz / box.Fx;
   // Fz / Fx = (q10 + q11 t) / (q00 + q01 t) for t = n / a: a Moebius map of t, monotone where its
   // denominator keeps a sign, so that a force box long along the chord (a wide, n narrow) keeps
   // its direction narrow.
   if (!certainlyPositive(a)) return box;
-  const Interval t = n / a;
+  const Interval t = intersect(n / a, direction);
   if (!certainlyPositive(Q[0][0] + Q[0][1] * t)) return box;
   auto at = [&](double x) {
     return (Q[1][0] + Q[1][1] * Interval(x)) / (Q[0][0] + Q[0][1] * Interval(x));

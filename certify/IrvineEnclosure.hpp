@@ -48,12 +48,14 @@ IrvineSecondOrder encloseIrvineSecondOrder(const Interval& Fx, const Interval& F
 
 // The cable in a rotated frame: forces (a, n) with (Fx, Fz) = Q (a, n), end point Q^T (x, z).
 // Its force box: the axis hull, and Fz / Fx enclosed, on which every slope depends (from the
-// rotated box, a force box long along the chord keeps its direction narrow).
+// rotated box, a force box long along the chord keeps its direction narrow; `direction` an
+// enclosure of n / a known besides the box's).
 struct RotatedForceBox {
   Interval Fx, Fz, ratio;
   Interval a, n;  // the rotated forces themselves
 };
-RotatedForceBox rotatedForceBox(const Interval& a, const Interval& n, const double Q[2][2]);
+RotatedForceBox rotatedForceBox(const Interval& a, const Interval& n, const double Q[2][2],
+                                const Interval& direction = Interval::entire());
 // The same from an axis box (Fx, Fz): the rotated forces and the ratio recombined from it.
 RotatedForceBox axisForceBox(const Interval& Fx, const Interval& Fz, const double Q[2][2]);
 

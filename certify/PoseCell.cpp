@@ -80,7 +80,8 @@ std::optional<IntervalMatrix> poseSensitivity(const SquareSystem& system, const 
     const auto an = rotatedForces(c, d, cell.W, c.Y);
     const auto f = axisForces(c.Q, an);
     geometry.push_back(poses.cable(i, f[0], f[1]));
-    rotated.push_back(rotatedCable(robot, i, an[0], an[1], Q.L0[i], 1.0 / Q.E[i], c.Q));
+    rotated.push_back(rotatedCable(robot, i, an[0], an[1], Q.L0[i], 1.0 / Q.E[i], c.Q, true,
+                                   rotatedForceDirection(c, d, cell.W, c.Y, an[0])));
     if (!rotated.back().valid) return std::nullopt;
     frames.push_back(cell.cables[i].Q);
   }

@@ -32,6 +32,69 @@ std::array<Interval, 2> rotatedForces(const PoseCell::Cable& c, const std::vecto
   return {an[0] + y[0], an[1] + y[1]};
 }
 
+namespace {
+
+// One term of a cable's rotated forces, (a, n) times x.
+struct ForceTerm {
+  double a, n;
+  Interval x;
+};
+
+// n - t a over the forces, enclosed: affine in the terms' variables, each once, so its natural
+// enclosure is its range but for rounding.
+Interval excessOver(const std::vector<ForceTerm>& terms, double t) {
+  Interval e = Interval(0.0);
+  for (const ForceTerm& f : terms) e += (Interval(f.n) - t * Interval(f.a)) * f.x;
+  return e;
+}
+
+// The root of the least (lower) or greatest value of n - t a over the forces, piecewise linear
+// and decreasing in t (a > 0), by Newton steps from t: exact once a step stays on one piece.
+double excessRoot(const std::vector<ForceTerm>& terms, double t, bool lower) {
+  for (int step = 0; step < 8; ++step) {
+    double value = 0, slope = 0;
+    for (const ForceTerm& f : terms) {
+      const double c = f.n - t * f.a;
+      const double x = (c >= 0) == lower ? f.x.lo : f.x.hi;
+      value += c * x;
+      slope -= f.a * x;
+    }
+    if (!(slope < 0)) break;
+    const double next = t - value / slope;
+    if (next == t || !std::isfinite(next)) break;
+    t = next;
+  }
+  return t;
+}
+
+}  // namespace
+
+Interval rotatedForceDirection(const PoseCell::Cable& c, const std::vector<Interval>& d,
+                               const IntervalVector& w, const IntervalVector& y,
+                               const Interval& a) {
+  if (!certainlyPositive(a) || !(c.A[0] > 0)) return Interval::entire();
+  std::vector<ForceTerm> terms{{c.A[0], c.A[1], Interval(1.0)}, {1, 0, y[0]}, {0, 1, y[1]}};
+  for (int k = 0; k < c.S.cols(); ++k)
+    if (!exactlyZero(d[k])) terms.push_back({c.S(0, k), c.S(1, k), d[k]});
+  for (int k = 0; k < c.T.cols(); ++k) terms.push_back({c.T(0, k), c.T(1, k), w[k]});
+  const double t0 = c.A[1] / c.A[0];
+  // n / a >= t wherever n - t a >= 0 (a > 0), and <= t wherever n - t a <= 0: each root, moved
+  // outwards until the enclosure proves it.
+  Interval t = Interval::entire();
+  const double lo = excessRoot(terms, t0, true), hi = excessRoot(terms, t0, false);
+  for (double margin = 1e-15 * (std::abs(lo) + 1e-3); margin < 1e-3; margin *= 1024)
+    if (excessOver(terms, lo - margin).lo >= 0) {
+      t.lo = lo - margin;
+      break;
+    }
+  for (double margin = 1e-15 * (std::abs(hi) + 1e-3); margin < 1e-3; margin *= 1024)
+    if (excessOver(terms, hi + margin).hi <= 0) {
+      t.hi = hi + margin;
+      break;
+    }
+  return t;
+}
+
 std::array<Interval, 2> axisForces(const Eigen::Matrix2d& Q, const std::array<Interval, 2>& an) {
   return {Q(0, 0) * an[0] + Q(0, 1) * an[1], Q(1, 0) * an[0] + Q(1, 1) * an[1]};
 }
@@ -100,11 +163,11 @@ IntervalVector holdingFixed(const IntervalVector& R, const IntervalVector& fixed
 
 RotatedHessians hessiansInCompliance(const Robot& robot, int i, const std::array<Interval, 2>& an,
                                      const Interval& L0, const Interval& kappa,
-                                     const Eigen::Matrix2d& Q) {
+                                     const Eigen::Matrix2d& Q, const Interval& direction) {
   const double area = robot.cables[i].area();
   const double q[2][2] = {{Q(0, 0), Q(0, 1)}, {Q(1, 0), Q(1, 1)}};
-  RotatedHessians He = rotatedIrvineHessians(rotatedForceBox(an[0], an[1], q), L0, kappa / area,
-                                             robot.weightPerLength(i), q);
+  RotatedHessians He = rotatedIrvineHessians(rotatedForceBox(an[0], an[1], q, direction), L0,
+                                             kappa / area, robot.weightPerLength(i), q);
   for (auto& o : He)  // from the axial compliance f to kappa = A f
     for (int m = 0; m < 4; ++m) {
       o[m][3] = o[m][3] / area;

@@ -23,6 +23,11 @@ void addTimes(IntervalVector& v, const Eigen::MatrixXd& A, const IntervalVector&
 // A cable's rotated forces A + S d + T w + y, and the same in the axes, Q (a, n).
 std::array<Interval, 2> rotatedForces(const PoseCell::Cable& c, const std::vector<Interval>& d,
                                       const IntervalVector& w, const IntervalVector& y);
+// The range of n / a over the same forces (a the hull of their a, certainly positive; otherwise
+// the whole line), enclosed: a side that cannot be proven is left open. The forces' hull loses
+// that a and n move together; n - t a over the forces themselves keeps it.
+Interval rotatedForceDirection(const PoseCell::Cable& c, const std::vector<Interval>& d,
+                               const IntervalVector& w, const IntervalVector& y, const Interval& a);
 std::array<Interval, 2> axisForces(const Eigen::Matrix2d& Q, const std::array<Interval, 2>& an);
 
 // The cable's own chord frame at forces F: (1, c)/r and (-c, 1)/r for the mean slope c.
@@ -50,9 +55,10 @@ IntervalVector holdingFixed(const IntervalVector& R, const IntervalVector& fixed
 // the pose's remainder start from what the tangent's line proved).
 IntervalVector atLeastAround(const IntervalVector& R, const IntervalVector& proven);
 
+// Cable i's rotated Hessians over its forces an (direction: n / a over them) in (a, n, L0, kappa).
 RotatedHessians hessiansInCompliance(const Robot& robot, int i, const std::array<Interval, 2>& an,
                                      const Interval& L0, const Interval& kappa,
-                                     const Eigen::Matrix2d& Q);
+                                     const Eigen::Matrix2d& Q, const Interval& direction);
 
 // The second derivative of a cable's residual rho = Q^T (e(a, n, L0, kappa) - (h, v)(X)) along
 // two directions: vk, vl of the cable's own arguments; geo the end point's (h, v) along the

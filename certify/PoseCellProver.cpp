@@ -170,6 +170,22 @@ class PoseProver {
     }
     return an;
   }
+  // Cable i's force direction n / a over the same forces, a their along-chord hull.
+  Interval cellDirection(int i, Span span, const IntervalVector& w, const IntervalVector& y,
+                         const Interval& a) const {
+    if (span == Span::Centre) return rotatedForceDirection(alongCell_[i], tZero_, w, y, a);
+    Interval t = rotatedForceDirection(alongCell_[i], t_, w, y, a);
+    if (!hullOffsets_.empty())
+      t = intersect(t, rotatedForceDirection(c_.cables[i], hullOffsets_, w, y, a));
+    return t;
+  }
+  // Cable i's flexibility D and stiffness K (no parameter rates) over its forces `an` of the
+  // span, their direction enclosed from the forces' affine form as well as from their hull.
+  RotatedCable cellCable(int i, Span span, const IntervalVector& w, const IntervalVector& y,
+                         const std::array<Interval, 2>& an) const {
+    return rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], frames_[i], false,
+                        cellDirection(i, span, w, y, an[0]));
+  }
   // The tangent's poses over the cell, X~ + S (p - p~), in the same two ways.
   IntervalVector cellTangentPoses() const {
     IntervalVector X = affine(c_.X, St_, t_);
@@ -193,8 +209,7 @@ class PoseProver {
                                  const IntervalVector& R) const {
     const PoseCell::Cable& c = c_.cables[i];
     const auto an = cellForces(i, span, w, R);
-    const RotatedCable rc =
-        rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], c.Q, false);  // D alone
+    const RotatedCable rc = cellCable(i, span, w, R, an);
     if (!rc.valid) return std::nullopt;
     IntervalVector r = residualOnLine(i, span);
     const IntervalMatrix QtJ = times(c.Q.transpose(), g.J);
@@ -275,7 +290,9 @@ class PoseProver {
       centreResidual_.push_back({c.Q(0, 0) * ex + c.Q(1, 0) * ez, c.Q(0, 1) * ex + c.Q(1, 1) * ez});
       const auto an = cellForces(i, Span::Cell, noPose, noRemainder);
       const auto F = axisForces(c.Q, an);
-      const RotatedHessians He = hessiansInCompliance(robot_, i, an, P_.L0[i], kappa_[i], c.Q);
+      const RotatedHessians He =
+          hessiansInCompliance(robot_, i, an, P_.L0[i], kappa_[i], c.Q,
+                               cellDirection(i, Span::Cell, noPose, noRemainder, an[0]));
       auto direction = [&](int a) {
         return std::array<Interval, 4>{Interval(along.S(0, a)), Interval(along.S(1, a)),
                                        Interval(M_(i, a)), Interval(M_(n_ + i, a))};
@@ -373,8 +390,7 @@ class PoseProver {
     for (int i = 0; i < n_; ++i) {
       const Eigen::Matrix2d& Q = frames_[i];
       const auto an = cellForces(i, Span::Cell, noPose, Yt[i]);
-      const RotatedCable rc =
-          rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], Q, false);  // K alone
+      const RotatedCable rc = cellCable(i, Span::Cell, noPose, Yt[i], an);
       if (!rc.valid) return std::nullopt;
       const auto F = axisForces(Q, an);
       const CableGeometry g = alongLine_->cable(i, F[0], F[1]);
@@ -461,9 +477,7 @@ class PoseProver {
         const auto an = cellForces(i, Span::Cell, c_.W, Y[i]);
         const auto F = axisForces(frames_[i], an);
         geometry.push_back(poses.cable(i, F[0], F[1]));
-        // G_X alone is wanted: no parameter rates.
-        rotated.push_back(
-            rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], frames_[i], false));
+        rotated.push_back(cellCable(i, Span::Cell, c_.W, Y[i], an));
       }
       const PoseStiffness s = poseStiffness(geometry, rotated, frames_);
       // K = -C (G0 + (G_X S + G_p)(centre) d + curvature) + (I - C G_X) W.

@@ -227,13 +227,14 @@ std::vector<std::vector<Interval>> PoseGeometry::pairDerivatives(
 
 RotatedCable rotatedCable(const Robot& robot, int i, const Interval& a, const Interval& n,
                           const Interval& L0, const Interval& kappa, const Eigen::Matrix2d& Q,
-                          bool parameterRates) {
+                          bool parameterRates, const Interval& direction) {
   RotatedCable c;
   if (!certainlyPositive(Q(0, 0) * a + Q(0, 1) * n)) return c;
   const double q[2][2] = {{Q(0, 0), Q(0, 1)}, {Q(1, 0), Q(1, 1)}};
   const double area = robot.cables[i].area();
-  const RotatedGradient g = rotatedIrvineGradient(rotatedForceBox(a, n, q), L0, kappa / area,
-                                                  robot.weightPerLength(i), q, parameterRates);
+  const RotatedGradient g =
+      rotatedIrvineGradient(rotatedForceBox(a, n, q, direction), L0, kappa / area,
+                            robot.weightPerLength(i), q, parameterRates);
   for (int p = 0; p < 2; ++p) {
     for (int m = 0; m < 2; ++m) c.D(p, m) = g[p][m];
     c.dL0[p] = g[p][2];

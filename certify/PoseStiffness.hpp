@@ -71,10 +71,13 @@ struct RotatedCable {
   IntervalMatrix D{2, 2}, K{2, 2};
   Interval dL0[2], dKappa[2];
 };
-// Without parameterRates, dL0 and dKappa are the whole line (rotatedIrvineGradient).
+// Without parameterRates, dL0 and dKappa are the whole line (rotatedIrvineGradient). direction
+// encloses n / a over the forces where it is known tighter than from their box (a cell's forces
+// are an affine form, rotatedForceDirection).
 RotatedCable rotatedCable(const Robot& robot, int i, const Interval& a, const Interval& n,
                           const Interval& L0, const Interval& kappa, const Eigen::Matrix2d& Q,
-                          bool parameterRates = true);
+                          bool parameterRates = true,
+                          const Interval& direction = Interval::entire());
 
 // The robot's stiffness over boxes, with the forces eliminated:
 //   G_X = sum_i wrenchX_i + (wrenchF_i Q_i) K_i (Q_i^T J_i)              (dof x dof)

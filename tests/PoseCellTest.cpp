@@ -116,6 +116,38 @@ TEST(PoseCell, ProvesNearlyHalfOfCoGiRosTwoMillimetreLengthBox) {
         << "pose coordinate " << j;
 }
 
+TEST(PoseCell, TheForceDirectionFromTheForcesAffineFormHoldsTheBranchAndIsNarrowerThanTheHulls) {
+  // CoGiRo, every L0 +-0.002 m, the central 45 %: each cable's forces over the cell are
+  // A + S d + T w + y in its chord frame; n / a from their hull loses that a and n move together.
+  const Sub s = subBox("cogiro8-dyneema-L0-2mm", 0.45);
+  const SquareSystem system(s.problem.robot, s.problem.nominal.scaling);
+  const auto cell = provePoseCell(system, s.P, s.u);
+  ASSERT_TRUE(cell.has_value());
+  const std::vector<Interval> d = cell->offsets(s.P);
+  const int n = system.cableCount(), dof = system.dof();
+  std::vector<Interval> direction;
+  for (int i = 0; i < n; ++i) {
+    const PoseCell::Cable& c = cell->cables[i];
+    const auto an = rotatedForces(c, d, cell->W, c.Y);
+    direction.push_back(rotatedForceDirection(c, d, cell->W, c.Y, an[0]));
+    const Interval hull = an[1] / an[0];
+    EXPECT_TRUE(hull.contains(direction[i])) << "cable " << i + 1;
+    EXPECT_LT(direction[i].width(), 0.9 * hull.width()) << "cable " << i + 1;
+  }
+  atPointsOf(s, system, 24, [&](const CableParameters&, const Eigen::VectorXd& u) {
+    const double Fs = system.scaling().force;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d F(u[dof + 2 * i] * Fs, u[dof + 2 * i + 1] * Fs);
+      const Eigen::Vector2d an = cell->cables[i].Q.transpose() * F;
+      EXPECT_TRUE(direction[i].contains(an[1] / an[0])) << "cable " << i + 1;
+    }
+  });
+  // Forces whose hull does not keep a positive along-chord component give no direction.
+  PoseCell::Cable c = cell->cables[0];
+  const auto an = rotatedForces(c, d, cell->W, c.Y);
+  EXPECT_FALSE(rotatedForceDirection(c, d, cell->W, c.Y, Interval(-1.0, an[0].hi)).isFinite());
+}
+
 TEST(PoseCell, ACellWhoseCablesFailOnTheTangentsLineAsksForSeveralHalvings) {
   // CoGiRo, every L0 +-0.002 m: on the whole box the cables' tests fail on the tangent's line
   // already (the cover's boxes failed so down to a thousandth of its volume); the cell asks for
