@@ -222,7 +222,8 @@ class CoverWaves {
   }
 
   // Where a failed box is cut: into the pieces its proof predicted would prove (halved that many
-  // times along the widest sides where it failed far from holding, or each side a predicted
+  // times where it failed far from holding, first along the side that hurt it most and then
+  // along the widest sides, or each side a predicted
   // column moves halved that many times), else in two along the side that hurt the proof most
   // (halving the others would cost cells for nothing).
   std::vector<std::vector<Interval>> cut(const std::vector<Interval>& box,
@@ -237,8 +238,11 @@ class CoverWaves {
       }
       pieces = std::move(halved);
     };
+    const std::vector<int> heaviest = sidesMoving(result.failure.heaviestColumn);
     for (int h = 0; h < result.failure.widestHalvings; ++h)
-      halveAll([&](const std::vector<Interval>& p) { return bisector_.side(p); });
+      halveAll([&](const std::vector<Interval>& p) {
+        return h == 0 ? bisector_.side(p, heaviest) : bisector_.side(p);
+      });
     if (pieces.size() > 1) return pieces;
     const std::vector<int>& halvings = result.failure.halvings;
     for (int column = 0; column < static_cast<int>(halvings.size()); ++column) {

@@ -97,15 +97,17 @@ struct TubeFailure {
   int cable = -1;
   CableParameters lowestCorner;
   // When the Krawczyk test did not contract: the tube coordinate (H_p's column) that weighed
-  // most in it, the side a cut should halve; -1 when unknown.
+  // most in it, the side a cut should halve; -1 when unknown. A pose cell names the column that
+  // turns its failed cable's force most in the cable's chord frame.
   int heaviestColumn = -1;
   // When it did not contract: how many times to halve each tube coordinate for its contraction
   // to fall where the tubes of the pieces prove, predicted from the least contraction it met at
   // rates measured per halving; empty when no cut beyond a bisection is predicted.
   std::vector<int> halvings;
   // When the proof failed far from holding (a pose cell whose cables fail on the tangent's line,
-  // before any remainder of the pose): how many times to halve the box at once, each piece along
-  // its own widest side; 0: one bisection, as the fields above choose it.
+  // before any remainder of the pose): how many times to halve the box at once, the first time
+  // along heaviestColumn's side (if any), then each piece along its own widest side; 0: one
+  // bisection, as the fields above choose it.
   int widestHalvings = 0;
   // When its Krawczyk test ran: the magnitude of its residual C G(0, P) per unknown (in its
   // cables' frames), which a piece of the box can take for the shape of its first remainder.

@@ -43,11 +43,15 @@ class PoseProver {
       *failure = TubeFailure{};
       failure->reason = why;
       // A cell whose cables fail on the tangent's line alone is far too wide: its halves fail
-      // too. Halving it at once about 3/8 as many times as it has sides skips those tries
-      // (CoGiRo, every L0 +-2 mm, 8 sides: 7599 tries in 6.2 s cutting in two; 6867, 6301 and
-      // 6615 tries in 5.5, 5.2 and 5.5 s halving 2, 3 and 4 times; aramid +-0.5 mm, 4 sides,
-      // 33 tries and 17 cells in two, 25 and 19 halving twice, 47 and 39 three times).
-      if (lineFailed_) failure->widestHalvings = (3 * static_cast<int>(t_.size()) + 7) / 8;
+      // too. It is halved twice at once, the first time along the side that turns the failed
+      // cable's force most in its chord frame, where a Krawczyk test in that frame loses most
+      // (a bisection along that side where the cable failed over the pose's remainder). CoGiRo,
+      // every L0 +-2 mm: 2190 cells in 3521 tries halving three times so, 1884 in 3293 twice,
+      // 2415 in 3457 four times, 2196 in 4391 once; 2289 in 3623 three times along the widest
+      // sides alone; aramid +-0.5 mm, 4 sides, 33 tries and 17 cells in two, 25 and 19 halving
+      // twice, 47 and 39 three times.
+      if (lineFailed_) failure->widestHalvings = std::min(2, static_cast<int>(t_.size()));
+      if (failedCable_ >= 0) failure->heaviestColumn = turningColumn(failedCable_);
       if (slackCable_ >= 0) {
         // As a tube reports it: the cable, and the corner of the cell where the tangent puts its
         // Fx lowest, for the caller to tell a slack cable from a cell too wide.
@@ -63,6 +67,25 @@ class PoseProver {
   }
 
  private:
+  // The parameter coordinate (L0, then kappa: H_p's columns) along which cable i's force turns
+  // most over the cell relative to its chord frame: n / a moves by (S1 - t0 S0) / a per unit.
+  int turningColumn(int i) const {
+    const PoseCell::Cable& c = c_.cables[i];
+    const double t0 = c.A[1] / c.A[0];
+    int best = -1;
+    double most = 0;
+    for (int k = 0; k < M_.rows(); ++k) {
+      double reach = 0;
+      for (int a = 0; a < M_.cols(); ++a) reach += std::abs(M_(k, a)) * t_[a].width();
+      const double turn = std::abs(c.S(1, k) - t0 * c.S(0, k)) * reach;
+      if (turn > most) {
+        most = turn;
+        best = k;
+      }
+    }
+    return best;
+  }
+
   // The centre's solution, tangent, frames and preconditioners, in doubles.
   bool centre(std::string& why) {
     const Configuration conf = system_.fromScaled(u_);
@@ -220,14 +243,18 @@ class PoseProver {
       for (int k = 0; k < dof_; ++k) r[p] += (Mw(p, k) - QtJ(p, k)) * w[k];
     Image image{IntervalVector(2), preconditioned(i, r), IntervalMatrix(2, 2)};
     const Eigen::Matrix2d& C = cableC_[i];
-    for (int p = 0; p < 2; ++p) {
-      Interval k = image.fixed[p];
-      for (int m = 0; m < 2; ++m) {
+    for (int p = 0; p < 2; ++p)
+      for (int m = 0; m < 2; ++m)
         image.E(p, m) = Interval(p == m ? 1.0 : 0.0) - (C(p, 0) * D(0, m) + C(p, 1) * D(1, m));
-        k += image.E(p, m) * R[m];
-      }
-      image.K[p] = k;
-    }
+    // The across-chord image first, and the along-chord one over what it proves (a Gauss-Seidel
+    // step): the along-chord image takes the across remainder times (C D)01, 10 to 20 on
+    // CoGiRo's cells. Where K1 lies in R1, x -> x - C rho(x) maps (R0, K1) into (K0, K1), so K
+    // holds a solution as the plain image would.
+    const Interval across = image.fixed[1] + image.E(1, 0) * R[0] + image.E(1, 1) * R[1];
+    image.K[1] = across;
+    const bool meets = across.lo <= R[1].hi && R[1].lo <= across.hi;
+    image.K[0] = image.fixed[0] + image.E(0, 0) * R[0] +
+                 image.E(0, 1) * (meets ? intersect(R[1], across) : R[1]);
     return image;
   }
 
@@ -360,6 +387,7 @@ class PoseProver {
         const auto F = axisForces(c_.cables[i].Q, cellForces(i, span, w, R[i]));
         const bool pulls = certainlyPositive(F[0]);
         if (!pulls) slackCable_ = i;
+        failedCable_ = i;
         why = "the forces of cable " + std::to_string(i + 1) +
               (pulls ? " are not proven on the box (it is too wide)"
                      : " reach Fx <= 0 on the box's slice");
@@ -536,6 +564,7 @@ class PoseProver {
   std::optional<PoseGeometry> atCentre_, alongLine_;
   std::vector<RotatedCable> atCentreCables_;  // every cable at the centre's forces (A, L0~, kappa~)
   int slackCable_ = -1;      // a cable whose forces' box reached Fx <= 0 where its test failed
+  int failedCable_ = -1;     // the cable whose test failed
   bool lineFailed_ = false;  // a cable's test failed on the tangent's line
 };
 

@@ -148,23 +148,68 @@ TEST(PoseCell, TheForceDirectionFromTheForcesAffineFormHoldsTheBranchAndIsNarrow
   EXPECT_FALSE(rotatedForceDirection(c, d, cell->W, c.Y, Interval(-1.0, an[0].hi)).isFinite());
 }
 
+// The L0 side along which the branch turns cable i's force most relative to its chord frame at
+// the sub-box's centre, by central differences of the branch (continuation), every L0 side of
+// the same width.
+int sideTurningMost(const Sub& s, const SquareSystem& system, int i) {
+  const CableParameters centre = midpoint(s.P);
+  const int dof = system.dof();
+  const double Fs = system.scaling().force;
+  auto forces = [&](const Eigen::VectorXd& u) {
+    return Eigen::Vector2d(u[dof + 2 * i] * Fs, u[dof + 2 * i + 1] * Fs);
+  };
+  const Eigen::Vector2d F0 = forces(s.u);
+  const double w = s.problem.robot.weightPerLength(i);
+  const double slope = (F0[1] - 0.5 * w * centre.L0[i]) / F0[0];
+  const Eigen::Vector2d along = Eigen::Vector2d(1, slope).normalized();
+  const Eigen::Vector2d across(-along[1], along[0]);
+  auto direction = [&](const Eigen::VectorXd& u) {
+    return forces(u).dot(across) / forces(u).dot(along);
+  };
+  int best = -1;
+  double most = 0;
+  const double h = 1e-5;
+  for (int k = 0; k < static_cast<int>(centre.L0.size()); ++k) {
+    CableParameters up = centre, down = centre;
+    up.L0[k] += h;
+    down.L0[k] -= h;
+    const double turn = std::abs(direction(continueBranch(system, s.u, centre, up)) -
+                                 direction(continueBranch(system, s.u, centre, down)));
+    if (turn > most) {
+      most = turn;
+      best = k;
+    }
+  }
+  return best;
+}
+
+int failedCable(const TubeFailure& failure) {
+  const std::string key = "cable ";
+  const std::size_t at = failure.reason.find(key);
+  return at == std::string::npos ? -1 : std::stoi(failure.reason.substr(at + key.size())) - 1;
+}
+
 TEST(PoseCell, ACellWhoseCablesFailOnTheTangentsLineAsksForSeveralHalvings) {
   // CoGiRo, every L0 +-0.002 m: on the whole box the cables' tests fail on the tangent's line
   // already (the cover's boxes failed so down to a thousandth of its volume); the cell asks for
-  // three halvings at once (3/8 of its 8 sides).
+  // two halvings at once, the first along the side that turns the failed cable's force most in
+  // its chord frame.
   const Sub whole = subBox("cogiro8-dyneema-L0-2mm", 1.0);
   const SquareSystem system(whole.problem.robot, whole.problem.nominal.scaling);
   TubeFailure failure;
   EXPECT_FALSE(provePoseCell(system, whole.P, whole.u, &failure).has_value());
-  EXPECT_EQ(failure.widestHalvings, 3) << failure.reason;
+  EXPECT_EQ(failure.widestHalvings, 2) << failure.reason;
   EXPECT_NE(failure.reason.find("are not proven on the box"), std::string::npos) << failure.reason;
+  ASSERT_GE(failedCable(failure), 0) << failure.reason;
+  EXPECT_EQ(failure.heaviestColumn, sideTurningMost(whole, system, failedCable(failure)));
   // On the central 55 % the line holds and the cables fail over the pose's remainder: one
-  // bisection.
+  // bisection, along that cable's side.
   const Sub wider = subBox("cogiro8-dyneema-L0-2mm", 0.55);
   TubeFailure later;
   EXPECT_FALSE(provePoseCell(system, wider.P, wider.u, &later).has_value());
   EXPECT_EQ(later.widestHalvings, 0) << later.reason;
-  EXPECT_FALSE(later.reason.empty());
+  ASSERT_GE(failedCable(later), 0) << later.reason;
+  EXPECT_EQ(later.heaviestColumn, sideTurningMost(wider, system, failedCable(later)));
 }
 
 TEST(PoseCell, SecondDerivativesAlongTheCellsDirectionsAreTheHessiansContracted) {
