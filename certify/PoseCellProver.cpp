@@ -243,18 +243,30 @@ class PoseProver {
       for (int k = 0; k < dof_; ++k) r[p] += (Mw(p, k) - QtJ(p, k)) * w[k];
     Image image{IntervalVector(2), preconditioned(i, r), IntervalMatrix(2, 2)};
     const Eigen::Matrix2d& C = cableC_[i];
+    IntervalMatrix A(2, 2);  // C D over the forces
     for (int p = 0; p < 2; ++p)
-      for (int m = 0; m < 2; ++m)
-        image.E(p, m) = Interval(p == m ? 1.0 : 0.0) - (C(p, 0) * D(0, m) + C(p, 1) * D(1, m));
-    // The across-chord image first, and the along-chord one over what it proves (a Gauss-Seidel
-    // step): the along-chord image takes the across remainder times (C D)01, 10 to 20 on
-    // CoGiRo's cells. Where K1 lies in R1, x -> x - C rho(x) maps (R0, K1) into (K0, K1), so K
-    // holds a solution as the plain image would.
-    const Interval across = image.fixed[1] + image.E(1, 0) * R[0] + image.E(1, 1) * R[1];
-    image.K[1] = across;
-    const bool meets = across.lo <= R[1].hi && R[1].lo <= across.hi;
-    image.K[0] = image.fixed[0] + image.E(0, 0) * R[0] +
-                 image.E(0, 1) * (meets ? intersect(R[1], across) : R[1]);
+      for (int m = 0; m < 2; ++m) {
+        A(p, m) = C(p, 0) * D(0, m) + C(p, 1) * D(1, m);
+        image.E(p, m) = Interval(p == m ? 1.0 : 0.0) - A(p, m);
+      }
+    // Solved row by row, the across-chord row first (a Hansen-Sengupta step): y1 in
+    // (fixed1 - A10 R0) / A11, then y0 in (fixed0 - A01 y1) / A00 over the y1 just proven. The
+    // across-chord flexibility follows the tension, which ranges over +-30 % on CoGiRo's cells,
+    // so that a Krawczyk image takes (1 - A11) R1 of up to 0.5 R1, and the along-chord image
+    // takes y1 times A01 of 10 to 20. Where both rows land inside R, the map whose rows are
+    // these quotients (continuous: A00, A11 > 0) takes the box (R0, its y1) into itself, and its
+    // fixed points solve C rho = 0, so the box holds a solution. Without A00, A11 > 0: the
+    // Krawczyk image, row by row likewise.
+    auto within = [&](const Interval& x, const Interval& box) {
+      return x.lo <= box.hi && box.lo <= x.hi ? intersect(x, box) : box;
+    };
+    if (certainlyPositive(A(0, 0)) && certainlyPositive(A(1, 1))) {
+      image.K[1] = (image.fixed[1] - A(1, 0) * R[0]) / A(1, 1);
+      image.K[0] = (image.fixed[0] - A(0, 1) * within(image.K[1], R[1])) / A(0, 0);
+    } else {
+      image.K[1] = image.fixed[1] + image.E(1, 0) * R[0] + image.E(1, 1) * R[1];
+      image.K[0] = image.fixed[0] + image.E(0, 0) * R[0] + image.E(0, 1) * within(image.K[1], R[1]);
+    }
     return image;
   }
 

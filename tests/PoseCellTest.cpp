@@ -148,6 +148,41 @@ TEST(PoseCell, TheForceDirectionFromTheForcesAffineFormHoldsTheBranchAndIsNarrow
   EXPECT_FALSE(rotatedForceDirection(c, d, cell->W, c.Y, Interval(-1.0, an[0].hi)).isFinite());
 }
 
+TEST(PoseCell, EachCablesProvenRemainderHoldsTheBranch) {
+  // CoGiRo, every L0 +-0.002 m, the central 45 %: the branch at points of the cell lies in the
+  // pose's remainder W about the tangent, and each cable's forces in their proven remainder Y
+  // about A + S d + T w (the rows of its test solved one after the other, the across-chord one
+  // first).
+  const Sub s = subBox("cogiro8-dyneema-L0-2mm", 0.45);
+  const SquareSystem system(s.problem.robot, s.problem.nominal.scaling);
+  const auto cell = provePoseCell(system, s.P, s.u);
+  ASSERT_TRUE(cell.has_value());
+  const int n = system.cableCount(), dof = system.dof();
+  const double Fs = system.scaling().force;
+  int held = 0;
+  atPointsOf(s, system, 24, [&](const CableParameters& q, const Eigen::VectorXd& u) {
+    const std::vector<Interval> d = cell->offsets(pointParameters(q));
+    Eigen::VectorXd dp(static_cast<int>(d.size()));
+    for (int k = 0; k < dp.size(); ++k) dp[k] = d[k].mid();
+    Eigen::VectorXd w(dof);
+    for (int j = 0; j < dof; ++j) w[j] = u[j] * system.columnScale(j) - cell->X[j];
+    w -= cell->S * dp;
+    for (int j = 0; j < dof; ++j) EXPECT_TRUE(cell->W[j].contains(w[j])) << "pose coordinate " << j;
+    for (int i = 0; i < n; ++i) {
+      const PoseCell::Cable& c = cell->cables[i];
+      const Eigen::Vector2d F(u[dof + 2 * i] * Fs, u[dof + 2 * i + 1] * Fs);
+      const Eigen::Vector2d y = c.Q.transpose() * F - c.A - c.S * dp - c.T * w;
+      for (int p = 0; p < 2; ++p) {
+        const double slack = 1e-9 * (1 + std::abs(y[p]));
+        EXPECT_LE(c.Y[p].lo, y[p] + slack) << "cable " << i + 1 << ", component " << p;
+        EXPECT_GE(c.Y[p].hi, y[p] - slack) << "cable " << i + 1 << ", component " << p;
+      }
+    }
+    ++held;
+  });
+  EXPECT_EQ(held, 24);
+}
+
 // The L0 side along which the branch turns cable i's force most relative to its chord frame at
 // the sub-box's centre, by central differences of the branch (continuation), every L0 side of
 // the same width.
