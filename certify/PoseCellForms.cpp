@@ -122,16 +122,31 @@ IntervalVector inflated(const IntervalVector& K, const IntervalVector& W) {
 
 IntervalVector inflated(const IntervalVector& K, const IntervalVector& W,
                         const IntervalVector& fixed, const IntervalMatrix& E) {
+  return inflatedByModel(K, W, fixed, krawczykModel(E));
+}
+
+Eigen::MatrixXd krawczykModel(const IntervalMatrix& E) {
+  Eigen::MatrixXd m(E.rows, E.cols);
+  for (int r = 0; r < E.rows; ++r)
+    for (int c = 0; c < E.cols; ++c) m(r, c) = (r == c ? 1.0 : 0.0) - E(r, c).magnitude();
+  return m;
+}
+
+Eigen::MatrixXd comparisonMatrix(const IntervalMatrix& A) {
+  Eigen::MatrixXd m(A.rows, A.cols);
+  for (int r = 0; r < A.rows; ++r)
+    for (int c = 0; c < A.cols; ++c) m(r, c) = r == c ? A(r, c).lo : -A(r, c).magnitude();
+  return m;
+}
+
+IntervalVector inflatedByModel(const IntervalVector& K, const IntervalVector& W,
+                               const IntervalVector& fixed, const Eigen::MatrixXd& model) {
   const int n = static_cast<int>(W.size());
-  Eigen::MatrixXd A(n, n);
   Eigen::VectorXd b(n);
-  for (int r = 0; r < n; ++r) {
-    b[r] = fixed[r].magnitude();
-    for (int c = 0; c < n; ++c) A(r, c) = (r == c ? 1.0 : 0.0) - E(r, c).magnitude();
-  }
-  // A's off-diagonal entries are <= 0, so it is a nonsingular M-matrix (the magnitudes contract)
-  // exactly when it is invertible with a nonnegative inverse.
-  const Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
+  for (int r = 0; r < n; ++r) b[r] = fixed[r].magnitude();
+  // The model's off-diagonal entries are <= 0, so it is a nonsingular M-matrix (the magnitudes
+  // contract) exactly when it is invertible with a nonnegative inverse.
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(model);
   if (!lu.isInvertible()) return inflated(K, W);
   const Eigen::MatrixXd inverse = lu.inverse();
   if (!inverse.allFinite() || (inverse.array() < 0).any()) return inflated(K, W);

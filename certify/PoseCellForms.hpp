@@ -44,6 +44,16 @@ IntervalVector inflated(const IntervalVector& K, const IntervalVector& W);
 // than they need be, and the test then fails on them.
 IntervalVector inflated(const IntervalVector& K, const IntervalVector& W,
                         const IntervalVector& fixed, const IntervalMatrix& E);
+// The same with the model given: a matrix whose off-diagonal entries are <= 0, the remainder
+// 1.25 model^-1 |fixed| where it is a nonsingular M-matrix. For an image K = fixed + E W it is
+// I - |E|; for rows solved one by one (y_r = (fixed_r - sum A_rm y_m) / A_rr), the comparison
+// matrix of A (comparisonMatrix).
+IntervalVector inflatedByModel(const IntervalVector& K, const IntervalVector& W,
+                               const IntervalVector& fixed, const Eigen::MatrixXd& model);
+// I - |E|, the model of an image fixed + E W.
+Eigen::MatrixXd krawczykModel(const IntervalMatrix& E);
+// A's comparison matrix: its diagonal's lower bounds, minus its other entries' magnitudes.
+Eigen::MatrixXd comparisonMatrix(const IntervalMatrix& A);
 
 // The cable's rotated Hessians with respect to (a, n, L0, kappa) over the rotated force box an.
 // The first remainder tried where an image's fixed part is known before the test: R itself

@@ -220,9 +220,11 @@ class PoseProver {
   }
 
   // A Krawczyk image K = fixed + E R of a remainder R.
+  // A cable's test: its image K of the remainder, the part of it that does not depend on the
+  // remainder, and the linear model of K's magnitudes a failed test grows the remainder by.
   struct Image {
     IntervalVector K, fixed;
-    IntervalMatrix E;
+    Eigen::MatrixXd model;
   };
 
   // The cable's Krawczyk test on its rotated remainder R, for every offset of the span and every
@@ -241,13 +243,13 @@ class PoseProver {
     const IntervalMatrix Mw = product(D, pointMatrix(c.T));
     for (int p = 0; p < 2; ++p)
       for (int k = 0; k < dof_; ++k) r[p] += (Mw(p, k) - QtJ(p, k)) * w[k];
-    Image image{IntervalVector(2), preconditioned(i, r), IntervalMatrix(2, 2)};
+    Image image{IntervalVector(2), preconditioned(i, r), Eigen::MatrixXd()};
     const Eigen::Matrix2d& C = cableC_[i];
-    IntervalMatrix A(2, 2);  // C D over the forces
+    IntervalMatrix A(2, 2), E(2, 2);  // C D over the forces, and I - C D
     for (int p = 0; p < 2; ++p)
       for (int m = 0; m < 2; ++m) {
         A(p, m) = C(p, 0) * D(0, m) + C(p, 1) * D(1, m);
-        image.E(p, m) = Interval(p == m ? 1.0 : 0.0) - A(p, m);
+        E(p, m) = Interval(p == m ? 1.0 : 0.0) - A(p, m);
       }
     // Solved row by row, the across-chord row first (a Hansen-Sengupta step): y1 in
     // (fixed1 - A10 R0) / A11, then y0 in (fixed0 - A01 y1) / A00 over the y1 just proven. The
@@ -263,9 +265,11 @@ class PoseProver {
     if (certainlyPositive(A(0, 0)) && certainlyPositive(A(1, 1))) {
       image.K[1] = (image.fixed[1] - A(1, 0) * R[0]) / A(1, 1);
       image.K[0] = (image.fixed[0] - A(0, 1) * within(image.K[1], R[1])) / A(0, 0);
+      image.model = comparisonMatrix(A);
     } else {
-      image.K[1] = image.fixed[1] + image.E(1, 0) * R[0] + image.E(1, 1) * R[1];
-      image.K[0] = image.fixed[0] + image.E(0, 0) * R[0] + image.E(0, 1) * within(image.K[1], R[1]);
+      image.K[1] = image.fixed[1] + E(1, 0) * R[0] + E(1, 1) * R[1];
+      image.K[0] = image.fixed[0] + E(0, 0) * R[0] + E(0, 1) * within(image.K[1], R[1]);
+      image.model = krawczykModel(E);
     }
     return image;
   }
@@ -393,10 +397,13 @@ class PoseProver {
         if (insideInterior(image->K, R[i]))
           Y[i] = image->K;
         else
-          R[i] = inflated(image->K, R[i], image->fixed, image->E);
+          R[i] = inflatedByModel(image->K, R[i], image->fixed, image->model);
       }
       if (Y[i].empty()) {
-        const auto F = axisForces(c_.cables[i].Q, cellForces(i, span, w, R[i]));
+        // Slack where the slice's forces without the cable's own remainder reach Fx <= 0: a
+        // remainder grown by a failed test's model says nothing of the cable.
+        const IntervalVector none(2, Interval(0.0));
+        const auto F = axisForces(c_.cables[i].Q, cellForces(i, span, w, none));
         const bool pulls = certainlyPositive(F[0]);
         if (!pulls) slackCable_ = i;
         failedCable_ = i;

@@ -169,26 +169,25 @@ TEST(Cover, KeepsItsBudgets) {
 }
 
 TEST(Cover, ItsBudgetGrowsWithTheCellsItProves) {
-  // Aramid at 100 kg, every L0 +-0.5 mm: 19 cells from 25 tries (the whole box and its four
-  // quarters fail, the sixteen pieces of those prove 15 cells). A budget fixed at 22 refuses with
-  // 15 cells proven of 21 tried; one that starts at 22 and gains two tries per cell proven
-  // finishes, within what its cells earned.
+  // Aramid at 100 kg, every L0 +-0.5 mm: 15 cells from 21 tries. A budget fixed at 18 refuses;
+  // one that starts at 18 and gains two tries per cell proven finishes, within what its cells
+  // earned.
   const ExtremaProblem p = withBox(ParameterKind::L0, -5e-4, 5e-4, "paper-aramid-L0-0.01-100kg");
   const SquareSystem system(p.robot, p.nominal.scaling);
   CoverOptions fixed;
-  fixed.maxBoxes = 22;
+  fixed.maxBoxes = 18;
   fixed.triesPerCell = 0;
   const BranchCover refused = coverBranch(p, system, fixed);
   EXPECT_FALSE(refused.unresolved.empty());
-  EXPECT_LE(refused.tubesTried, 22);
-  EXPECT_NE(refused.reason.find("box budget of the cover reached, 22 tubes)"), std::string::npos)
+  EXPECT_LE(refused.tubesTried, 18);
+  EXPECT_NE(refused.reason.find("box budget of the cover reached, 18 tubes)"), std::string::npos)
       << refused.reason;
   CoverOptions growing = fixed;
   growing.triesPerCell = 2;
   const BranchCover finished = coverBranch(p, system, growing);
   EXPECT_TRUE(finished.unresolved.empty()) << finished.reason;
-  EXPECT_GT(finished.tubesTried, 22);
-  EXPECT_LE(finished.tubesTried, 22 + 2 * static_cast<long>(finished.cells.size()));
+  EXPECT_GT(finished.tubesTried, 18);
+  EXPECT_LE(finished.tubesTried, 18 + 2 * static_cast<long>(finished.cells.size()));
   expectCertifiedAndHolding(p, 1e-9);
 }
 
