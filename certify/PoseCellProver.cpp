@@ -31,6 +31,7 @@ class PoseProver {
     if (cell.sliced) hullOffsets_ = c_.offsets(P_);
     for (const Interval& E : P_.E) kappa_.push_back(1.0 / E);
     for (int a = 0; a < static_cast<int>(t_.size()); ++a) all_.push_back(a);
+    for (int j = 0; j < dof_; ++j) poseRows_.push_back(j);
   }
 
   std::optional<PoseCell> prove(TubeFailure* failure) {
@@ -251,24 +252,21 @@ class PoseProver {
         A(p, m) = C(p, 0) * D(0, m) + C(p, 1) * D(1, m);
         E(p, m) = Interval(p == m ? 1.0 : 0.0) - A(p, m);
       }
-    // Solved row by row, the across-chord row first (a Hansen-Sengupta step): y1 in
-    // (fixed1 - A10 R0) / A11, then y0 in (fixed0 - A01 y1) / A00 over the y1 just proven. The
-    // across-chord flexibility follows the tension, which ranges over +-30 % on CoGiRo's cells,
-    // so that a Krawczyk image takes (1 - A11) R1 of up to 0.5 R1, and the along-chord image
-    // takes y1 times A01 of 10 to 20. Where both rows land inside R, the map whose rows are
-    // these quotients (continuous: A00, A11 > 0) takes the box (R0, its y1) into itself, and its
-    // fixed points solve C rho = 0, so the box holds a solution. Without A00, A11 > 0: the
-    // Krawczyk image, row by row likewise.
-    auto within = [&](const Interval& x, const Interval& box) {
-      return x.lo <= box.hi && box.lo <= x.hi ? intersect(x, box) : box;
-    };
-    if (certainlyPositive(A(0, 0)) && certainlyPositive(A(1, 1))) {
-      image.K[1] = (image.fixed[1] - A(1, 0) * R[0]) / A(1, 1);
-      image.K[0] = (image.fixed[0] - A(0, 1) * within(image.K[1], R[1])) / A(0, 0);
+    // Solved row by row, the across-chord row first (solvedRowByRow): the across-chord
+    // flexibility follows the tension, which ranges over +-30 % on CoGiRo's cells, so that a
+    // Krawczyk image takes (1 - A11) R1 of up to 0.5 R1, and the along-chord image takes y1 times
+    // A01 of 10 to 20, which the across row's quotient and the y1 it proves keep smaller.
+    // Uniqueness is the cable's monotonicity. Without A00, A11 > 0: the Krawczyk image, the
+    // along-chord row over the across one likewise.
+    if (auto K = solvedRowByRow(A, image.fixed, R, {1, 0})) {
+      image.K = std::move(*K);
       image.model = comparisonMatrix(A);
     } else {
-      image.K[1] = image.fixed[1] + E(1, 0) * R[0] + E(1, 1) * R[1];
-      image.K[0] = image.fixed[0] + E(0, 0) * R[0] + E(0, 1) * within(image.K[1], R[1]);
+      const Interval across = image.fixed[1] + E(1, 0) * R[0] + E(1, 1) * R[1];
+      const bool meets = across.lo <= R[1].hi && R[1].lo <= across.hi;
+      image.K[1] = across;
+      image.K[0] =
+          image.fixed[0] + E(0, 0) * R[0] + E(0, 1) * (meets ? intersect(across, R[1]) : R[1]);
       image.model = krawczykModel(E);
     }
     return image;
@@ -527,8 +525,18 @@ class PoseProver {
         rotated.push_back(cellCable(i, Span::Cell, c_.W, Y[i], an));
       }
       const PoseStiffness s = poseStiffness(geometry, rotated, frames_);
-      // K = -C (G0 + (G_X S + G_p)(centre) d + curvature) + (I - C G_X) W.
+      // C G_X W = fixed, -C (G0 + (G_X S + G_p)(centre) d + curvature), solved row by row
+      // (solvedRowByRow), unique in W where C G_X is an H-matrix there. Without a positive
+      // diagonal: the Krawczyk image fixed + (I - C G_X) W, unique where it lies inside W.
       const IntervalMatrix CGX = times(c_.C, s.GX);
+      if (const auto K = solvedRowByRow(CGX, fixed, c_.W, poseRows_)) {
+        if (insideInterior(*K, c_.W) && certainlyHMatrix(CGX, c_.W)) {
+          proven(*K, Y);
+          return true;
+        }
+        c_.W = inflatedByModel(*K, c_.W, fixed, comparisonMatrix(CGX));
+        continue;
+      }
       IntervalVector K(dof_);
       IntervalMatrix E(dof_, dof_);
       for (int r = 0; r < dof_; ++r) {
@@ -540,15 +548,21 @@ class PoseProver {
         K[r] = k;
       }
       if (insideInterior(K, c_.W)) {
-        c_.uniqueIn = c_.W;
-        c_.W = K;
-        for (int i = 0; i < n_; ++i) c_.cables[i].Y = Y[i];
+        proven(K, Y);
         return true;
       }
       c_.W = inflated(K, c_.W, fixed, E);
     }
     why = "the pose's Krawczyk test does not contract (the box is too wide)";
     return false;
+  }
+
+  // The pose's test proved: the solution is unique in the remainder tried and lies in K, each
+  // cable's forces in Y.
+  void proven(const IntervalVector& K, const std::vector<IntervalVector>& Y) {
+    c_.uniqueIn = c_.W;
+    c_.W = K;
+    for (int i = 0; i < n_; ++i) c_.cables[i].Y = Y[i];
   }
 
   const SquareSystem& system_;
@@ -562,6 +576,7 @@ class PoseProver {
   const std::vector<Interval> t_;           // its extents along them
   const std::vector<Interval> tZero_;       // the centre's
   std::vector<int> all_;                    // 0 .. m - 1
+  std::vector<int> poseRows_;               // 0 .. dof - 1, the pose test's rows in order
   Eigen::MatrixXd St_;                      // the pose's tangent along the directions, S M
   std::vector<PoseCell::Cable> alongCell_;  // every cable's forces along them: S_i M
   std::vector<Interval> hullOffsets_;       // a slice's hull, p - p~ (empty for other cells)
