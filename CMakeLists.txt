@@ -71,6 +71,7 @@ add_library(cdpr_certify
   certify/IrvineEnclosure.cpp
   certify/IntervalSystem.cpp
   certify/Krawczyk.cpp
+  certify/HansenSengupta.cpp
   certify/FamilyEnclosure.cpp
   certify/PreconditionedJacobian.cpp
   certify/CertifiedContinuation.cpp

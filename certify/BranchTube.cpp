@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "certify/HansenSengupta.hpp"
 #include "certify/Krawczyk.hpp"
 
 namespace cdpr {
@@ -169,6 +170,7 @@ class TubeProver {
       : system_(system), P_(P), N_(system.size()), np_(parameterColumns(P)), hint_(hint) {
     t_.box = P;
     t_.uTilde = uTilde;
+    for (int i = 0; i < N_; ++i) allRows_.push_back(i);
   }
 
   std::optional<BranchTube> prove(TubeFailure* failure) {
@@ -513,16 +515,16 @@ class TubeProver {
         reason = wide;
         return false;
       }
-      bool inside = true;
-      IntervalVector residual(N_), K(N_);
+      IntervalVector residual(N_), fixed(N_);
       for (int i = 0; i < N_; ++i) {
         residual[i] = tubeResidual(i);
         if (attempt == 0) residual_.push_back(residual[i].magnitude());
-        Interval k = -residual[i];
-        for (int j = 0; j < N_; ++j) k += M(i, j) * t_.W[j];
-        K[i] = k;
-        if (!t_.W[i].containsInInterior(k)) inside = false;
+        fixed[i] = -residual[i];
       }
+      IntervalVector K = image(M, fixed);
+      bool inside = true;
+      for (int i = 0; i < N_; ++i)
+        if (!t_.W[i].containsInInterior(K[i])) inside = false;
       if (inside) {
         t_.uniqueIn = t_.W;
         t_.W = K;
@@ -536,6 +538,29 @@ class TubeProver {
     }
     reason = wide;
     return false;
+  }
+
+  // The remainder's image: C H_u's rows solved one after the other (HansenSengupta.hpp) where
+  // that proves the remainder, unique in it where C H_u is an H-matrix there; else the Krawczyk
+  // image fixed + M W. Tubes tried / cells, before and with the rows: CoGiRo E [0.8 E, E] 39 / 21
+  // and 23 / 13, nitrile E and every L0 +-5 mm 73 / 44 and 49 / 32, the IK family 719 / 453 and
+  // 565 / 376, a region of 1 cm 85 / 50 and 53 / 34.
+  IntervalVector image(const IntervalMatrix& M, const IntervalVector& fixed) const {
+    IntervalMatrix A(N_, N_);  // C H_u
+    for (int i = 0; i < N_; ++i)
+      for (int j = 0; j < N_; ++j) A(i, j) = Interval(i == j ? 1.0 : 0.0) - M(i, j);
+    if (const auto rows = solvedRowByRow(A, fixed, t_.W, allRows_)) {
+      bool inside = certainlyHMatrix(A, t_.W);
+      for (int i = 0; i < N_ && inside; ++i) inside = t_.W[i].containsInInterior((*rows)[i]);
+      if (inside) return *rows;
+    }
+    IntervalVector K(N_);
+    for (int i = 0; i < N_; ++i) {
+      Interval k = fixed[i];
+      for (int j = 0; j < N_; ++j) k += M(i, j) * t_.W[j];
+      K[i] = k;
+    }
+    return K;
   }
 
   // Whether every horizontal force of the hull of unknowns is positive.
@@ -586,6 +611,7 @@ class TubeProver {
   std::vector<double> weights_;
   Contraction leastContraction_;
   const RemainderHint* hint_;
+  std::vector<int> allRows_;      // 0 .. N - 1: the order the remainder's rows are solved in
   std::vector<double> residual_;  // |C G(0, P)| on the first remainder
 };
 

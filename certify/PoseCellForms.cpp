@@ -2,7 +2,6 @@
 
 #include <Eigen/LU>
 #include <cmath>
-#include <optional>
 
 namespace cdpr {
 
@@ -126,44 +125,10 @@ IntervalVector inflated(const IntervalVector& K, const IntervalVector& W,
   return inflatedByModel(K, W, fixed, krawczykModel(E));
 }
 
-std::optional<IntervalVector> solvedRowByRow(const IntervalMatrix& A, const IntervalVector& fixed,
-                                             const IntervalVector& R,
-                                             const std::vector<int>& order) {
-  for (int r : order)
-    if (!certainlyPositive(A(r, r))) return std::nullopt;
-  IntervalVector y = R;  // each row's y once solved (within R where it meets R), R before
-  IntervalVector K(R.size());
-  for (int r : order) {
-    Interval k = fixed[r];
-    for (int m = 0; m < A.cols; ++m)
-      if (m != r) k -= A(r, m) * y[m];
-    K[r] = k / A(r, r);
-    if (K[r].lo <= R[r].hi && R[r].lo <= K[r].hi) y[r] = intersect(K[r], R[r]);
-  }
-  return K;
-}
-
-bool certainlyHMatrix(const IntervalMatrix& A, const IntervalVector& R) {
-  for (int r = 0; r < A.rows; ++r) {
-    Interval s = Interval(A(r, r).lo) * R[r].magnitude();
-    for (int m = 0; m < A.cols; ++m)
-      if (m != r) s -= Interval(A(r, m).magnitude()) * R[m].magnitude();
-    if (!(s.lo > 0)) return false;
-  }
-  return true;
-}
-
 Eigen::MatrixXd krawczykModel(const IntervalMatrix& E) {
   Eigen::MatrixXd m(E.rows, E.cols);
   for (int r = 0; r < E.rows; ++r)
     for (int c = 0; c < E.cols; ++c) m(r, c) = (r == c ? 1.0 : 0.0) - E(r, c).magnitude();
-  return m;
-}
-
-Eigen::MatrixXd comparisonMatrix(const IntervalMatrix& A) {
-  Eigen::MatrixXd m(A.rows, A.cols);
-  for (int r = 0; r < A.rows; ++r)
-    for (int c = 0; c < A.cols; ++c) m(r, c) = r == c ? A(r, c).lo : -A(r, c).magnitude();
   return m;
 }
 

@@ -5,7 +5,6 @@
 
 #include <Eigen/Core>
 #include <array>
-#include <optional>
 #include <vector>
 
 #include "certify/IntervalSystem.hpp"
@@ -51,23 +50,8 @@ IntervalVector inflated(const IntervalVector& K, const IntervalVector& W,
 // matrix of A (comparisonMatrix).
 IntervalVector inflatedByModel(const IntervalVector& K, const IntervalVector& W,
                                const IntervalVector& fixed, const Eigen::MatrixXd& model);
-// The rows of A y = fixed solved one after the other over the box R, in `order` (a
-// Hansen-Sengupta step): y_r in (fixed_r - sum_{m != r} A_rm y_m) / A_rr, each y_m solved before
-// taken within R_m. Where every y_r lies inside R_r, the continuous map whose rows are these
-// quotients (A's diagonal positive) takes the box of the solved rows into itself: it holds a
-// solution of A y = fixed for every A and fixed of the enclosures, and so of the nonlinear
-// system whose slopes A encloses. Empty where a diagonal entry is not certainly positive.
-std::optional<IntervalVector> solvedRowByRow(const IntervalMatrix& A, const IntervalVector& fixed,
-                                             const IntervalVector& R,
-                                             const std::vector<int>& order);
-// Whether <A> u > 0 for u the magnitudes of R (<A> the comparison matrix below), rounded
-// outwards: then <A> is a nonsingular M-matrix, every matrix in A is nonsingular, and a system
-// whose slopes over R lie in A has at most one solution there.
-bool certainlyHMatrix(const IntervalMatrix& A, const IntervalVector& R);
 // I - |E|, the model of an image fixed + E W.
 Eigen::MatrixXd krawczykModel(const IntervalMatrix& E);
-// A's comparison matrix: its diagonal's lower bounds, minus its other entries' magnitudes.
-Eigen::MatrixXd comparisonMatrix(const IntervalMatrix& A);
 
 // The cable's rotated Hessians with respect to (a, n, L0, kappa) over the rotated force box an.
 // The first remainder tried where an image's fixed part is known before the test: R itself

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "certify/HansenSengupta.hpp"
 #include "certify/PoseCell.hpp"
 #include "certify/PoseCellForms.hpp"
 #include "certify/PoseStiffness.hpp"

@@ -9,6 +9,7 @@
 
 #include "TestData.hpp"
 #include "certify/BranchCover.hpp"
+#include "certify/HansenSengupta.hpp"
 #include "certify/PoseCell.hpp"
 #include "certify/PoseCellForms.hpp"
 #include "certify/PoseStiffness.hpp"
