@@ -21,6 +21,7 @@ add_executable(cdpr_tests
   CaseFileTest.cpp
   CoverTest.cpp
   PoseCellTest.cpp
+  HansenSenguptaTest.cpp
   SecondOrderJetTest.cpp
   ForceDirectionsTest.cpp
   PlatformLoadTest.cpp
