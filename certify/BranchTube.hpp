@@ -11,7 +11,9 @@
 // branch alone (its directional second derivatives), and the first-order change of H cancels in
 // G(0, q) = H(u~ + T S (q - q~), q), which leaves a second-order remainder. K inside the interior
 // of W proves, for every p in P, exactly one solution in the slice u~ + T (S (q(p) - q~) + W),
-// and encloses it.
+// and encloses it; K is the preconditioned system's rows solved one after the other
+// (certify/HansenSengupta, unique where C H_u is an H-matrix over W) where that proves, else the
+// Krawczyk image.
 #pragma once
 
 #include <Eigen/Core>
@@ -67,7 +69,7 @@ struct BranchTube {
   CableFrames frames;
   Eigen::MatrixXd S;  // tangent in the frames: N x 2n
   IntervalVector W;   // proven remainder, in the frames: every solution of the slice lies here
-  IntervalVector uniqueIn;  // the remainder box Krawczyk was applied to: one solution only there
+  IntervalVector uniqueIn;  // the remainder box the test was applied to: one solution only there
   int enclosures = 0;       // of the second derivatives, made to prove it (most of its cost)
   // What sensitivities over sub-boxes reuse (all in the frames, H_u meaning R H_u T). A tube of
   // a point box encloses H_u and H_p over its whole remainder instead, and has no derivatives:

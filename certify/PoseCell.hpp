@@ -8,11 +8,13 @@
 // X the pose [m, rad], F_i = (Fx_i, Fz_i) [N] = Q_i (a, n) in the cable's chord frame Q_i,
 // p = (L0 [m], kappa = 1/E [1/Pa]) per cable (a cable is linear in its compliance), S and S_i the
 // branch's tangent at the box's centre p~, T_i the forces' rate in the pose there. Two levels of
-// parametric Krawczyk tests prove it:
+// parametric tests prove it, each preconditioned system's rows solved one after the other
+// (certify/HansenSengupta; a Krawczyk image where a diagonal is not proven positive):
 // - every cable: for every p in P and every offset w in W, exactly one force in its slice solves
 //   the cable's two equations (in its chord frame, where a stiff cable's flexibility is not a
 //   difference of large numbers); Y_i encloses it;
-// - the pose: with those forces, exactly one w in W solves the equilibrium, G(X; p) = 0, whose
+// - the pose: with those forces, exactly one w in W solves the equilibrium, G(X; p) = 0 (one
+//   where C G_X is an H-matrix over W, or the Krawczyk image lies inside W), whose
 //   Jacobian is the stiffness G_X = sum_i (d wrench_i / dX + d wrench_i / dF_i K_i dq_i/dX),
 //   K_i = D_i^-1 the cable's stiffness over its slice.
 // Uniqueness needs no box in the forces: a cable's end point e(F) has the symmetric, positive
@@ -58,7 +60,7 @@ struct PoseCell {
   Eigen::VectorXd X;                // X~, the pose at p~ [m, rad]
   Eigen::MatrixXd S;                // dX/dp at p~: dof x 2n, columns L0_1..L0_n, kappa_1..kappa_n
   IntervalVector W;                 // proven remainder: every pose of the slice lies here
-  IntervalVector uniqueIn;          // the remainder Krawczyk was applied to
+  IntervalVector uniqueIn;          // the remainder the pose's test was applied to
   Eigen::MatrixXd C;                // ~ G_X(X~, p~)^-1
   // Every cable's forces in its chord frame: (Fx, Fz) = Q (a, n),
   //   (a, n)(p) in A + S (p - p~) + T W + Y.
@@ -87,7 +89,7 @@ struct PoseCell {
 };
 
 // Proves the branch over P around uTilde (the scaled solution at mid P); nullopt with the
-// reason in *failure when a cable's or the pose's Krawczyk test does not contract, the slice
+// reason in *failure when a cable's or the pose's test does not contract, the slice
 // takes a cable's Fx to 0, or the stiffness is singular.
 std::optional<PoseCell> provePoseCell(const SquareSystem& system, const IntervalParameters& P,
                                       const Eigen::VectorXd& uTilde,

@@ -46,12 +46,13 @@ class PoseProver {
       failure->reason = why;
       // A cell whose cables fail on the tangent's line alone is far too wide: its halves fail
       // too. It is halved twice at once, the first time along the side that turns the failed
-      // cable's force most in its chord frame, where a Krawczyk test in that frame loses most
-      // (a bisection along that side where the cable failed over the pose's remainder). CoGiRo,
-      // every L0 +-2 mm: 2190 cells in 3521 tries halving three times so, 1884 in 3293 twice,
-      // 2415 in 3457 four times, 2196 in 4391 once; 2289 in 3623 three times along the widest
-      // sides alone; aramid +-0.5 mm, 4 sides, 33 tries and 17 cells in two, 25 and 19 halving
-      // twice, 47 and 39 three times.
+      // cable's force most in its chord frame, where a test in that frame loses most (a
+      // bisection along that side where the cable failed over the pose's remainder). CoGiRo,
+      // every L0 +-2 mm, with the cables' rows solved one by one: 1764, 1282 and 1532 cells in
+      // 3527, 2265 and 2439 tries halving once, twice and three times; before that, halving
+      // three times along the widest sides alone 2289 cells in 3623 tries, along that side first
+      // 2190 in 3521. Aramid +-0.5 mm, 4 sides, before both: 33 tries and 17 cells in two, 25 and
+      // 19 halving twice, 47 and 39 three times.
       if (lineFailed_) failure->widestHalvings = std::min(2, static_cast<int>(t_.size()));
       if (failedCable_ >= 0) failure->heaviestColumn = turningColumn(failedCable_);
       if (slackCable_ >= 0) {
@@ -221,7 +222,6 @@ class PoseProver {
     return X;
   }
 
-  // A Krawczyk image K = fixed + E R of a remainder R.
   // A cable's test: its image K of the remainder, the part of it that does not depend on the
   // remainder, and the linear model of K's magnitudes a failed test grows the remainder by.
   struct Image {
@@ -229,7 +229,7 @@ class PoseProver {
     Eigen::MatrixXd model;
   };
 
-  // The cable's Krawczyk test on its rotated remainder R, for every offset of the span and every
+  // The cable's test on its rotated remainder R, for every offset of the span and every
   // pose remainder in w, the cable's end point over the poses in `g`. Returns the image, or
   // nullopt.
   std::optional<Image> cableTest(int i, Span span, const IntervalVector& w, const CableEnd& g,
@@ -598,7 +598,7 @@ class PoseProver {
   // The cables' geometry at the centre's pose and over the tangent's poses X~ + S d.
   std::optional<PoseGeometry> atCentre_, alongLine_;
   std::vector<RotatedCable> atCentreCables_;  // every cable at the centre's forces (A, L0~, kappa~)
-  int slackCable_ = -1;      // a cable whose forces' box reached Fx <= 0 where its test failed
+  int slackCable_ = -1;      // a cable whose slice's forces reach Fx <= 0 where its test failed
   int failedCable_ = -1;     // the cable whose test failed
   bool lineFailed_ = false;  // a cable's test failed on the tangent's line
 };
