@@ -223,9 +223,9 @@ class CoverWaves {
 
   // Where a failed box is cut: into the pieces its proof predicted would prove (halved that many
   // times where it failed far from holding, first along the side that hurt it most and then
-  // along the widest sides, or each side a predicted
-  // column moves halved that many times), else in two along the side that hurt the proof most
-  // (halving the others would cost cells for nothing).
+  // along the widest sides, or each side a predicted column moves halved that many times), else
+  // in two along the side that hurt the proof most (halving the others would cost cells for
+  // nothing).
   std::vector<std::vector<Interval>> cut(const std::vector<Interval>& box,
                                          const Attempt& result) const {
     std::vector<std::vector<Interval>> pieces{box};

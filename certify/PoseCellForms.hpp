@@ -53,7 +53,6 @@ IntervalVector inflatedByModel(const IntervalVector& K, const IntervalVector& W,
 // I - |E|, the model of an image fixed + E W.
 Eigen::MatrixXd krawczykModel(const IntervalMatrix& E);
 
-// The cable's rotated Hessians with respect to (a, n, L0, kappa) over the rotated force box an.
 // The first remainder tried where an image's fixed part is known before the test: R itself
 // when its magnitudes exceed the fixed part's on every side, else each side at least 1.5 times
 // the fixed part's (a remainder that cannot hold it fails its test for certain, and the corners'
@@ -63,7 +62,8 @@ IntervalVector holdingFixed(const IntervalVector& R, const IntervalVector& fixed
 // the pose's remainder start from what the tangent's line proved).
 IntervalVector atLeastAround(const IntervalVector& R, const IntervalVector& proven);
 
-// Cable i's rotated Hessians over its forces an (direction: n / a over them) in (a, n, L0, kappa).
+// Cable i's rotated Hessians with respect to (a, n, L0, kappa) over its rotated forces an,
+// direction an enclosure of n / a over them.
 RotatedHessians hessiansInCompliance(const Robot& robot, int i, const std::array<Interval, 2>& an,
                                      const Interval& L0, const Interval& kappa,
                                      const Eigen::Matrix2d& Q, const Interval& direction);
