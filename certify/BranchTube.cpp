@@ -170,7 +170,6 @@ class TubeProver {
       : system_(system), P_(P), N_(system.size()), np_(parameterColumns(P)), hint_(hint) {
     t_.box = P;
     t_.uTilde = uTilde;
-    for (int i = 0; i < N_; ++i) allRows_.push_back(i);
   }
 
   std::optional<BranchTube> prove(TubeFailure* failure) {
@@ -250,17 +249,12 @@ class TubeProver {
         return false;
       }
       IntervalMatrix Jp;
-      IntervalMatrix M = times(CR, jacobianEnclosure(system_, hull, P_, &Jp));
-      M = timesRight(M, T);
-      for (int r = 0; r < N_; ++r)
-        for (int c = 0; c < N_; ++c) M(r, c) = Interval(r == c ? 1.0 : 0.0) - M(r, c);
-      IntervalVector K(N_);
+      const IntervalMatrix M =
+          identityMinus(timesRight(times(CR, jacobianEnclosure(system_, hull, P_, &Jp)), T));
+      const IntervalVector K = krawczykImage(negated(residual), M, t_.W);
       bool inside = true;
-      for (int i = 0; i < N_; ++i) {
-        K[i] = -residual[i];
-        for (int j = 0; j < N_; ++j) K[i] += M(i, j) * t_.W[j];
+      for (int i = 0; i < N_; ++i)
         if (!t_.W[i].containsInInterior(K[i])) inside = false;
-      }
       if (!inside) {
         inflate(K);
         continue;
@@ -515,13 +509,12 @@ class TubeProver {
         reason = wide;
         return false;
       }
-      IntervalVector residual(N_), fixed(N_);
+      IntervalVector residual(N_);
       for (int i = 0; i < N_; ++i) {
         residual[i] = tubeResidual(i);
         if (attempt == 0) residual_.push_back(residual[i].magnitude());
-        fixed[i] = -residual[i];
       }
-      IntervalVector K = image(M, fixed);
+      IntervalVector K = image(M, negated(residual));
       bool inside = true;
       for (int i = 0; i < N_; ++i)
         if (!t_.W[i].containsInInterior(K[i])) inside = false;
@@ -546,21 +539,13 @@ class TubeProver {
   // and 23 / 13, nitrile E and every L0 +-5 mm 73 / 44 and 49 / 32, the IK family 719 / 453 and
   // 565 / 376, a region of 1 cm 85 / 50 and 53 / 34.
   IntervalVector image(const IntervalMatrix& M, const IntervalVector& fixed) const {
-    IntervalMatrix A(N_, N_);  // C H_u
-    for (int i = 0; i < N_; ++i)
-      for (int j = 0; j < N_; ++j) A(i, j) = Interval(i == j ? 1.0 : 0.0) - M(i, j);
-    if (const auto rows = solvedRowByRow(A, fixed, t_.W, allRows_)) {
+    const IntervalMatrix A = identityMinus(M);  // C H_u
+    if (const auto rows = solvedRowByRow(A, fixed, t_.W)) {
       bool inside = certainlyHMatrix(A, t_.W);
       for (int i = 0; i < N_ && inside; ++i) inside = t_.W[i].containsInInterior((*rows)[i]);
       if (inside) return *rows;
     }
-    IntervalVector K(N_);
-    for (int i = 0; i < N_; ++i) {
-      Interval k = fixed[i];
-      for (int j = 0; j < N_; ++j) k += M(i, j) * t_.W[j];
-      K[i] = k;
-    }
-    return K;
+    return krawczykImage(fixed, M, t_.W);
   }
 
   // Whether every horizontal force of the hull of unknowns is positive.
@@ -586,14 +571,10 @@ class TubeProver {
   // residual is C G(0, P) (tubeResidual), which does not depend on the remainder.
   void tighten(const IntervalVector& residual) {
     constexpr int kTightenings = 2;
+    const IntervalVector fixed = negated(residual);
     for (int pass = 0; pass < kTightenings; ++pass) {
-      const IntervalMatrix M = contraction(t_, d_);
-      IntervalVector K(N_);
-      for (int i = 0; i < N_; ++i) {
-        Interval k = -residual[i];
-        for (int j = 0; j < N_; ++j) k += M(i, j) * t_.W[j];
-        K[i] = intersect(t_.W[i], k);
-      }
+      IntervalVector K = krawczykImage(fixed, contraction(t_, d_), t_.W);
+      for (int i = 0; i < N_; ++i) K[i] = intersect(t_.W[i], K[i]);
       t_.W = std::move(K);
     }
   }
@@ -611,7 +592,6 @@ class TubeProver {
   std::vector<double> weights_;
   Contraction leastContraction_;
   const RemainderHint* hint_;
-  std::vector<int> allRows_;      // 0 .. N - 1: the order the remainder's rows are solved in
   std::vector<double> residual_;  // |C G(0, P)| on the first remainder
 };
 

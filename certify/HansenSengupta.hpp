@@ -21,6 +21,15 @@ namespace cdpr {
 std::optional<IntervalVector> solvedRowByRow(const IntervalMatrix& A, const IntervalVector& fixed,
                                              const IntervalVector& R,
                                              const std::vector<int>& order);
+// The same in the rows' own order.
+std::optional<IntervalVector> solvedRowByRow(const IntervalMatrix& A, const IntervalVector& fixed,
+                                             const IntervalVector& R);
+
+// The Krawczyk image fixed + E R, E = I - A (identityMinus).
+IntervalVector krawczykImage(const IntervalVector& fixed, const IntervalMatrix& E,
+                             const IntervalVector& R);
+IntervalMatrix identityMinus(const IntervalMatrix& A);
+IntervalVector negated(const IntervalVector& v);
 // Whether <A> u > 0 for u the magnitudes of R (<A> the comparison matrix below), rounded
 // outwards: then <A> is a nonsingular M-matrix, every matrix in A is nonsingular, and a system
 // whose slopes over R lie in A has at most one solution there.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "certify/HansenSengupta.hpp"
 #include "certify/Krawczyk.hpp"
 #include "certify/PoseCellForms.hpp"
 #include "certify/PoseStiffness.hpp"
@@ -87,10 +88,8 @@ std::optional<IntervalMatrix> poseSensitivity(const SquareSystem& system, const 
   }
   const PoseStiffness s = poseStiffness(geometry, rotated, frames);
   // dX/dp: G_X Y = -G_p, preconditioned by C.
-  IntervalMatrix M = times(cell.C, s.GX);
-  for (int r = 0; r < dof; ++r)
-    for (int m = 0; m < dof; ++m) M(r, m) = Interval(r == m ? 1.0 : 0.0) - M(r, m);
-  const auto solved = linearKrawczyk(M, times(cell.C, s.Gp()), cell.S);
+  const auto solved =
+      linearKrawczyk(identityMinus(times(cell.C, s.GX)), times(cell.C, s.Gp()), cell.S);
   if (!solved) return std::nullopt;
   const IntervalMatrix& Y = *solved;
   // dF_i/dp = Q K (Q^T J dX/dp - (the cable's own rates in its columns)).

@@ -80,19 +80,16 @@ Interval rotatedForceDirection(const PoseCell::Cable& c, const std::vector<Inter
   const double t0 = c.A[1] / c.A[0];
   // n / a >= t wherever n - t a >= 0 (a > 0), and <= t wherever n - t a <= 0: each root, moved
   // outwards until the enclosure proves it.
-  Interval t = Interval::entire();
-  const double lo = excessRoot(terms, t0, true), hi = excessRoot(terms, t0, false);
-  for (double margin = 1e-15 * (std::abs(lo) + 1e-3); margin < 1e-3; margin *= 1024)
-    if (excessOver(terms, lo - margin).lo >= 0) {
-      t.lo = lo - margin;
-      break;
+  auto provenBound = [&](bool lower) {
+    const double root = excessRoot(terms, t0, lower), outwards = lower ? -1 : 1;
+    for (double margin = 1e-15 * (std::abs(root) + 1e-3); margin < 1e-3; margin *= 1024) {
+      const double t = root + outwards * margin;
+      const Interval e = excessOver(terms, t);
+      if (lower ? e.lo >= 0 : e.hi <= 0) return t;
     }
-  for (double margin = 1e-15 * (std::abs(hi) + 1e-3); margin < 1e-3; margin *= 1024)
-    if (excessOver(terms, hi + margin).hi <= 0) {
-      t.hi = hi + margin;
-      break;
-    }
-  return t;
+    return outwards * INFINITY;
+  };
+  return {provenBound(true), provenBound(false)};
 }
 
 std::array<Interval, 2> axisForces(const Eigen::Matrix2d& Q, const std::array<Interval, 2>& an) {

@@ -32,7 +32,6 @@ class PoseProver {
     if (cell.sliced) hullOffsets_ = c_.offsets(P_);
     for (const Interval& E : P_.E) kappa_.push_back(1.0 / E);
     for (int a = 0; a < static_cast<int>(t_.size()); ++a) all_.push_back(a);
-    for (int j = 0; j < dof_; ++j) poseRows_.push_back(j);
   }
 
   std::optional<PoseCell> prove(TubeFailure* failure) {
@@ -247,12 +246,9 @@ class PoseProver {
       for (int k = 0; k < dof_; ++k) r[p] += (Mw(p, k) - QtJ(p, k)) * w[k];
     Image image{IntervalVector(2), preconditioned(i, r), Eigen::MatrixXd()};
     const Eigen::Matrix2d& C = cableC_[i];
-    IntervalMatrix A(2, 2), E(2, 2);  // C D over the forces, and I - C D
+    IntervalMatrix A(2, 2);  // C D over the forces
     for (int p = 0; p < 2; ++p)
-      for (int m = 0; m < 2; ++m) {
-        A(p, m) = C(p, 0) * D(0, m) + C(p, 1) * D(1, m);
-        E(p, m) = Interval(p == m ? 1.0 : 0.0) - A(p, m);
-      }
+      for (int m = 0; m < 2; ++m) A(p, m) = C(p, 0) * D(0, m) + C(p, 1) * D(1, m);
     // Solved row by row, the across-chord row first (solvedRowByRow): the across-chord
     // flexibility follows the tension, which ranges over +-30 % on CoGiRo's cells, so that a
     // Krawczyk image takes (1 - A11) R1 of up to 0.5 R1, and the along-chord image takes y1 times
@@ -263,6 +259,7 @@ class PoseProver {
       image.K = std::move(*K);
       image.model = comparisonMatrix(A);
     } else {
+      const IntervalMatrix E = identityMinus(A);
       const Interval across = image.fixed[1] + E(1, 0) * R[0] + E(1, 1) * R[1];
       const bool meets = across.lo <= R[1].hi && R[1].lo <= across.hi;
       image.K[1] = across;
@@ -530,7 +527,7 @@ class PoseProver {
       // (solvedRowByRow), unique in W where C G_X is an H-matrix there. Without a positive
       // diagonal: the Krawczyk image fixed + (I - C G_X) W, unique where it lies inside W.
       const IntervalMatrix CGX = times(c_.C, s.GX);
-      if (const auto K = solvedRowByRow(CGX, fixed, c_.W, poseRows_)) {
+      if (const auto K = solvedRowByRow(CGX, fixed, c_.W)) {
         if (insideInterior(*K, c_.W) && certainlyHMatrix(CGX, c_.W)) {
           proven(*K, Y);
           return true;
@@ -538,16 +535,8 @@ class PoseProver {
         c_.W = inflatedByModel(*K, c_.W, fixed, comparisonMatrix(CGX));
         continue;
       }
-      IntervalVector K(dof_);
-      IntervalMatrix E(dof_, dof_);
-      for (int r = 0; r < dof_; ++r) {
-        Interval k = fixed[r];
-        for (int m = 0; m < dof_; ++m) {
-          E(r, m) = Interval(r == m ? 1.0 : 0.0) - CGX(r, m);
-          k += E(r, m) * c_.W[m];
-        }
-        K[r] = k;
-      }
+      const IntervalMatrix E = identityMinus(CGX);
+      const IntervalVector K = krawczykImage(fixed, E, c_.W);
       if (insideInterior(K, c_.W)) {
         proven(K, Y);
         return true;
@@ -577,7 +566,6 @@ class PoseProver {
   const std::vector<Interval> t_;           // its extents along them
   const std::vector<Interval> tZero_;       // the centre's
   std::vector<int> all_;                    // 0 .. m - 1
-  std::vector<int> poseRows_;               // 0 .. dof - 1, the pose test's rows in order
   Eigen::MatrixXd St_;                      // the pose's tangent along the directions, S M
   std::vector<PoseCell::Cable> alongCell_;  // every cable's forces along them: S_i M
   std::vector<Interval> hullOffsets_;       // a slice's hull, p - p~ (empty for other cells)
