@@ -102,8 +102,9 @@ void probe(const ExtremaProblem& p, double fraction, int samples) {
     std::printf(" %8s %7.2f", proven ? "proven" : "no", ms);
   };
   timed([&] { return proveTube(system, P, uc).has_value(); });
-  timed([&] { return provePoseCell(system, P, uc).has_value(); });
-  std::printf("\n");
+  TubeFailure failure;
+  timed([&] { return provePoseCell(system, P, uc, &failure).has_value(); });
+  std::printf(" %s\n", failure.reason.c_str());
 }
 
 // The box's central fraction `wide`, the branch at its centre and its fast directions.

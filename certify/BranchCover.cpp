@@ -107,7 +107,7 @@ class CoverWaves {
   // The proven leaves, not yet linked to the nominal branch.
   std::vector<SearchCell> run() {
     std::deque<Pending> todo{
-        {problem_.box.sides<Interval>(), 0, {}, {u0_, problem_.nominal.parameters}}};
+        {problem_.box.sides<Interval>(), 0, {}, false, {u0_, problem_.nominal.parameters}}};
     while (!todo.empty()) {
       const std::vector<Pending> wave(todo.begin(), todo.end());
       todo.clear();
@@ -134,6 +134,7 @@ class CoverWaves {
     std::vector<Interval> box;
     int depth;
     RemainderHint hint;  // from the failed tube of the box it was cut from
+    bool cellAlone;      // that box's failure was tubeSpent
     BranchPoint start;   // the centre of that box (a short path), else the nominal solution
   };
   struct Attempt {
@@ -159,7 +160,7 @@ class CoverWaves {
       const Eigen::VectorXd u = continueBranch(system_, c.start.u, c.start.parameters, centre,
                                                c.depth > 0 ? fromParent_ : ContinuationOptions{});
       a.centre = BranchPoint{u, centre};
-      a.proof = proveBranch(system_, P, u, &a.failure, &c.hint);
+      a.proof = proveBranch(system_, P, u, &a.failure, &c.hint, c.cellAlone);
       if (!a.proof)
         a.why = a.failure.reason + slackness(system_, problem_, midpoint(P), u, a.failure);
     } catch (const ModelError& e) {
@@ -203,7 +204,11 @@ class CoverWaves {
     // there, from where that box started.
     const BranchPoint& start = result.centre ? *result.centre : c.start;
     for (std::vector<Interval> piece : pieces)
-      todo.push_back({std::move(piece), depth, {result.failure.residual, depth - c.depth}, start});
+      todo.push_back({std::move(piece),
+                      depth,
+                      {result.failure.residual, depth - c.depth},
+                      result.failure.tubeSpent,
+                      start});
   }
 
   // The tries allowed so far: the base budget and what the cells proven have earned.

@@ -56,8 +56,11 @@ constexpr double kStiffStrain = 0.01;
 // proves boxes about twice as wide as the tube's, and a tube that fails costs more than a cell
 // (CoGiRo, every L0 +-2 mm, the central 30 to 50 %: a failing tube 14 to 23 ms, a cell 9 ms), so
 // it goes alone there. With moduli too the tube's boxes are the wider ones, and where the sag
-// dominates (aramid at 1 kg: 86 to 330 times the elastic part) only the tube proves.
-enum class PoseCellOrder { Never, AfterTube, Alone };
+// dominates (aramid at 1 kg: 86 to 330 times the elastic part) only the tube proves. With moduli
+// too, on taut cables, the tube proves a box whose lengths are narrow (a region's), but where it
+// fails the cell is what proves the pieces: CoGiRo, every E in [0.95 E, E] and L0 +-1 mm, no tube
+// proved any of 593 cells, each failed tube costing the time of four cells.
+enum class PoseCellOrder { Never, AfterTube, TubeThenCell, Alone };
 
 PoseCellOrder poseCellOrder(const SquareSystem& system, const IntervalParameters& P,
                             const Eigen::VectorXd& u) {
@@ -77,7 +80,8 @@ PoseCellOrder poseCellOrder(const SquareSystem& system, const IntervalParameters
     const double w = robot.weightPerLength(i);
     elastic = elastic && w * w * L * L * L / (12 * tension * tension * tension) < L / EA;
   }
-  return moduli || !elastic ? PoseCellOrder::AfterTube : PoseCellOrder::Alone;
+  if (!elastic) return PoseCellOrder::AfterTube;
+  return moduli ? PoseCellOrder::TubeThenCell : PoseCellOrder::Alone;
 }
 
 std::shared_ptr<const BranchProof> proveInOrder(const SquareSystem& system,
@@ -90,11 +94,24 @@ std::shared_ptr<const BranchProof> proveInOrder(const SquareSystem& system,
   }
   if (auto tube = proveTube(system, P, u, failure, hint))
     return std::make_shared<TubeProof>(std::move(*tube));
-  if (order == PoseCellOrder::AfterTube)
-    if (auto cell = provePoseCell(system, P, u))
-      return std::make_shared<PoseProof>(std::move(*cell));
-  // The tube's predicted cuts are a tube's: a pose cell may prove a piece the tube would not.
-  if (failure && order == PoseCellOrder::AfterTube) failure->halvings.clear();
+  if (order == PoseCellOrder::Never) return nullptr;
+  TubeFailure cellFailure;
+  if (auto cell = provePoseCell(system, P, u, &cellFailure))
+    return std::make_shared<PoseProof>(std::move(*cell));
+  if (!failure) return nullptr;
+  if (order == PoseCellOrder::AfterTube) {
+    // The tube's predicted cuts are a tube's: a pose cell may prove a piece the tube would not.
+    failure->halvings.clear();
+    return nullptr;
+  }
+  // The pieces are the cell's to prove: they are cut where the cell failed. A cable the tube's
+  // tangent took slack is kept.
+  if (cellFailure.cable < 0) {
+    cellFailure.cable = failure->cable;
+    cellFailure.lowestCorner = failure->lowestCorner;
+  }
+  *failure = std::move(cellFailure);
+  failure->tubeSpent = true;
   return nullptr;
 }
 
@@ -103,8 +120,13 @@ std::shared_ptr<const BranchProof> proveInOrder(const SquareSystem& system,
 std::shared_ptr<const BranchProof> proveBranch(const SquareSystem& system,
                                                const IntervalParameters& P,
                                                const Eigen::VectorXd& u, TubeFailure* failure,
-                                               const RemainderHint* hint) {
-  return proveInOrder(system, P, u, failure, hint, poseCellOrder(system, P, u));
+                                               const RemainderHint* hint, bool cellAlone) {
+  const PoseCellOrder order = poseCellOrder(system, P, u);
+  if (!cellAlone || order != PoseCellOrder::TubeThenCell)
+    return proveInOrder(system, P, u, failure, hint, order);
+  auto proof = proveInOrder(system, P, u, failure, hint, PoseCellOrder::Alone);
+  if (!proof && failure) failure->tubeSpent = true;
+  return proof;
 }
 
 bool sameBranchAt(const SquareSystem& system, const BranchProof& a, const BranchProof& b,
@@ -129,9 +151,11 @@ std::shared_ptr<const BranchProof> proveWithin(const SquareSystem& system, const
   // A piece of a tube is proven by a tube first: the search's bounds on a region are the
   // differences of a cell's enclosures and its reference's, which a pose cell's remainder widens
   // (CoGiRo's region of lengths +-5e-5 m with E: 4.97 s by tubes, past 200 s by pose cells).
+  // A piece of a pose cell, where the cell proves the wider boxes, is proven by a cell alone.
   PoseCellOrder order = poseCellOrder(system, Q, u);
-  if (order == PoseCellOrder::Alone && !dynamic_cast<const PoseProof*>(&outer))
-    order = PoseCellOrder::AfterTube;
+  const bool ofCell = dynamic_cast<const PoseProof*>(&outer) != nullptr;
+  if (order == PoseCellOrder::Alone && !ofCell) order = PoseCellOrder::AfterTube;
+  if (order == PoseCellOrder::TubeThenCell && ofCell) order = PoseCellOrder::Alone;
   auto proof = proveInOrder(system, Q, u, nullptr, nullptr, order);
   if (!proof || !followsBranch(system, *proof, outer)) return nullptr;
   return proof;

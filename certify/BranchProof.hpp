@@ -61,15 +61,15 @@ inline const BranchProof& proofOf(const SearchCell& c) {
   return static_cast<const BranchProof&>(*c.proof);
 }
 
-// The branch over P around u (the scaled solution at mid P): the tube first (where both prove,
-// it is the tighter), the pose-only cell where the tube does not and the box has length
-// uncertainty on stiff cables (strain below 1 % at the centre). nullptr when neither proves, with
-// the tube's reason in *failure (it names the cable whose force the tangent takes to 0).
-std::shared_ptr<const BranchProof> proveBranch(const SquareSystem& system,
-                                               const IntervalParameters& P,
-                                               const Eigen::VectorXd& u,
-                                               TubeFailure* failure = nullptr,
-                                               const RemainderHint* hint = nullptr);
+// The branch over P around u (the scaled solution at mid P): the tube, the pose-only cell, or
+// both, as the box's cables call for (the cell only where the box has length uncertainty on stiff
+// cables, strain below 1 % at the centre; where both prove, the tube is the tighter). nullptr
+// when none proves, with the reason in *failure: the tube's, or the cell's where the cell is the
+// proof that proves the wider boxes there. cellAlone: the box is a piece of one whose failure was
+// tubeSpent, and tries the pose cell only.
+std::shared_ptr<const BranchProof> proveBranch(
+    const SquareSystem& system, const IntervalParameters& P, const Eigen::VectorXd& u,
+    TubeFailure* failure = nullptr, const RemainderHint* hint = nullptr, bool cellAlone = false);
 
 // Whether two proofs follow the same solution at the point q of both boxes: one's enclosure there
 // lies where the other's solution is unique.

@@ -111,6 +111,9 @@ struct TubeFailure {
   // along heaviestColumn's side (if any), then each piece along its own widest side; 0: one
   // bisection, as the fields above choose it.
   int widestHalvings = 0;
+  // Where the tube failed on a box of moduli and lengths of taut stiff cables, and the pose cell
+  // after it: its pieces try the pose cell alone (proveBranch's cellAlone).
+  bool tubeSpent = false;
   // When its Krawczyk test ran: the magnitude of its residual C G(0, P) per unknown (in its
   // cables' frames), which a piece of the box can take for the shape of its first remainder.
   std::vector<double> residual;

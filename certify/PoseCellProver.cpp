@@ -424,7 +424,13 @@ class PoseProver {
   // d_k d_l would not. No force rate over the cell enters: in a chord frame fixed over the cell
   // it meets the chord's turning times the along-chord stiffness, and the cables' Hessians then
   // meet those rates' widths (CoGiRo, every L0 +-2 mm, the central 40 %: 2.8 to 5.7 N on each
-  // component of the wrench that way, 0.9 to 2.3 N this way).
+  // component of the wrench that way, 0.9 to 2.3 N this way). Returned preconditioned: each
+  // pair's term is multiplied by C before it meets d_k d_l, so that the components of one term,
+  // which vary together, are combined before they become an interval of either sign; C times the
+  // sum's box combines components that vary independently. The pair terms are large with a
+  // modulus and a length on every cable (a cable's stretch changes with its compliance's offset
+  // times its tension's rate along the other offset): CoGiRo, E in [0.95 E, E] and L0 +-1 mm,
+  // 193 cells in 385 tries, 593 in 1185 before; every L0 +-2 mm alone, 890 in 1617, 963 in 1763.
   std::optional<IntervalVector> curvature(const std::vector<IntervalVector>& Yt) const {
     const std::size_t pairs = lineForms_.empty() ? 0 : lineForms_[0].rho.size();
     std::vector<IntervalVector> pair(pairs, IntervalVector(dof_, Interval(0.0)));
@@ -449,8 +455,10 @@ class PoseProver {
           pair[ab][o] +=
               forms.wrench[ab][o] - (WK(o, 0) * forms.rho[ab][0] + WK(o, 1) * forms.rho[ab][1]);
     }
+    for (IntervalVector& p : pair) p = times(c_.C, p);
     const IntervalVector q = quadraticForm(
         all_, t_, dof_, [&](std::size_t a, std::size_t b) { return pair[pairIndex(a, b)]; });
+    total = times(c_.C, total);
     for (int o = 0; o < dof_; ++o) total[o] += q[o];
     return total;
   }
@@ -488,7 +496,7 @@ class PoseProver {
     // The cables' tests over the pose's remainder start from what the line proved (their first
     // remainder, the corners' guess, failed for 92 % of the cables).
     for (int i = 0; i < n_; ++i) remainders_[i] = atLeastAround(remainders_[i], Yt[i]);
-    const std::optional<IntervalVector> curved = curvature(Yt);
+    const std::optional<IntervalVector> curved = curvature(Yt);  // C times it
     if (!curved) {
       why = "the flexibility of a cable is not proven positive on the tangent's line";
       return false;
@@ -502,8 +510,8 @@ class PoseProver {
     // boxes).
     IntervalVector fixed(dof_);
     for (int r = 0; r < dof_; ++r) {
-      Interval k = Interval(0.0);
-      for (int m = 0; m < dof_; ++m) k -= c_.C(r, m) * (G0[m] + (*curved)[m]);
+      Interval k = -(*curved)[r];
+      for (int m = 0; m < dof_; ++m) k -= c_.C(r, m) * G0[m];
       for (int a : all_) k -= firstOrder_(r, a) * t_[a];
       fixed[r] = k;
     }

@@ -86,6 +86,53 @@ TEST(Cover, StiffCablesWithLengthErrorsAreCertifiedInThePose) {
   EXPECT_LT(c.cover.tubesTried, 200);
 }
 
+TEST(Cover, StiffCablesWithModuliAndLengthsTogetherAreCertifiedInThePose) {
+  // CoGiRo, every E in [0.95 E, E] and every L0 +-1 mm: 16 parameters, where each cable's
+  // compliance and length move its force together. The vertices are too many to enumerate in a
+  // test (65536): 64 random ones and 20 interior points (continuation) stay within the bounds.
+  ExtremaProblem p = test::problemOf("cogiro8-dyneema-L0-1mm");
+  std::vector<BoxCoordinate> box = p.box.coordinates();
+  for (int i = 0; i < p.robot.cableCount(); ++i) {
+    const double E = p.nominal.parameters.E[i];
+    box.push_back({ParameterKind::E, i, 0.95 * E, E, E});
+  }
+  p.box = ParameterBox(box, p.robot.cableCount(), p.robot.dof());
+  ASSERT_EQ(p.box.size(), 16);
+  CertifyOptions options;
+  options.alpha = 1e-9;
+  const Certification c = test::certify(p, options);
+  ASSERT_TRUE(c.cover.unresolved.empty()) << c.cover.reason;
+  // Every cell is a pose cell: with lengths on taut stiff cables a tube proves none.
+  EXPECT_EQ(c.cover.poseCells, static_cast<long>(c.cover.cells.size()));
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  std::mt19937 rng(11);
+  std::vector<Eigen::VectorXd> points;
+  for (int s = 0; s < 84; ++s) {
+    Eigen::VectorXd x = test::randomPointOf(p.box, rng);
+    if (s < 64)
+      for (int j = 0; j < x.size(); ++j)
+        x[j] = 2 * x[j] < p.box[j].lower + p.box[j].upper ? p.box[j].lower : p.box[j].upper;
+    points.push_back(std::move(x));
+  }
+  for (const CertifiedExtremum& e : c.extrema) {
+    ASSERT_TRUE(e.certified) << e.quantity.name << ": " << e.reason;
+    EXPECT_LE(e.search.upper - e.search.lower, options.alpha) << e.quantity.name;
+  }
+  for (const Eigen::VectorXd& x : points) {
+    const CableParameters q = p.box.at(p.nominal.parameters, x);
+    const Eigen::VectorXd u =
+        continueBranch(system, system.toScaled(p.nominal.configuration), p.nominal.parameters, q);
+    const Eigen::VectorXd d = system.fromScaled(u).pose - p.nominal.configuration.pose;
+    for (const CertifiedExtremum& e : c.extrema) {
+      const int k = e.quantity.index;
+      if (e.maximize)
+        EXPECT_LE(d[k], e.search.upper + 1e-12) << e.quantity.name;
+      else
+        EXPECT_GE(d[k], e.search.lower - 1e-12) << e.quantity.name;
+    }
+  }
+}
+
 TEST(Cover, SaggingStiffCablesWithLengthErrorsAreCertifiedByTubes) {
   // Aramid at 1 kg, every L0 +-0.1 mm: stiff by their strain, but at ~10 N the sag makes 86 to
   // 330 times the elastic part of each cable's flexibility along its chord. There a tube proves

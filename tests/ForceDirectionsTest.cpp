@@ -45,13 +45,14 @@ TEST(ForceDirections, AsManyFastDirectionsAsTheRobotHasSelfStresses) {
 }
 
 TEST(ForceDirections, ASliceSpanningCoGiRosLengthBoxIsProvenAndHoldsTheBranch) {
-  // CoGiRo, every L0 +-2 mm: no pose cell proves the box, nor its central half.
+  // CoGiRo, every L0 +-2 mm: no pose cell proves the box, nor its central 55 % (the central half
+  // it does).
   const Whole w = wholeBox("cogiro8-dyneema-L0-2mm");
   const SquareSystem system(w.problem.robot, w.problem.nominal.scaling);
   EXPECT_FALSE(provePoseCell(system, w.P, w.u).has_value());
-  EXPECT_FALSE(
-      provePoseCell(system, parametersOf(w.problem, w.problem.box.centralSides<Interval>(0.5)), w.u)
-          .has_value());
+  EXPECT_FALSE(provePoseCell(
+                   system, parametersOf(w.problem, w.problem.box.centralSides<Interval>(0.55)), w.u)
+                   .has_value());
   // A slice 3 % of the box's reach thick across the two self-stress directions, through all of it.
   const ForceDirections f = forceDirections(system, w.P, w.u);
   std::vector<Interval> S;
