@@ -96,6 +96,10 @@ BENCHMARK_CAPTURE(VertexEnumeration, cogiroL0_2mm, "cogiro8-dyneema-L0-2mm")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, winches256, "paper-nitrile-winches-1mm")
     ->Unit(benchmark::kMillisecond);
+// CoGiRo's 16 parameters, E 5 % and L0 +-1 mm: 65536 vertices, one run taking seconds.
+BENCHMARK_CAPTURE(VertexEnumeration, cogiroE5L0_1mm, "cogiro8-dyneema-E5-L0-1mm")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 // The vertices of E with L0 +-5 mm (256): the price of that box's proof is measured against it.
 BENCHMARK_CAPTURE(VertexEnumeration, nitrileEL0_5mm, "paper-nitrile-E-L0-5mm")
     ->Unit(benchmark::kMillisecond);
@@ -256,6 +260,11 @@ BENCHMARK_CAPTURE(Certification, cogiroL0_2mm, "cogiro8-dyneema-L0-2mm")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
+// CoGiRo's moduli and lengths together, 16 parameters (against VertexEnumeration/cogiroE5L0_1mm;
+// its seeds are the gradient's vertices, not the enumeration's).
+BENCHMARK_CAPTURE(Certification, cogiroE5L0_1mm, "cogiro8-dyneema-E5-L0-1mm")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 // The IK family with Fz_1 in [-20, -19] N under E in [0.8 E, E]: each cell's lengths enclosed by
 // a proof of the IK system; against the box at its start member alone (paper-nitrile-1kg).
 BENCHMARK_CAPTURE(Certification, ikFamily1N, "paper-nitrile-ik-family-1N")
