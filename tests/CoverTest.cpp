@@ -86,39 +86,39 @@ TEST(Cover, StiffCablesWithLengthErrorsAreCertifiedInThePose) {
   EXPECT_LT(c.cover.tubesTried, 200);
 }
 
-TEST(Cover, StiffCablesWithModuliAndLengthsTogetherAreCertifiedInThePose) {
-  // CoGiRo, every E in [0.95 E, E] and every L0 +-1 mm: 16 parameters, where each cable's
-  // compliance and length move its force together. The vertices are too many to enumerate in a
-  // test (65536): 64 random ones and 20 interior points (continuation) stay within the bounds.
+// CoGiRo with every E in [(1 - share) E, E] and every L0 +-length m: 16 parameters, where each
+// cable's compliance and length move its force together.
+ExtremaProblem cogiroModuliAndLengths(double share, double length) {
   ExtremaProblem p = test::problemOf("cogiro8-dyneema-L0-1mm");
-  std::vector<BoxCoordinate> box = p.box.coordinates();
+  std::vector<BoxCoordinate> box;
   for (int i = 0; i < p.robot.cableCount(); ++i) {
-    const double E = p.nominal.parameters.E[i];
-    box.push_back({ParameterKind::E, i, 0.95 * E, E, E});
+    const double E = p.nominal.parameters.E[i], L0 = p.nominal.parameters.L0[i];
+    box.push_back({ParameterKind::E, i, (1 - share) * E, E, E});
+    box.push_back({ParameterKind::L0, i, L0 - length, L0 + length, L0});
   }
   p.box = ParameterBox(box, p.robot.cableCount(), p.robot.dof());
-  ASSERT_EQ(p.box.size(), 16);
+  return p;
+}
+
+// Certified and at most alpha wide, the bounds holding the pose errors at 64 random vertices and
+// 20 random interior points (continuation): a box of 16 parameters has too many vertices to
+// enumerate in a test.
+Certification expectCertifiedAtSampledPoints(const ExtremaProblem& p, double alpha) {
   CertifyOptions options;
-  options.alpha = 1e-9;
+  options.alpha = alpha;
   const Certification c = test::certify(p, options);
-  ASSERT_TRUE(c.cover.unresolved.empty()) << c.cover.reason;
-  // Every cell is a pose cell: with lengths on taut stiff cables a tube proves none.
-  EXPECT_EQ(c.cover.poseCells, static_cast<long>(c.cover.cells.size()));
+  EXPECT_TRUE(c.cover.unresolved.empty()) << c.cover.reason;
+  for (const CertifiedExtremum& e : c.extrema) {
+    EXPECT_TRUE(e.certified) << e.quantity.name << ": " << e.reason;
+    EXPECT_LE(e.search.upper - e.search.lower, alpha) << e.quantity.name;
+  }
   const SquareSystem system(p.robot, p.nominal.scaling);
   std::mt19937 rng(11);
-  std::vector<Eigen::VectorXd> points;
   for (int s = 0; s < 84; ++s) {
     Eigen::VectorXd x = test::randomPointOf(p.box, rng);
     if (s < 64)
       for (int j = 0; j < x.size(); ++j)
         x[j] = 2 * x[j] < p.box[j].lower + p.box[j].upper ? p.box[j].lower : p.box[j].upper;
-    points.push_back(std::move(x));
-  }
-  for (const CertifiedExtremum& e : c.extrema) {
-    ASSERT_TRUE(e.certified) << e.quantity.name << ": " << e.reason;
-    EXPECT_LE(e.search.upper - e.search.lower, options.alpha) << e.quantity.name;
-  }
-  for (const Eigen::VectorXd& x : points) {
     const CableParameters q = p.box.at(p.nominal.parameters, x);
     const Eigen::VectorXd u =
         continueBranch(system, system.toScaled(p.nominal.configuration), p.nominal.parameters, q);
@@ -131,6 +131,26 @@ TEST(Cover, StiffCablesWithModuliAndLengthsTogetherAreCertifiedInThePose) {
         EXPECT_GE(d[k], e.search.lower - 1e-12) << e.quantity.name;
     }
   }
+  return c;
+}
+
+TEST(Cover, LengthsWiderThanTheModulisStretchAreCertifiedInThePose) {
+  // E 5 % and L0 +-1 mm: the lengths' range 7.7 times the stretch the moduli's makes. The tube
+  // fails on the box, and every cell is a pose cell (193 of them; 652 where the tube's failures
+  // chose the cuts, 1635 before the curvature's terms were preconditioned one by one).
+  const ExtremaProblem p = test::problemOf("cogiro8-dyneema-E5-L0-1mm");
+  ASSERT_EQ(p.box.size(), 16);
+  const Certification c = expectCertifiedAtSampledPoints(p, 1e-9);
+  EXPECT_EQ(c.cover.poseCells, static_cast<long>(c.cover.cells.size()));
+  EXPECT_LT(c.cover.cells.size(), 400u);
+}
+
+TEST(Cover, ModuliWiderThanTheLengthsAreCertifiedByTubes) {
+  // E 20 % and L0 +-0.1 mm: the moduli's stretch 6 times the lengths' range. The tube's cuts
+  // make 137 tubes; the pose cell's would make ~1000 cells, whose search takes ten times as long.
+  const Certification c = expectCertifiedAtSampledPoints(cogiroModuliAndLengths(0.2, 1e-4), 1e-9);
+  EXPECT_EQ(c.cover.poseCells, 0);
+  EXPECT_LT(c.cover.cells.size(), 300u);
 }
 
 TEST(Cover, SaggingStiffCablesWithLengthErrorsAreCertifiedByTubes) {
