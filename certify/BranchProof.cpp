@@ -57,15 +57,15 @@ constexpr double kStiffStrain = 0.01;
 // (CoGiRo, every L0 +-2 mm, the central 30 to 50 %: a failing tube 14 to 23 ms, a cell 9 ms), so
 // it goes alone there. With moduli too the tube's boxes are the wider ones, and where the sag
 // dominates (aramid at 1 kg: 86 to 330 times the elastic part) only the tube proves. With moduli
-// too, on taut cables, the tube proves a box whose lengths are narrow (a region's). Where it
-// fails, its cuts serve the pieces unless the lengths' range far exceeds the stretch that the
-// moduli's range makes; then the cell is what proves them, and it is cut where it failed
-// (TubeThenCell). CoGiRo (8 cables, E in [(1 - e) E, E], every L0 +-l), cells / tries and
-// seconds, the tube's cuts against the cell's: e 5 %, l 1 mm (lengths 7.7 times the stretch)
-// 652 / 1303 in 7.2 s against 193 / 385 in 0.72 s, no tube among them; e 10 %, l 0.5 mm (1.8
-// times) 2843 / 5685 in 43 s against refused at the budget; e 20 %, l 0.25 mm (0.4 times)
-// 3666 / 7331 in 31 s, 725 of them tubes, against none proven.
-constexpr double kLengthsDominate = 4;
+// too, on taut cables, the tube proves a box whose lengths are narrow (a region's); where it
+// fails, the cell is what proves the pieces, cut where it failed, the pieces' tubes skipped
+// (TubeThenCell). CoGiRo, 8 cables, E in [(1 - e) E, E] and every L0 +-l, cells / tries and
+// seconds (`certify`), with the tube's cuts and tubes on the pieces, then as now: e 10 %,
+// l 0.5 mm, 32 / 63 in 0.51 s, 24 / 47 in 0.26 s; e 20 %, l 0.25 mm, 249 / 497 in 3.5 s,
+// 728 / 1455 in 2.7 s; e 20 %, l 0.1 mm, 64 / 127 in 1.4 s (14 of them tubes), 94 / 187 in
+// 0.53 s. With e 5 %, l 1 mm no tube proved a piece even before the cell's curvature and
+// stiffness were preconditioned term by term (593 cells), each failed tube costing the time of
+// four cells.
 enum class PoseCellOrder { Never, AfterTube, TubeThenCell, Alone };
 
 PoseCellOrder poseCellOrder(const SquareSystem& system, const IntervalParameters& P,
@@ -79,20 +79,15 @@ PoseCellOrder poseCellOrder(const SquareSystem& system, const IntervalParameters
   const Configuration c = system.fromScaled(u);
   const Robot& robot = system.robot();
   bool elastic = true;  // every cable's flexibility along its chord mostly elastic
-  double lengthRange = 0, stretchRange = 0;  // [m], summed over the cables
   for (int i = 0; i < system.cableCount(); ++i) {
     const double tension = std::hypot(c.forces(i, 0), c.forces(i, 1));
-    const double A = robot.cables[i].area(), EA = P.E[i].mid() * A, L = P.L0[i].mid();
+    const double EA = P.E[i].mid() * robot.cables[i].area(), L = P.L0[i].mid();
     if (!(tension < kStiffStrain * EA)) return PoseCellOrder::Never;
     const double w = robot.weightPerLength(i);
     elastic = elastic && w * w * L * L * L / (12 * tension * tension * tension) < L / EA;
-    lengthRange += P.L0[i].width();
-    stretchRange += tension * L * (1 / P.E[i].lo - 1 / P.E[i].hi) / A;
   }
   if (!elastic) return PoseCellOrder::AfterTube;
-  if (!moduli) return PoseCellOrder::Alone;
-  return lengthRange > kLengthsDominate * stretchRange ? PoseCellOrder::TubeThenCell
-                                                       : PoseCellOrder::AfterTube;
+  return moduli ? PoseCellOrder::TubeThenCell : PoseCellOrder::Alone;
 }
 
 std::shared_ptr<const BranchProof> proveInOrder(const SquareSystem& system,

@@ -89,7 +89,7 @@ std::optional<IntervalMatrix> poseSensitivity(const SquareSystem& system, const 
   const PoseStiffness s = poseStiffness(geometry, rotated, frames);
   // dX/dp: G_X Y = -G_p, preconditioned by C.
   const auto solved =
-      linearKrawczyk(identityMinus(times(cell.C, s.GX)), times(cell.C, s.Gp()), cell.S);
+      linearKrawczyk(identityMinus(s.preconditionedGX(cell.C)), s.preconditionedGp(cell.C), cell.S);
   if (!solved) return std::nullopt;
   const IntervalMatrix& Y = *solved;
   // dF_i/dp = Q K (Q^T J dX/dp - (the cable's own rates in its columns)).

@@ -427,12 +427,17 @@ class PoseProver {
   // component of the wrench that way, 0.9 to 2.3 N this way). Returned preconditioned: each
   // pair's term is multiplied by C before it meets d_k d_l, so that the components of one term,
   // which vary together, are combined before they become an interval of either sign; C times the
-  // sum's box combines components that vary independently. The pair terms are large with a
-  // modulus and a length on every cable (a cable's stretch changes with its compliance's offset
-  // times its tension's rate along the other offset): CoGiRo, E in [0.95 E, E] and L0 +-1 mm,
-  // 193 cells in 385 tries, 593 in 1185 before; every L0 +-2 mm alone, 890 in 1617, 963 in 1763.
+  // sum's box combines components that vary independently. For the same reason a cable's
+  // residual terms take C w_F Q before they meet its stiffness K, cable by cable. The pair terms
+  // are large with a modulus and a length on every cable (a cable's stretch changes with its
+  // compliance's offset times its tension's rate along the other offset). Cells / tries of
+  // CoGiRo, E in [0.95 E, E] and L0 +-1 mm: 593 / 1185 before, 193 / 385 with C on each pair,
+  // 157 / 313 with C w_F Q too; every L0 +-2 mm alone: 963 / 1763, 890 / 1617, 701 / 1239.
   std::optional<IntervalVector> curvature(const std::vector<IntervalVector>& Yt) const {
     const std::size_t pairs = lineForms_.empty() ? 0 : lineForms_[0].rho.size();
+    // The wrench's own terms, summed over the cables and then preconditioned; the cables'
+    // residual terms preconditioned cable by cable, C w_F Q K.
+    std::vector<IntervalVector> wrench(pairs, IntervalVector(dof_, Interval(0.0)));
     std::vector<IntervalVector> pair(pairs, IntervalVector(dof_, Interval(0.0)));
     const IntervalVector noPose(dof_, Interval(0.0));
     IntervalVector total(dof_, Interval(0.0));
@@ -443,22 +448,25 @@ class PoseProver {
       if (!rc.valid) return std::nullopt;
       const auto F = axisForces(Q, an);
       const CableGeometry g = alongLine_->cable(i, F[0], F[1]);
-      // w_F Q K: the wrench per unit of the cable's residual (dof x 2).
-      const IntervalMatrix WK = product(product(g.wrenchF, pointMatrix(Q)), rc.K);
+      // C w_F Q K: the preconditioned wrench per unit of the cable's residual (dof x 2).
+      const IntervalMatrix WK = product(times(c_.C, product(g.wrenchF, pointMatrix(Q))), rc.K);
       IntervalVector rho = centreResidual_[i];
       for (int p = 0; p < 2; ++p)
         for (int a : all_) rho[p] += centreSlope_[i](p, a) * t_[a];
       for (int o = 0; o < dof_; ++o) total[o] -= WK(o, 0) * rho[0] + WK(o, 1) * rho[1];
       const LineForms& forms = lineForms_[i];
       for (std::size_t ab = 0; ab < pairs; ++ab)
-        for (int o = 0; o < dof_; ++o)
-          pair[ab][o] +=
-              forms.wrench[ab][o] - (WK(o, 0) * forms.rho[ab][0] + WK(o, 1) * forms.rho[ab][1]);
+        for (int o = 0; o < dof_; ++o) {
+          wrench[ab][o] += forms.wrench[ab][o];
+          pair[ab][o] -= WK(o, 0) * forms.rho[ab][0] + WK(o, 1) * forms.rho[ab][1];
+        }
     }
-    for (IntervalVector& p : pair) p = times(c_.C, p);
+    for (std::size_t ab = 0; ab < pairs; ++ab) {
+      const IntervalVector w = times(c_.C, wrench[ab]);
+      for (int o = 0; o < dof_; ++o) pair[ab][o] += w[o];
+    }
     const IntervalVector q = quadraticForm(
         all_, t_, dof_, [&](std::size_t a, std::size_t b) { return pair[pairIndex(a, b)]; });
-    total = times(c_.C, total);
     for (int o = 0; o < dof_; ++o) total[o] += q[o];
     return total;
   }
@@ -534,7 +542,10 @@ class PoseProver {
       // C G_X W = fixed, -C (G0 + (G_X S + G_p)(centre) d + curvature), solved row by row
       // (solvedRowByRow), unique in W where C G_X is an H-matrix there. Without a positive
       // diagonal: the Krawczyk image fixed + (I - C G_X) W, unique where it lies inside W.
-      const IntervalMatrix CGX = times(c_.C, s.GX);
+      // C applied cable by cable (preconditionedGX): CoGiRo, E in [0.95 E, E] and L0 +-1 mm, 36
+      // cells in 71 tries, 157 in 313 with C times the sum; every L0 +-2 mm, 485 in 807, 701 in
+      // 1239; E in [0.8 E, E] with L0 +-0.25 mm, 249 in 497, 3052 in 6103.
+      const IntervalMatrix CGX = s.preconditionedGX(c_.C);
       if (const auto K = solvedRowByRow(CGX, fixed, c_.W)) {
         if (insideInterior(*K, c_.W) && certainlyHMatrix(CGX, c_.W)) {
           proven(*K, Y);

@@ -336,12 +336,26 @@ IntervalMatrix PoseStiffness::Cable::forceRates(const IntervalMatrix& dX) const 
   return stretchRates(product(QtJ, dX), nullptr);
 }
 
-IntervalMatrix PoseStiffness::Gp() const {
+IntervalMatrix PoseStiffness::preconditionedGX(const Eigen::MatrixXd& C) const {
+  const int dof = GX.rows;
+  IntervalMatrix wrenchX(dof, dof), G(dof, dof);
+  for (const Cable& c : cables) {
+    for (std::size_t e = 0; e < wrenchX.a.size(); ++e) wrenchX.a[e] += c.wrenchX.a[e];
+    const IntervalMatrix term = product(times(C, c.wrenchFQ), product(c.K, c.QtJ));
+    for (std::size_t e = 0; e < G.a.size(); ++e) G.a[e] += term.a[e];
+  }
+  const IntervalMatrix own = times(C, wrenchX);
+  for (std::size_t e = 0; e < G.a.size(); ++e) G.a[e] += own.a[e];
+  return G;
+}
+
+IntervalMatrix PoseStiffness::preconditionedGp(const Eigen::MatrixXd& C) const {
   const int n = static_cast<int>(cables.size()), dof = GX.rows;
   IntervalMatrix G(dof, 2 * n);
   for (const Cable& c : cables) {
     // The cable's own rates alone (the pose held).
-    const IntervalMatrix own = product(c.wrenchFQ, c.forceRates(Eigen::MatrixXd::Zero(dof, 2 * n)));
+    const IntervalMatrix own =
+        product(times(C, c.wrenchFQ), c.forceRates(Eigen::MatrixXd::Zero(dof, 2 * n)));
     for (std::size_t e = 0; e < G.a.size(); ++e) G.a[e] += own.a[e];
   }
   return G;

@@ -86,9 +86,11 @@ RotatedCable rotatedCable(const Robot& robot, int i, const Interval& a, const In
 // unit of pose).
 struct PoseStiffness {
   IntervalMatrix GX;
-  // G_p, formed on demand from the cables kept below (the pose cell's sensitivities want it;
-  // its tests do not).
-  IntervalMatrix Gp() const;
+  // C G_X and C G_p for a point preconditioner C (dof x dof), formed from the cables kept below
+  // with C applied to each cable's wrench directions before their product with its stiffness,
+  // an interval matrix: tighter than C times the sums over the cables.
+  IntervalMatrix preconditionedGX(const Eigen::MatrixXd& C) const;
+  IntervalMatrix preconditionedGp(const Eigen::MatrixXd& C) const;
   // (G_X S + G_p) M for a point tangent S (dof x 2n) along the parameter directions M (2n x m,
   // a cell's), summed cable by cable as
   //   sum_i wrenchX_i S M + (wrenchF_i Q_i) K_i (Q_i^T J_i S M - the cable's own rates along M):

@@ -134,23 +134,24 @@ Certification expectCertifiedAtSampledPoints(const ExtremaProblem& p, double alp
   return c;
 }
 
-TEST(Cover, LengthsWiderThanTheModulisStretchAreCertifiedInThePose) {
-  // E 5 % and L0 +-1 mm: the lengths' range 7.7 times the stretch the moduli's makes. The tube
-  // fails on the box, and every cell is a pose cell (193 of them; 652 where the tube's failures
-  // chose the cuts, 1635 before the curvature's terms were preconditioned one by one).
+TEST(Cover, StiffCablesWithModuliAndLengthsTogetherAreCertifiedInThePose) {
+  // E 5 % and L0 +-1 mm: the tube fails on the box, and the cell proves its pieces (36 of them;
+  // 593 where the cell's curvature and stiffness were preconditioned as sums, 1635 where the
+  // tube's failures chose the cuts).
   const ExtremaProblem p = test::problemOf("cogiro8-dyneema-E5-L0-1mm");
   ASSERT_EQ(p.box.size(), 16);
   const Certification c = expectCertifiedAtSampledPoints(p, 1e-9);
   EXPECT_EQ(c.cover.poseCells, static_cast<long>(c.cover.cells.size()));
-  EXPECT_LT(c.cover.cells.size(), 400u);
+  EXPECT_LT(c.cover.cells.size(), 100u);
 }
 
-TEST(Cover, ModuliWiderThanTheLengthsAreCertifiedByTubes) {
-  // E 20 % and L0 +-0.1 mm: the moduli's stretch 6 times the lengths' range. The tube's cuts
-  // make 137 tubes; the pose cell's would make ~1000 cells, whose search takes ten times as long.
+TEST(Cover, WideModuliWithShortLengthsAreCertifiedInThePoseToo) {
+  // E 20 % and L0 +-0.1 mm, where the moduli move the forces six times as much as the lengths:
+  // the pieces of the failed tube are the cell's too (94 cells; trying tubes on them and cutting
+  // where those failed, 64 cells of which 14 tubes, in nearly three times the time).
   const Certification c = expectCertifiedAtSampledPoints(cogiroModuliAndLengths(0.2, 1e-4), 1e-9);
-  EXPECT_EQ(c.cover.poseCells, 0);
-  EXPECT_LT(c.cover.cells.size(), 300u);
+  EXPECT_EQ(c.cover.poseCells, static_cast<long>(c.cover.cells.size()));
+  EXPECT_LT(c.cover.cells.size(), 200u);
 }
 
 TEST(Cover, SaggingStiffCablesWithLengthErrorsAreCertifiedByTubes) {
