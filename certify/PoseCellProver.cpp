@@ -544,7 +544,8 @@ class PoseProver {
       // diagonal: the Krawczyk image fixed + (I - C G_X) W, unique where it lies inside W.
       // C applied cable by cable (preconditionedGX): CoGiRo, E in [0.95 E, E] and L0 +-1 mm, 36
       // cells in 71 tries, 157 in 313 with C times the sum; every L0 +-2 mm, 485 in 807, 701 in
-      // 1239; E in [0.8 E, E] with L0 +-0.25 mm, 249 in 497, 3052 in 6103.
+      // 1239; E in [0.8 E, E] with L0 +-0.25 mm, cut where its tubes failed, 249 in 497, 3052 in
+      // 6103.
       const IntervalMatrix CGX = s.preconditionedGX(c_.C);
       if (const auto K = solvedRowByRow(CGX, fixed, c_.W)) {
         if (insideInterior(*K, c_.W) && certainlyHMatrix(CGX, c_.W)) {
