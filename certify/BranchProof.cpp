@@ -55,16 +55,16 @@ constexpr double kStiffStrain = 0.01;
 // share w^2 L^3 / (12 T^3) below L / EA: 0.001 of it on CoGiRo, 0 on aramid at 100 kg), it
 // proves boxes about twice as wide as the tube's, and a tube that fails costs more than a cell
 // (CoGiRo, every L0 +-2 mm, the central 30 to 50 %: a failing tube 14 to 23 ms, a cell 9 ms), so
-// it goes alone there. With moduli too the tube's boxes are the wider ones, and where the sag
-// dominates (aramid at 1 kg: 86 to 330 times the elastic part) only the tube proves. With moduli
-// too, on taut cables, the tube proves a box whose lengths are narrow (a region's); where it
-// fails, the cell is what proves the pieces, cut where it failed, the pieces' tubes skipped
-// (TubeThenCell). CoGiRo, 8 cables, E in [(1 - e) E, E] and every L0 +-l, cells / tries and
-// seconds (`certify`), with the tube's cuts and tubes on the pieces, then as now: e 10 %,
-// l 0.5 mm, 32 / 63 in 0.51 s, 24 / 47 in 0.26 s; e 20 %, l 0.25 mm, 249 / 497 in 3.5 s,
-// 728 / 1455 in 2.7 s; e 20 %, l 0.1 mm, 64 / 127 in 1.4 s (14 of them tubes), 94 / 187 in
-// 0.53 s. With e 5 %, l 1 mm no tube proved a piece even before the cell's curvature and
-// stiffness were preconditioned term by term (593 cells), each failed tube costing the time of
+// it goes alone there. Where the sag dominates (aramid at 1 kg: 86 to 330 times the elastic
+// part) only the tube proves; the cell comes after it, the tube's failure choosing the cuts
+// (AfterTube). With moduli too, on taut cables, the tube goes first, for it proves a box whose
+// lengths are narrow (a region's); where it fails, the cell is what proves the pieces, cut where
+// it failed, the pieces' tubes skipped (TubeThenCell). CoGiRo, 8 cables, E in [(1 - e) E, E] and
+// every L0 +-l, cells / tries and seconds (`certify`), with the tube's cuts and tubes on the
+// pieces, then as now: e 10 %, l 0.5 mm, 32 / 63 in 0.51 s, 24 / 47 in 0.26 s; e 20 %, l 0.25 mm,
+// 249 / 497 in 3.5 s, 728 / 1455 in 2.7 s; e 20 %, l 0.1 mm, 64 / 127 in 1.4 s (14 of them tubes),
+// 94 / 187 in 0.53 s. With e 5 %, l 1 mm no tube proved a piece even before the cell's curvature
+// and stiffness were preconditioned term by term (593 cells), each failed tube costing the time of
 // four cells.
 enum class PoseCellOrder { Never, AfterTube, TubeThenCell, Alone };
 

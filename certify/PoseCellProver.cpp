@@ -449,16 +449,16 @@ class PoseProver {
       const auto F = axisForces(Q, an);
       const CableGeometry g = alongLine_->cable(i, F[0], F[1]);
       // C w_F Q K: the preconditioned wrench per unit of the cable's residual (dof x 2).
-      const IntervalMatrix WK = product(times(c_.C, product(g.wrenchF, pointMatrix(Q))), rc.K);
+      const IntervalMatrix CWK = product(times(c_.C, product(g.wrenchF, pointMatrix(Q))), rc.K);
       IntervalVector rho = centreResidual_[i];
       for (int p = 0; p < 2; ++p)
         for (int a : all_) rho[p] += centreSlope_[i](p, a) * t_[a];
-      for (int o = 0; o < dof_; ++o) total[o] -= WK(o, 0) * rho[0] + WK(o, 1) * rho[1];
+      for (int o = 0; o < dof_; ++o) total[o] -= CWK(o, 0) * rho[0] + CWK(o, 1) * rho[1];
       const LineForms& forms = lineForms_[i];
       for (std::size_t ab = 0; ab < pairs; ++ab)
         for (int o = 0; o < dof_; ++o) {
           wrench[ab][o] += forms.wrench[ab][o];
-          pair[ab][o] -= WK(o, 0) * forms.rho[ab][0] + WK(o, 1) * forms.rho[ab][1];
+          pair[ab][o] -= CWK(o, 0) * forms.rho[ab][0] + CWK(o, 1) * forms.rho[ab][1];
         }
     }
     for (std::size_t ab = 0; ab < pairs; ++ab) {

@@ -310,7 +310,7 @@ IntervalMatrix times(const Eigen::MatrixXd& C, const IntervalMatrix& A) {
 }
 
 IntervalVector times(const Eigen::MatrixXd& C, const IntervalVector& v) {
-  IntervalVector R(static_cast<int>(C.rows()), Interval(0.0));
+  IntervalVector R(static_cast<std::size_t>(C.rows()), Interval(0.0));
   for (std::size_t l = 0; l < v.size(); ++l) {
     if (exactlyZero(v[l])) continue;
     for (std::size_t i = 0; i < R.size(); ++i) R[i] += C(i, l) * v[l];
