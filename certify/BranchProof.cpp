@@ -117,7 +117,6 @@ std::shared_ptr<const BranchProof> proveInOrder(const SquareSystem& system,
     cellFailure.lowestCorner = failure->lowestCorner;
   }
   *failure = std::move(cellFailure);
-  failure->tubeSpent = true;
   return nullptr;
 }
 
@@ -128,10 +127,11 @@ std::shared_ptr<const BranchProof> proveBranch(const SquareSystem& system,
                                                const Eigen::VectorXd& u, TubeFailure* failure,
                                                const RemainderHint* hint, bool cellAlone) {
   const PoseCellOrder order = poseCellOrder(system, P, u);
-  if (!cellAlone || order != PoseCellOrder::TubeThenCell)
-    return proveInOrder(system, P, u, failure, hint, order);
-  auto proof = proveInOrder(system, P, u, failure, hint, PoseCellOrder::Alone);
-  if (!proof && failure) failure->tubeSpent = true;
+  const bool spent = order == PoseCellOrder::TubeThenCell;
+  auto proof =
+      proveInOrder(system, P, u, failure, hint, spent && cellAlone ? PoseCellOrder::Alone : order);
+  // Its tube failed, or was skipped on a piece: the pieces are the cell's.
+  if (!proof && failure && spent) failure->tubeSpent = true;
   return proof;
 }
 

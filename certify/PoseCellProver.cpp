@@ -129,7 +129,7 @@ class PoseProver {
     }
     const PoseStiffness s = poseStiffness(geometry, rotated, frames_);
     atCentreCables_ = rotated;
-    const Eigen::PartialPivLU<Eigen::MatrixXd> g(midpoint(s.GX));
+    const Eigen::PartialPivLU<Eigen::MatrixXd> g(midpoint(s.GX()));
     if (!(g.rcond() > 1e-15)) {
       why = "the robot's stiffness is singular at the box's centre";
       return false;
@@ -461,10 +461,7 @@ class PoseProver {
           pair[ab][o] -= CWK(o, 0) * forms.rho[ab][0] + CWK(o, 1) * forms.rho[ab][1];
         }
     }
-    for (std::size_t ab = 0; ab < pairs; ++ab) {
-      const IntervalVector w = times(c_.C, wrench[ab]);
-      for (int o = 0; o < dof_; ++o) pair[ab][o] += w[o];
-    }
+    for (std::size_t ab = 0; ab < pairs; ++ab) addTimes(pair[ab], c_.C, wrench[ab]);
     const IntervalVector q = quadraticForm(
         all_, t_, dof_, [&](std::size_t a, std::size_t b) { return pair[pairIndex(a, b)]; });
     for (int o = 0; o < dof_; ++o) total[o] += q[o];

@@ -286,23 +286,18 @@ IntervalMatrix pointMatrix(const Eigen::MatrixXd& A) {
 PoseStiffness poseStiffness(const std::vector<CableGeometry>& geometry,
                             const std::vector<RotatedCable>& cables,
                             const std::vector<Eigen::Matrix2d>& frames) {
-  const int n = static_cast<int>(geometry.size()), dof = geometry.front().end.J.cols;
+  const int n = static_cast<int>(geometry.size());
   PoseStiffness s;
-  s.GX = IntervalMatrix(dof, dof);
   for (int i = 0; i < n; ++i) {
     const CableGeometry& g = geometry[i];
     const RotatedCable& c = cables[i];
-    const IntervalMatrix& K = c.K;
     const IntervalMatrix A = timesRight(g.wrenchF, frames[i]);  // wrenchF Q
     const IntervalMatrix QtJ = times(frames[i].transpose(), g.end.J);
-    const IntervalMatrix B = product(K, QtJ);  // K Q^T J
-    const IntervalMatrix AB = product(A, B);
-    for (std::size_t e = 0; e < s.GX.a.size(); ++e) s.GX.a[e] += g.wrenchX.a[e] + AB.a[e];
     PoseStiffness::Cable kept;
     kept.index = i;
     kept.wrenchX = g.wrenchX;
     kept.wrenchFQ = A;
-    kept.K = K;
+    kept.K = c.K;
     kept.QtJ = QtJ;
     for (int p = 0; p < 2; ++p) {
       kept.dL0[p] = c.dL0[p];
@@ -336,8 +331,13 @@ IntervalMatrix PoseStiffness::Cable::forceRates(const IntervalMatrix& dX) const 
   return stretchRates(product(QtJ, dX), nullptr);
 }
 
+IntervalMatrix PoseStiffness::GX() const {
+  const int dof = cables.front().QtJ.cols;
+  return preconditionedGX(Eigen::MatrixXd::Identity(dof, dof));
+}
+
 IntervalMatrix PoseStiffness::preconditionedGX(const Eigen::MatrixXd& C) const {
-  const int dof = GX.rows;
+  const int dof = cables.front().QtJ.cols;
   IntervalMatrix wrenchX(dof, dof), G(dof, dof);
   for (const Cable& c : cables) {
     for (std::size_t e = 0; e < wrenchX.a.size(); ++e) wrenchX.a[e] += c.wrenchX.a[e];
@@ -350,7 +350,7 @@ IntervalMatrix PoseStiffness::preconditionedGX(const Eigen::MatrixXd& C) const {
 }
 
 IntervalMatrix PoseStiffness::preconditionedGp(const Eigen::MatrixXd& C) const {
-  const int n = static_cast<int>(cables.size()), dof = GX.rows;
+  const int n = static_cast<int>(cables.size()), dof = cables.front().QtJ.cols;
   IntervalMatrix G(dof, 2 * n);
   for (const Cable& c : cables) {
     // The cable's own rates alone (the pose held).

@@ -85,10 +85,10 @@ RotatedCable rotatedCable(const Robot& robot, int i, const Interval& a, const In
 // and what each cable's force rates are made of (its rotated forces move by K_i Q_i^T J_i per
 // unit of pose).
 struct PoseStiffness {
-  IntervalMatrix GX;
-  // C G_X and C G_p for a point preconditioner C (dof x dof), formed from the cables kept below
-  // with C applied to each cable's wrench directions before their product with its stiffness,
-  // an interval matrix: tighter than C times the sums over the cables.
+  // G_X, and C G_X and C G_p for a point preconditioner C (dof x dof), formed on demand from the
+  // cables kept below with C applied to each cable's wrench directions before their product with
+  // its stiffness, an interval matrix: tighter than C times the sums over the cables.
+  IntervalMatrix GX() const;
   IntervalMatrix preconditionedGX(const Eigen::MatrixXd& C) const;
   IntervalMatrix preconditionedGp(const Eigen::MatrixXd& C) const;
   // (G_X S + G_p) M for a point tangent S (dof x 2n) along the parameter directions M (2n x m,

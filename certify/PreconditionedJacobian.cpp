@@ -309,15 +309,6 @@ IntervalMatrix times(const Eigen::MatrixXd& C, const IntervalMatrix& A) {
   return R;
 }
 
-IntervalVector times(const Eigen::MatrixXd& C, const IntervalVector& v) {
-  IntervalVector R(static_cast<std::size_t>(C.rows()), Interval(0.0));
-  for (std::size_t l = 0; l < v.size(); ++l) {
-    if (exactlyZero(v[l])) continue;
-    for (std::size_t i = 0; i < R.size(); ++i) R[i] += C(i, l) * v[l];
-  }
-  return R;
-}
-
 IntervalMatrix contractionEnclosure(const SquareSystem& sys, const IntervalVector& U,
                                     const IntervalParameters& P, const Eigen::MatrixXd& C) {
   const int n = sys.cableCount(), N = sys.size(), np = parameterColumns(P), V = N + np;

@@ -39,8 +39,6 @@ SecondDerivatives secondDerivativesInFrames(const SquareSystem& system, const In
 
 // C A for a point matrix C, rounded outward.
 IntervalMatrix times(const Eigen::MatrixXd& C, const IntervalMatrix& A);
-// C v for a point matrix C, rounded outward.
-IntervalVector times(const Eigen::MatrixXd& C, const IntervalVector& v);
 // A T for a point matrix T, rounded outward.
 IntervalMatrix timesRight(const IntervalMatrix& A, const Eigen::MatrixXd& T);
 
