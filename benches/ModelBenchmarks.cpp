@@ -100,6 +100,9 @@ BENCHMARK_CAPTURE(VertexEnumeration, winches256, "paper-nitrile-winches-1mm")
 BENCHMARK_CAPTURE(VertexEnumeration, cogiroE5L0_1mm, "cogiro8-dyneema-E5-L0-1mm")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+BENCHMARK_CAPTURE(VertexEnumeration, cogiroE10L0_1mm, "cogiro8-dyneema-E10-L0-1mm")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 // The vertices of E with L0 +-5 mm (256): the price of that box's proof is measured against it.
 BENCHMARK_CAPTURE(VertexEnumeration, nitrileEL0_5mm, "paper-nitrile-E-L0-5mm")
     ->Unit(benchmark::kMillisecond);
@@ -265,6 +268,11 @@ BENCHMARK_CAPTURE(Certification, cogiroL0_2mm, "cogiro8-dyneema-L0-2mm")
 BENCHMARK_CAPTURE(Certification, cogiroE5L0_1mm, "cogiro8-dyneema-E5-L0-1mm")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+// The same with E 10 %, hundreds of cells: one run takes seconds.
+BENCHMARK_CAPTURE(Certification, cogiroE10L0_1mm, "cogiro8-dyneema-E10-L0-1mm")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 // The IK family with Fz_1 in [-20, -19] N under E in [0.8 E, E]: each cell's lengths enclosed by
 // a proof of the IK system; against the box at its start member alone (paper-nitrile-1kg).
 BENCHMARK_CAPTURE(Certification, ikFamily1N, "paper-nitrile-ik-family-1N")

@@ -9,12 +9,38 @@
 
 namespace cdpr {
 
+IntervalVector PairForm::over(const std::vector<Interval>& d) const {
+  IntervalVector total(static_cast<std::size_t>(V.rows()), Interval(0.0));
+  int column = 0;
+  for (std::size_t a = 0; a < along.size(); ++a)
+    for (std::size_t b = a; b < along.size(); ++b, ++column) {
+      const Interval& x = d[along[a]];
+      const Interval weight = a == b ? 0.5 * sqr(x) : x * d[along[b]];  // both orders of a != b
+      if (exactlyZero(weight)) continue;
+      for (int r = 0; r < V.rows(); ++r) total[r] += V(r, column) * weight;
+    }
+  return total;
+}
+
+Eigen::VectorXd PairForm::at(const Eigen::VectorXd& d) const {
+  Eigen::VectorXd total = Eigen::VectorXd::Zero(V.rows());
+  int column = 0;
+  for (std::size_t a = 0; a < along.size(); ++a)
+    for (std::size_t b = a; b < along.size(); ++b, ++column) {
+      const double weight = a == b ? 0.5 * d[along[a]] * d[along[a]] : d[along[a]] * d[along[b]];
+      total += V.col(column) * weight;
+    }
+  return total;
+}
+
 std::vector<Interval> PoseCell::offsets(const IntervalParameters& Q) const {
   return coordinateOffsets(Q, coordinates, box);
 }
 
 IntervalVector PoseCell::pose(const IntervalParameters& Q) const {
-  IntervalVector x = affine(X, S, offsets(Q));
+  const std::vector<Interval> d = offsets(Q);
+  IntervalVector x = affine(X, S, d);
+  if (!curve.empty()) addTo(x, curve.over(d));
   for (std::size_t j = 0; j < x.size(); ++j) x[j] += W[j];
   return x;
 }
@@ -48,18 +74,24 @@ Eigen::VectorXd PoseCell::predict(const SquareSystem& system, const CableParamet
     dp[n + i] = 1.0 / p.E[i] - coordinates[n + i];
   }
   Eigen::VectorXd u(system.size());
-  const Eigen::VectorXd x = X + S * dp;
+  Eigen::VectorXd x = X + S * dp;
+  if (!curve.empty()) x += curve.at(dp);
   for (int j = 0; j < dof; ++j) u[j] = x[j] / system.columnScale(j);
-  for (int i = 0; i < n; ++i)
-    u.segment(dof + 2 * i, 2) =
-        cables[i].Q * (cables[i].A + cables[i].S * dp) / system.scaling().force;
+  for (int i = 0; i < n; ++i) {
+    const Cable& c = cables[i];
+    Eigen::Vector2d an = c.A + c.S * dp;
+    if (!c.curve.empty()) an += c.curve.at(dp);
+    u.segment(dof + 2 * i, 2) = c.Q * an / system.scaling().force;
+  }
   return u;
 }
 
 bool PoseCell::uniqueAt(const SquareSystem& system, const IntervalParameters& q,
                         const IntervalVector& U) const {
   if (uniqueIn.empty()) return false;
-  const IntervalVector slice = affine(X, S, offsets(q));
+  const std::vector<Interval> d = offsets(q);
+  IntervalVector slice = affine(X, S, d);
+  if (!curve.empty()) addTo(slice, curve.over(d));
   for (int j = 0; j < system.dof(); ++j)
     if (!uniqueIn[j].contains(U[j] * system.columnScale(j) - slice[j])) return false;
   for (int j : system.positiveVariables())

@@ -3,11 +3,12 @@
 // the cables' bounded, positive stiffnesses) instead of their flexibilities, which grow without
 // bound as a stiff cable passes from taut to sagging.
 //
-//   X(p) in X~ + S (p - p~) + W,   F_i(p) in Q_i (A_i + S_i (p - p~) + T_i W + Y_i),
+//   X(p) in X~ + S d + X''(d) + W,   F_i(p) in Q_i (A_i + S_i d + F_i''(d) + T_i W + Y_i),
 //
 // X the pose [m, rad], F_i = (Fx_i, Fz_i) [N] = Q_i (a, n) in the cable's chord frame Q_i,
-// p = (L0 [m], kappa = 1/E [1/Pa]) per cable (a cable is linear in its compliance), S and S_i the
-// branch's tangent at the box's centre p~, T_i the forces' rate in the pose there. Two levels of
+// p = (L0 [m], kappa = 1/E [1/Pa]) per cable (a cable is linear in its compliance), d = p - p~,
+// S and S_i the branch's tangent at the box's centre p~, X''(d) and F_i''(d) its second-order
+// terms there (on an axis cell; none on a slice), T_i the forces' rate in the pose. Two levels of
 // parametric tests prove it, each preconditioned system's rows solved one after the other
 // (certify/HansenSengupta; a Krawczyk image where a diagonal is not proven positive):
 // - every cable: for every p in P and every offset w in W, exactly one force in its slice solves
@@ -54,20 +55,38 @@ ParameterCell axisCell(const IntervalParameters& P);
 ParameterCell parallelotopeCell(const IntervalParameters& within, const CableParameters& centre,
                                 const Eigen::MatrixXd& M, const std::vector<Interval>& T);
 
+// A quadratic form in the offsets d of some parameter coordinates, 1/2 sum_kl V_kl d_k d_l (k, l
+// over `along`): V's columns are the pairs k <= l in the order (0, 0), (0, 1), ..., (1, 1), ...
+// (a pair k != l stands for both its orders), its rows the form's components. None when V has no
+// columns.
+struct PairForm {
+  std::vector<int> along;
+  Eigen::MatrixXd V;
+  bool empty() const { return V.cols() == 0; }
+  // Encloses the form over the offsets d (every coordinate's; those not along are ignored).
+  IntervalVector over(const std::vector<Interval>& d) const;
+  // The same at point offsets.
+  Eigen::VectorXd at(const Eigen::VectorXd& d) const;
+};
+
 struct PoseCell {
   IntervalParameters box;           // P, the hull of the cell it was proven on (ParameterCell)
   std::vector<double> coordinates;  // p~ in (L0, kappa), kappa~ = 1 / E~
   Eigen::VectorXd X;                // X~, the pose at p~ [m, rad]
   Eigen::MatrixXd S;                // dX/dp at p~: dof x 2n, columns L0_1..L0_n, kappa_1..kappa_n
-  IntervalVector W;                 // proven remainder: every pose of the slice lies here
-  IntervalVector uniqueIn;          // the remainder the pose's test was applied to
-  Eigen::MatrixXd C;                // ~ G_X(X~, p~)^-1
+  // The branch's second derivatives at p~ along the cell's coordinates [m, rad per unit^2], when
+  // the cell predicts the branch to second order (an axis cell): X~ + S d + curve(d) + W.
+  PairForm curve;
+  IntervalVector W;         // proven remainder: every pose of the slice lies here
+  IntervalVector uniqueIn;  // the remainder the pose's test was applied to
+  Eigen::MatrixXd C;        // ~ G_X(X~, p~)^-1
   // Every cable's forces in its chord frame: (Fx, Fz) = Q (a, n),
-  //   (a, n)(p) in A + S (p - p~) + T W + Y.
+  //   (a, n)(p) in A + S (p - p~) + curve(p - p~) + T W + Y.
   struct Cable {
     Eigen::Matrix2d Q;  // the chord frame at p~
     Eigen::Vector2d A;  // (a, n) at p~ [N]
     Eigen::MatrixXd S;  // d(a, n)/dp at p~: 2 x 2n
+    PairForm curve;     // its second derivatives at p~ along the same coordinates as the pose's
     Eigen::MatrixXd T;  // d(a, n)/dX at p~: 2 x dof
     IntervalVector Y;   // proven remainder (2)
   };
@@ -80,7 +99,7 @@ struct PoseCell {
   std::vector<std::array<Interval, 2>> forces(const IntervalParameters& Q) const;
   // The same as scaled unknowns of the square system (SquareSystem's order).
   IntervalVector enclosure(const SquareSystem& system, const IntervalParameters& Q) const;
-  // The tangent's prediction of the scaled unknowns at p.
+  // The cell's prediction of the scaled unknowns at p (the tangent and curve).
   Eigen::VectorXd predict(const SquareSystem& system, const CableParameters& p) const;
   // Whether every solution in the scaled box U at the point q of the cell's box is the cell's:
   // U's pose lies where the cell proved its pose unique and U's horizontal forces are positive.

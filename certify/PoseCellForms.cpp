@@ -25,9 +25,14 @@ void addTimes(IntervalVector& v, const Eigen::MatrixXd& A, const IntervalVector&
       if (A(r, k) != 0) v[r] += A(r, k) * w[k];
 }
 
+void addTo(IntervalVector& v, const IntervalVector& w) {
+  for (std::size_t r = 0; r < v.size(); ++r) v[r] += w[r];
+}
+
 std::array<Interval, 2> rotatedForces(const PoseCell::Cable& c, const std::vector<Interval>& d,
                                       const IntervalVector& w, const IntervalVector& y) {
   IntervalVector an = affine(c.A, c.S, d);
+  if (!c.curve.empty()) addTo(an, c.curve.over(d));
   addTimes(an, c.T, w);
   return {an[0] + y[0], an[1] + y[1]};
 }
@@ -73,7 +78,12 @@ Interval rotatedForceDirection(const PoseCell::Cable& c, const std::vector<Inter
                                const IntervalVector& w, const IntervalVector& y,
                                const Interval& a) {
   if (!certainlyPositive(a) || !(c.A[0] > 0)) return Interval::entire();
-  std::vector<ForceTerm> terms{{c.A[0], c.A[1], Interval(1.0)}, {1, 0, y[0]}, {0, 1, y[1]}};
+  // The curve's range joins the remainder's: its pairs as terms of their own, which keep its a
+  // and n together, cost 136 terms on 16 parameters and prove as much (CoGiRo, E 10 % and every
+  // L0 +-1 mm: 148 cells against 163, in 10 % more time).
+  IntervalVector r = y;
+  if (!c.curve.empty()) addTo(r, c.curve.over(d));
+  std::vector<ForceTerm> terms{{c.A[0], c.A[1], Interval(1.0)}, {1, 0, r[0]}, {0, 1, r[1]}};
   for (int k = 0; k < c.S.cols(); ++k)
     if (!exactlyZero(d[k])) terms.push_back({c.S(0, k), c.S(1, k), d[k]});
   for (int k = 0; k < c.T.cols(); ++k) terms.push_back({c.T(0, k), c.T(1, k), w[k]});
@@ -199,20 +209,20 @@ std::array<Interval, 2> residualSecondDerivative(const RotatedHessians& He,
   return rho;
 }
 
-std::vector<Interval> pairSecondDerivatives(const IntervalMatrix& H, const Eigen::MatrixXd& S,
-                                            const Eigen::MatrixXd& Fp) {
-  const int dof = static_cast<int>(S.rows()), m = static_cast<int>(S.cols());
-  const bool forces = Fp.cols() > 0;
+std::vector<Interval> pairSecondDerivatives(const IntervalMatrix& H, const IntervalMatrix& S,
+                                            const IntervalMatrix& Fp) {
+  const int dof = S.rows, m = S.cols;
+  const bool forces = Fp.cols > 0;
   // XX S + XF F' column by column, and XF F' alone for the pair's other order.
   IntervalMatrix HS(dof, m), HF(dof, m);
   for (int x = 0; x < dof; ++x)
     for (int k = 0; k < m; ++k) {
       Interval s(0.0), f(0.0);
       for (int y = 0; y < dof; ++y)
-        if (S(y, k) != 0) s += H(x, y) * S(y, k);
+        if (!exactlyZero(S(y, k))) s += H(x, y) * S(y, k);
       if (forces)
         for (int g = 0; g < 2; ++g)
-          if (Fp(g, k) != 0) f += H(x, dof + g) * Fp(g, k);
+          if (!exactlyZero(Fp(g, k))) f += H(x, dof + g) * Fp(g, k);
       HS(x, k) = s + f;
       HF(x, k) = f;
     }
@@ -223,8 +233,8 @@ std::vector<Interval> pairSecondDerivatives(const IntervalMatrix& H, const Eigen
     for (int l = k; l < m; ++l) {
       Interval v(0.0);
       for (int x = 0; x < dof; ++x) {
-        if (S(x, k) != 0) v += S(x, k) * HS(x, l);
-        if (forces && S(x, l) != 0) v += S(x, l) * HF(x, k);
+        if (!exactlyZero(S(x, k))) v += S(x, k) * HS(x, l);
+        if (forces && !exactlyZero(S(x, l))) v += S(x, l) * HF(x, k);
       }
       pairs.push_back(v);
     }

@@ -19,13 +19,22 @@ IntervalVector affine(const Eigen::VectorXd& centre, const Eigen::MatrixXd& A,
                       const std::vector<Interval>& d);
 // v += A w.
 void addTimes(IntervalVector& v, const Eigen::MatrixXd& A, const IntervalVector& w);
+// v += w.
+void addTo(IntervalVector& v, const IntervalVector& w);
 
-// A cable's rotated forces A + S d + T w + y, and the same in the axes, Q (a, n).
+// The column of the pair a <= b of m directions in the order (0, 0), (0, 1), ..., (0, m - 1),
+// (1, 1), ...
+inline std::size_t pairColumn(std::size_t a, std::size_t b, std::size_t m) {
+  return a * m - a * (a - 1) / 2 + (b - a);
+}
+
+// A cable's rotated forces A + S d + curve(d) + T w + y, and the same in the axes, Q (a, n).
 std::array<Interval, 2> rotatedForces(const PoseCell::Cable& c, const std::vector<Interval>& d,
                                       const IntervalVector& w, const IntervalVector& y);
 // The range of n / a over the same forces (a the hull of their a, certainly positive; otherwise
 // the whole line), enclosed: a side that cannot be proven is left open. The forces' hull loses
-// that a and n move together; n - t a over the forces themselves keeps it.
+// that a and n move together; n - t a over the forces themselves keeps it (but for the curve's
+// and the remainder's ranges).
 Interval rotatedForceDirection(const PoseCell::Cable& c, const std::vector<Interval>& d,
                                const IntervalVector& w, const IntervalVector& y, const Interval& a);
 std::array<Interval, 2> axisForces(const Eigen::Matrix2d& Q, const std::array<Interval, 2>& an);
@@ -70,7 +79,8 @@ RotatedHessians hessiansInCompliance(const Robot& robot, int i, const std::array
 
 // The second derivative of a cable's residual rho = Q^T (e(a, n, L0, kappa) - (h, v)(X)) along
 // two directions: vk, vl of the cable's own arguments; geo the end point's (h, v) along the
-// pose's two directions (pairSecondDerivatives of its Hessians).
+// pose's two directions (pairSecondDerivatives of its Hessians). The directions may be intervals
+// (along a curve, whose direction changes over the cell).
 std::array<Interval, 2> residualSecondDerivative(const RotatedHessians& He,
                                                  const std::array<Interval, 2>& geo,
                                                  const Eigen::Matrix2d& Q,
@@ -83,8 +93,8 @@ std::array<Interval, 2> residualSecondDerivative(const RotatedHessians& He,
 // depend on F); the second derivatives in F are not taken (the wrench and the end point are
 // linear in the forces or do not depend on them). H S is formed once, so that each pair costs
 // dof products instead of dof^2.
-std::vector<Interval> pairSecondDerivatives(const IntervalMatrix& H, const Eigen::MatrixXd& S,
-                                            const Eigen::MatrixXd& Fp);
+std::vector<Interval> pairSecondDerivatives(const IntervalMatrix& H, const IntervalMatrix& S,
+                                            const IntervalMatrix& Fp);
 
 // 1/2 sum_kl v_kl d_k d_l over the wide offsets, from the pairs k <= l (value(a, b) gives v for
 // the pair of wide offsets a <= b; a pair k != l stands for both its orders).

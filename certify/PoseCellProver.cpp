@@ -26,12 +26,26 @@ class PoseProver {
         mid_(cell.centre),
         M_(cell.directions),
         t_(cell.extents),
-        tZero_(cell.extents.size(), Interval(0.0)) {
+        tZero_(cell.extents.size(), Interval(0.0)),
+        curved_(!cell.sliced && bendsTheBranch(cell.directions)) {
     c_.box = cell.hull;
     c_.coordinates = coordinatesOf(mid_);
     if (cell.sliced) hullOffsets_ = c_.offsets(P_);
     for (const Interval& E : P_.E) kappa_.push_back(1.0 / E);
     for (int a = 0; a < static_cast<int>(t_.size()); ++a) all_.push_back(a);
+  }
+
+  // Whether the cell's directions move both a length and a compliance (L0 rows, then kappa):
+  // a cable's stretch kappa L0 T / A then bends the branch through its tension's rate times its
+  // compliance's offset, and predicting the branch to second order pays. CoGiRo, E in
+  // [0.8 E, E] with every L0 +-0.25 mm: 49 cells in 97 tries with the curve, 728 in 1455 on the
+  // tangent. With lengths alone the branch bends little and the tangent's line, whose pairs the
+  // jets seeded along it give narrower: every L0 +-2 mm, 485 cells in 807 tries on the tangent,
+  // 731 in 1229 with the curve.
+  static bool bendsTheBranch(const Eigen::MatrixXd& M) {
+    const int n = static_cast<int>(M.rows()) / 2;
+    return M.cols() > 0 && (M.topRows(n).array() != 0).any() &&
+           (M.bottomRows(n).array() != 0).any();
   }
 
   std::optional<PoseCell> prove(TubeFailure* failure) {
@@ -69,6 +83,12 @@ class PoseProver {
   }
 
  private:
+  // Every cable's second derivatives along the cell's predicted branch, for each pair of
+  // directions a <= b: its residual's (2) and its wrench's at the prediction's forces (dof).
+  struct LineForms {
+    std::vector<IntervalVector> rho, wrench;
+  };
+
   // The parameter coordinate (L0, then kappa: H_p's columns) along which cable i's force turns
   // most over the cell relative to its chord frame: n / a moves by (S1 - t0 S0) / a per unit.
   int turningColumn(int i) const {
@@ -142,7 +162,58 @@ class PoseProver {
       alongCell_.push_back(cable);
       alongCell_.back().S = cable.S * M_;
     }
+    if (curved_) curveAtCentre(tangent);
     return true;
+  }
+
+  // The branch's second derivatives at the centre along every pair of the cell's directions, so
+  // that the cell predicts it to second order and its remainders hold the third order alone:
+  // H_u U''_ab = -H''(z_a, z_b), z_a = (dU/dt_a, M_a) the tangent's direction in (u, p), H'' by
+  // central differences of H's Jacobian along each z_b. In doubles: a guess the proof decides,
+  // as the tangent is. The branch bends most where a stiff cable's modulus and length both vary:
+  // its stretch kappa L0 T / A moves with its compliance's offset times its tension's rate.
+  void curveAtCentre(const Eigen::MatrixXd& tangent) {
+    const int m = static_cast<int>(t_.size());
+    const Eigen::MatrixXd Ut = tangent * M_;  // scaled unknowns per unit of each direction
+    std::vector<Eigen::MatrixXd> bends(m);    // d(H_u Ut + H_p M)/dt_b, N x m
+    for (int b = 0; b < m; ++b) {
+      const double h = 1e-2 * t_[b].magnitude();
+      Eigen::MatrixXd rates[2];
+      for (int side = 0; side < 2; ++side) {
+        const double step = side == 0 ? h : -h;
+        const CableParameters q = parametersAtOffsets(mid_, step * M_.col(b));
+        Eigen::VectorXd r;
+        Eigen::MatrixXd J, Jp;
+        system_.linearize(u_ + step * Ut.col(b), q, r, J, &Jp);
+        toComplianceColumns(Jp, q);
+        rates[side] = J * Ut + Jp * M_;
+      }
+      bends[b] = (rates[0] - rates[1]) / (2 * h);
+    }
+    const int pairs = m * (m + 1) / 2;
+    Eigen::MatrixXd second(system_.size(), pairs);
+    for (int a = 0; a < m; ++a)
+      for (int b = a; b < m; ++b)
+        second.col(static_cast<int>(pairIndex(a, b))) = 0.5 * (bends[b].col(a) + bends[a].col(b));
+    const Eigen::MatrixXd bent = -lu_.solve(second);  // U''_ab in scaled unknowns
+    Eigen::MatrixXd Xpp(dof_, pairs);
+    for (int j = 0; j < dof_; ++j) Xpp.row(j) = bent.row(j) * system_.columnScale(j);
+    curveAlongCell_ = {all_, Xpp};
+    std::vector<int> coordinates;  // an axis cell's direction a is the unit vector of one of them
+    for (int a : all_) {
+      Eigen::Index k;
+      M_.col(a).cwiseAbs().maxCoeff(&k);
+      coordinates.push_back(static_cast<int>(k));
+    }
+    c_.curve = {coordinates, Xpp};
+    const double Fs = system_.scaling().force;
+    for (int i = 0; i < n_; ++i) {
+      const Eigen::MatrixXd Fpp =
+          c_.cables[i].Q.transpose() * bent.middleRows(dof_ + 2 * i, 2) * Fs;
+      c_.cables[i].curve = {coordinates, Fpp};
+      cableCurves_.push_back({all_, Fpp});
+      curveOverCell_.push_back(cableCurves_.back().over(t_));
+    }
   }
 
   // First remainders: twice the Newton correction of the tangent's prediction at the corners
@@ -188,18 +259,26 @@ class PoseProver {
   std::array<Interval, 2> cellForces(int i, Span span, const IntervalVector& w,
                                      const IntervalVector& y) const {
     if (span == Span::Centre) return rotatedForces(alongCell_[i], tZero_, w, y);
-    auto an = rotatedForces(alongCell_[i], t_, w, y);
+    auto an = rotatedForces(alongCell_[i], t_, w, withCurve(i, y));
     if (!hullOffsets_.empty()) {
       const auto overHull = rotatedForces(c_.cables[i], hullOffsets_, w, y);
       for (int p = 0; p < 2; ++p) an[p] = intersect(an[p], overHull[p]);
     }
     return an;
   }
+  // A cable's force remainder y with its curve's range over the cell added: the curve is kept
+  // apart from the cell's cables (alongCell_) and its range formed once.
+  IntervalVector withCurve(int i, const IntervalVector& y) const {
+    if (!curved_) return y;
+    IntervalVector r = y;
+    addTo(r, curveOverCell_[i]);
+    return r;
+  }
   // Cable i's force direction n / a over the same forces, a their along-chord hull.
   Interval cellDirection(int i, Span span, const IntervalVector& w, const IntervalVector& y,
                          const Interval& a) const {
     if (span == Span::Centre) return rotatedForceDirection(alongCell_[i], tZero_, w, y, a);
-    Interval t = rotatedForceDirection(alongCell_[i], t_, w, y, a);
+    Interval t = rotatedForceDirection(alongCell_[i], t_, w, withCurve(i, y), a);
     if (!hullOffsets_.empty())
       t = intersect(t, rotatedForceDirection(c_.cables[i], hullOffsets_, w, y, a));
     return t;
@@ -211,9 +290,11 @@ class PoseProver {
     return rotatedCable(robot_, i, an[0], an[1], P_.L0[i], kappa_[i], frames_[i], false,
                         cellDirection(i, span, w, y, an[0]));
   }
-  // The tangent's poses over the cell, X~ + S (p - p~), in the same two ways.
+  // The branch's predicted poses over the cell, X~ + S (p - p~) + X''(p - p~), in the same two
+  // ways (a slice has no curve).
   IntervalVector cellTangentPoses() const {
     IntervalVector X = affine(c_.X, St_, t_);
+    if (curved_) addTo(X, curveAlongCell_.over(t_));
     if (!hullOffsets_.empty()) {
       const IntervalVector overHull = affine(c_.X, c_.S, hullOffsets_);
       for (int j = 0; j < dof_; ++j) X[j] = intersect(X[j], overHull[j]);
@@ -303,14 +384,16 @@ class PoseProver {
     return M;
   }
 
-  // Every cable's residual on the slice's centre line (w = 0) to second order in d, once per
-  // cell: rho(A + S' d, X~ + S d, p~ + d) in rho~ + rho_d(p~) d + 1/2 sum_kl rho''_kl d_k d_l,
-  // the second derivatives over the centre line's hull (the point tangent: no remainder in it).
-  // The first-order form over the hull instead multiplies the slope's width, which the large
-  // force rates of a stiff cable make wide, by d.
-  void prepareCableForms() {
+  // Every cable's residual on the cell's predicted branch (w = 0) to second order in d, once per
+  // cell: rho(A + S' d + F''(d), X~ + S d + X''(d), p~ + d) in rho~ + rho_d(p~) d +
+  // 1/2 sum_kl rho''_kl d_k d_l, the second derivatives over the prediction's hull (no remainder
+  // in it). The first-order form over the hull instead multiplies the slope's width, which the
+  // large force rates of a stiff cable make wide, by d. Along the curve the second derivatives
+  // vanish at the centre, so that what stays of them is their change over the cell.
+  bool prepareCableForms(std::string& why) {
     const IntervalVector noPose(dof_, Interval(0.0)), noRemainder(2, Interval(0.0));
-    const bool seeded = all_.size() <= static_cast<std::size_t>(PoseGeometry::maxDirections(dof_));
+    const bool seeded =
+        !curved_ && all_.size() <= static_cast<std::size_t>(PoseGeometry::maxDirections(dof_));
     if (seeded)
       alongLine_.emplace(robot_, cellTangentPoses(), St_);
     else
@@ -328,50 +411,201 @@ class PoseProver {
       const Interval ex = e.x - g0.h, ez = e.z - g0.v;
       centreResidual_.push_back({c.Q(0, 0) * ex + c.Q(1, 0) * ez, c.Q(0, 1) * ex + c.Q(1, 1) * ez});
       const auto an = cellForces(i, Span::Cell, noPose, noRemainder);
-      const auto F = axisForces(c.Q, an);
-      const RotatedHessians He =
-          hessiansInCompliance(robot_, i, an, P_.L0[i], kappa_[i], c.Q,
-                               cellDirection(i, Span::Cell, noPose, noRemainder, an[0]));
-      auto direction = [&](int a) {
-        return std::array<Interval, 4>{Interval(along.S(0, a)), Interval(along.S(1, a)),
-                                       Interval(M_(i, a)), Interval(M_(n_ + i, a))};
-      };
-      // The wrench's second derivatives take the forces' point rates too, Q S' (2 x m).
-      const Eigen::MatrixXd rates = c.Q * along.S;
-      std::vector<std::vector<Interval>> geometry;  // h, v, then the wrench's components
+      const Interval direction = cellDirection(i, Span::Cell, noPose, noRemainder, an[0]);
+      std::optional<LineForms> forms;
       if (seeded) {
-        geometry = alongLine_->pairDerivatives(i, F[0], F[1], rates);
+        const RotatedHessians He =
+            hessiansInCompliance(robot_, i, an, P_.L0[i], kappa_[i], c.Q, direction);
+        const auto F = axisForces(c.Q, an);
+        // The wrench's second derivatives take the forces' point rates too, Q S' (2 x m).
+        forms = pairsOf(i, He, alongLine_->pairDerivatives(i, F[0], F[1], c.Q * along.S),
+                        pointMatrix(along.S));
       } else {
-        const std::vector<IntervalMatrix> Hg = alongLine_->hessians(i, F[0], F[1]);
-        const Eigen::MatrixXd none(2, 0);
-        geometry = {pairSecondDerivatives(Hg[0], St_, none),
-                    pairSecondDerivatives(Hg[1], St_, none)};
-        for (int o = 0; o < dof_; ++o)
-          geometry.push_back(pairSecondDerivatives(Hg[2 + o], St_, rates));
+        forms = pairForms(i, *alongLine_, an, P_.L0[i], kappa_[i], direction);
       }
-      const std::vector<Interval>& h = geometry[0];
-      const std::vector<Interval>& v = geometry[1];
-      LineForms forms;
-      for (std::size_t a = 0; a < all_.size(); ++a)
-        for (std::size_t b = a; b < all_.size(); ++b) {
-          const std::size_t ab = pairIndex(a, b);
-          const auto rho = residualSecondDerivative(He, {h[ab], v[ab]}, c.Q, direction(all_[a]),
-                                                    direction(all_[b]));
-          forms.rho.push_back({rho[0], rho[1]});
-          IntervalVector w2(dof_);
-          for (int o = 0; o < dof_; ++o) w2[o] = geometry[2 + o][ab];
-          forms.wrench.push_back(std::move(w2));
-        }
+      if (!forms) {
+        why = "the flexibility of cable " + std::to_string(i + 1) +
+              " is not proven positive on the cell's predicted branch";
+        return false;
+      }
+      const LineForms& f = *forms;
       secondOrder_.push_back(quadraticForm(
-          all_, t_, 2, [&](std::size_t a, std::size_t b) { return forms.rho[pairIndex(a, b)]; }));
-      lineForms_.push_back(std::move(forms));
+          all_, t_, 2, [&](std::size_t a, std::size_t b) { return f.rho[pairIndex(a, b)]; }));
+      beyondSecondOrder_.push_back(curved_ ? elasticBeyondSecondOrder(i)
+                                           : IntervalVector(2, Interval(0.0)));
+      addTo(secondOrder_.back(), beyondSecondOrder_.back());
+      lineForms_.push_back(std::move(*forms));
     }
+    return true;
+  }
+
+  // The prediction's rates along the cell's directions over the cell, S + the curve's gradient
+  // (its column a is S_a + sum_b V_ab t_b): S itself without a curve.
+  IntervalMatrix predictedDirections(const Eigen::MatrixXd& S, const PairForm& curve) const {
+    IntervalMatrix d = pointMatrix(S);
+    if (curve.empty()) return d;
+    const std::size_t m = all_.size();
+    for (std::size_t a = 0; a < m; ++a)
+      for (std::size_t b = 0; b < m; ++b) {
+        const int column = static_cast<int>(pairColumn(std::min(a, b), std::max(a, b), m));
+        for (int r = 0; r < S.rows(); ++r) d(r, static_cast<int>(a)) += curve.V(r, column) * t_[b];
+      }
+    return d;
+  }
+
+  // Cable i's second derivatives along every pair of the cell's directions over the poses of
+  // `poses` (made with Hessians) and its rotated forces an: its residual's and its wrench's, the
+  // pose and the forces moving along the prediction's rates over the cell (predictedDirections).
+  // Along the cell's curve (where there is one) each pair also takes the first-order terms of the
+  // curve's own second derivatives: rho_F F''_ab + rho_X X''_ab = D F''_ab - Q^T J X''_ab, and
+  // the wrench's wrench_X X''_ab + wrench_F Q F''_ab. nullopt where the cable's flexibility is
+  // not proven positive.
+  std::optional<LineForms> pairForms(int i, const PoseGeometry& poses,
+                                     const std::array<Interval, 2>& an, const Interval& L0,
+                                     const Interval& kappa, const Interval& direction) const {
+    const Eigen::Matrix2d& Q = frames_[i];
+    const auto F = axisForces(Q, an);
+    const std::vector<IntervalMatrix> Hg = poses.hessians(i, F[0], F[1]);
+    const IntervalMatrix dX = predictedDirections(St_, curveAlongCell_);
+    const IntervalMatrix dF =
+        predictedDirections(alongCell_[i].S, curved_ ? cableCurves_[i] : PairForm{});
+    const IntervalMatrix rates = times(Q, dF), none(2, 0);
+    std::vector<std::vector<Interval>> geometry{pairSecondDerivatives(Hg[0], dX, none),
+                                                pairSecondDerivatives(Hg[1], dX, none)};
+    for (int o = 0; o < dof_; ++o) geometry.push_back(pairSecondDerivatives(Hg[2 + o], dX, rates));
+    if (!curved_)
+      return pairsOf(i, hessiansInCompliance(robot_, i, an, L0, kappa, Q, direction), geometry, dF);
+    // Along the curve the cable's elastic stretch, a polynomial in the offsets, is taken exactly
+    // (elasticAlongCurve): the Hessians and flexibility here are the inextensible catenary's
+    // (a compliance of 0, and no second derivative in it).
+    RotatedHessians He = hessiansInCompliance(robot_, i, an, L0, Interval(0.0), Q, direction);
+    for (auto& row : He)
+      for (int m = 0; m < 4; ++m) row[m][3] = row[3][m] = Interval(0.0);
+    LineForms forms = pairsOf(i, He, geometry, dF);
+    if (!certainlyPositive(F[0])) return std::nullopt;
+    const IntervalMatrix D =
+        rotatedCable(robot_, i, an[0], an[1], L0, Interval(0.0), Q, false, direction).D;
+    const CableGeometry g = poses.cable(i, F[0], F[1]);
+    const IntervalMatrix QtJ = times(Q.transpose(), g.end.J);
+    const IntervalMatrix wFQ = product(g.wrenchF, pointMatrix(Q));
+    const Eigen::MatrixXd& Xpp = curveAlongCell_.V;
+    const Eigen::MatrixXd& Fpp = cableCurves_[i].V;
+    const std::vector<IntervalVector> elastic = elasticPairs(i);
+    for (std::size_t ab = 0; ab < forms.rho.size(); ++ab) {
+      const int col = static_cast<int>(ab);
+      for (int p = 0; p < 2; ++p) {
+        Interval r = D(p, 0) * Fpp(0, col) + D(p, 1) * Fpp(1, col) + elastic[ab][p];
+        for (int k = 0; k < dof_; ++k) r -= QtJ(p, k) * Xpp(k, col);
+        forms.rho[ab][p] += r;
+      }
+      for (int o = 0; o < dof_; ++o) {
+        Interval w = wFQ(o, 0) * Fpp(0, col) + wFQ(o, 1) * Fpp(1, col);
+        for (int k = 0; k < dof_; ++k) w += g.wrenchX(o, k) * Xpp(k, col);
+        forms.wrench[ab][o] += w;
+      }
+    }
+    return forms;
+  }
+
+  // Cable i's elastic stretch along the curve, Q^T e_el with
+  //   e_el = kappa / A (L0 Fx, L0 Fz - w L0^2 / 2),
+  // kappa = kappa~ + K1, L0 = L0~ + L1 linear in the offsets and F = F~ + F1 + F2 the curve's
+  // forces (F1 linear, F2 quadratic): a polynomial of degree four. Its second-order terms, the
+  // pairs below, are exact at every offset; its third and fourth, in elasticBeyondSecondOrder,
+  // are enclosed as products of the pieces' ranges. Through the Hessians' hull instead, the
+  // stretch's compliance offset times its tension's curve, K1 F2, met the curve's slopes over
+  // the cell twice (in the cross Hessian of compliance and force and in the flexibility's width)
+  // and took most of the cable's remainder on CoGiRo's moduli and lengths.
+  struct ElasticPieces {
+    Interval kappa, L0, area, weight;  // at the centre
+    Eigen::VectorXd K, L;              // K1 = K t, L1 = L t
+    std::array<Interval, 2> F;         // F~ in the axes
+    Eigen::MatrixXd F1;                // 2 x m
+    PairForm F2;                       // 2 rows
+  };
+  ElasticPieces elasticPieces(int i) const {
+    const PoseCell::Cable& c = alongCell_[i];
+    ElasticPieces e{centreCompliance(P_, c_.coordinates, i),
+                    Interval(mid_.L0[i]),
+                    Interval(robot_.cables[i].area()),
+                    Interval(robot_.weightPerLength(i)),
+                    M_.row(n_ + i).transpose(),
+                    M_.row(i).transpose(),
+                    axisForces(c.Q, {Interval(c.A[0]), Interval(c.A[1])}),
+                    c.Q * c.S,
+                    {all_, c.Q * cableCurves_[i].V}};
+    return e;
+  }
+  // The exact second derivatives along every pair a <= b of the directions (the pairs' forms):
+  // those of kappa~ L0~ F2 + kappa~ L1 F1 + L0~ K1 F1 + F~ K1 L1, and in z
+  // -w/2 (kappa~ L1^2 + 2 L0~ K1 L1), over A, rotated.
+  std::vector<IntervalVector> elasticPairs(int i) const {
+    const ElasticPieces e = elasticPieces(i);
+    const Eigen::Matrix2d& Q = frames_[i];
+    std::vector<IntervalVector> pairs;
+    for (std::size_t a = 0; a < all_.size(); ++a)
+      for (std::size_t b = a; b < all_.size(); ++b) {
+        const int col = static_cast<int>(pairIndex(a, b));
+        const int ia = static_cast<int>(a), ib = static_cast<int>(b);
+        const double KL = e.K[ia] * e.L[ib] + e.K[ib] * e.L[ia];
+        std::array<Interval, 2> x;
+        for (int r = 0; r < 2; ++r)
+          x[r] = e.kappa * e.L0 * e.F2.V(r, col) +
+                 e.kappa * (e.L[ia] * e.F1(r, ib) + e.L[ib] * e.F1(r, ia)) +
+                 e.L0 * (e.K[ia] * e.F1(r, ib) + e.K[ib] * e.F1(r, ia)) + e.F[r] * KL;
+        x[1] -= 0.5 * e.weight * (e.kappa * (2 * e.L[ia] * e.L[ib]) + 2.0 * e.L0 * KL);
+        pairs.push_back({(Q(0, 0) * x[0] + Q(1, 0) * x[1]) / e.area,
+                         (Q(0, 1) * x[0] + Q(1, 1) * x[1]) / e.area});
+      }
+    return pairs;
+  }
+  // Its third- and fourth-order terms over the cell: (kappa~ L1 + L0~ K1 + K1 L1) F2 + K1 L1 F1,
+  // and in z -w/2 K1 L1^2, over A, rotated.
+  IntervalVector elasticBeyondSecondOrder(int i) const {
+    const ElasticPieces e = elasticPieces(i);
+    const Eigen::Matrix2d& Q = frames_[i];
+    Interval K1(0.0), L1(0.0);
+    for (std::size_t a = 0; a < all_.size(); ++a) {
+      K1 += e.K[static_cast<int>(a)] * t_[a];
+      L1 += e.L[static_cast<int>(a)] * t_[a];
+    }
+    const IntervalVector F1 = affine(Eigen::VectorXd::Zero(2), e.F1, t_);
+    const IntervalVector F2 = e.F2.over(t_);
+    std::array<Interval, 2> x;
+    for (int r = 0; r < 2; ++r)
+      x[r] = (e.kappa * L1 + e.L0 * K1 + K1 * L1) * F2[r] + K1 * L1 * F1[r];
+    x[1] -= 0.5 * e.weight * K1 * sqr(L1);
+    return {(Q(0, 0) * x[0] + Q(1, 0) * x[1]) / e.area, (Q(0, 1) * x[0] + Q(1, 1) * x[1]) / e.area};
+  }
+
+  // Cable i's pairs from its rotated Hessians He and the pairs of its end point's and wrench's
+  // `geometry` (h, v, then the wrench's components), its rotated forces moving along dF.
+  LineForms pairsOf(int i, const RotatedHessians& He,
+                    const std::vector<std::vector<Interval>>& geometry,
+                    const IntervalMatrix& dF) const {
+    auto direction = [&](int a) {
+      return std::array<Interval, 4>{dF(0, a), dF(1, a), Interval(M_(i, a)),
+                                     Interval(M_(n_ + i, a))};
+    };
+    const std::vector<Interval>& h = geometry[0];
+    const std::vector<Interval>& v = geometry[1];
+    LineForms forms;
+    for (std::size_t a = 0; a < all_.size(); ++a)
+      for (std::size_t b = a; b < all_.size(); ++b) {
+        const std::size_t ab = pairIndex(a, b);
+        const auto rho = residualSecondDerivative(He, {h[ab], v[ab]}, frames_[i],
+                                                  direction(all_[a]), direction(all_[b]));
+        forms.rho.push_back({rho[0], rho[1]});
+        IntervalVector w2(dof_);
+        for (int o = 0; o < dof_; ++o) w2[o] = geometry[2 + o][ab];
+        forms.wrench.push_back(std::move(w2));
+      }
+    return forms;
   }
 
   // The pairs a <= b of the cell's directions, in the order prepareCableForms stores them.
   std::size_t pairIndex(std::size_t a, std::size_t b) const {
-    const std::size_t m = all_.size();
-    return a * m - a * (a - 1) / 2 + (b - a);
+    return pairColumn(a, b, all_.size());
   }
 
   // Every cable's test, inflating its remainder a few times; the enclosures in Y.
@@ -451,6 +685,7 @@ class PoseProver {
       // C w_F Q K: the preconditioned wrench per unit of the cable's residual (dof x 2).
       const IntervalMatrix CWK = product(times(c_.C, product(g.wrenchF, pointMatrix(Q))), rc.K);
       IntervalVector rho = centreResidual_[i];
+      addTo(rho, beyondSecondOrder_[i]);
       for (int p = 0; p < 2; ++p)
         for (int a : all_) rho[p] += centreSlope_[i](p, a) * t_[a];
       for (int o = 0; o < dof_; ++o) total[o] -= CWK(o, 0) * rho[0] + CWK(o, 1) * rho[1];
@@ -490,7 +725,7 @@ class PoseProver {
   bool contract(std::string& why) {
     constexpr int kInflations = 4;
     const IntervalVector noPose(dof_, Interval(0.0));
-    prepareCableForms();
+    if (!prepareCableForms(why)) return false;
     // The curvature is needed on the tangent's segments only, X~ + t S d, where the pose has no
     // remainder: its own cable proofs there, once, so that it does not grow with W.
     std::vector<IntervalVector> tangentRemainders = remainders_, Yt;
@@ -579,26 +814,26 @@ class PoseProver {
   const Eigen::VectorXd u_;
   const CableParameters mid_;  // mid P, where the branch u_ was solved
   PoseCell c_;
-  const Eigen::MatrixXd M_;                 // the cell's directions in (L0, kappa)
-  const std::vector<Interval> t_;           // its extents along them
-  const std::vector<Interval> tZero_;       // the centre's
-  std::vector<int> all_;                    // 0 .. m - 1
-  Eigen::MatrixXd St_;                      // the pose's tangent along the directions, S M
-  std::vector<PoseCell::Cable> alongCell_;  // every cable's forces along them: S_i M
-  std::vector<Interval> hullOffsets_;       // a slice's hull, p - p~ (empty for other cells)
+  const Eigen::MatrixXd M_;                    // the cell's directions in (L0, kappa)
+  const std::vector<Interval> t_;              // its extents along them
+  const std::vector<Interval> tZero_;          // the centre's
+  const bool curved_;                          // the cell predicts the branch to second order
+  std::vector<int> all_;                       // 0 .. m - 1
+  PairForm curveAlongCell_;                    // the pose's second derivatives along the directions
+  std::vector<PairForm> cableCurves_;          // every cable's rotated forces' along them
+  std::vector<IntervalVector> curveOverCell_;  // the range of each over the cell
+  Eigen::MatrixXd St_;                         // the pose's tangent along the directions, S M
+  std::vector<PoseCell::Cable> alongCell_;     // every cable's forces along them: S_i M
+  std::vector<Interval> hullOffsets_;          // a slice's hull, p - p~ (empty for other cells)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   std::vector<Eigen::Matrix2d> cableC_, frames_;
   std::vector<IntervalVector> remainders_;
   std::vector<Interval> kappa_;  // the compliances over P
   IntervalMatrix firstOrder_;    // C (G_X S + G_p) at the centre: zero but for rounding
-  std::vector<IntervalVector> centreResidual_;  // every cable's rho at the centre
-  std::vector<IntervalMatrix> centreSlope_;     // every cable's tangentSlope at the centre
-  std::vector<IntervalVector> secondOrder_;     // every cable's second-order term over the cell
-  // Every cable's second derivatives along the tangent's line, for each pair of directions
-  // a <= b: its residual's (2) and its wrench's at the line's forces (dof).
-  struct LineForms {
-    std::vector<IntervalVector> rho, wrench;
-  };
+  std::vector<IntervalVector> centreResidual_;     // every cable's rho at the centre
+  std::vector<IntervalMatrix> centreSlope_;        // every cable's tangentSlope at the centre
+  std::vector<IntervalVector> secondOrder_;        // every cable's second-order term over the cell
+  std::vector<IntervalVector> beyondSecondOrder_;  // its elastic stretch's higher orders (curve)
   std::vector<LineForms> lineForms_;
   // The cables' geometry at the centre's pose and over the tangent's poses X~ + S d.
   std::optional<PoseGeometry> atCentre_, alongLine_;

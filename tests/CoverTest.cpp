@@ -135,14 +135,23 @@ Certification expectCertifiedAtSampledPoints(const ExtremaProblem& p, double alp
 }
 
 TEST(Cover, StiffCablesWithModuliAndLengthsTogetherAreCertifiedInThePose) {
-  // E 5 % and L0 +-1 mm: the tube fails on the box, and the cell proves its pieces (36 of them;
-  // 593 where the cell's curvature and stiffness were preconditioned as sums, 1635 where the
-  // tube's failures chose the cuts).
+  // E 5 % and L0 +-1 mm: the tube fails on the box, and the cell proves its pieces (9 of them
+  // with the branch predicted to second order; 36 on the tangent, 593 where the cell's curvature
+  // and stiffness were preconditioned as sums, 1635 where the tube's failures chose the cuts).
   const ExtremaProblem p = test::problemOf("cogiro8-dyneema-E5-L0-1mm");
   ASSERT_EQ(p.box.size(), 16);
   const Certification c = expectCertifiedAtSampledPoints(p, 1e-9);
   EXPECT_EQ(c.cover.poseCells, static_cast<long>(c.cover.cells.size()));
-  EXPECT_LT(c.cover.cells.size(), 100u);
+  EXPECT_LT(c.cover.cells.size(), 20u);
+}
+
+TEST(Cover, TheBranchsCurvatureCertifiesTwiceTheModuliWithTheSameLengths) {
+  // E 10 % and L0 +-1 mm: refused on the tangent (no cell in 4097 tries), certified in 254
+  // cells with the branch predicted to second order.
+  const ExtremaProblem p = test::problemOf("cogiro8-dyneema-E10-L0-1mm");
+  const Certification c = expectCertifiedAtSampledPoints(p, 1e-9);
+  EXPECT_EQ(c.cover.poseCells, static_cast<long>(c.cover.cells.size()));
+  EXPECT_LT(c.cover.cells.size(), 400u);
 }
 
 TEST(Cover, WideModuliWithShortLengthsAreCertifiedInThePoseToo) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <random>
 
 #include "TestData.hpp"
@@ -276,8 +277,8 @@ TEST(PoseCell, SecondDerivativesAlongTheCellsDirectionsAreTheHessiansContracted)
         const std::vector<IntervalMatrix> H = unitSeeds.hessians(i, Fx, Fz);
         ASSERT_EQ(along.size(), H.size());
         for (std::size_t o = 0; o < H.size(); ++o) {
-          const std::vector<Interval> contracted =
-              pairSecondDerivatives(H[o], S, o < 2 ? Eigen::MatrixXd(2, 0) : rates);
+          const std::vector<Interval> contracted = pairSecondDerivatives(
+              H[o], pointMatrix(S), pointMatrix(o < 2 ? Eigen::MatrixXd(2, 0) : rates));
           ASSERT_EQ(along[o].size(), contracted.size());
           for (std::size_t ab = 0; ab < contracted.size(); ++ab) {
             const Interval &x = along[o][ab], &y = contracted[ab];
@@ -293,6 +294,71 @@ TEST(PoseCell, SecondDerivativesAlongTheCellsDirectionsAreTheHessiansContracted)
     }
   }
   EXPECT_LT(seededWidth, 0.9 * contractedWidth);
+}
+
+TEST(PoseCell, WithModuliAndLengthsThePoseIsPredictedToSecondOrderFromTheBranchsOwnCurvature) {
+  // CoGiRo, E in [0.95 E, E] with every L0 +-1 mm (16 parameters), the central half: the cell's
+  // second derivatives are the branch's (central differences of the branch followed by
+  // continuation), and its prediction X~ + S d + X''(d) is far closer to the branch than the
+  // tangent, so that its remainder holds the third order alone.
+  const Sub s = subBox("cogiro8-dyneema-E5-L0-1mm", 0.5);
+  const SquareSystem system(s.problem.robot, s.problem.nominal.scaling);
+  const auto cell = provePoseCell(system, s.P, s.u);
+  ASSERT_TRUE(cell.has_value());
+  const int n = system.cableCount(), dof = system.dof();
+  ASSERT_EQ(cell->curve.along.size(), static_cast<std::size_t>(2 * n));
+  const CableParameters centre = midpoint(s.P);
+  auto poseAt = [&](const Eigen::VectorXd& dv) {
+    const CableParameters q = parametersAtOffsets(centre, dv);
+    return system.fromScaled(continueBranch(system, s.u, centre, q)).pose;
+  };
+  // One pair of lengths, one of compliances, one of each, and a length and a compliance alone.
+  const std::vector<std::pair<int, int>> pairs{{0, 0},     {n + 2, n + 2}, {1, 5},
+                                               {n, n + 3}, {2, n + 2},     {6, n + 1}};
+  const std::vector<int>& along = cell->curve.along;
+  for (const auto& [k, l] : pairs) {
+    const auto a = std::find(along.begin(), along.end(), k) - along.begin();
+    const auto b = std::find(along.begin(), along.end(), l) - along.begin();
+    const Eigen::VectorXd curved =
+        cell->curve.V.col(static_cast<int>(pairColumn(a, b, along.size())));
+    auto step = [&](int coordinate) {
+      return coordinate < n ? 1e-4 : 0.01 * cell->coordinates[coordinate];
+    };
+    Eigen::VectorXd ek = Eigen::VectorXd::Zero(2 * n), el = ek;
+    ek[k] = step(k);
+    el[l] = step(l);
+    const Eigen::VectorXd differences =
+        k == l ? Eigen::VectorXd((poseAt(ek) - 2 * poseAt(0 * ek) + poseAt(-ek)) / (ek[k] * ek[k]))
+               : Eigen::VectorXd(
+                     (poseAt(ek + el) - poseAt(ek - el) - poseAt(el - ek) + poseAt(-ek - el)) /
+                     (4 * ek[k] * el[l]));
+    // Measured: 6e-6 to 3.4e-4 relative, the differences' own truncation.
+    EXPECT_LT((curved - differences).norm(), 1e-3 * differences.norm())
+        << "pair " << k << ", " << l;
+  }
+  // The remainder against the second-order term's reach over the cell, and the prediction's
+  // error against the tangent's at random points.
+  const IntervalVector reach = cell->curve.over(cell->offsets(s.P));
+  double worstRatio = 0;
+  atPointsOf(s, system, 12, [&](const CableParameters& q, const Eigen::VectorXd& u) {
+    const Eigen::VectorXd predicted = cell->predict(system, q);
+    Eigen::VectorXd tangent = cell->X, dv(2 * n);
+    const std::vector<double> at = coordinatesOf(q);
+    for (int c = 0; c < 2 * n; ++c) dv[c] = at[c] - cell->coordinates[c];
+    tangent += cell->S * dv;
+    double curveError = 0, tangentError = 0;
+    for (int j = 0; j < dof; ++j) {
+      const double x = u[j] * system.columnScale(j);
+      curveError = std::max(curveError, std::abs(x - predicted[j] * system.columnScale(j)));
+      tangentError = std::max(tangentError, std::abs(x - tangent[j]));
+    }
+    worstRatio = std::max(worstRatio, curveError / tangentError);
+  });
+  // Measured: the prediction's error at most 0.7 % of the tangent's; the remainder 28 to 32 % of
+  // the second-order term's reach.
+  EXPECT_LT(worstRatio, 0.02);
+  for (int j = 0; j < dof; ++j)
+    EXPECT_LT(cell->W[j].width(), 0.4 * reach[j].width()) << "pose coordinate " << j;
 }
 
 TEST(PoseCell, SensitivitiesHoldTheBranchsDerivativesAndTheTubeAgrees) {
