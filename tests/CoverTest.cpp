@@ -135,7 +135,7 @@ Certification expectCertifiedAtSampledPoints(const ExtremaProblem& p, double alp
 }
 
 TEST(Cover, StiffCablesWithModuliAndLengthsTogetherAreCertifiedInThePose) {
-  // E 5 % and L0 +-1 mm: the tube fails on the box, and the cell proves its pieces (9 of them
+  // E 5 % and L0 +-1 mm: the tube fails on the box, and the cell proves its pieces (8 of them
   // with the branch predicted to second order; 36 on the tangent, 593 where the cell's curvature
   // and stiffness were preconditioned as sums, 1635 where the tube's failures chose the cuts).
   const ExtremaProblem p = test::problemOf("cogiro8-dyneema-E5-L0-1mm");
@@ -146,8 +146,9 @@ TEST(Cover, StiffCablesWithModuliAndLengthsTogetherAreCertifiedInThePose) {
 }
 
 TEST(Cover, TheBranchsCurvatureCertifiesTwiceTheModuliWithTheSameLengths) {
-  // E 10 % and L0 +-1 mm: refused on the tangent (no cell in 4097 tries), certified in 254
-  // cells with the branch predicted to second order.
+  // E 10 % and L0 +-1 mm: refused on the tangent (one cell in 4097 tries), certified in 163
+  // cells with the branch predicted to second order and the cables' elastic stretch taken as
+  // its polynomial (254 through the Hessians alone).
   const ExtremaProblem p = test::problemOf("cogiro8-dyneema-E10-L0-1mm");
   const Certification c = expectCertifiedAtSampledPoints(p, 1e-9);
   EXPECT_EQ(c.cover.poseCells, static_cast<long>(c.cover.cells.size()));
@@ -156,11 +157,12 @@ TEST(Cover, TheBranchsCurvatureCertifiesTwiceTheModuliWithTheSameLengths) {
 
 TEST(Cover, WideModuliWithShortLengthsAreCertifiedInThePoseToo) {
   // E 20 % and L0 +-0.1 mm, where the moduli move the forces six times as much as the lengths:
-  // the pieces of the failed tube are the cell's too (94 cells; trying tubes on them and cutting
-  // where those failed, 64 cells of which 14 tubes, in nearly three times the time).
+  // the pieces of the failed tube are the cell's too (4 cells with the branch predicted to second
+  // order, 94 on the tangent; trying tubes on them and cutting where those failed, 64 cells of
+  // which 14 tubes, in nearly three times the time).
   const Certification c = expectCertifiedAtSampledPoints(cogiroModuliAndLengths(0.2, 1e-4), 1e-9);
   EXPECT_EQ(c.cover.poseCells, static_cast<long>(c.cover.cells.size()));
-  EXPECT_LT(c.cover.cells.size(), 200u);
+  EXPECT_LT(c.cover.cells.size(), 20u);
 }
 
 TEST(Cover, SaggingStiffCablesWithLengthErrorsAreCertifiedByTubes) {
