@@ -77,6 +77,7 @@ add_library(cdpr_certify
   certify/CertifiedContinuation.cpp
   certify/BranchTube.cpp
   certify/PoseStiffness.cpp
+  certify/BranchCurve.cpp
   certify/ForceDirections.cpp
   certify/PoseCell.cpp
   certify/PoseCellForms.cpp

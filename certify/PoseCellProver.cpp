@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "certify/BranchCurve.hpp"
 #include "certify/HansenSengupta.hpp"
 #include "certify/PoseCell.hpp"
 #include "certify/PoseCellForms.hpp"
@@ -166,37 +167,15 @@ class PoseProver {
     return true;
   }
 
-  // The branch's second derivatives at the centre along every pair of the cell's directions, so
-  // that the cell predicts it to second order and its remainders hold the third order alone:
-  // H_u U''_ab = -H''(z_a, z_b), z_a = (dU/dt_a, M_a) the tangent's direction in (u, p), H'' by
-  // central differences of H's Jacobian along each z_b. In doubles: a guess the proof decides,
-  // as the tangent is. The branch bends most where a stiff cable's modulus and length both vary:
-  // its stretch kappa L0 T / A moves with its compliance's offset times its tension's rate.
+  // The branch's second derivatives at the centre along every pair of the cell's directions
+  // (branchSecondDerivatives), so that the cell predicts it to second order and its remainders
+  // hold the third order alone: a guess the proof decides, as the tangent is. The branch bends
+  // most where a stiff cable's modulus and length both vary: its stretch kappa L0 T / A moves
+  // with its compliance's offset times its tension's rate.
   void curveAtCentre(const Eigen::MatrixXd& tangent) {
-    const int m = static_cast<int>(t_.size());
-    const Eigen::MatrixXd Ut = tangent * M_;  // scaled unknowns per unit of each direction
-    std::vector<Eigen::MatrixXd> bends(m);    // d(H_u Ut + H_p M)/dt_b, N x m
-    for (int b = 0; b < m; ++b) {
-      const double h = 1e-2 * t_[b].magnitude();
-      Eigen::MatrixXd rates[2];
-      for (int side = 0; side < 2; ++side) {
-        const double step = side == 0 ? h : -h;
-        const CableParameters q = parametersAtOffsets(mid_, step * M_.col(b));
-        Eigen::VectorXd r;
-        Eigen::MatrixXd J, Jp;
-        system_.linearize(u_ + step * Ut.col(b), q, r, J, &Jp);
-        toComplianceColumns(Jp, q);
-        rates[side] = J * Ut + Jp * M_;
-      }
-      bends[b] = (rates[0] - rates[1]) / (2 * h);
-    }
-    const int pairs = m * (m + 1) / 2;
-    Eigen::MatrixXd second(system_.size(), pairs);
-    for (int a = 0; a < m; ++a)
-      for (int b = a; b < m; ++b)
-        second.col(static_cast<int>(pairIndex(a, b))) = 0.5 * (bends[b].col(a) + bends[a].col(b));
-    const Eigen::MatrixXd bent = -lu_.solve(second);  // U''_ab in scaled unknowns
-    Eigen::MatrixXd Xpp(dof_, pairs);
+    const Eigen::MatrixXd bent =
+        branchSecondDerivatives(system_, u_, mid_, M_, t_, tangent * M_, lu_);
+    Eigen::MatrixXd Xpp(dof_, bent.cols());
     for (int j = 0; j < dof_; ++j) Xpp.row(j) = bent.row(j) * system_.columnScale(j);
     curveAlongCell_ = {all_, Xpp};
     std::vector<int> coordinates;  // an axis cell's direction a is the unit vector of one of them
@@ -431,7 +410,7 @@ class PoseProver {
       const LineForms& f = *forms;
       secondOrder_.push_back(quadraticForm(
           all_, t_, 2, [&](std::size_t a, std::size_t b) { return f.rho[pairIndex(a, b)]; }));
-      beyondSecondOrder_.push_back(curved_ ? elasticBeyondSecondOrder(i)
+      beyondSecondOrder_.push_back(curved_ ? elasticStretch(i).beyondSecondOrder(t_)
                                            : IntervalVector(2, Interval(0.0)));
       addTo(secondOrder_.back(), beyondSecondOrder_.back());
       lineForms_.push_back(std::move(*forms));
@@ -476,7 +455,7 @@ class PoseProver {
     if (!curved_)
       return pairsOf(i, hessiansInCompliance(robot_, i, an, L0, kappa, Q, direction), geometry, dF);
     // Along the curve the cable's elastic stretch, a polynomial in the offsets, is taken exactly
-    // (elasticAlongCurve): the Hessians and flexibility here are the inextensible catenary's
+    // (elasticStretch): the Hessians and flexibility here are the inextensible catenary's
     // (a compliance of 0, and no second derivative in it).
     RotatedHessians He = hessiansInCompliance(robot_, i, an, L0, Interval(0.0), Q, direction);
     for (auto& row : He)
@@ -490,7 +469,7 @@ class PoseProver {
     const IntervalMatrix wFQ = product(g.wrenchF, pointMatrix(Q));
     const Eigen::MatrixXd& Xpp = curveAlongCell_.V;
     const Eigen::MatrixXd& Fpp = cableCurves_[i].V;
-    const std::vector<IntervalVector> elastic = elasticPairs(i);
+    const std::vector<IntervalVector> elastic = elasticStretch(i).pairs();
     for (std::size_t ab = 0; ab < forms.rho.size(); ++ab) {
       const int col = static_cast<int>(ab);
       for (int p = 0; p < 2; ++p) {
@@ -507,75 +486,22 @@ class PoseProver {
     return forms;
   }
 
-  // Cable i's elastic stretch along the curve, Q^T e_el with
-  //   e_el = kappa / A (L0 Fx, L0 Fz - w L0^2 / 2),
-  // kappa = kappa~ + K1, L0 = L0~ + L1 linear in the offsets and F = F~ + F1 + F2 the curve's
-  // forces (F1 linear, F2 quadratic): a polynomial of degree four. Its second-order terms, the
-  // pairs below, are exact at every offset; its third and fourth, in elasticBeyondSecondOrder,
-  // are enclosed as products of the pieces' ranges. Through the Hessians' hull instead, the
-  // stretch's compliance offset times its tension's curve, K1 F2, met the curve's slopes over
+  // Cable i's elastic stretch along the curve (ElasticStretch), taken exactly: through the
+  // Hessians' hull its compliance offset times its tension's curve met the curve's slopes over
   // the cell twice (in the cross Hessian of compliance and force and in the flexibility's width)
   // and took most of the cable's remainder on CoGiRo's moduli and lengths.
-  struct ElasticPieces {
-    Interval kappa, L0, area, weight;  // at the centre
-    Eigen::VectorXd K, L;              // K1 = K t, L1 = L t
-    std::array<Interval, 2> F;         // F~ in the axes
-    Eigen::MatrixXd F1;                // 2 x m
-    PairForm F2;                       // 2 rows
-  };
-  ElasticPieces elasticPieces(int i) const {
+  ElasticStretch elasticStretch(int i) const {
     const PoseCell::Cable& c = alongCell_[i];
-    ElasticPieces e{centreCompliance(P_, c_.coordinates, i),
-                    Interval(mid_.L0[i]),
-                    Interval(robot_.cables[i].area()),
-                    Interval(robot_.weightPerLength(i)),
-                    M_.row(n_ + i).transpose(),
-                    M_.row(i).transpose(),
-                    axisForces(c.Q, {Interval(c.A[0]), Interval(c.A[1])}),
-                    c.Q * c.S,
-                    {all_, c.Q * cableCurves_[i].V}};
-    return e;
-  }
-  // The exact second derivatives along every pair a <= b of the directions (the pairs' forms):
-  // those of kappa~ L0~ F2 + kappa~ L1 F1 + L0~ K1 F1 + F~ K1 L1, and in z
-  // -w/2 (kappa~ L1^2 + 2 L0~ K1 L1), over A, rotated.
-  std::vector<IntervalVector> elasticPairs(int i) const {
-    const ElasticPieces e = elasticPieces(i);
-    const Eigen::Matrix2d& Q = frames_[i];
-    std::vector<IntervalVector> pairs;
-    for (std::size_t a = 0; a < all_.size(); ++a)
-      for (std::size_t b = a; b < all_.size(); ++b) {
-        const int col = static_cast<int>(pairIndex(a, b));
-        const int ia = static_cast<int>(a), ib = static_cast<int>(b);
-        const double KL = e.K[ia] * e.L[ib] + e.K[ib] * e.L[ia];
-        std::array<Interval, 2> x;
-        for (int r = 0; r < 2; ++r)
-          x[r] = e.kappa * e.L0 * e.F2.V(r, col) +
-                 e.kappa * (e.L[ia] * e.F1(r, ib) + e.L[ib] * e.F1(r, ia)) +
-                 e.L0 * (e.K[ia] * e.F1(r, ib) + e.K[ib] * e.F1(r, ia)) + e.F[r] * KL;
-        x[1] -= 0.5 * e.weight * (e.kappa * (2 * e.L[ia] * e.L[ib]) + 2.0 * e.L0 * KL);
-        pairs.push_back({(Q(0, 0) * x[0] + Q(1, 0) * x[1]) / e.area,
-                         (Q(0, 1) * x[0] + Q(1, 1) * x[1]) / e.area});
-      }
-    return pairs;
-  }
-  // Its third- and fourth-order terms over the cell: (kappa~ L1 + L0~ K1 + K1 L1) F2 + K1 L1 F1,
-  // and in z -w/2 K1 L1^2, over A, rotated.
-  IntervalVector elasticBeyondSecondOrder(int i) const {
-    const ElasticPieces e = elasticPieces(i);
-    const Eigen::Matrix2d& Q = frames_[i];
-    Interval K1(0.0), L1(0.0);
-    for (std::size_t a = 0; a < all_.size(); ++a) {
-      K1 += e.K[static_cast<int>(a)] * t_[a];
-      L1 += e.L[static_cast<int>(a)] * t_[a];
-    }
-    const IntervalVector F1 = affine(Eigen::VectorXd::Zero(2), e.F1, t_);
-    const IntervalVector F2 = e.F2.over(t_);
-    std::array<Interval, 2> x;
-    for (int r = 0; r < 2; ++r)
-      x[r] = (e.kappa * L1 + e.L0 * K1 + K1 * L1) * F2[r] + K1 * L1 * F1[r];
-    x[1] -= 0.5 * e.weight * K1 * sqr(L1);
-    return {(Q(0, 0) * x[0] + Q(1, 0) * x[1]) / e.area, (Q(0, 1) * x[0] + Q(1, 1) * x[1]) / e.area};
+    return {centreCompliance(P_, c_.coordinates, i),
+            Interval(mid_.L0[i]),
+            robot_.cables[i].area(),
+            robot_.weightPerLength(i),
+            M_.row(n_ + i).transpose(),
+            M_.row(i).transpose(),
+            axisForces(c.Q, {Interval(c.A[0]), Interval(c.A[1])}),
+            c.Q * c.S,
+            {all_, c.Q * cableCurves_[i].V},
+            frames_[i]};
   }
 
   // Cable i's pairs from its rotated Hessians He and the pairs of its end point's and wrench's
