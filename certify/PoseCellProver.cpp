@@ -58,7 +58,7 @@ class PoseProver {
     if (failure) {
       *failure = TubeFailure{};
       failure->reason = why;
-      // A cell whose cables fail on the tangent's line alone is far too wide: its halves fail
+      // A cell whose cables fail on the predicted branch alone is far too wide: its halves fail
       // too. It is halved twice at once, the first time along the side that turns the failed
       // cable's force most in its chord frame, where a test in that frame loses most (a
       // bisection along that side where the cable failed over the pose's remainder). CoGiRo,
@@ -67,7 +67,7 @@ class PoseProver {
       // three times along the widest sides alone 2289 cells in 3623 tries, along that side first
       // 2190 in 3521. Aramid +-0.5 mm, 4 sides, before both: 33 tries and 17 cells in two, 25 and
       // 19 halving twice, 47 and 39 three times.
-      if (lineFailed_) failure->widestHalvings = std::min(2, static_cast<int>(t_.size()));
+      if (predictionFailed_) failure->widestHalvings = std::min(2, static_cast<int>(t_.size()));
       if (failedCable_ >= 0) failure->heaviestColumn = turningColumn(failedCable_);
       if (slackCable_ >= 0) {
         // As a tube reports it: the cable, and the corner of the cell where the tangent puts its
@@ -86,7 +86,7 @@ class PoseProver {
  private:
   // Every cable's second derivatives along the cell's predicted branch, for each pair of
   // directions a <= b: its residual's (2) and its wrench's at the prediction's forces (dof).
-  struct LineForms {
+  struct PredictionForms {
     std::vector<IntervalVector> rho, wrench;
   };
 
@@ -271,7 +271,7 @@ class PoseProver {
   }
   // The branch's predicted poses over the cell, X~ + S (p - p~) + X''(p - p~), in the same two
   // ways (a slice has no curve).
-  IntervalVector cellTangentPoses() const {
+  IntervalVector cellPredictedPoses() const {
     IntervalVector X = affine(c_.X, St_, t_);
     if (curved_) addTo(X, curveAlongCell_.over(t_));
     if (!hullOffsets_.empty()) {
@@ -297,7 +297,7 @@ class PoseProver {
     const auto an = cellForces(i, span, w, R);
     const RotatedCable rc = cellCable(i, span, w, R, an);
     if (!rc.valid) return std::nullopt;
-    IntervalVector r = residualOnLine(i, span);
+    IntervalVector r = residualOnPrediction(i, span);
     const IntervalMatrix QtJ = times(c.Q.transpose(), g.J);
     const IntervalMatrix& D = rc.D;
     // In w by the slope D T - Q^T J over the hull.
@@ -333,7 +333,7 @@ class PoseProver {
   // rho = Q^T (e(F; L0, E A) - (h, v)(X)) at the centre, then its centred form in d along the
   // slice's centre line, to second order (its forms made once per cell): the pose's remainder
   // w = 0.
-  IntervalVector residualOnLine(int i, Span span) const {
+  IntervalVector residualOnPrediction(int i, Span span) const {
     IntervalVector r = centreResidual_[i];
     if (span == Span::Cell)
       for (int p = 0; p < 2; ++p) {
@@ -374,9 +374,9 @@ class PoseProver {
     const bool seeded =
         !curved_ && all_.size() <= static_cast<std::size_t>(PoseGeometry::maxDirections(dof_));
     if (seeded)
-      alongLine_.emplace(robot_, cellTangentPoses(), St_);
+      alongPrediction_.emplace(robot_, cellPredictedPoses(), St_);
     else
-      alongLine_.emplace(robot_, cellTangentPoses(), true);
+      alongPrediction_.emplace(robot_, cellPredictedPoses(), true);
     for (int i = 0; i < n_; ++i) {
       const PoseCell::Cable& c = c_.cables[i];
       const PoseCell::Cable& along = alongCell_[i];
@@ -391,29 +391,29 @@ class PoseProver {
       centreResidual_.push_back({c.Q(0, 0) * ex + c.Q(1, 0) * ez, c.Q(0, 1) * ex + c.Q(1, 1) * ez});
       const auto an = cellForces(i, Span::Cell, noPose, noRemainder);
       const Interval direction = cellDirection(i, Span::Cell, noPose, noRemainder, an[0]);
-      std::optional<LineForms> forms;
+      std::optional<PredictionForms> forms;
       if (seeded) {
         const RotatedHessians He =
             hessiansInCompliance(robot_, i, an, P_.L0[i], kappa_[i], c.Q, direction);
         const auto F = axisForces(c.Q, an);
         // The wrench's second derivatives take the forces' point rates too, Q S' (2 x m).
-        forms = pairsOf(i, He, alongLine_->pairDerivatives(i, F[0], F[1], c.Q * along.S),
+        forms = pairsOf(i, He, alongPrediction_->pairDerivatives(i, F[0], F[1], c.Q * along.S),
                         pointMatrix(along.S));
       } else {
-        forms = pairForms(i, *alongLine_, an, P_.L0[i], kappa_[i], direction);
+        forms = pairForms(i, *alongPrediction_, an, P_.L0[i], kappa_[i], direction);
       }
       if (!forms) {
         why = "the flexibility of cable " + std::to_string(i + 1) +
               " is not proven positive on the cell's predicted branch";
         return false;
       }
-      const LineForms& f = *forms;
+      const PredictionForms& f = *forms;
       secondOrder_.push_back(quadraticForm(
           all_, t_, 2, [&](std::size_t a, std::size_t b) { return f.rho[pairIndex(a, b)]; }));
       beyondSecondOrder_.push_back(curved_ ? elasticStretch(i).beyondSecondOrder(t_)
                                            : IntervalVector(2, Interval(0.0)));
       addTo(secondOrder_.back(), beyondSecondOrder_.back());
-      lineForms_.push_back(std::move(*forms));
+      predictionForms_.push_back(std::move(*forms));
     }
     return true;
   }
@@ -439,9 +439,9 @@ class PoseProver {
   // curve's own second derivatives: rho_F F''_ab + rho_X X''_ab = D F''_ab - Q^T J X''_ab, and
   // the wrench's wrench_X X''_ab + wrench_F Q F''_ab. nullopt where the cable's flexibility is
   // not proven positive.
-  std::optional<LineForms> pairForms(int i, const PoseGeometry& poses,
-                                     const std::array<Interval, 2>& an, const Interval& L0,
-                                     const Interval& kappa, const Interval& direction) const {
+  std::optional<PredictionForms> pairForms(int i, const PoseGeometry& poses,
+                                           const std::array<Interval, 2>& an, const Interval& L0,
+                                           const Interval& kappa, const Interval& direction) const {
     const Eigen::Matrix2d& Q = frames_[i];
     const auto F = axisForces(Q, an);
     const std::vector<IntervalMatrix> Hg = poses.hessians(i, F[0], F[1]);
@@ -460,7 +460,7 @@ class PoseProver {
     RotatedHessians He = hessiansInCompliance(robot_, i, an, L0, Interval(0.0), Q, direction);
     for (auto& row : He)
       for (int m = 0; m < 4; ++m) row[m][3] = row[3][m] = Interval(0.0);
-    LineForms forms = pairsOf(i, He, geometry, dF);
+    PredictionForms forms = pairsOf(i, He, geometry, dF);
     if (!certainlyPositive(F[0])) return std::nullopt;
     const IntervalMatrix D =
         rotatedCable(robot_, i, an[0], an[1], L0, Interval(0.0), Q, false, direction).D;
@@ -506,16 +506,16 @@ class PoseProver {
 
   // Cable i's pairs from its rotated Hessians He and the pairs of its end point's and wrench's
   // `geometry` (h, v, then the wrench's components), its rotated forces moving along dF.
-  LineForms pairsOf(int i, const RotatedHessians& He,
-                    const std::vector<std::vector<Interval>>& geometry,
-                    const IntervalMatrix& dF) const {
+  PredictionForms pairsOf(int i, const RotatedHessians& He,
+                          const std::vector<std::vector<Interval>>& geometry,
+                          const IntervalMatrix& dF) const {
     auto direction = [&](int a) {
       return std::array<Interval, 4>{dF(0, a), dF(1, a), Interval(M_(i, a)),
                                      Interval(M_(n_ + i, a))};
     };
     const std::vector<Interval>& h = geometry[0];
     const std::vector<Interval>& v = geometry[1];
-    LineForms forms;
+    PredictionForms forms;
     for (std::size_t a = 0; a < all_.size(); ++a)
       for (std::size_t b = a; b < all_.size(); ++b) {
         const std::size_t ab = pairIndex(a, b);
@@ -546,7 +546,7 @@ class PoseProver {
       const CableEnd end = poses.end(i);
       // Without a pose remainder the image's fixed part is known before any test (the corners'
       // guess failed its first test for all but 45 of 57 358 cables on CoGiRo's +-2 mm cover).
-      if (onLine) R[i] = holdingFixed(R[i], preconditioned(i, residualOnLine(i, span)));
+      if (onLine) R[i] = holdingFixed(R[i], preconditioned(i, residualOnPrediction(i, span)));
       for (int attempt = 0; attempt < kInflations && Y[i].empty(); ++attempt) {
         const std::optional<Image> image = cableTest(i, span, w, end, R[i]);
         if (!image) break;
@@ -572,11 +572,11 @@ class PoseProver {
     return true;
   }
 
-  // The second-order term of the equilibrium along the tangent, g(d) = G(X~ + S d, p~ + d), over
-  // the slice. On the tangent's line each cable's forces are F~ + F' d + Q y (F' its rates at the
-  // centre, y in Yt its proven remainder there), and y = -K rho(d): rho the cable's residual at
-  // the forces F~ + F' d, whose second derivatives take point directions, K its stiffness
-  // between those forces and the solution's. The wrench is linear in the forces, so
+  // The second-order term of the equilibrium along the cell's prediction, g(d) = G(X~ + S d +
+  // X''(d), p~ + d) (the tangent's line where the cell has no curve), over the slice. There each
+  // cable's forces are F~ + F' d + F''(d) + Q y (F' its rates at the centre, y in Yt its proven
+  // remainder there), and y = -K rho(d): rho the cable's residual at the predicted forces, K its
+  // stiffness between those forces and the solution's. The wrench is linear in the forces, so
   //   g(d) - g(0) - g'(0) d in 1/2 sum_kl (w''_kl - sum_i w_F Q K rho''_kl) d_k d_l
   //                             - sum_i w_F Q K (rho(0) + rho'(0) d),
   // the cables' terms summed before they meet d_k d_l: they cancel (the equilibrium bends little
@@ -594,7 +594,7 @@ class PoseProver {
   // CoGiRo, E in [0.95 E, E] and L0 +-1 mm: 593 / 1185 before, 193 / 385 with C on each pair,
   // 157 / 313 with C w_F Q too; every L0 +-2 mm alone: 963 / 1763, 890 / 1617, 701 / 1239.
   std::optional<IntervalVector> curvature(const std::vector<IntervalVector>& Yt) const {
-    const std::size_t pairs = lineForms_.empty() ? 0 : lineForms_[0].rho.size();
+    const std::size_t pairs = predictionForms_.empty() ? 0 : predictionForms_[0].rho.size();
     // The wrench's own terms, summed over the cables and then preconditioned; the cables'
     // residual terms preconditioned cable by cable, C w_F Q K.
     std::vector<IntervalVector> wrench(pairs, IntervalVector(dof_, Interval(0.0)));
@@ -607,7 +607,7 @@ class PoseProver {
       const RotatedCable rc = cellCable(i, Span::Cell, noPose, Yt[i], an);
       if (!rc.valid) return std::nullopt;
       const auto F = axisForces(Q, an);
-      const CableGeometry g = alongLine_->cable(i, F[0], F[1]);
+      const CableGeometry g = alongPrediction_->cable(i, F[0], F[1]);
       // C w_F Q K: the preconditioned wrench per unit of the cable's residual (dof x 2).
       const IntervalMatrix CWK = product(times(c_.C, product(g.wrenchF, pointMatrix(Q))), rc.K);
       IntervalVector rho = centreResidual_[i];
@@ -615,7 +615,7 @@ class PoseProver {
       for (int p = 0; p < 2; ++p)
         for (int a : all_) rho[p] += centreSlope_[i](p, a) * t_[a];
       for (int o = 0; o < dof_; ++o) total[o] -= CWK(o, 0) * rho[0] + CWK(o, 1) * rho[1];
-      const LineForms& forms = lineForms_[i];
+      const PredictionForms& forms = predictionForms_[i];
       for (std::size_t ab = 0; ab < pairs; ++ab)
         for (int o = 0; o < dof_; ++o) {
           wrench[ab][o] += forms.wrench[ab][o];
@@ -652,19 +652,20 @@ class PoseProver {
     constexpr int kInflations = 4;
     const IntervalVector noPose(dof_, Interval(0.0));
     if (!prepareCableForms(why)) return false;
-    // The curvature is needed on the tangent's segments only, X~ + t S d, where the pose has no
-    // remainder: its own cable proofs there, once, so that it does not grow with W.
-    std::vector<IntervalVector> tangentRemainders = remainders_, Yt;
-    if (!provesCables(Span::Cell, noPose, *alongLine_, tangentRemainders, Yt, why)) {
-      lineFailed_ = true;
+    // The curvature is needed on the prediction only (the tangent's segments X~ + t S d, or the
+    // curve), where the pose has no remainder: its own cable proofs there, once, so that it does
+    // not grow with W.
+    std::vector<IntervalVector> predictionRemainders = remainders_, Yt;
+    if (!provesCables(Span::Cell, noPose, *alongPrediction_, predictionRemainders, Yt, why)) {
+      predictionFailed_ = true;
       return false;
     }
-    // The cables' tests over the pose's remainder start from what the line proved (their first
-    // remainder, the corners' guess, failed for 92 % of the cables).
+    // The cables' tests over the pose's remainder start from what the prediction proved (their
+    // first remainder, the corners' guess, failed for 92 % of the cables).
     for (int i = 0; i < n_; ++i) remainders_[i] = atLeastAround(remainders_[i], Yt[i]);
     const std::optional<IntervalVector> curved = curvature(Yt);  // C times it
     if (!curved) {
-      why = "the flexibility of a cable is not proven positive on the tangent's line";
+      why = "the flexibility of a cable is not proven positive on the cell's predicted branch";
       return false;
     }
     IntervalVector G0;
@@ -683,7 +684,7 @@ class PoseProver {
     }
     c_.W = holdingFixed(c_.W, fixed);
     for (int attempt = 0; attempt < kInflations; ++attempt) {
-      IntervalVector Xhull = cellTangentPoses();
+      IntervalVector Xhull = cellPredictedPoses();
       for (int j = 0; j < dof_; ++j) Xhull[j] += c_.W[j];
       const PoseGeometry poses(robot_, Xhull);
       std::vector<IntervalVector> Y;
@@ -760,13 +761,13 @@ class PoseProver {
   std::vector<IntervalMatrix> centreSlope_;        // every cable's tangentSlope at the centre
   std::vector<IntervalVector> secondOrder_;        // every cable's second-order term over the cell
   std::vector<IntervalVector> beyondSecondOrder_;  // its elastic stretch's higher orders (curve)
-  std::vector<LineForms> lineForms_;
+  std::vector<PredictionForms> predictionForms_;
   // The cables' geometry at the centre's pose and over the tangent's poses X~ + S d.
-  std::optional<PoseGeometry> atCentre_, alongLine_;
+  std::optional<PoseGeometry> atCentre_, alongPrediction_;
   std::vector<RotatedCable> atCentreCables_;  // every cable at the centre's forces (A, L0~, kappa~)
-  int slackCable_ = -1;      // a cable whose slice's forces reach Fx <= 0 where its test failed
-  int failedCable_ = -1;     // the cable whose test failed
-  bool lineFailed_ = false;  // a cable's test failed on the tangent's line
+  int slackCable_ = -1;   // a cable whose slice's forces reach Fx <= 0 where its test failed
+  int failedCable_ = -1;  // the cable whose test failed
+  bool predictionFailed_ = false;  // a cable's test failed on the predicted branch (w = 0)
 };
 
 }  // namespace
