@@ -79,7 +79,7 @@ Interval rotatedForceDirection(const PoseCell::Cable& c, const std::vector<Inter
                                const Interval& a) {
   if (!certainlyPositive(a) || !(c.A[0] > 0)) return Interval::entire();
   // The curve's range joins the remainder's: its pairs as terms of their own, which keep its a
-  // and n together, cost 136 terms on 16 parameters and prove as much (CoGiRo, E 10 % and every
+  // and n together, cost 136 terms on 16 parameters for little (CoGiRo, E 10 % and every
   // L0 +-1 mm: 148 cells against 163, in 10 % more time).
   IntervalVector r = y;
   if (!c.curve.empty()) addTo(r, c.curve.over(d));
