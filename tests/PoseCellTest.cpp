@@ -312,7 +312,8 @@ TEST(PoseCell, WithModuliAndLengthsThePoseIsPredictedToSecondOrderFromTheBranchs
     const CableParameters q = parametersAtOffsets(centre, dv);
     return system.fromScaled(continueBranch(system, s.u, centre, q)).pose;
   };
-  // One pair of lengths, one of compliances, one of each, and a length and a compliance alone.
+  // A length's and a compliance's own pairs, two lengths, two compliances, and a cable's length
+  // with its own compliance and with another cable's.
   const std::vector<std::pair<int, int>> pairs{{0, 0},     {n + 2, n + 2}, {1, 5},
                                                {n, n + 3}, {2, n + 2},     {6, n + 1}};
   const std::vector<int>& along = cell->curve.along;
