@@ -38,7 +38,9 @@ namespace {
 // Q^T x / A.
 IntervalVector rotatedOverArea(const Eigen::Matrix2d& Q, const std::array<Interval, 2>& x,
                                double area) {
-  return {(Q(0, 0) * x[0] + Q(1, 0) * x[1]) / area, (Q(0, 1) * x[0] + Q(1, 1) * x[1]) / area};
+  IntervalVector r = inChordFrame(Q, x[0], x[1]);
+  for (Interval& c : r) c = c / area;
+  return r;
 }
 
 }  // namespace

@@ -29,6 +29,10 @@ void addTo(IntervalVector& v, const IntervalVector& w) {
   for (std::size_t r = 0; r < v.size(); ++r) v[r] += w[r];
 }
 
+IntervalVector inChordFrame(const Eigen::Matrix2d& Q, const Interval& x, const Interval& z) {
+  return {Q(0, 0) * x + Q(1, 0) * z, Q(0, 1) * x + Q(1, 1) * z};
+}
+
 std::array<Interval, 2> rotatedForces(const PoseCell::Cable& c, const std::vector<Interval>& d,
                                       const IntervalVector& w, const IntervalVector& y) {
   IntervalVector an = affine(c.A, c.S, d);

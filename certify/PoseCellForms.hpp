@@ -21,6 +21,8 @@ IntervalVector affine(const Eigen::VectorXd& centre, const Eigen::MatrixXd& A,
 void addTimes(IntervalVector& v, const Eigen::MatrixXd& A, const IntervalVector& w);
 // v += w.
 void addTo(IntervalVector& v, const IntervalVector& w);
+// Q^T (x, z): a vector's components in the chord frame Q.
+IntervalVector inChordFrame(const Eigen::Matrix2d& Q, const Interval& x, const Interval& z);
 
 // The column of the pair a <= b of m directions in the order (0, 0), (0, 1), ..., (0, m - 1),
 // (1, 1), ...

@@ -377,6 +377,7 @@ class PoseProver {
       alongPrediction_.emplace(robot_, cellPredictedPoses(), St_);
     else
       alongPrediction_.emplace(robot_, cellPredictedPoses(), true);
+    const IntervalMatrix poseDirections = predictedDirections(St_, curveAlongCell_);
     for (int i = 0; i < n_; ++i) {
       const PoseCell::Cable& c = c_.cables[i];
       const PoseCell::Cable& along = alongCell_[i];
@@ -388,9 +389,11 @@ class PoseProver {
       const CableEndPoint<Interval> e = cableEndPoint(F0[0], F0[1], Interval(mid_.L0[i]), EA,
                                                       Interval(robot_.weightPerLength(i)));
       const Interval ex = e.x - g0.h, ez = e.z - g0.v;
-      centreResidual_.push_back({c.Q(0, 0) * ex + c.Q(1, 0) * ez, c.Q(0, 1) * ex + c.Q(1, 1) * ez});
+      centreResidual_.push_back(inChordFrame(c.Q, ex, ez));
       const auto an = cellForces(i, Span::Cell, noPose, noRemainder);
       const Interval direction = cellDirection(i, Span::Cell, noPose, noRemainder, an[0]);
+      std::optional<ElasticStretch> stretch;
+      if (curved_) stretch = elasticStretch(i);
       std::optional<PredictionForms> forms;
       if (seeded) {
         const RotatedHessians He =
@@ -400,7 +403,7 @@ class PoseProver {
         forms = pairsOf(i, He, alongPrediction_->pairDerivatives(i, F[0], F[1], c.Q * along.S),
                         pointMatrix(along.S));
       } else {
-        forms = pairForms(i, *alongPrediction_, an, P_.L0[i], kappa_[i], direction);
+        forms = pairForms(i, an, direction, poseDirections, stretch);
       }
       if (!forms) {
         why = "the flexibility of cable " + std::to_string(i + 1) +
@@ -410,7 +413,7 @@ class PoseProver {
       const PredictionForms& f = *forms;
       secondOrder_.push_back(quadraticForm(
           all_, t_, 2, [&](std::size_t a, std::size_t b) { return f.rho[pairIndex(a, b)]; }));
-      beyondSecondOrder_.push_back(curved_ ? elasticStretch(i).beyondSecondOrder(t_)
+      beyondSecondOrder_.push_back(stretch ? stretch->beyondSecondOrder(t_)
                                            : IntervalVector(2, Interval(0.0)));
       addTo(secondOrder_.back(), beyondSecondOrder_.back());
       predictionForms_.push_back(std::move(*forms));
@@ -432,28 +435,30 @@ class PoseProver {
     return d;
   }
 
-  // Cable i's second derivatives along every pair of the cell's directions over the poses of
-  // `poses` (made with Hessians) and its rotated forces an: its residual's and its wrench's, the
-  // pose and the forces moving along the prediction's rates over the cell (predictedDirections).
-  // Along the cell's curve (where there is one) each pair also takes the first-order terms of the
-  // curve's own second derivatives: rho_F F''_ab + rho_X X''_ab = D F''_ab - Q^T J X''_ab, and
-  // the wrench's wrench_X X''_ab + wrench_F Q F''_ab. nullopt where the cable's flexibility is
-  // not proven positive.
-  std::optional<PredictionForms> pairForms(int i, const PoseGeometry& poses,
-                                           const std::array<Interval, 2>& an, const Interval& L0,
-                                           const Interval& kappa, const Interval& direction) const {
+  // Cable i's second derivatives along every pair of the cell's directions over the predicted
+  // poses (alongPrediction_, made with Hessians) and its rotated forces an there: its residual's
+  // and its wrench's, the pose moving along dX and the forces along the prediction's rates over
+  // the cell (predictedDirections). Along the cell's curve (a stretch given) each pair also takes
+  // the first-order terms of the curve's own second derivatives: rho_F F''_ab + rho_X X''_ab =
+  // D F''_ab - Q^T J X''_ab, and the wrench's wrench_X X''_ab + wrench_F Q F''_ab. nullopt where
+  // the cable's flexibility is not proven positive.
+  std::optional<PredictionForms> pairForms(int i, const std::array<Interval, 2>& an,
+                                           const Interval& direction, const IntervalMatrix& dX,
+                                           const std::optional<ElasticStretch>& stretch) const {
     const Eigen::Matrix2d& Q = frames_[i];
+    const Interval& L0 = P_.L0[i];
+    const PoseGeometry& poses = *alongPrediction_;
     const auto F = axisForces(Q, an);
     const std::vector<IntervalMatrix> Hg = poses.hessians(i, F[0], F[1]);
-    const IntervalMatrix dX = predictedDirections(St_, curveAlongCell_);
     const IntervalMatrix dF =
-        predictedDirections(alongCell_[i].S, curved_ ? cableCurves_[i] : PairForm{});
+        predictedDirections(alongCell_[i].S, stretch ? cableCurves_[i] : PairForm{});
     const IntervalMatrix rates = times(Q, dF), none(2, 0);
     std::vector<std::vector<Interval>> geometry{pairSecondDerivatives(Hg[0], dX, none),
                                                 pairSecondDerivatives(Hg[1], dX, none)};
     for (int o = 0; o < dof_; ++o) geometry.push_back(pairSecondDerivatives(Hg[2 + o], dX, rates));
-    if (!curved_)
-      return pairsOf(i, hessiansInCompliance(robot_, i, an, L0, kappa, Q, direction), geometry, dF);
+    if (!stretch)
+      return pairsOf(i, hessiansInCompliance(robot_, i, an, L0, kappa_[i], Q, direction), geometry,
+                     dF);
     // Along the curve the cable's elastic stretch, a polynomial in the offsets, is taken exactly
     // (elasticStretch): the Hessians and flexibility here are the inextensible catenary's
     // (a compliance of 0, and no second derivative in it).
@@ -469,7 +474,7 @@ class PoseProver {
     const IntervalMatrix wFQ = product(g.wrenchF, pointMatrix(Q));
     const Eigen::MatrixXd& Xpp = curveAlongCell_.V;
     const Eigen::MatrixXd& Fpp = cableCurves_[i].V;
-    const std::vector<IntervalVector> elastic = elasticStretch(i).pairs();
+    const std::vector<IntervalVector> elastic = stretch->pairs();
     for (std::size_t ab = 0; ab < forms.rho.size(); ++ab) {
       const int col = static_cast<int>(ab);
       for (int p = 0; p < 2; ++p) {
