@@ -80,6 +80,10 @@ add_library(cdpr_certify
   certify/BranchCurve.cpp
   certify/ForceDirections.cpp
   certify/PoseCell.cpp
+  certify/MonotoneCell.cpp
+  certify/CableForceBounds.cpp
+  certify/PlanarPoseState.cpp
+  certify/PlanarStiffness.cpp
   certify/PoseCellForms.cpp
   certify/PoseCellProver.cpp
   certify/BranchProof.cpp

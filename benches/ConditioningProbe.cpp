@@ -12,6 +12,7 @@
 // directions, cut where they fail, for each weight of the fast sides given.
 //   cdpr_conditioning CASE.json [FRACTION ...]   (sub-boxes of that fraction of every side)
 //   cdpr_conditioning CASE.json --cover BUDGET WEIGHT ...
+//   cdpr_conditioning CASE.json --monotone FRACTION ...   (the monotone cell on central sub-boxes)
 #include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
@@ -24,6 +25,7 @@
 #include "certify/BranchCover.hpp"
 #include "certify/CableFrames.hpp"
 #include "certify/ForceDirections.hpp"
+#include "certify/MonotoneCell.hpp"
 #include "certify/PoseCell.hpp"
 #include "certify/PoseCellForms.hpp"
 #include "certify/PoseStiffness.hpp"
@@ -343,18 +345,45 @@ void parallelotopeCover(const ExtremaProblem& p, double fastWeight, long budget)
       fastWeight, tried, proven, provenVolume, boxVolume, skipped, todo.size(), smallestFast, s);
 }
 
+// The monotone pose cell (MonotoneCell) on the central sub-box of each fraction: whether it
+// proves, its stiffness bound, the face pieces it excluded, and how long it took.
+void monotoneCells(const ExtremaProblem& p, const std::vector<double>& fractions) {
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
+  std::printf("%-8s %8s %10s %12s %8s  %s\n", "fraction", "proven", "[ms]", "stiffness", "pieces",
+              "reason");
+  for (double f : fractions) {
+    const IntervalParameters P = parametersOf(p, p.box.centralSides<Interval>(f));
+    const Eigen::VectorXd u = continueBranch(system, u0, p.nominal.parameters, midpoint(P));
+    std::string reason;
+    const auto started = std::chrono::steady_clock::now();
+    const auto cell = proveMonotoneCell(system, P, u, &reason);
+    const double ms =
+        1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::printf("%-8g %8s %10.2f %12.4g %8ld  %s\n", f, cell ? "yes" : "no", ms,
+                cell ? cell->stiffness : 0.0, cell ? cell->facePieces : 0L, reason.c_str());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
-                 "usage: cdpr_conditioning CASE.json [FRACTION ...] | --cover BUDGET WEIGHT ...\n");
+                 "usage: cdpr_conditioning CASE.json [FRACTION ...] | --cover BUDGET WEIGHT ... | "
+                 "--monotone FRACTION ...\n");
     return 2;
   }
   try {
     const ExtremaProblem p = buildProblem(loadCase(argv[1]));
     if (argc > 2 && std::string(argv[2]) == "--cover") {
       for (int a = 4; a < argc; ++a) parallelotopeCover(p, std::atof(argv[a]), std::atol(argv[3]));
+      return 0;
+    }
+    if (argc > 2 && std::string(argv[2]) == "--monotone") {
+      std::vector<double> fractions;
+      for (int a = 3; a < argc; ++a) fractions.push_back(std::atof(argv[a]));
+      monotoneCells(p, fractions);
       return 0;
     }
     std::printf("%-8s %12s %12s %14s %14s %6s %8s %7s %8s %7s\n", "fraction", "frames", "pose only",

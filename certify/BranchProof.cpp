@@ -127,6 +127,9 @@ std::shared_ptr<const BranchProof> proveBranch(const SquareSystem& system,
                                                const Eigen::VectorXd& u, TubeFailure* failure,
                                                const RemainderHint* hint, bool cellAlone) {
   const PoseCellOrder order = poseCellOrder(system, P, u);
+  if (order != PoseCellOrder::Never && monotoneCellApplies(system, P))
+    if (auto cell = proveMonotoneCell(system, P, u))
+      return std::make_shared<MonotoneProof>(std::move(*cell));
   const bool spent = order == PoseCellOrder::TubeThenCell;
   auto proof =
       proveInOrder(system, P, u, failure, hint, spent && cellAlone ? PoseCellOrder::Alone : order);
@@ -162,7 +165,15 @@ std::shared_ptr<const BranchProof> proveWithin(const SquareSystem& system, const
   const bool ofCell = dynamic_cast<const PoseProof*>(&outer) != nullptr;
   if (order == PoseCellOrder::Alone && !ofCell) order = PoseCellOrder::AfterTube;
   if (order == PoseCellOrder::TubeThenCell && ofCell) order = PoseCellOrder::Alone;
-  auto proof = proveInOrder(system, Q, u, nullptr, nullptr, order);
+  std::shared_ptr<const BranchProof> proof = proveInOrder(system, Q, u, nullptr, nullptr, order);
+  // A piece of a monotone cell too wide for the others' tests is one again.
+  const auto* monotone = dynamic_cast<const MonotoneProof*>(&outer);
+  if (!proof && monotone && monotoneCellApplies(system, Q))
+    if (auto cell = proveMonotoneCell(system, Q, u)) {
+      // Its pose box and the outer one's both hold the branch over Q.
+      for (int k = 0; k < 3; ++k) cell->pose[k] = intersect(cell->pose[k], monotone->cell.pose[k]);
+      proof = std::make_shared<MonotoneProof>(std::move(*cell));
+    }
   if (!proof || !followsBranch(system, *proof, outer)) return nullptr;
   return proof;
 }

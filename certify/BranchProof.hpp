@@ -10,6 +10,7 @@
 
 #include "certify/BranchAndBound.hpp"
 #include "certify/BranchTube.hpp"
+#include "certify/MonotoneCell.hpp"
 #include "certify/PoseCell.hpp"
 
 namespace cdpr {
@@ -56,17 +57,40 @@ class PoseProof : public BranchProof {
   PoseCell cell;
 };
 
+class MonotoneProof : public BranchProof {
+ public:
+  explicit MonotoneProof(MonotoneCell c) : cell(std::move(c)) {}
+  const IntervalParameters& box() const override { return cell.box; }
+  IntervalVector enclosure(const SquareSystem& system, const IntervalParameters& Q) const override {
+    return cell.enclosure(system, Q);
+  }
+  // Not enclosed: the cell bounds the branch, not its slope.
+  std::optional<IntervalMatrix> sensitivity(const SquareSystem&,
+                                            const IntervalParameters&) const override {
+    return std::nullopt;
+  }
+  bool uniqueAt(const SquareSystem& system, const IntervalParameters& q,
+                const IntervalVector& U) const override {
+    return cell.uniqueAt(system, q, U);
+  }
+  Eigen::VectorXd predict(const SquareSystem& system, const CableParameters& p) const override {
+    return cell.predict(system, p);
+  }
+  MonotoneCell cell;
+};
+
 // The proof of a cell of the robot's cover.
 inline const BranchProof& proofOf(const SearchCell& c) {
   return static_cast<const BranchProof&>(*c.proof);
 }
 
-// The branch over P around u (the scaled solution at mid P): the tube, the pose-only cell, or
-// both, as the box's cables call for (the cell only where the box has length uncertainty on stiff
-// cables, strain below 1 % at the centre; where both prove, the tube is the tighter). nullptr
-// when none proves, with the reason in *failure: the tube's, or the cell's where the cell is the
-// proof that proves the wider boxes there. cellAlone: the box is a piece of one whose failure was
-// tubeSpent, and tries the pose cell only.
+// The branch over P around u (the scaled solution at mid P): on a planar robot whose stiff cables
+// have length errors, the monotone cell first (it holds where the forces range over orders of
+// magnitude); then the tube, the pose-only cell, or both, as the box's cables call for (the cell
+// only where the box has length uncertainty on stiff cables, strain below 1 % at the centre; where
+// both prove, the tube is the tighter). nullptr when none proves, with the reason in *failure: the
+// tube's, or the cell's where the cell is the proof that proves the wider boxes there. cellAlone:
+// the box is a piece of one whose failure was tubeSpent, and tries the pose cell only.
 std::shared_ptr<const BranchProof> proveBranch(
     const SquareSystem& system, const IntervalParameters& P, const Eigen::VectorXd& u,
     TubeFailure* failure = nullptr, const RemainderHint* hint = nullptr, bool cellAlone = false);

@@ -229,9 +229,16 @@ TEST(Cover, TheValueAtTheBestPointIsTheBranchsThere) {
 }
 
 TEST(Cover, KeepsItsBudgets) {
-  // Stiff cables, +-1 cm on every length: no tube holds; the cover stops at its budgets, within
-  // one tube of its time limit, and says which it reached.
-  const ExtremaProblem p = test::problemOf("paper-aramid-L0-0.01-100kg");
+  // The nitrile robot's lower cables up to 50 cm longer hang on their own weight: no proof holds
+  // there; the cover stops at its budgets, within one tube of its time limit, and says which it
+  // reached.
+  ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
+  std::vector<BoxCoordinate> params;
+  for (int i : {2, 3}) {
+    const double L0 = p.nominal.parameters.L0[i];
+    params.push_back({ParameterKind::L0, i, L0, L0 + 0.5, L0});
+  }
+  p.box = ParameterBox(params, p.robot.cableCount(), p.robot.dof());
   const SquareSystem system(p.robot, p.nominal.scaling);
   CoverOptions boxes;
   boxes.maxBoxes = 64;
@@ -248,25 +255,25 @@ TEST(Cover, KeepsItsBudgets) {
 }
 
 TEST(Cover, ItsBudgetGrowsWithTheCellsItProves) {
-  // Aramid at 100 kg, every L0 +-0.5 mm: 15 cells from 21 tries. A budget fixed at 18 refuses;
-  // one that starts at 18 and gains two tries per cell proven finishes, within what its cells
-  // earned.
-  const ExtremaProblem p = withBox(ParameterKind::L0, -5e-4, 5e-4, "paper-aramid-L0-0.01-100kg");
+  // CoGiRo, every L0 +-2 mm: 485 cells from 807 tries. A budget fixed at 600
+  // refuses; one that starts at 600 and gains two tries per cell proven finishes, within what its
+  // cells earned.
+  const ExtremaProblem p = test::problemOf("cogiro8-dyneema-L0-2mm");
   const SquareSystem system(p.robot, p.nominal.scaling);
   CoverOptions fixed;
-  fixed.maxBoxes = 18;
+  fixed.maxBoxes = 600;
   fixed.triesPerCell = 0;
   const BranchCover refused = coverBranch(p, system, fixed);
   EXPECT_FALSE(refused.unresolved.empty());
-  EXPECT_LE(refused.tubesTried, 18);
-  EXPECT_NE(refused.reason.find("box budget of the cover reached, 18 tubes)"), std::string::npos)
+  EXPECT_LE(refused.tubesTried, 600);
+  EXPECT_NE(refused.reason.find("box budget of the cover reached, 600 tubes"), std::string::npos)
       << refused.reason;
   CoverOptions growing = fixed;
   growing.triesPerCell = 2;
   const BranchCover finished = coverBranch(p, system, growing);
   EXPECT_TRUE(finished.unresolved.empty()) << finished.reason;
-  EXPECT_GT(finished.tubesTried, 18);
-  EXPECT_LE(finished.tubesTried, 18 + 2 * static_cast<long>(finished.cells.size()));
+  EXPECT_GT(finished.tubesTried, 600);
+  EXPECT_LE(finished.tubesTried, 600 + 2 * static_cast<long>(finished.cells.size()));
   expectCertifiedAndHolding(p, 1e-9);
 }
 

@@ -49,14 +49,20 @@ with temporary_directory() as tmp:
     code, stdout, stderr = run("bench", "--suite", suite_file, "--backends", "vertex", "--out", out, "--resume")
     check(code == 2 and "cannot resume" in stderr and stdout == "", "resuming with other backends is refused")
 
-    # A case the certificate does not complete: the report says which extrema, and why.
-    stiff = {"name": "stiff", "cases": [os.path.join(DATA, "cases", "paper-aramid-L0-0.01-100kg.json")]}
+    # A case the certificate does not complete (the lower cables up to 50 cm longer hang on their
+    # own weight): the report says which extrema, and why.
+    sagging = {"name": "sagging", "cases": [
+        {"name": "inline-nitrile-sagging", "robot": os.path.join(DATA, "robots", "planar4.json"),
+         "cables": {"E": 5e6}, "platform_mass": 1.0, "pose": {"x": 0.0, "z": -0.2, "theta": 0.0},
+         "ik_closure": [{"cable": 1, "Fz": -20.0}],
+         "uncertainty": {"L0": [None, None, {"offset": [0.0, 0.5]}, {"offset": [0.0, 0.5]}]},
+         "alpha": 1e-6}]}
     with open(suite_file, "w") as f:
-        json.dump(stiff, f)
-    out = os.path.join(tmp, "stiff")
+        json.dump(sagging, f)
+    out = os.path.join(tmp, "sagging")
     code, _, stderr = run("bench", "--suite", suite_file, "--backends", "vertex", "--out", out)
     report = open(os.path.join(out, "report.md")).read()
-    lines = [l for l in report.splitlines() if l.startswith("- paper-aramid-L0-0.01-100kg: ")]
+    lines = [l for l in report.splitlines() if l.startswith("- inline-nitrile-sagging: ")]
     check(code == 0 and "## Not certified, and why" in report and len(lines) == 1
           and "6 of 6 extrema not certified: no proof of the branch" in lines[0] and " sags " in lines[0],
           f"report.md gives the reason of an uncertified case: {lines[:1]!r}")
