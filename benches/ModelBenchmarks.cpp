@@ -6,6 +6,7 @@
 #include "certify/BranchCover.hpp"
 #include "certify/BranchTube.hpp"
 #include "certify/Krawczyk.hpp"
+#include "certify/MonotoneCell.hpp"
 #include "certify/PoseCell.hpp"
 #include "kinematics/Continuation.hpp"
 #include "kinematics/DirectKinematics.hpp"
@@ -86,6 +87,8 @@ void VertexEnumeration(benchmark::State& state, const char* name) {
 BENCHMARK_CAPTURE(VertexEnumeration, nitrile16, "paper-nitrile-1kg")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, nylon16, "paper-nylon-1kg")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, aramid16, "paper-aramid-1kg")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VertexEnumeration, aramidL0_1cm, "paper-aramid-L0-0.01-100kg")
+    ->Unit(benchmark::kMillisecond);
 // 32 vertices, each with its family member (reached by continuation, kept once reached).
 BENCHMARK_CAPTURE(VertexEnumeration, ikFamily32, "paper-nitrile-ik-family")
     ->Unit(benchmark::kMillisecond);
@@ -176,6 +179,29 @@ BENCHMARK_CAPTURE(CentralBoxProof, cogiroL0pose45pct, "cogiro8-dyneema-L0-2mm", 
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(CentralBoxProof, aramidL0pose1pct, "paper-aramid-L0-0.01-100kg", 0.01, true)
     ->Unit(benchmark::kMillisecond);
+
+// The monotone pose cell on the central part of a case's box: the branch proven where the forces
+// range over orders of magnitude (against VertexEnumeration/aramidL0_1cm, its price).
+void MonotoneCellProof(benchmark::State& state, const char* name, double fraction) {
+  const ExtremaProblem p = problemOf(name);
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const IntervalParameters P = parametersOf(p, p.box.centralSides<Interval>(fraction));
+  const Eigen::VectorXd u = continueBranch(system, system.toScaled(p.nominal.configuration),
+                                           p.nominal.parameters, midpoint(P));
+  for (auto _ : state) {
+    const auto cell = proveMonotoneCell(system, P, u);
+    if (!cell) state.SkipWithError("not proven");
+    benchmark::DoNotOptimize(cell);
+  }
+}
+// The paper's Table III box, aramid at 100 kg with every L0 +-1 cm, whole.
+BENCHMARK_CAPTURE(MonotoneCellProof, tableIII_1cm, "paper-aramid-L0-0.01-100kg", 1.0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+// The same at +-2 cm, the central half of every side.
+BENCHMARK_CAPTURE(MonotoneCellProof, tableIII_2cm_half, "paper-aramid-L0-0.02-100kg", 0.5)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The certified extrema of every pose coordinate (6 for the planar cases): cover, searches and
 // all, with the statistics of the last run.

@@ -388,7 +388,10 @@ void linkToNominal(const ExtremaProblem& problem, const SquareSystem& system,
   }
   for (std::size_t a = 0; a < leaves.size(); ++a) {
     if (linked[a]) {
-      cover.poseCells += dynamic_cast<const PoseProof*>(leaves[a].proof.get()) ? 1 : 0;
+      const CellProof* proof = leaves[a].proof.get();
+      cover.poseCells +=
+          dynamic_cast<const PoseProof*>(proof) || dynamic_cast<const MonotoneProof*>(proof) ? 1
+                                                                                             : 0;
       cover.cells.push_back(std::move(leaves[a]));
     } else {
       giveUp(

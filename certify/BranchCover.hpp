@@ -50,7 +50,8 @@ struct BranchCover {
   std::vector<std::vector<Interval>> unresolved;  // everything else
   std::string reason;                             // why the first unresolved box is
   long tubesTried = 0;                            // boxes a proof was tried on
-  long poseCells = 0;  // cells proven in the pose alone (the others are tubes)
+  long poseCells = 0;  // cells proven in the pose alone, pose cells or monotone cells (the others
+                       // are tubes)
   int depth = 0;
   double seconds = 0;
 };

@@ -127,15 +127,22 @@ std::shared_ptr<const BranchProof> proveBranch(const SquareSystem& system,
                                                const Eigen::VectorXd& u, TubeFailure* failure,
                                                const RemainderHint* hint, bool cellAlone) {
   const PoseCellOrder order = poseCellOrder(system, P, u);
-  if (order != PoseCellOrder::Never && monotoneCellApplies(system, P))
-    if (auto cell = proveMonotoneCell(system, P, u))
-      return std::make_shared<MonotoneProof>(std::move(*cell));
   const bool spent = order == PoseCellOrder::TubeThenCell;
   auto proof =
       proveInOrder(system, P, u, failure, hint, spent && cellAlone ? PoseCellOrder::Alone : order);
+  if (proof) return proof;
+  // Where those fail on taut stiff cables, the monotone cell. It bounds the branch without its
+  // slope, so a search on it bisects where the others' sensitivities fix parameters: where the
+  // sag dominates, the tubes that prove the pieces are worth the longer cover (aramid at 1 kg,
+  // every L0 +-0.1 mm, off the centre: 171 tubes and 0.41 s in all, against one monotone cell
+  // and 7.3 s of searches).
+  if ((order == PoseCellOrder::Alone || order == PoseCellOrder::TubeThenCell) &&
+      monotoneCellApplies(system, P))
+    if (auto cell = proveMonotoneCell(system, P, u))
+      return std::make_shared<MonotoneProof>(std::move(*cell));
   // Its tube failed, or was skipped on a piece: the pieces are the cell's.
-  if (!proof && failure && spent) failure->tubeSpent = true;
-  return proof;
+  if (failure && spent) failure->tubeSpent = true;
+  return nullptr;
 }
 
 bool sameBranchAt(const SquareSystem& system, const BranchProof& a, const BranchProof& b,

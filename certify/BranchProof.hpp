@@ -84,11 +84,11 @@ inline const BranchProof& proofOf(const SearchCell& c) {
   return static_cast<const BranchProof&>(*c.proof);
 }
 
-// The branch over P around u (the scaled solution at mid P): on a planar robot whose stiff cables
-// have length errors, the monotone cell first (it holds where the forces range over orders of
-// magnitude); then the tube, the pose-only cell, or both, as the box's cables call for (the cell
-// only where the box has length uncertainty on stiff cables, strain below 1 % at the centre; where
-// both prove, the tube is the tighter). nullptr when none proves, with the reason in *failure: the
+// The branch over P around u (the scaled solution at mid P): the tube, the pose-only cell, or
+// both, as the box's cables call for (the cell only where the box has length uncertainty on stiff
+// cables, strain below 1 % at the centre; where both prove, the tube is the tighter); where they
+// fail on such a box of a planar robot, the monotone cell, which holds where the forces range
+// over orders of magnitude. nullptr when none proves, with the reason in *failure: the
 // tube's, or the cell's where the cell is the proof that proves the wider boxes there. cellAlone:
 // the box is a piece of one whose failure was tubeSpent, and tries the pose cell only.
 std::shared_ptr<const BranchProof> proveBranch(

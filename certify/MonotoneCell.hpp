@@ -1,22 +1,24 @@
 // The planar robot's branch over a box C of its cables' lengths and moduli, proven in the pose
 // alone and without a contraction test, so that it holds where the cables' forces range over
 // orders of magnitude (stiff cables with length errors: a cable taut at one corner of C and
-// hanging on its own weight at another).
+// hanging on its own weight at another). No Newton-type operator is involved: only bounds of
+// the forces (CableForceBounds.hpp), exclusion, and a lower bound of the stiffness.
 //
-// With the pose X = (x, z, theta) [m, m, rad], the equilibrium is G(X; p) = 0, G the generalized
-// force (the wrench about the platform's origin P, every cable's force given by its end point
-// through the one-cable inverse). The robot is conservative, so -G_X is the Hessian of its
-// potential energy: sum_i J_i^T K_i J_i, K_i the cable's stiffness (the inverse of its symmetric
-// positive definite flexibility), plus sum of f . (R b) over the forces on the platform, from the
-// platform's turning. The cell is a pose box B with:
-// - -G_X's symmetric part >= mu I > 0 on B x C (mu from a Loewner lower bound of every K_i over
-//   its forces' range, which a force range of orders of magnitude only lowers): G(., p) is then
-//   strongly monotone on B, with at most one zero, for every p in C;
-// - no zero on B's faces for any p in C (each face paved; a piece is excluded when the
-//   equilibrium has no solution in the cables' force ranges, CableForceBounds.hpp);
-// - a zero inside B at C's centre (within |G(X*)| / mu of the point X* Newton finds).
-// The zeros' count in B is then the same for every p in C (Brouwer degree, no zero crosses a
-// face), so each p has exactly one: the branch over C is unique in B and continuous.
+// With the pose X = (x, z, theta) [m, m, rad], the equilibrium is G(X; p) = 0, G the wrench about
+// the platform's origin with every cable's force given by its end point through the one-cable
+// inverse (PlanarPoseState.hpp). The cell is a pose box B with:
+// - no zero on B's faces for any p in C: each face paved, a piece excluded where the
+//   equilibrium has no solution in the cables' force ranges;
+// - every zero in B x C regular, -G_X's symmetric part positive definite there
+//   (PlanarStiffness.hpp): B paved, each piece either excluded or bounded over the states its
+//   equilibrium allows, those cut along the self-stress (the force of the cable that ranges
+//   most) until the bound holds;
+// - exactly one zero in B at one point of C, the tautest corner: near Newton's point a box where
+//   G is strongly monotone holds it (the ball |G| / mu), and every piece of B outside that box
+//   is excluded there.
+// Each zero then has the same index, the Brouwer degree of G on B is the same for every p in C
+// (no zero crosses a face), so every p of C has exactly one zero in B: the branch over C is
+// unique in B, and continuous.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,7 +33,8 @@ namespace cdpr {
 struct MonotoneCell {
   IntervalParameters box;        // C: lengths [m] and moduli [Pa]
   std::array<Interval, 3> pose;  // B: (x, z, theta) [m, m, rad]
-  // Lower bound of -G_X's symmetric part over B x C, in the Euclidean norm of (x, z, theta).
+  // The least lower bound of -G_X's symmetric part over the pieces of B x C that may hold a
+  // zero, in the Euclidean norm of (x, z, theta).
   double stiffness = 0;
   Eigen::VectorXd centre;  // scaled u at mid C
   Eigen::MatrixXd slope;   // du/dp there: scaled u per unit of (L0 [m], E [Pa])

@@ -21,6 +21,7 @@ add_executable(cdpr_tests
   CaseFileTest.cpp
   CoverTest.cpp
   PoseCellTest.cpp
+  MonotoneCellTest.cpp
   HansenSenguptaTest.cpp
   SecondOrderJetTest.cpp
   ForceDirectionsTest.cpp

@@ -1,0 +1,142 @@
+// The monotone pose cell (MonotoneCell) and the bounds it is built on (CableForceBounds): a
+// cable's forces over a box hold every state of the box, sampled by the one-cable inverse, and
+// are attained at its corners; the whole of the paper's Table III box is one cell, whose pose
+// box holds the branch followed by continuation, and whose point enclosures are tight; the
+// certifier then certifies its extrema at the vertex enumeration's values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "TestData.hpp"
+#include "certify/BranchCover.hpp"
+#include "certify/CableForceBounds.hpp"
+#include "certify/MonotoneCell.hpp"
+#include "kinematics/Continuation.hpp"
+#include "model/IrvineCable.hpp"
+#include "model/IrvineCableInverse.hpp"
+#include "solvers/vertex/VertexEnumeration.hpp"
+
+namespace cdpr {
+namespace {
+
+// An aramid cable of the paper's robot (6 mm, E = 1e11 Pa, 0.2219 kg/m).
+constexpr double kEA = 1e11 * M_PI * 0.003 * 0.003;
+constexpr double kWeight = 0.2219 * 9.81;
+
+struct CableBox {
+  Interval h, v, L0, EA;
+};
+
+// Every state of the box, sampled (its corners first), lies in the bounds; Fx's bounds are its
+// values at two corners.
+void expectHoldsAndTight(const CableBox& b, double acrossWidth) {
+  const auto bounds = cableForceBounds(b.h, b.v, b.L0, b.EA, kWeight);
+  ASSERT_TRUE(bounds.has_value());
+  std::mt19937 rng(5);
+  auto pick = [&](const Interval& x, int k, int bit) {
+    return k < 16 ? ((k >> bit & 1) ? x.hi : x.lo)
+                  : std::uniform_real_distribution<double>(x.lo, x.hi)(rng);
+  };
+  double least = INFINITY, most = 0;
+  for (int k = 0; k < 216; ++k) {
+    const double h = pick(b.h, k, 0), v = pick(b.v, k, 1), L0 = pick(b.L0, k, 2),
+                 EA = pick(b.EA, k, 3);
+    const CableForces f = solveCableForces(h, v, L0, EA, kWeight);
+    const double c = std::hypot(h, v), along = (f.Fx * h + f.Fz * v) / c,
+                 across = (f.Fz * h - f.Fx * v) / c;
+    EXPECT_TRUE(bounds->Fx.contains(f.Fx)) << k << " " << f.Fx;
+    EXPECT_TRUE(bounds->Fz.contains(f.Fz)) << k << " " << f.Fz;
+    EXPECT_TRUE(bounds->along.contains(along)) << k << " " << along;
+    EXPECT_TRUE(bounds->across.contains(across)) << k << " " << across;
+    least = std::min(least, f.Fx);
+    most = std::max(most, f.Fx);
+  }
+  EXPECT_NEAR(bounds->Fx.lo, least, 1e-9 * least);
+  EXPECT_NEAR(bounds->Fx.hi, most, 1e-9 * most);
+  EXPECT_LT(bounds->across.width(), acrossWidth);
+}
+
+TEST(CableForceBounds, HoldEveryStateOfABoxAndAreAttainedAtItsCorners) {
+  // An upper cable, taut: 0.5 mm of span and 0.2 mm of length move its tension from ~360 to
+  // ~2300 N. Its force across the chord is its weight moment, w L0 h / (2 c) to 0.2 %.
+  expectHoldsAndTight({Interval(0.7495, 0.75), Interval(-1.4505, -1.45), Interval(1.6313, 1.6315),
+                       Interval(0.95 * kEA, kEA)},
+                      2e-3 * kWeight * 1.6315);
+  // A lower cable hanging on its own weight, 1 cm longer than its chord: Fx of a few newtons.
+  expectHoldsAndTight(
+      {Interval(0.7495, 0.75), Interval(1.05, 1.0505), Interval(1.2968, 1.2973), Interval(kEA)},
+      kWeight * 1.3);
+}
+
+TEST(CableForceBounds, AProvenPointIsTheInversesSolution) {
+  // The enclosure is narrow (a stiff cable turns an ulp of its end point into ~1e-10 N), and puts B
+  // where it is asked to (the floating-point inverse, Newton stopped at its tolerance, is near it,
+  // not in it).
+  const CableForces f = solveCableForces(0.75, -1.45, 1.6314, kEA, kWeight);
+  const auto p =
+      provenCableForces(Interval(0.75), Interval(-1.45), Interval(1.6314), Interval(kEA), kWeight);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_LT(p->Fx.width(), 1e-10 * f.Fx);
+  EXPECT_LT(p->Fz.width(), 1e-10 * std::abs(f.Fz));
+  EXPECT_NEAR(p->Fx.mid(), f.Fx, 1e-8 * f.Fx);
+  EXPECT_NEAR(p->Fz.mid(), f.Fz, 1e-8 * std::abs(f.Fz));
+  const CableEndPoint<double> e = irvineEndPoint(p->Fx.mid(), p->Fz.mid(), 1.6314, kEA, kWeight);
+  EXPECT_NEAR(e.x, 0.75, 1e-14);
+  EXPECT_NEAR(e.z, -1.45, 1e-14);
+}
+
+TEST(MonotoneCell, ProvesTheWholeTableIIIBoxInOneCellAndHoldsTheBranch) {
+  // Aramid, 100 kg, every L0 +-0.01 m: over the box a lower cable passes from ~2000 N to ~2 N
+  // (hanging on its weight) and another to 13 kN; no Krawczyk test holds on 3 % of it.
+  const ExtremaProblem p = test::problemOf("paper-aramid-L0-0.01-100kg");
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const std::vector<Interval> box = p.box.sides<Interval>();
+  const IntervalParameters P = parametersOf(p, box);
+  const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
+  const auto cell = proveMonotoneCell(system, P, u0);
+  ASSERT_TRUE(cell.has_value());
+  std::mt19937 rng(3);
+  for (int k = 0; k < 36; ++k) {
+    Eigen::VectorXd x(4);
+    for (int j = 0; j < 4; ++j)
+      x[j] = k < 16 ? ((k >> j & 1) ? box[j].hi : box[j].lo)
+                    : std::uniform_real_distribution<double>(box[j].lo, box[j].hi)(rng);
+    const CableParameters q = p.box.at(p.nominal.parameters, x);
+    const Eigen::VectorXd u = continueBranch(system, u0, p.nominal.parameters, q);
+    const IntervalParameters at = pointParameters(q);
+    const IntervalVector U = cell->enclosure(system, at);
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_TRUE(cell->pose[j].contains(u[j] * system.columnScale(j))) << k << " " << j;
+      EXPECT_TRUE(U[j].contains(u[j])) << k << " " << j;
+      EXPECT_LT(U[j].width() * system.columnScale(j), 1e-9) << k << " " << j;
+    }
+    EXPECT_TRUE(cell->uniqueAt(system, at, U)) << k;
+  }
+}
+
+TEST(MonotoneCell, TheTableIIIBoxsLateralExtremaAreCertifiedAtTheVertices) {
+  // x's extrema, each at a vertex: certified within alpha, the vertex enumeration's values
+  // inside.
+  const ExtremaProblem p = test::problemOf("paper-aramid-L0-0.01-100kg");
+  std::vector<Target> targets;
+  for (const Target& t : extremaTargets(p.robot, true, false))
+    if (t.quantity.name == "x") targets.push_back(t);
+  ASSERT_EQ(targets.size(), 2u);
+  CertifyOptions options;
+  options.alpha = p.alpha;
+  const Certification c = certifyExtrema(p, targets, options, vertexSeeds(p, targets));
+  EXPECT_EQ(c.cover.cells.size(), 1u);
+  const ExtremaResult vertices = enumerateVertices(p);
+  for (const CertifiedExtremum& e : c.extrema) {
+    EXPECT_TRUE(e.certified) << e.reason;
+    EXPECT_LE(e.search.upper - e.search.lower, p.alpha);
+    const double atVertex =
+        e.maximize ? vertices.extrema[0].max.value : vertices.extrema[0].min.value;
+    EXPECT_LE(e.search.lower, atVertex);
+    EXPECT_GE(e.search.upper, atVertex);
+  }
+}
+
+}  // namespace
+}  // namespace cdpr
