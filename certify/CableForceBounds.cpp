@@ -73,9 +73,10 @@ Interval sineOfSlope(const Interval& s) {
 }
 
 // x_g / h, the share of the span at which the cable's weight acts, for a cable whose slopes along
-// its arc span at most `span` (w L0 / Fx). x_g / h is the mean of 1 - s / L0 over the arc weighted
-// by dx/ds = Fx / EA + cos(psi), which changes along the arc by a factor r = M / m of at most
-// exp(span / 2) (|d ln cos(psi) / d tan(psi)| <= 1/2), so it lies in [1 / (2 r), r / 2].
+// its arc span at most `span` (w L0 / Fx). With s the unstretched arc length from A, x_g / h is
+// the mean of 1 - s / L0 weighted by dx/ds = Fx / EA + cos(psi), which changes along the arc by a
+// factor r of at most exp(span / 2) (|d ln cos(psi) / d tan(psi)| <= 1/2), so it lies in
+// [1 / (2 r), r / 2].
 Interval centreOfGravityShare(double span) {
   if (!(span >= 0 && span <= 1)) return Interval(0.0, 1.0);
   const Interval x = Interval(span) / 2.0;
@@ -115,12 +116,9 @@ std::optional<CableForceBounds> cableForceBounds(const Interval& h, const Interv
   const auto most = corner(h.hi, farthest, L0.lo, EA.hi);
   if (!least || !most) return std::nullopt;
   b.Fx = Interval(least->Fx.lo, most->Fx.hi);
-  b.across = centreOfGravityShare(w * L0.hi / b.Fx.lo) * (w * L0 * b.chordX);
+  b.across = centreOfGravityShare((w * L0 / b.Fx.lo).hi) * (w * L0 * b.chordX);
   b.along = (b.Fx + b.across * b.chordZ) / b.chordX;
   b.Fz = b.along * b.chordZ + b.across * b.chordX;
-  // Where the cable sags, Fz from the height equation is much the tighter, and with it the
-  // force's components (a taut cable's Fx and Fz both span its tension's range: there the
-  // chord's components above are).
   return b;
 }
 

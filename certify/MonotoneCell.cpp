@@ -15,11 +15,12 @@ namespace cdpr {
 
 namespace {
 
-// Face pieces tried before a cell is given up, and how finely a face is cut.
+// Pieces of B (or of a face) tried before a cell is given up, and how finely B is cut.
 constexpr long kPieceBudget = 4096;
 constexpr int kPaveDepth = 14;
+// Cuts of a piece's forces along the self-stress before its stiffness is given up.
 constexpr int kForceDepth = 8;
-// Halvings beyond kPaveDepth for B's pieces about the centre's zero.
+// Halvings beyond kPaveDepth for B's pieces about the zero at the cell's tautest corner.
 constexpr int kCentreDepth = 8;
 // The box about a point's zero where its strong monotonicity is sought first [m], [rad].
 constexpr double kPointRadius = 1e-6;
@@ -154,7 +155,9 @@ bool oneZeroAt(const Robot& robot, const Eigen::Vector3d& X, const IntervalParam
     if (s && stiffnessBound(*s) > 0) break;
   }
   const double radius = 0.5 * share * std::min({B[0].width(), B[1].width(), B[2].width()});
-  if (!zeroNear(robot, X, q, radius)) return false;
+  // The zero found must be B's, not one beyond its faces.
+  const auto zero = zeroNear(robot, X, q, radius);
+  if (!zero || !inside(*zero, B)) return false;
   return pave(B, B, -1, -kCentreDepth, pieces,
               [&](const PoseBox& S) { return inside(S, monotone) || excluded(robot, S, q); });
 }
