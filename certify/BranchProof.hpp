@@ -1,7 +1,9 @@
 // A proof of the robot's branch over a box of parameters, whichever formulation made it: the tube
-// in the unknowns u = (pose, forces) in the cables' frames (BranchTube), or the pose-only cell
-// with the forces eliminated (PoseCell), which proves stiff cables with length errors where the
-// tube cannot. The cover, its links and the search see this interface only.
+// in the unknowns u = (pose, forces) in the cables' frames (BranchTube), the pose-only cell with
+// the forces eliminated (PoseCell), which proves stiff cables with length errors where the tube
+// cannot, or the planar monotone cell (MonotoneCell), which needs no contraction and proves where
+// the forces range over orders of magnitude. The cover, its links and the search see this
+// interface only.
 #pragma once
 
 #include <Eigen/Core>
