@@ -147,14 +147,27 @@ BENCHMARK_CAPTURE(BranchTubeProof, nitrile2pct, "paper-nitrile-1kg", 0.02)
 BENCHMARK_CAPTURE(BranchTubeProof, aramid5pct, "paper-aramid-1kg", 0.05)
     ->Unit(benchmark::kMillisecond);
 
+// The central part (that fraction of every side) of a case's box, and the branch at its centre.
+struct CentralBox {
+  CentralBox(const char* name, double fraction)
+      : problem(problemOf(name)),
+        system(problem.robot, problem.nominal.scaling),
+        P(parametersOf(problem, problem.box.centralSides<Interval>(fraction))),
+        u(continueBranch(system, system.toScaled(problem.nominal.configuration),
+                         problem.nominal.parameters, midpoint(P))) {}
+  const ExtremaProblem problem;
+  const SquareSystem system;
+  const IntervalParameters P;
+  const Eigen::VectorXd u;
+};
+
 // The two proofs of the branch over the central part (that fraction of every side) of a case's
 // length box, and the pose-only cell's du/dp: where both prove, and where only the cell does.
 void CentralBoxProof(benchmark::State& state, const char* name, double fraction, bool poseOnly) {
-  const ExtremaProblem p = problemOf(name);
-  const SquareSystem system(p.robot, p.nominal.scaling);
-  const IntervalParameters P = parametersOf(p, p.box.centralSides<Interval>(fraction));
-  const Eigen::VectorXd u = continueBranch(system, system.toScaled(p.nominal.configuration),
-                                           p.nominal.parameters, midpoint(P));
+  const CentralBox c(name, fraction);
+  const SquareSystem& system = c.system;
+  const IntervalParameters& P = c.P;
+  const Eigen::VectorXd& u = c.u;
   for (auto _ : state) {
     if (poseOnly) {
       const auto cell = provePoseCell(system, P, u);
@@ -183,11 +196,10 @@ BENCHMARK_CAPTURE(CentralBoxProof, aramidL0pose1pct, "paper-aramid-L0-0.01-100kg
 // The monotone pose cell on the central part of a case's box: the branch proven where the forces
 // range over orders of magnitude (against VertexEnumeration/aramidL0_1cm, its price).
 void MonotoneCellProof(benchmark::State& state, const char* name, double fraction) {
-  const ExtremaProblem p = problemOf(name);
-  const SquareSystem system(p.robot, p.nominal.scaling);
-  const IntervalParameters P = parametersOf(p, p.box.centralSides<Interval>(fraction));
-  const Eigen::VectorXd u = continueBranch(system, system.toScaled(p.nominal.configuration),
-                                           p.nominal.parameters, midpoint(P));
+  const CentralBox c(name, fraction);
+  const SquareSystem& system = c.system;
+  const IntervalParameters& P = c.P;
+  const Eigen::VectorXd& u = c.u;
   for (auto _ : state) {
     const auto cell = proveMonotoneCell(system, P, u);
     if (!cell) state.SkipWithError("not proven");

@@ -122,13 +122,7 @@ TEST(Certifier, ASaggingCableIsNotCertifiedAndNamed) {
   // 9.8 N to 0.5 N, they hang on their weight rather than pull, and no proof closes there. No
   // claim is made: every extremum is uncertified, with a sagging lower cable named, and the side
   // of the bound that the unresolved part could change is open.
-  ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
-  std::vector<BoxCoordinate> params;
-  for (int i : {2, 3}) {
-    const double L0 = p.nominal.parameters.L0[i];
-    params.push_back({ParameterKind::L0, i, L0, L0 + 0.5, L0});
-  }
-  p.box = ParameterBox(params, p.robot.cableCount(), p.robot.dof());
+  const ExtremaProblem p = test::nitrileWithSaggingLowerCables();
   CertifyOptions options;
   options.alpha = 1e-6;
   options.cover.maxDepth = 6;

@@ -232,13 +232,7 @@ TEST(Cover, KeepsItsBudgets) {
   // The nitrile robot's lower cables up to 50 cm longer hang on their own weight: no proof holds
   // there; the cover stops at its budgets, within one tube of its time limit, and says which it
   // reached.
-  ExtremaProblem p = test::problemOf("paper-nitrile-1kg");
-  std::vector<BoxCoordinate> params;
-  for (int i : {2, 3}) {
-    const double L0 = p.nominal.parameters.L0[i];
-    params.push_back({ParameterKind::L0, i, L0, L0 + 0.5, L0});
-  }
-  p.box = ParameterBox(params, p.robot.cableCount(), p.robot.dof());
+  const ExtremaProblem p = test::nitrileWithSaggingLowerCables();
   const SquareSystem system(p.robot, p.nominal.scaling);
   CoverOptions boxes;
   boxes.maxBoxes = 64;
