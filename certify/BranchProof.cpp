@@ -173,14 +173,11 @@ std::shared_ptr<const BranchProof> proveWithin(const SquareSystem& system, const
   if (order == PoseCellOrder::Alone && !ofCell) order = PoseCellOrder::AfterTube;
   if (order == PoseCellOrder::TubeThenCell && ofCell) order = PoseCellOrder::Alone;
   std::shared_ptr<const BranchProof> proof = proveInOrder(system, Q, u, nullptr, nullptr, order);
-  // A piece of a monotone cell too wide for the others' tests is one again.
+  // A piece of a monotone cell that the others do not prove is the same cell, its pose box
+  // narrowed to the piece.
   const auto* monotone = dynamic_cast<const MonotoneProof*>(&outer);
   if (!proof && monotone && monotoneCellApplies(system, Q))
-    if (auto cell = proveMonotoneCell(system, Q, u)) {
-      // Its pose box and the outer one's both hold the branch over Q.
-      for (int k = 0; k < 3; ++k) cell->pose[k] = intersect(cell->pose[k], monotone->cell.pose[k]);
-      proof = std::make_shared<MonotoneProof>(std::move(*cell));
-    }
+    proof = std::make_shared<MonotoneProof>(narrowedCell(system, monotone->cell, Q, u));
   if (!proof || !followsBranch(system, *proof, outer)) return nullptr;
   return proof;
 }

@@ -30,13 +30,24 @@ constexpr double kInflations[] = {1.25, 2.5, 5};
 // order alone.
 constexpr int kCornerParameters = 6;
 
+struct PaveLimits {
+  int depth;
+  long budget;
+};
+constexpr PaveLimits kCellPaving{kPaveDepth, kPieceBudget};
+// A slab of B shaved off is given up sooner: most that fail hold a zero.
+constexpr PaveLimits kSlabPaving{10, 512};
+// Shavings tried on each side of B: halvings of the step.
+constexpr int kShaveSteps = 8;
+
 // Paves X (a face of B when fixed >= 0): every piece accepted, or cut in two along its side
 // widest relative to B's. False once a piece at the depth limit, or past the budget, is not.
 bool pave(const PoseBox& X, const PoseBox& B, int fixed, int depth, long& pieces,
-          const std::function<bool(const PoseBox&)>& accept) {
+          const std::function<bool(const PoseBox&)>& accept,
+          const PaveLimits& limits = kCellPaving) {
   ++pieces;
   if (accept(X)) return true;
-  if (depth >= kPaveDepth || pieces >= kPieceBudget) return false;
+  if (depth >= limits.depth || pieces >= limits.budget) return false;
   int cut = -1;
   double widest = -1;
   for (int k = 0; k < 3; ++k)
@@ -48,8 +59,29 @@ bool pave(const PoseBox& X, const PoseBox& B, int fixed, int depth, long& pieces
   const double m = X[cut].mid();
   low[cut].hi = m;
   high[cut].lo = m;
-  return pave(low, B, fixed, depth + 1, pieces, accept) &&
-         pave(high, B, fixed, depth + 1, pieces, accept);
+  return pave(low, B, fixed, depth + 1, pieces, accept, limits) &&
+         pave(high, B, fixed, depth + 1, pieces, accept, limits);
+}
+
+// B with the slabs along its faces that hold no equilibrium for any p in P cut off: each side
+// moved inwards by steps that halve where a slab is not excluded.
+PoseBox shaved(const Robot& robot, PoseBox B, const IntervalParameters& P) {
+  for (int k = 0; k < 3; ++k)
+    for (int side = 0; side < 2; ++side) {
+      double step = 0.5 * B[k].width();
+      for (int attempt = 0; attempt < kShaveSteps; ++attempt, step *= 0.5) {
+        PoseBox slab = B;
+        slab[k] = side == 0 ? Interval(B[k].lo, B[k].lo + step) : Interval(B[k].hi - step, B[k].hi);
+        long pieces = 0;
+        if (!pave(
+                slab, slab, -1, 0, pieces, [&](const PoseBox& X) { return excluded(robot, X, P); },
+                kSlabPaving))
+          continue;
+        (side == 0 ? B[k].lo : B[k].hi) = side == 0 ? slab[k].hi : slab[k].lo;
+        step *= 2;  // the same step again from the new side
+      }
+    }
+  return B;
 }
 
 bool facesExcluded(const Robot& robot, const PoseBox& B, const IntervalParameters& P,
@@ -232,27 +264,26 @@ bool MonotoneCell::uniqueAt(const SquareSystem& system, const IntervalParameters
   return true;
 }
 
-std::optional<MonotoneCell> proveMonotoneCell(const SquareSystem& system,
-                                              const IntervalParameters& P, const Eigen::VectorXd& u,
-                                              std::string* reason) {
-  auto fail = [&](const char* why) -> std::optional<MonotoneCell> {
-    if (reason) *reason = why;
-    return std::nullopt;
-  };
-  if (!monotoneCellApplies(system, P)) return fail("not a planar box of lengths and moduli");
-  const Robot& robot = system.robot();
+namespace {
+
+// The cell over P around u without its pose box: its slope, and the branch's range over P
+// guessed by first order and Newton at P's corners.
+struct RangeGuess {
+  Eigen::Vector3d low, high;
+};
+std::optional<RangeGuess> startCell(const SquareSystem& system, const IntervalParameters& P,
+                                    const Eigen::VectorXd& u, MonotoneCell& cell) {
   const int n = system.cableCount();
-  MonotoneCell cell;
   cell.box = P;
   cell.centre = u;
+  cell.facePieces = 0;
   const CableParameters centre = midpoint(P);
   Eigen::VectorXd H;
   Eigen::MatrixXd Hu, Hp;
   system.linearize(u, centre, H, Hu, &Hp);
   cell.slope = -Hu.lu().solve(Hp.leftCols(2 * n));
-  if (!cell.slope.allFinite()) return fail("the branch's slope at the centre is singular");
+  if (!cell.slope.allFinite()) return std::nullopt;
 
-  // The branch's range over the cell, guessed: first order, and Newton at the corners.
   const Eigen::Vector3d Xc = physicalPose(system, u);
   std::vector<int> varied;
   std::vector<double> half;
@@ -260,13 +291,13 @@ std::optional<MonotoneCell> proveMonotoneCell(const SquareSystem& system,
     if (!P.L0[i].isPoint()) varied.push_back(i), half.push_back(0.5 * P.L0[i].width());
   for (int i = 0; i < n; ++i)
     if (!P.E[i].isPoint()) varied.push_back(n + i), half.push_back(0.5 * P.E[i].width());
-  Eigen::Vector3d low = Xc, high = Xc;
+  RangeGuess range{Xc, Xc};
   for (int k = 0; k < 3; ++k) {
     double reach = 0;
     for (std::size_t v = 0; v < varied.size(); ++v)
       reach += std::abs(cell.slope(k, varied[v])) * half[v] * system.columnScale(k);
-    low[k] -= reach;
-    high[k] += reach;
+    range.low[k] -= reach;
+    range.high[k] += reach;
   }
   if (varied.size() <= static_cast<std::size_t>(kCornerParameters))
     for (long corner = 0; corner < (1L << varied.size()); ++corner) {
@@ -279,16 +310,70 @@ std::optional<MonotoneCell> proveMonotoneCell(const SquareSystem& system,
       Eigen::VectorXd uc = cell.firstOrder(p);
       if (!solveDirectKinematics(system, p, uc).converged) continue;
       const Eigen::Vector3d X = physicalPose(system, uc);
-      low = low.cwiseMin(X);
-      high = high.cwiseMax(X);
+      range.low = range.low.cwiseMin(X);
+      range.high = range.high.cwiseMax(X);
     }
+  return range;
+}
 
-  for (double inflation : kInflations) {
-    for (int k = 0; k < 3; ++k) {
-      const double radius = 0.5 * (high[k] - low[k]) * inflation + 1e-12 * (1 + std::abs(Xc[k]));
-      const double mid = 0.5 * (high[k] + low[k]);
-      cell.pose[k] = Interval(mid - radius, mid + radius);
+// The guessed range widened by `inflation` about its middle.
+PoseBox inflatedRange(const SquareSystem& system, const RangeGuess& range, const Eigen::VectorXd& u,
+                      double inflation) {
+  const Eigen::Vector3d Xc = physicalPose(system, u);
+  PoseBox B;
+  for (int k = 0; k < 3; ++k) {
+    const double radius =
+        0.5 * (range.high[k] - range.low[k]) * inflation + 1e-12 * (1 + std::abs(Xc[k]));
+    const double mid = 0.5 * (range.high[k] + range.low[k]);
+    B[k] = Interval(mid - radius, mid + radius);
+  }
+  return B;
+}
+
+}  // namespace
+
+MonotoneCell narrowedCell(const SquareSystem& system, const MonotoneCell& outer,
+                          const IntervalParameters& Q, const Eigen::VectorXd& u) {
+  const Robot& robot = system.robot();
+  MonotoneCell cell = outer;
+  const auto range = startCell(system, Q, u, cell);
+  if (!range) cell.slope = outer.slope;
+  // The branch over Q is continuous and in outer's B: a box whose faces hold no equilibrium for
+  // any p in Q, and which holds the branch's zero at one point of Q, holds it over all of Q.
+  const auto zero =
+      zeroNear(robot, physicalPose(system, u), pointParameters(midpoint(Q)), kPointRadius);
+  if (range && zero && inside(*zero, outer.pose))
+    for (double inflation : kInflations) {
+      const PoseBox B = inflatedRange(system, *range, u, inflation);
+      cell.facePieces = 0;
+      if (!inside(*zero, B) || !facesExcluded(robot, B, Q, cell.facePieces)) continue;
+      for (int k = 0; k < 3; ++k) cell.pose[k] = intersect(B[k], outer.pose[k]);
+      // Where the first guess's faces fail the branch bends: the box that holds it is shaved
+      // (measured on Table III's searches, shaving every box costs 7 to 10 s per search, these
+      // alone 0.5 to 2 s, and without them the searches take 59 to 427 boxes instead of 39 to 47).
+      if (inflation != kInflations[0]) cell.pose = shaved(robot, cell.pose, Q);
+      return cell;
     }
+  cell.pose = shaved(robot, outer.pose, Q);
+  return cell;
+}
+
+std::optional<MonotoneCell> proveMonotoneCell(const SquareSystem& system,
+                                              const IntervalParameters& P, const Eigen::VectorXd& u,
+                                              std::string* reason) {
+  auto fail = [&](const char* why) -> std::optional<MonotoneCell> {
+    if (reason) *reason = why;
+    return std::nullopt;
+  };
+  if (!monotoneCellApplies(system, P)) return fail("not a planar box of lengths and moduli");
+  const Robot& robot = system.robot();
+  const int n = system.cableCount();
+  MonotoneCell cell;
+  const auto range = startCell(system, P, u, cell);
+  if (!range) return fail("the branch's slope at the centre is singular");
+  const CableParameters centre = midpoint(P);
+  for (double inflation : kInflations) {
+    cell.pose = inflatedRange(system, *range, u, inflation);
     cell.facePieces = 0;
     if (!facesExcluded(robot, cell.pose, P, cell.facePieces)) continue;
     // The count of zeros in B is the same over the cell: one point with a single zero fixes it.

@@ -115,26 +115,43 @@ TEST(MonotoneCell, ProvesTheWholeTableIIIBoxInOneCellAndHoldsTheBranch) {
   }
 }
 
-TEST(MonotoneCell, TheTableIIIBoxsLateralExtremaAreCertifiedAtTheVertices) {
-  // x's extrema, each at a vertex: certified within alpha, the vertex enumeration's values
-  // inside.
+TEST(MonotoneCell, EveryExtremumOfTheTableIIIBoxIsCertifiedAndHoldsTheBranch) {
+  // Each extremum at a vertex: certified within alpha with the vertex enumeration's value inside,
+  // the whole box one cell, its pieces the same cell with narrower pose boxes; random interior
+  // points of the branch lie within the bounds.
   const ExtremaProblem p = test::problemOf("paper-aramid-L0-0.01-100kg");
-  std::vector<Target> targets;
-  for (const Target& t : extremaTargets(p.robot, true, false))
-    if (t.quantity.name == "x") targets.push_back(t);
-  ASSERT_EQ(targets.size(), 2u);
+  const std::vector<Target> targets = extremaTargets(p.robot, true, false);
+  ASSERT_EQ(targets.size(), 6u);
   CertifyOptions options;
   options.alpha = p.alpha;
   const Certification c = certifyExtrema(p, targets, options, vertexSeeds(p, targets));
   EXPECT_EQ(c.cover.cells.size(), 1u);
   const ExtremaResult vertices = enumerateVertices(p);
-  for (const CertifiedExtremum& e : c.extrema) {
-    EXPECT_TRUE(e.certified) << e.reason;
-    EXPECT_LE(e.search.upper - e.search.lower, p.alpha);
-    const double atVertex =
-        e.maximize ? vertices.extrema[0].max.value : vertices.extrema[0].min.value;
-    EXPECT_LE(e.search.lower, atVertex);
-    EXPECT_GE(e.search.upper, atVertex);
+  ASSERT_EQ(vertices.extrema.size(), 3u);
+  for (std::size_t k = 0; k < c.extrema.size(); ++k) {
+    const CertifiedExtremum& e = c.extrema[k];
+    EXPECT_TRUE(e.certified) << k << ": " << e.reason;
+    EXPECT_LE(e.search.upper - e.search.lower, p.alpha) << k;
+    const auto& extremum = vertices.extrema[k / 2];
+    const double atVertex = e.maximize ? extremum.max.value : extremum.min.value;
+    EXPECT_LE(e.search.lower, atVertex) << k;
+    EXPECT_GE(e.search.upper, atVertex) << k;
+  }
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
+  const std::vector<Interval> box = p.box.sides<Interval>();
+  std::mt19937 rng(11);
+  for (int k = 0; k < 20; ++k) {
+    Eigen::VectorXd x(4);
+    for (int j = 0; j < 4; ++j)
+      x[j] = std::uniform_real_distribution<double>(box[j].lo, box[j].hi)(rng);
+    const CableParameters q = p.box.at(p.nominal.parameters, x);
+    const Eigen::VectorXd u = continueBranch(system, u0, p.nominal.parameters, q);
+    for (int j = 0; j < 3; ++j) {
+      const double error = u[j] * system.columnScale(j) - p.nominal.configuration.pose[j];
+      EXPECT_GE(error, c.extrema[2 * j].search.lower) << k << " " << j;
+      EXPECT_LE(error, c.extrema[2 * j + 1].search.upper) << k << " " << j;
+    }
   }
 }
 
