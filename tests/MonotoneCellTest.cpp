@@ -113,6 +113,36 @@ TEST(MonotoneCell, ProvesTheWholeTableIIIBoxInOneCellAndHoldsTheBranch) {
     }
     EXPECT_TRUE(cell->uniqueAt(system, at, U)) << k;
   }
+  // Its pieces: a quarter of every side at the vertex of the least z (every cable taut) and at
+  // the vertex of the longest lengths (the lower cables hang on their weight). The narrowed pose
+  // box lies in the cell's, is smaller, and holds the branch at random points of the piece.
+  for (const double side : {+1.0, -1.0}) {
+    IntervalParameters Q = P;
+    for (int j = 0; j < 4; ++j) {
+      const bool high = side > 0 ? j < 2 : true;
+      const Interval& b = box[j];
+      Q.L0[j] =
+          high ? Interval(b.hi - 0.25 * b.width(), b.hi) : Interval(b.lo, b.lo + 0.25 * b.width());
+    }
+    const Eigen::VectorXd u = continueBranch(system, u0, p.nominal.parameters, midpoint(Q));
+    const MonotoneCell piece = narrowedCell(system, *cell, Q, u);
+    double volume = 1;
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_TRUE(cell->pose[j].contains(piece.pose[j])) << side << " " << j;
+      volume *= piece.pose[j].width() / cell->pose[j].width();
+    }
+    // A quarter of each side: the branch's range there is about a quarter of the cell's on a
+    // taut piece, volume (1/4)^3; on a sagging one it bends, and the box is shaved.
+    EXPECT_LT(volume, side > 0 ? 0.02 : 0.2) << side;
+    for (int k = 0; k < 10; ++k) {
+      CableParameters q = midpoint(Q);
+      for (int j = 0; j < 4; ++j)
+        q.L0[j] = std::uniform_real_distribution<double>(Q.L0[j].lo, Q.L0[j].hi)(rng);
+      const Eigen::VectorXd uq = continueBranch(system, u0, p.nominal.parameters, q);
+      for (int j = 0; j < 3; ++j)
+        EXPECT_TRUE(piece.pose[j].contains(uq[j] * system.columnScale(j))) << side << " " << k;
+    }
+  }
 }
 
 TEST(MonotoneCell, EveryExtremumOfTheTableIIIBoxIsCertifiedAndHoldsTheBranch) {
