@@ -31,7 +31,8 @@ std::optional<PoseState> poseState(const Robot& robot, const PoseBox& X,
     const Interval EA = P.E[i] * robot.cables[i].area();
     const auto f = cableForceBounds(c.horizontal, c.dz, P.L0[i], EA, m.w);
     if (!f) return std::nullopt;
-    CableState cable{*f, c.rb, certainlyNegative(c.dx) ? -1.0 : 1.0, P.L0[i], EA, m.w, {}, {}};
+    CableState cable{*f, c.rb,        certainlyNegative(c.dx) ? -1.0 : 1.0, P.L0[i], EA, m.w, {},
+                     {}, c.horizontal};
     // The force on the platform is -(F along the chord frame, in the world).
     const Interval zero(0.0);
     cable.along = wrenchAtAttachment<3>(aboutP, c.rb,

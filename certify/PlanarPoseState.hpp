@@ -27,6 +27,7 @@ struct CableState {
   Interval L0, EA;
   double w;
   Wrench along, across;  // the wrench of a unit force along the chord, across it
+  Interval h;            // the horizontal span from A to B [m]
 };
 
 struct PoseState {

@@ -98,12 +98,21 @@ double stiffnessBound(const PoseState& s) {
     if (!certainlyPositive(F.Fx)) return -INFINITY;
     const std::array<Interval, 3> D = flexibilityInFrame(F, c, Q);
     const double d11 = D[0].hi, d22 = D[2].hi, d12 = D[1].magnitude();
-    if (!(d11 > 0 && d22 > 0 && std::isfinite(d11) && std::isfinite(d22) && std::isfinite(d12)))
-      return -INFINITY;
-    const double alpha = d12 > 0 ? d12 * std::sqrt(d11 / d22) : 0;
-    const Interval a = Interval(d11) + alpha;
-    const Interval b = alpha > 0 ? Interval(d22) + sqr(Interval(d12)) / alpha : Interval(d22);
-    const double k[2] = {(1.0 / a).lo, (1.0 / b).lo};
+    double k[2] = {0, 0};
+    if (d11 > 0 && d22 > 0 && std::isfinite(d11) && std::isfinite(d22) && std::isfinite(d12)) {
+      const double alpha = d12 > 0 ? d12 * std::sqrt(d11 / d22) : 0;
+      const Interval a = Interval(d11) + alpha;
+      const Interval b = alpha > 0 ? Interval(d22) + sqr(Interval(d12)) / alpha : Interval(d22);
+      k[0] = (1.0 / a).lo;
+      k[1] = (1.0 / b).lo;
+    }
+    // D is the integral over the cable of (I - t t^T) / T + I / EA (t its unit tangent, T its
+    // tension), so D <= (integral of 1 / T + L0 / EA) I = (h / Fx) I: the horizontal span is
+    // Fx times that integral. Where the forms above give up (a cable hanging on its own weight)
+    // or are looser on both axes, that bound.
+    const double isotropic = (1.0 / (c.h / F.Fx)).lo;
+    if (isotropic > 0 && isotropic >= std::max(k[0], k[1])) k[0] = k[1] = isotropic;
+    if (!(k[0] > 0 && k[1] > 0)) return -INFINITY;
     const Eigen::Vector2d q[2] = {q1, q2};
     for (int j = 0; j < 2; ++j) {
       const double sx = c.ex * q[j].x(), sz = q[j].y();
