@@ -81,7 +81,6 @@ add_library(cdpr_certify
   certify/ForceDirections.cpp
   certify/PoseCell.cpp
   certify/MonotoneCell.cpp
-  certify/MonotoneSensitivity.cpp
   certify/CableForceBounds.cpp
   certify/PlanarPoseState.cpp
   certify/PlanarStiffness.cpp

@@ -346,14 +346,12 @@ void parallelotopeCover(const ExtremaProblem& p, double fastWeight, long budget)
 }
 
 // The monotone pose cell (MonotoneCell) on the central sub-box of each fraction: whether it
-// proves, its stiffness bound, the face pieces it excluded, and how long it took; then whether its
-// sensitivity encloses dX/dp over the cell, as the largest width of a pose rate relative to its
-// magnitude and the number of those whose sign it proves.
+// proves, its stiffness bound, the face pieces it excluded, and how long it took.
 void monotoneCells(const ExtremaProblem& p, const std::vector<double>& fractions) {
   const SquareSystem system(p.robot, p.nominal.scaling);
   const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
-  std::printf("%-8s %8s %10s %12s %8s %10s %6s  %s\n", "fraction", "proven", "[ms]", "stiffness",
-              "pieces", "rates", "signs", "reason");
+  std::printf("%-8s %8s %10s %12s %8s  %s\n", "fraction", "proven", "[ms]", "stiffness", "pieces",
+              "reason");
   for (double f : fractions) {
     const IntervalParameters P = parametersOf(p, p.box.centralSides<Interval>(f));
     const Eigen::VectorXd u = continueBranch(system, u0, p.nominal.parameters, midpoint(P));
@@ -362,23 +360,8 @@ void monotoneCells(const ExtremaProblem& p, const std::vector<double>& fractions
     const auto cell = proveMonotoneCell(system, P, u, &reason);
     const double ms =
         1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    double spread = INFINITY;
-    int signs = 0;
-    if (cell)
-      if (const auto Y = monotoneSensitivity(system, *cell, P)) {
-        spread = 0;
-        for (int j = 0; j < 3; ++j)
-          for (int k = 0; k < Y->cols; ++k) {
-            const int n = system.cableCount();
-            if ((k < n ? P.L0[k] : P.E[k - n]).isPoint()) continue;
-            const Interval& y = (*Y)(j, k);
-            spread = std::max(spread, y.width() / std::max(std::abs(y.mid()), 1e-300));
-            signs += y.lo > 0 || y.hi < 0;
-          }
-      }
-    std::printf("%-8g %8s %10.2f %12.4g %8ld %10.3g %6d  %s\n", f, cell ? "yes" : "no", ms,
-                cell ? cell->stiffness : 0.0, cell ? cell->facePieces : 0L, spread, signs,
-                reason.c_str());
+    std::printf("%-8g %8s %10.2f %12.4g %8ld  %s\n", f, cell ? "yes" : "no", ms,
+                cell ? cell->stiffness : 0.0, cell ? cell->facePieces : 0L, reason.c_str());
   }
 }
 

@@ -66,9 +66,10 @@ class MonotoneProof : public BranchProof {
   IntervalVector enclosure(const SquareSystem& system, const IntervalParameters& Q) const override {
     return cell.enclosure(system, Q);
   }
-  std::optional<IntervalMatrix> sensitivity(const SquareSystem& system,
-                                            const IntervalParameters& Q) const override {
-    return monotoneSensitivity(system, cell, Q);
+  // Not enclosed: the cell bounds the branch, not its slope.
+  std::optional<IntervalMatrix> sensitivity(const SquareSystem&,
+                                            const IntervalParameters&) const override {
+    return std::nullopt;
   }
   bool uniqueAt(const SquareSystem& system, const IntervalParameters& q,
                 const IntervalVector& U) const override {

@@ -54,14 +54,6 @@ struct MonotoneCell {
 // Whether the cell applies: a planar robot, a box of lengths and moduli alone.
 bool monotoneCellApplies(const SquareSystem& system, const IntervalParameters& P);
 
-// Encloses du/dp (N x 2n, scaled unknowns per parameter unit, H_p's columns) over the sub-box Q
-// of the cell's box: the robot's stiffness over the poses of the cell's enclosure and the forces
-// its equilibrium allows there, dX/dp = -G_X^-1 G_p by the linear Krawczyk iteration. nullopt
-// where that does not contract: over a box whose forces range over orders of magnitude.
-std::optional<IntervalMatrix> monotoneSensitivity(const SquareSystem& system,
-                                                  const MonotoneCell& cell,
-                                                  const IntervalParameters& Q);
-
 // The outer cell over its sub-box Q, u (scaled) the branch at mid Q: the same proof, for a cell's
 // branch is unique in B over every part of it, with B narrowed to what Q's equilibria can reach
 // (the slabs along B's faces where none holds for any p in Q shaved off).

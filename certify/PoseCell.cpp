@@ -102,7 +102,7 @@ bool PoseCell::uniqueAt(const SquareSystem& system, const IntervalParameters& q,
 std::optional<IntervalMatrix> poseSensitivity(const SquareSystem& system, const PoseCell& cell,
                                               const IntervalParameters& Q) {
   const Robot& robot = system.robot();
-  const int n = system.cableCount();
+  const int n = system.cableCount(), dof = system.dof(), N = system.size();
   const PoseGeometry poses(robot, cell.pose(Q));
   const std::vector<Interval> d = cell.offsets(Q);
   std::vector<CableGeometry> geometry;
@@ -118,17 +118,10 @@ std::optional<IntervalMatrix> poseSensitivity(const SquareSystem& system, const 
     if (!rotated.back().valid) return std::nullopt;
     frames.push_back(cell.cables[i].Q);
   }
-  return branchRates(system, poseStiffness(geometry, rotated, frames), frames, cell.C, cell.S, Q);
-}
-
-std::optional<IntervalMatrix> branchRates(const SquareSystem& system, const PoseStiffness& s,
-                                          const std::vector<Eigen::Matrix2d>& frames,
-                                          const Eigen::MatrixXd& C, const Eigen::MatrixXd& guess,
-                                          const IntervalParameters& Q) {
-  const int n = system.cableCount(), dof = system.dof(), N = system.size();
+  const PoseStiffness s = poseStiffness(geometry, rotated, frames);
   // dX/dp: G_X Y = -G_p, preconditioned by C.
   const auto solved =
-      linearKrawczyk(identityMinus(s.preconditionedGX(C)), s.preconditionedGp(C), guess);
+      linearKrawczyk(identityMinus(s.preconditionedGX(cell.C)), s.preconditionedGp(cell.C), cell.S);
   if (!solved) return std::nullopt;
   const IntervalMatrix& Y = *solved;
   // dF_i/dp = Q K (Q^T J dX/dp - (the cable's own rates in its columns)).

@@ -125,14 +125,4 @@ std::optional<PoseCell> provePoseCell(const SquareSystem& system, const Paramete
 std::optional<IntervalMatrix> poseSensitivity(const SquareSystem& system, const PoseCell& cell,
                                               const IntervalParameters& Q);
 
-// The same from the robot's stiffness s (frames: its cables' chord frames) over a box of poses and
-// forces that holds the branch for every p in Q: G_X dX/dp = -G_p solved by the linear Krawczyk
-// iteration preconditioned by C (~ G_X^-1) from `guess` (~ dX/dp, in the coordinates
-// (L0, kappa)), each cable's force rates from its stiffness.
-struct PoseStiffness;
-std::optional<IntervalMatrix> branchRates(const SquareSystem& system, const PoseStiffness& s,
-                                          const std::vector<Eigen::Matrix2d>& frames,
-                                          const Eigen::MatrixXd& C, const Eigen::MatrixXd& guess,
-                                          const IntervalParameters& Q);
-
 }  // namespace cdpr
