@@ -210,7 +210,10 @@ void MonotoneCellProof(benchmark::State& state, const char* name, double fractio
 BENCHMARK_CAPTURE(MonotoneCellProof, tableIII_1cm, "paper-aramid-L0-0.01-100kg", 1.0)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-// The same at +-2 cm, the central half of every side.
+// The same at +-2 cm, whole and the central half of every side.
+BENCHMARK_CAPTURE(MonotoneCellProof, tableIII_2cm, "paper-aramid-L0-0.02-100kg", 1.0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(MonotoneCellProof, tableIII_2cm_half, "paper-aramid-L0-0.02-100kg", 0.5)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
@@ -290,6 +293,12 @@ BENCHMARK_CAPTURE(Certification, regionWithL0, "paper-nitrile-region-L0")
 BENCHMARK_CAPTURE(Certification, nitrileEL0_5mm, "paper-nitrile-E-L0-5mm")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+// The paper's Table III box, aramid at 100 kg with every L0 +-1 cm: one monotone cell, its pieces
+// narrowed by the searches (against VertexEnumeration/aramidL0_1cm).
+BENCHMARK_CAPTURE(Certification, tableIII_1cm, "paper-aramid-L0-0.01-100kg")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 // CoGiRo's Dyneema cables with every L0 +-1 mm, proven in the pose alone (against
 // VertexEnumeration/cogiroL0_1mm).
 BENCHMARK_CAPTURE(Certification, cogiroL0_1mm, "cogiro8-dyneema-L0-1mm")
