@@ -1,8 +1,9 @@
 // The monotone pose cell (MonotoneCell) and the bounds it is built on (CableForceBounds): a
 // cable's forces over a box hold every state of the box, sampled by the one-cable inverse, and
-// are attained at its corners; the whole of the paper's Table III box is one cell, whose pose
-// box holds the branch followed by continuation, and whose point enclosures are tight; the
-// certifier then certifies its extrema at the vertex enumeration's values.
+// are attained at its corners; the whole of the paper's Table III box, and the +-2 cm box, are
+// each one cell, whose pose box holds the branch followed by continuation, and whose point
+// enclosures are tight; a piece of the cell, narrowed, holds the branch there; the certifier then
+// certifies the Table III box's six extrema at the vertex enumeration's values.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -86,6 +87,31 @@ TEST(CableForceBounds, AProvenPointIsTheInversesSolution) {
   EXPECT_NEAR(e.z, -1.45, 1e-14);
 }
 
+// The cell holds the branch, followed by continuation from the nominal, at every vertex of the
+// box and at random points, with point enclosures narrower than 1e-9 where it is unique.
+void expectHoldsTheBranch(const ExtremaProblem& p, const MonotoneCell& cell) {
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const std::vector<Interval> box = p.box.sides<Interval>();
+  const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
+  std::mt19937 rng(3);
+  for (int k = 0; k < 36; ++k) {
+    Eigen::VectorXd x(4);
+    for (int j = 0; j < 4; ++j)
+      x[j] = k < 16 ? ((k >> j & 1) ? box[j].hi : box[j].lo)
+                    : std::uniform_real_distribution<double>(box[j].lo, box[j].hi)(rng);
+    const CableParameters q = p.box.at(p.nominal.parameters, x);
+    const Eigen::VectorXd u = continueBranch(system, u0, p.nominal.parameters, q);
+    const IntervalParameters at = pointParameters(q);
+    const IntervalVector U = cell.enclosure(system, at);
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_TRUE(cell.pose[j].contains(u[j] * system.columnScale(j))) << k << " " << j;
+      EXPECT_TRUE(U[j].contains(u[j])) << k << " " << j;
+      EXPECT_LT(U[j].width() * system.columnScale(j), 1e-9) << k << " " << j;
+    }
+    EXPECT_TRUE(cell.uniqueAt(system, at, U)) << k;
+  }
+}
+
 TEST(MonotoneCell, ProvesTheWholeTableIIIBoxInOneCellAndHoldsTheBranch) {
   // Aramid, 100 kg, every L0 +-0.01 m: over the box a lower cable passes from ~2000 N to ~2 N
   // (hanging on its weight) and another to 13 kN; no Krawczyk test holds on 3 % of it.
@@ -96,23 +122,8 @@ TEST(MonotoneCell, ProvesTheWholeTableIIIBoxInOneCellAndHoldsTheBranch) {
   const Eigen::VectorXd u0 = system.toScaled(p.nominal.configuration);
   const auto cell = proveMonotoneCell(system, P, u0);
   ASSERT_TRUE(cell.has_value());
-  std::mt19937 rng(3);
-  for (int k = 0; k < 36; ++k) {
-    Eigen::VectorXd x(4);
-    for (int j = 0; j < 4; ++j)
-      x[j] = k < 16 ? ((k >> j & 1) ? box[j].hi : box[j].lo)
-                    : std::uniform_real_distribution<double>(box[j].lo, box[j].hi)(rng);
-    const CableParameters q = p.box.at(p.nominal.parameters, x);
-    const Eigen::VectorXd u = continueBranch(system, u0, p.nominal.parameters, q);
-    const IntervalParameters at = pointParameters(q);
-    const IntervalVector U = cell->enclosure(system, at);
-    for (int j = 0; j < 3; ++j) {
-      EXPECT_TRUE(cell->pose[j].contains(u[j] * system.columnScale(j))) << k << " " << j;
-      EXPECT_TRUE(U[j].contains(u[j])) << k << " " << j;
-      EXPECT_LT(U[j].width() * system.columnScale(j), 1e-9) << k << " " << j;
-    }
-    EXPECT_TRUE(cell->uniqueAt(system, at, U)) << k;
-  }
+  expectHoldsTheBranch(p, *cell);
+  std::mt19937 rng(7);
   // Its pieces: a quarter of every side at the vertex of the least z (every cable taut) and at
   // the vertex of the longest lengths (the lower cables hang on their weight). The narrowed pose
   // box lies in the cell's, is smaller, and holds the branch at random points of the piece.
@@ -143,6 +154,18 @@ TEST(MonotoneCell, ProvesTheWholeTableIIIBoxInOneCellAndHoldsTheBranch) {
         EXPECT_TRUE(piece.pose[j].contains(uq[j] * system.columnScale(j))) << side << " " << k;
     }
   }
+}
+
+TEST(MonotoneCell, ProvesTheWholeTwoCentimetreBoxInOneCell) {
+  // Every L0 +-0.02 m: both lower cables hang on their weight over part of the box (Fx ~1 N),
+  // where only the bound h / Fx of a cable's flexibility keeps the stiffness bounded.
+  const ExtremaProblem p = test::problemOf("paper-aramid-L0-0.02-100kg");
+  const SquareSystem system(p.robot, p.nominal.scaling);
+  const IntervalParameters P = parametersOf(p, p.box.sides<Interval>());
+  const auto cell = proveMonotoneCell(system, P, system.toScaled(p.nominal.configuration));
+  ASSERT_TRUE(cell.has_value());
+  EXPECT_GT(cell->stiffness, 0);
+  expectHoldsTheBranch(p, *cell);
 }
 
 TEST(MonotoneCell, EveryExtremumOfTheTableIIIBoxIsCertifiedAndHoldsTheBranch) {
