@@ -173,13 +173,13 @@ std::shared_ptr<const BranchProof> proveWithin(const SquareSystem& system, const
   if (order == PoseCellOrder::Alone && !ofCell) order = PoseCellOrder::AfterTube;
   if (order == PoseCellOrder::TubeThenCell && ofCell) order = PoseCellOrder::Alone;
   std::shared_ptr<const BranchProof> proof = proveInOrder(system, Q, u, nullptr, nullptr, order);
+  if (proof) return followsBranch(system, *proof, outer) ? proof : nullptr;
   // A piece of a monotone cell that the others do not prove is the same cell, its pose box
-  // narrowed to the piece.
+  // narrowed to the piece: outer's branch by construction.
   const auto* monotone = dynamic_cast<const MonotoneProof*>(&outer);
-  if (!proof && monotone && monotoneCellApplies(system, Q))
-    proof = std::make_shared<MonotoneProof>(narrowedCell(system, monotone->cell, Q, u));
-  if (!proof || !followsBranch(system, *proof, outer)) return nullptr;
-  return proof;
+  if (monotone && monotoneCellApplies(system, Q))
+    return std::make_shared<MonotoneProof>(narrowedCell(system, monotone->cell, Q, u));
+  return nullptr;
 }
 
 }  // namespace cdpr

@@ -220,11 +220,7 @@ class TubeProver {
     return true;
   }
 
-  bool isPointBox() const {
-    for (int c = 0; c < np_; ++c)
-      if (variesColumn(P_, c)) return false;
-    return true;
-  }
+  bool isPointBox() const { return isPoint(P_); }
 
   // A point of the parameters: Krawczyk's test with H_u enclosed over the remainder's hull
   // (first derivatives only, evaluated at P itself), the remainder inflated while it does not

@@ -20,6 +20,12 @@ bool variesColumn(const IntervalParameters& P, int c) {
   return !x.isPoint();
 }
 
+bool isPoint(const IntervalParameters& P) {
+  for (int c = 0; c < parameterColumns(P); ++c)
+    if (variesColumn(P, c)) return false;
+  return true;
+}
+
 CableParameters midpoint(const IntervalParameters& P) {
   CableParameters p;
   for (const auto& x : P.L0) p.L0.push_back(x.mid());

@@ -31,6 +31,8 @@ using IntervalParameters = CableParametersOf<Interval>;
 IntervalParameters pointParameters(const CableParameters& p);
 // Whether P varies the parameter of H_p's column c (an interval wider than a point).
 bool variesColumn(const IntervalParameters& P, int c);
+// Whether P varies none of them: a point of the parameters.
+bool isPoint(const IntervalParameters& P);
 CableParameters midpoint(const IntervalParameters& P);
 
 IntervalVector pointBox(const Eigen::VectorXd& u);

@@ -194,14 +194,6 @@ bool oneZeroAt(const Robot& robot, const Eigen::Vector3d& X, const IntervalParam
               [&](const PoseBox& S) { return inside(S, monotone) || excluded(robot, S, q); });
 }
 
-bool isPoint(const IntervalParameters& P) {
-  for (const Interval& x : P.L0)
-    if (!x.isPoint()) return false;
-  for (const Interval& x : P.E)
-    if (!x.isPoint()) return false;
-  return true;
-}
-
 }  // namespace
 
 bool monotoneCellApplies(const SquareSystem& system, const IntervalParameters& P) {
@@ -276,7 +268,6 @@ std::optional<RangeGuess> startCell(const SquareSystem& system, const IntervalPa
   const int n = system.cableCount();
   cell.box = P;
   cell.centre = u;
-  cell.facePieces = 0;
   const CableParameters centre = midpoint(P);
   Eigen::VectorXd H;
   Eigen::MatrixXd Hu, Hp;
