@@ -65,6 +65,9 @@ namespace {
 
 // Relative width below which a box is a point's rounding rather than a range of states.
 constexpr double kThinBox = 1e-9;
+// The span of slopes w L0 / Fx above which a cable's weight moment alone bounds its force across
+// the chord too loosely, and its height bounds Fz.
+constexpr double kSagging = 1;
 
 // s / sqrt(1 + s^2) over an interval of slopes: increasing, so its value at the two ends.
 Interval sineOfSlope(const Interval& s) {
@@ -84,7 +87,88 @@ Interval centreOfGravityShare(double span) {
   return intersect(Interval((1.0 / (2.0 * ratio)).lo, (ratio / 2.0).hi), Interval(0.0, 1.0));
 }
 
+// B's height above A (IrvineCable.hpp's z alone, without the arc's asinh terms).
+template <typename T>
+T heightOfB(const T& Fx, const T& Fz, const T& L0, const T& EA, double w) {
+  using std::sqrt;
+  const T wL0 = w * L0;
+  const T tensions = sqrt(Fx * Fx + Fz * Fz) + sqrt(Fx * Fx + (Fz - wL0) * (Fz - wL0));
+  return (Fz - 0.5 * wL0) * L0 * (1.0 / EA + 2.0 / tensions);
+}
+
+// A bound of Fz on one side over the box, given Fx's: B's height z grows with Fz at every
+// (Fx, L0, EA), so every Fz beyond a value where z over the box of Fx, L0, EA lies wholly beyond
+// v (above v.hi for the upper side) is excluded. From the guess, steps of the height's gap over
+// its rate at the guess, widened, until one excludes.
+std::optional<double> verticalBound(const Interval& Fx, double guess, const Interval& v,
+                                    const Interval& L0, const Interval& EA, double w, bool upper) {
+  using Point = Dual<double, 1>;
+  double F = guess;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    // Tight in intervals: Fx enters the height only through the two tensions.
+    const Interval z = heightOfB(Fx, Interval(F), L0, EA, w);
+    const double gap = upper ? v.hi - z.lo : z.hi - v.lo;
+    if (gap < 0) return F;
+    const double rate =
+        heightOfB(Point(Fx.mid()), Point::variable(F, 0), Point(L0.mid()), Point(EA.mid()), w).d[0];
+    if (!(rate > 0)) return std::nullopt;
+    const double step = 1.25 * gap / rate + 1e-12 * std::abs(F);
+    F += upper ? step : -step;
+  }
+  return std::nullopt;
+}
+
+// Fz in terms of Fx over the box, from B's height: z(Fx, Fz, L0, EA) = v expanded about the
+// box's centre (Fx0, Fz0, L0c, EAc), its rates enclosed over the whole box of forces and data.
+std::optional<LinkedForces> linkedForces(const CableForceBounds& b, const Interval& v,
+                                         const Interval& L0, const Interval& EA, double w) {
+  using Point = Dual<double, 1>;
+  LinkedForces link{b.Fx.mid(), b.Fz.mid(), Interval(), Interval()};
+  const double L0c = L0.mid(), EAc = EA.mid();
+  for (int step = 0; step < 3; ++step) {  // Newton on the height at the centre
+    const Point z =
+        heightOfB(Point(link.Fx0), Point::variable(link.Fz0, 0), Point(L0c), Point(EAc), w);
+    if (!(z.d[0] > 0)) return std::nullopt;
+    link.Fz0 -= (z.v - v.mid()) / z.d[0];
+  }
+  using Box = Dual<Interval, 4>;
+  const Box z = heightOfB(Box::variable(b.Fx, 0), Box::variable(hull(b.Fz, Interval(link.Fz0)), 1),
+                          Box::variable(L0, 2), Box::variable(EA, 3), w);
+  const Interval& rate = z.d[1];
+  if (!certainlyPositive(rate)) return std::nullopt;
+  const Interval zc =
+      heightOfB(Interval(link.Fx0), Interval(link.Fz0), Interval(L0c), Interval(EAc), w);
+  link.slope = -z.d[0] / rate;
+  link.rest = -(zc - v + z.d[2] * (L0 - L0c) + z.d[3] * (EA - EAc)) / rate;
+  if (!link.slope.isFinite() || !link.rest.isFinite()) return std::nullopt;
+  return link;
+}
+
 }  // namespace
+
+bool narrowAlong(CableForceBounds& b, const Interval& along, const Interval& L0, double w) {
+  b.along = intersect(b.along, along);
+  b.Fx = intersect(b.Fx, b.along * b.chordX - b.across * b.chordZ);
+  if (!(b.along.lo <= b.along.hi && b.Fx.lo <= b.Fx.hi) || !certainlyPositive(b.Fx)) return false;
+  b.across = intersect(b.across, centreOfGravityShare((w * L0 / b.Fx.lo).hi) * (w * L0 * b.chordX));
+  b.Fz = intersect(b.Fz, b.along * b.chordZ + b.across * b.chordX);
+  return b.across.lo <= b.across.hi && b.Fz.lo <= b.Fz.hi;
+}
+
+bool narrowLinked(CableForceBounds& b, const Interval& Fx) {
+  const LinkedForces& k = *b.linked;
+  b.Fx = intersect(b.Fx, Fx);
+  if (!(b.Fx.lo <= b.Fx.hi)) return false;
+  // In the offset d = Fx - Fx0, Fz - Fz0 = slope d + rest: the components along and across the
+  // chord in terms of d once, so that the forces' falling together is kept.
+  const Interval d = b.Fx - k.Fx0;
+  const Interval& cx = b.chordX;
+  const Interval& cz = b.chordZ;
+  b.Fz = intersect(b.Fz, k.Fz0 + k.slope * d + k.rest);
+  b.along = intersect(b.along, k.Fx0 * cx + k.Fz0 * cz + (cx + k.slope * cz) * d + k.rest * cz);
+  b.across = intersect(b.across, k.Fz0 * cx - k.Fx0 * cz + (k.slope * cx - cz) * d + k.rest * cx);
+  return b.Fz.lo <= b.Fz.hi && b.along.lo <= b.along.hi && b.across.lo <= b.across.hi;
+}
 
 std::optional<CableForceBounds> cableForceBounds(const Interval& h, const Interval& v,
                                                  const Interval& L0, const Interval& EA, double w) {
@@ -116,9 +200,23 @@ std::optional<CableForceBounds> cableForceBounds(const Interval& h, const Interv
   const auto most = corner(h.hi, farthest, L0.lo, EA.hi);
   if (!least || !most) return std::nullopt;
   b.Fx = Interval(least->Fx.lo, most->Fx.hi);
-  b.across = centreOfGravityShare((w * L0 / b.Fx.lo).hi) * (w * L0 * b.chordX);
+  const double span = (w * L0 / b.Fx.lo).hi;
+  b.across = centreOfGravityShare(span) * (w * L0 * b.chordX);
   b.along = (b.Fx + b.across * b.chordZ) / b.chordX;
   b.Fz = b.along * b.chordZ + b.across * b.chordX;
+  if (span > kSagging) {
+    const double lowGuess = std::min(least->Fz.lo, most->Fz.lo);
+    const double highGuess = std::max(least->Fz.hi, most->Fz.hi);
+    const auto low = verticalBound(b.Fx, lowGuess, v, L0, EA, w, false);
+    const auto high = verticalBound(b.Fx, highGuess, v, L0, EA, w, true);
+    if (low && high) {
+      b.Fz = intersect(b.Fz, Interval(*low, *high));
+      b.across = intersect(b.across, b.Fz * b.chordX - b.Fx * b.chordZ);
+      b.along = intersect(b.along, b.Fx * b.chordX + b.Fz * b.chordZ);
+      b.linked = linkedForces(b, v, L0, EA, w);
+      if (b.linked && !narrowLinked(b, b.Fx)) return std::nullopt;
+    }
+  }
   return b;
 }
 

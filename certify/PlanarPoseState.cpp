@@ -86,21 +86,58 @@ std::optional<std::vector<Interval>> narrowed(const std::vector<Wrench>& a, cons
   return t;
 }
 
-}  // namespace
-
-std::optional<PoseState> inEquilibrium(PoseState s) {
+// One narrowing of the states by the equilibrium; *tightened: whether a force across a chord
+// shrank with it (a cable whose least force rose, its weight's share then better placed).
+std::optional<PoseState> balanceOnce(PoseState s, bool* tightened) {
   std::vector<Wrench> a;
   std::vector<Interval> t;
   Wrench rhs = plus({Interval(0.0), Interval(0.0), Interval(0.0)}, s.load, Interval(-1.0));
   for (const CableState& c : s.cables) {
-    a.push_back(c.along);
-    t.push_back(c.forces.along);
-    rhs = plus(rhs, c.across, -c.forces.across);
+    const CableForceBounds& f = c.forces;
+    if (!f.linked) {
+      a.push_back(c.along);
+      t.push_back(f.along);
+      rhs = plus(rhs, c.across, -f.across);
+      continue;
+    }
+    // A sagging cable's forces move together with its length: its wrench is Fx times the unit
+    // horizontal force's, plus Fz (tied to Fx) times the unit vertical force's, so that Fx alone
+    // is unknown and what its forces change together is not counted twice.
+    const LinkedForces& k = *f.linked;
+    const Interval zero(0.0);
+    const Wrench unitX = {Interval(-c.ex), zero, -c.ex * c.rb[2]};
+    const Wrench unitZ = {zero, Interval(-1.0), c.rb[0]};
+    const double slope = k.slope.mid();
+    a.push_back(plus(unitX, unitZ, Interval(slope)));
+    t.push_back(f.Fx);
+    const Interval constant =
+        k.Fz0 - slope * Interval(k.Fx0) + (k.slope - slope) * (f.Fx - k.Fx0) + k.rest;
+    rhs = plus(rhs, unitZ, -constant);
   }
   const auto balanced = narrowed(a, rhs, std::move(t));
   if (!balanced) return std::nullopt;
-  for (std::size_t i = 0; i < s.cables.size(); ++i) s.cables[i].forces.along = (*balanced)[i];
+  *tightened = false;
+  for (std::size_t i = 0; i < s.cables.size(); ++i) {
+    CableState& c = s.cables[i];
+    CableForceBounds& f = c.forces;
+    if (!f.linked) {
+      const double before = f.across.width();
+      if (!narrowAlong(f, (*balanced)[i], c.L0, c.w)) return std::nullopt;
+      *tightened = *tightened || f.across.width() < 0.5 * before;
+      continue;
+    }
+    if (!narrowLinked(f, (*balanced)[i])) return std::nullopt;
+  }
   return s;
+}
+
+}  // namespace
+
+std::optional<PoseState> inEquilibrium(PoseState s) {
+  bool tightened = false;
+  auto balanced = balanceOnce(std::move(s), &tightened);
+  if (balanced && tightened) balanced = balanceOnce(std::move(*balanced), &tightened);
+  return balanced;
 }
 
 bool excluded(const Robot& robot, const PoseBox& X, const IntervalParameters& P) {

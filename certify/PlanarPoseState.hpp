@@ -46,7 +46,8 @@ std::optional<PoseState> poseState(const Robot& robot, const PoseBox& X,
                                    const IntervalParameters& P);
 
 // The states narrowed to those where the pose's equilibrium can hold (the forces along the chords
-// that balance the load and the forces across them); nullopt when none can.
+// that balance the load and the forces across them; a sagging cable's Fx, its Fz tied to it);
+// nullopt when none can.
 std::optional<PoseState> inEquilibrium(PoseState s);
 
 // Whether no equilibrium lies in the pose box X for any parameters of P.

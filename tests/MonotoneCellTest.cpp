@@ -3,7 +3,7 @@
 // are attained at its corners; the whole of the paper's Table III box, and the +-2 cm box, are
 // each one cell, whose pose box holds the branch followed by continuation, and whose point
 // enclosures are tight; a piece of the cell, narrowed, holds the branch there; the certifier then
-// certifies the Table III box's six extrema at the vertex enumeration's values.
+// certifies both boxes' six extrema at the vertex enumeration's values.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,6 +50,10 @@ void expectHoldsAndTight(const CableBox& b, double acrossWidth) {
     EXPECT_TRUE(bounds->Fz.contains(f.Fz)) << k << " " << f.Fz;
     EXPECT_TRUE(bounds->along.contains(along)) << k << " " << along;
     EXPECT_TRUE(bounds->across.contains(across)) << k << " " << across;
+    if (const auto& link = bounds->linked) {  // Fz as tied to Fx
+      EXPECT_TRUE((link->Fz0 + link->slope * (f.Fx - link->Fx0) + link->rest).contains(f.Fz))
+          << k << " " << f.Fz;
+    }
     least = std::min(least, f.Fx);
     most = std::max(most, f.Fx);
   }
@@ -65,9 +69,16 @@ TEST(CableForceBounds, HoldEveryStateOfABoxAndAreAttainedAtItsCorners) {
                        Interval(0.95 * kEA, kEA)},
                       2e-3 * kWeight * 1.6315);
   // A lower cable hanging on its own weight, 1 cm longer than its chord: Fx of a few newtons.
+  // The weight moment alone would leave its force across the chord anywhere in [0, 1.6] N; its
+  // height ties Fz to Fx, 0.33 N wide where the samples span 0.006 N.
   expectHoldsAndTight(
       {Interval(0.7495, 0.75), Interval(1.05, 1.0505), Interval(1.2968, 1.2973), Interval(kEA)},
-      kWeight * 1.3);
+      0.4);
+  // The same, 3 to 5 cm longer than its chord over 2.5 mm of length (the Table III box's lower
+  // cable where the platform hangs on the upper ones): 0.014 N where the samples span 0.006 N.
+  expectHoldsAndTight({Interval(0.74688547, 0.74691586), Interval(1.02776202, 1.02781297),
+                       Interval(1.307, 1.3095), Interval(kEA)},
+                      0.02);
 }
 
 TEST(CableForceBounds, AProvenPointIsTheInversesSolution) {
@@ -168,11 +179,11 @@ TEST(MonotoneCell, ProvesTheWholeTwoCentimetreBoxInOneCell) {
   expectHoldsTheBranch(p, *cell);
 }
 
-TEST(MonotoneCell, EveryExtremumOfTheTableIIIBoxIsCertifiedAndHoldsTheBranch) {
-  // Each extremum at a vertex: certified within alpha with the vertex enumeration's value inside,
-  // the whole box one cell, its pieces the same cell with narrower pose boxes; random interior
-  // points of the branch lie within the bounds.
-  const ExtremaProblem p = test::problemOf("paper-aramid-L0-0.01-100kg");
+// Each extremum at a vertex: certified within alpha with the vertex enumeration's value inside,
+// the whole box one cell, its pieces the same cell with narrower pose boxes; random interior
+// points of the branch lie within the bounds.
+void expectEveryExtremumCertifiedAtItsVertex(const char* name) {
+  const ExtremaProblem p = test::problemOf(name);
   const std::vector<Target> targets = extremaTargets(p.robot, true, false);
   ASSERT_EQ(targets.size(), 6u);
   CertifyOptions options;
@@ -206,6 +217,16 @@ TEST(MonotoneCell, EveryExtremumOfTheTableIIIBoxIsCertifiedAndHoldsTheBranch) {
       EXPECT_LE(error, c.extrema[2 * j + 1].search.upper) << k << " " << j;
     }
   }
+}
+
+TEST(MonotoneCell, EveryExtremumOfTheTableIIIBoxIsCertifiedAndHoldsTheBranch) {
+  expectEveryExtremumCertifiedAtItsVertex("paper-aramid-L0-0.01-100kg");
+}
+
+TEST(MonotoneCell, EveryExtremumOfTheTwoCentimetreBoxIsCertifiedAndHoldsTheBranch) {
+  // The lowest pose is the hard one: the pieces where the platform hangs on the upper cables and
+  // the lower ones sag are bounded only once each sagging cable's Fz is tied to its Fx.
+  expectEveryExtremumCertifiedAtItsVertex("paper-aramid-L0-0.02-100kg");
 }
 
 }  // namespace
