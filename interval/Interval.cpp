@@ -96,8 +96,17 @@ Interval abs(const Interval& x) {
   return {0.0, x.magnitude()};
 }
 
+// Below this width relative to the argument, asinh's upper end comes from its lower one, asinh'
+// being at most 1: one MPFR call instead of two, the result wider by less than the width itself
+// (the corner proofs' nearly point arguments).
+constexpr double kNarrowArgument = 1e-10;
+
 Interval asinh(const Interval& x) {
-  return {directedBoth(mpfr_asinh, x.lo).lo, directedBoth(mpfr_asinh, x.hi).hi};
+  const Bounds low = directedBoth(mpfr_asinh, x.lo);
+  if (x.hi == x.lo) return {low.lo, low.hi};
+  if (x.hi - x.lo <= kNarrowArgument * std::abs(x.lo) && std::isfinite(low.hi))
+    return {low.lo, roundUp(low.hi + roundUp(x.hi - x.lo))};
+  return {low.lo, directedBoth(mpfr_asinh, x.hi).hi};
 }
 
 namespace {

@@ -128,6 +128,27 @@ TEST(Interval, AsinhEnclosesTheExactValue) {
              [](DoubleSource& s) { return s.any(); }, 6);
   checkUnary([](const Interval& a) { return asinh(a); }, mpfr_asinh,
              [](DoubleSource& s) { return s.moderate(20); }, 7);
+  // Nearly points (relative widths 2^-52 to 2^-34), whose upper end is taken from the lower one:
+  // still enclosing, and not wider than the argument's width beyond the endpoints' roundings.
+  DoubleSource src(17);
+  std::mt19937 rng(18);
+  Mpfr x, z;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double lo = trial % 2 ? src.any() : src.moderate(20);
+    const double hi =
+        lo + std::abs(lo) * std::ldexp(1.0, -std::uniform_int_distribution<int>(34, 52)(rng));
+    if (!std::isfinite(hi) || !(hi > lo)) continue;
+    const Interval a(lo, hi), r = asinh(a);
+    for (int k = 0; k < 4; ++k) {
+      mpfr_set_d(x.get(), src.pointOf(a), MPFR_RNDN);
+      mpfr_asinh(z.get(), x.get(), MPFR_RNDN);
+      ASSERT_TRUE(encloses(r, z.get())) << "at " << mpfr_get_d(x.get(), MPFR_RNDN) << " of " << a;
+    }
+    EXPECT_LE(r.width(), 2 * (hi - lo) +
+                             4 * std::numeric_limits<double>::epsilon() * std::abs(r.hi) +
+                             4 * std::numeric_limits<double>::denorm_min())
+        << a;
+  }
 }
 TEST(Interval, SineAndCosineEncloseTheExactValues) {
   for (double scale : {1.0, 10.0, 1e6}) {
