@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <vector>
 
 #include "certify/IrvineEnclosure.hpp"
 #include "model/IrvineCableInverse.hpp"
@@ -94,6 +96,39 @@ T heightOfB(const T& Fx, const T& Fz, const T& L0, const T& EA, double w) {
   const T wL0 = w * L0;
   const T tensions = sqrt(Fx * Fx + Fz * Fz) + sqrt(Fx * Fx + (Fz - wL0) * (Fz - wL0));
   return (Fz - 0.5 * wL0) * L0 * (1.0 / EA + 2.0 / tensions);
+}
+
+// The corners' proofs, remembered: the pieces of a pose box cut in halves share many corners
+// exactly (4 in 10 proofs repeat over Table III's searches), and a proof depends on its arguments
+// alone. A table per thread, each corner in one slot by its hash: bounded, without locks.
+struct Corner {
+  double h, v, L0, EA, w;
+  bool operator==(const Corner& o) const {
+    return h == o.h && v == o.v && L0 == o.L0 && EA == o.EA && w == o.w;
+  }
+};
+struct RememberedCorner {
+  Corner at{NAN, NAN, NAN, NAN, NAN};  // NaN equals nothing: an empty slot
+  std::optional<ProvenCableForces> forces;
+};
+constexpr std::size_t kRememberedCorners = 4096;
+
+std::size_t slotOf(const Corner& c) {
+  std::size_t seed = 0;
+  for (double x : {c.h, c.v, c.L0, c.EA, c.w})
+    seed = (seed ^ std::hash<double>{}(x)) * 0x100000001b3ull + 0x9e3779b97f4a7c15ull;
+  return (seed ^ seed >> 29) % kRememberedCorners;
+}
+
+std::optional<ProvenCableForces> cornerForces(const Corner& c) {
+  thread_local std::vector<RememberedCorner> table(kRememberedCorners);
+  RememberedCorner& slot = table[slotOf(c)];
+  if (!(slot.at == c)) {
+    slot.at = c;
+    slot.forces =
+        provenCableForces(Interval(c.h), Interval(c.v), Interval(c.L0), Interval(c.EA), c.w);
+  }
+  return slot.forces;
 }
 
 // A bound of Fz on one side over the box, given Fx's: B's height z grows with Fz at every
@@ -193,11 +228,8 @@ std::optional<CableForceBounds> cableForceBounds(const Interval& h, const Interv
       if (b.across.lo <= b.across.hi) return b;
     }
   }
-  auto corner = [&](double hc, double vc, double Lc, double EAc) {
-    return provenCableForces(Interval(hc), Interval(vc), Interval(Lc), Interval(EAc), w);
-  };
-  const auto least = corner(h.lo, nearest, L0.hi, EA.lo);
-  const auto most = corner(h.hi, farthest, L0.lo, EA.hi);
+  const auto least = cornerForces({h.lo, nearest, L0.hi, EA.lo, w});
+  const auto most = cornerForces({h.hi, farthest, L0.lo, EA.hi, w});
   if (!least || !most) return std::nullopt;
   b.Fx = Interval(least->Fx.lo, most->Fx.hi);
   const double span = (w * L0 / b.Fx.lo).hi;
