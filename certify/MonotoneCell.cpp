@@ -65,9 +65,11 @@ bool pave(const PoseBox& X, const PoseBox& B, int fixed, int depth, long& pieces
 
 // B with the slabs along its faces that hold no equilibrium for any p in P cut off: each side
 // moved inwards by steps that halve where a slab is not excluded.
-PoseBox shaved(const Robot& robot, PoseBox B, const IntervalParameters& P) {
+PoseBox shaved(const Robot& robot, PoseBox B, const IntervalParameters& P,
+               const std::array<bool, 3>& axes = {true, true, true}) {
   for (int k = 0; k < 3; ++k)
     for (int side = 0; side < 2; ++side) {
+      if (!axes[k]) continue;
       double step = 0.5 * B[k].width();
       for (int attempt = 0; attempt < kShaveSteps; ++attempt, step *= 0.5) {
         PoseBox slab = B;
@@ -84,14 +86,18 @@ PoseBox shaved(const Robot& robot, PoseBox B, const IntervalParameters& P) {
   return B;
 }
 
-bool facesExcluded(const Robot& robot, const PoseBox& B, const IntervalParameters& P,
-                   long& pieces) {
+// Whether every face of B holds no equilibrium for any p in P; *failed: the axis of the first
+// face that does not.
+bool facesExcluded(const Robot& robot, const PoseBox& B, const IntervalParameters& P, long& pieces,
+                   int* failed = nullptr) {
   for (int k = 0; k < 3; ++k)
     for (double side : {B[k].lo, B[k].hi}) {
       PoseBox face = B;
       face[k] = Interval(side);
-      if (!pave(face, B, k, 0, pieces, [&](const PoseBox& X) { return excluded(robot, X, P); }))
+      if (!pave(face, B, k, 0, pieces, [&](const PoseBox& X) { return excluded(robot, X, P); })) {
+        if (failed) *failed = k;
         return false;
+      }
     }
   return true;
 }
@@ -307,14 +313,14 @@ std::optional<RangeGuess> startCell(const SquareSystem& system, const IntervalPa
   return range;
 }
 
-// The guessed range widened by `inflation` about its middle.
+// The guessed range widened about its middle, by inflation[k] along axis k.
 PoseBox inflatedRange(const SquareSystem& system, const RangeGuess& range, const Eigen::VectorXd& u,
-                      double inflation) {
+                      const std::array<double, 3>& inflation) {
   const Eigen::Vector3d Xc = physicalPose(system, u);
   PoseBox B;
   for (int k = 0; k < 3; ++k) {
     const double radius =
-        0.5 * (range.high[k] - range.low[k]) * inflation + 1e-12 * (1 + std::abs(Xc[k]));
+        0.5 * (range.high[k] - range.low[k]) * inflation[k] + 1e-12 * (1 + std::abs(Xc[k]));
     const double mid = 0.5 * (range.high[k] + range.low[k]);
     B[k] = Interval(mid - radius, mid + radius);
   }
@@ -333,18 +339,29 @@ MonotoneCell narrowedCell(const SquareSystem& system, const MonotoneCell& outer,
   // any p in Q, and which holds the branch's zero at one point of Q, holds it over all of Q.
   const auto zero =
       zeroNear(robot, physicalPose(system, u), pointParameters(midpoint(Q)), kPointRadius);
-  if (range && zero && inside(*zero, outer.pose))
-    for (double inflation : kInflations) {
-      const PoseBox B = inflatedRange(system, *range, u, inflation);
-      cell.facePieces = 0;
-      if (!inside(*zero, B) || !facesExcluded(robot, B, Q, cell.facePieces)) continue;
-      for (int k = 0; k < 3; ++k) cell.pose[k] = intersect(B[k], outer.pose[k]);
-      // Where the first guess's faces fail the branch bends: the box that holds it is shaved
-      // (measured on Table III's searches, shaving every box costs 7 to 10 s per search, these
-      // alone 0.5 to 2 s, and without them the searches take 59 to 427 boxes instead of 39 to 47).
-      if (inflation != kInflations[0]) cell.pose = shaved(robot, cell.pose, Q);
-      return cell;
+  // Each axis is widened on its own, where a face across it fails: the soft directions of a
+  // platform hanging on two cables need the room, the others keep the guess's tightness.
+  std::array<int, 3> level = {0, 0, 0};
+  constexpr int kLevels = sizeof kInflations / sizeof kInflations[0];
+  while (range && zero && inside(*zero, outer.pose)) {
+    const PoseBox B = inflatedRange(
+        system, *range, u, {kInflations[level[0]], kInflations[level[1]], kInflations[level[2]]});
+    cell.facePieces = 0;
+    int failed = -1;
+    if (!inside(*zero, B)) break;
+    if (!facesExcluded(robot, B, Q, cell.facePieces, &failed)) {
+      if (++level[failed] == kLevels) break;
+      continue;
     }
+    for (int k = 0; k < 3; ++k) cell.pose[k] = intersect(B[k], outer.pose[k]);
+    // Where the first guess's faces fail the branch bends: the box that holds it is shaved
+    // across the widened axes (measured on Table III's searches, shaving every box costs 7 to
+    // 10 s per search, these alone 0.5 to 2 s, and without them the searches take 59 to 427
+    // boxes instead of 39 to 47).
+    const std::array<bool, 3> widened = {level[0] > 0, level[1] > 0, level[2] > 0};
+    if (widened[0] || widened[1] || widened[2]) cell.pose = shaved(robot, cell.pose, Q, widened);
+    return cell;
+  }
   cell.pose = shaved(robot, outer.pose, Q);
   return cell;
 }
@@ -364,7 +381,7 @@ std::optional<MonotoneCell> proveMonotoneCell(const SquareSystem& system,
   if (!range) return fail("the branch's slope at the centre is singular");
   const CableParameters centre = midpoint(P);
   for (double inflation : kInflations) {
-    cell.pose = inflatedRange(system, *range, u, inflation);
+    cell.pose = inflatedRange(system, *range, u, {inflation, inflation, inflation});
     cell.facePieces = 0;
     if (!facesExcluded(robot, cell.pose, P, cell.facePieces)) continue;
     // The count of zeros in B is the same over the cell: one point with a single zero fixes it.
