@@ -13,11 +13,11 @@
 namespace cdpr {
 
 std::optional<ProvenCableForces> provenCableForces(const Interval& h, const Interval& v,
-                                                   const Interval& L0, const Interval& EA,
-                                                   double w) {
+                                                   const Interval& L0, const Interval& EA, double w,
+                                                   const CableForces* start) {
   CableForces f;
   try {
-    f = solveCableForces(h.mid(), v.mid(), L0.mid(), EA.mid(), w);
+    f = solveCableForces(h.mid(), v.mid(), L0.mid(), EA.mid(), w, start);
   } catch (const ModelError&) {
     return std::nullopt;
   }
@@ -120,14 +120,23 @@ std::size_t slotOf(const Corner& c) {
   return (seed ^ seed >> 29) % kRememberedCorners;
 }
 
+// The last corner proven for each cable's length, modulus and weight: the next one of the same
+// cable is a neighbour, whose forces start the inverse's Newton near the solution.
+constexpr std::size_t kCableStarts = 256;
+
 std::optional<ProvenCableForces> cornerForces(const Corner& c) {
   thread_local std::vector<RememberedCorner> table(kRememberedCorners);
+  thread_local std::vector<RememberedCorner> starts(kCableStarts);
   RememberedCorner& slot = table[slotOf(c)];
-  if (!(slot.at == c)) {
-    slot.at = c;
-    slot.forces =
-        provenCableForces(Interval(c.h), Interval(c.v), Interval(c.L0), Interval(c.EA), c.w);
-  }
+  if (slot.at == c) return slot.forces;
+  RememberedCorner& start = starts[slotOf({0, 0, c.L0, c.EA, c.w}) % kCableStarts];
+  CableForces guess{0, 0, 0};
+  if (start.forces && start.at.L0 == c.L0 && start.at.EA == c.EA && start.at.w == c.w)
+    guess = {start.forces->Fx.mid(), start.forces->Fz.mid(), 0};
+  slot.at = c;
+  slot.forces = provenCableForces(Interval(c.h), Interval(c.v), Interval(c.L0), Interval(c.EA), c.w,
+                                  guess.Fx > 0 ? &guess : nullptr);
+  if (slot.forces) start = slot;
   return slot.forces;
 }
 

@@ -25,6 +25,7 @@
 #include <optional>
 
 #include "interval/Interval.hpp"
+#include "model/IrvineCableInverse.hpp"
 
 namespace cdpr {
 
@@ -59,11 +60,12 @@ bool narrowLinked(CableForceBounds& b, const Interval& Fx);
 // The one-cable inverse over a small box (h, v, L0, EA), proven by Krawczyk's test around the
 // solution at the box's centre: an enclosure of (Fx, Fz) holding, for every point of the box, its
 // only solution with Fx > 0. nullopt when the test fails (a box too wide for one linearization).
+// start: forces for a nearby box, where the floating-point inverse begins.
 struct ProvenCableForces {
   Interval Fx, Fz;
 };
 std::optional<ProvenCableForces> provenCableForces(const Interval& h, const Interval& v,
-                                                   const Interval& L0, const Interval& EA,
-                                                   double w);
+                                                   const Interval& L0, const Interval& EA, double w,
+                                                   const CableForces* start = nullptr);
 
 }  // namespace cdpr

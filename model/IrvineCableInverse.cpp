@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -57,27 +58,10 @@ std::vector<Guess> startingGuesses(double x, double z, double L0, double EA, dou
   return guesses;
 }
 
-}  // namespace
-
-CableForces solveCableForces(double x, double z, double L0, double EA, double w) {
-  if (!(x > 0) || !std::isfinite(x) || !std::isfinite(z))
-    throw ModelError("no cable force with Fx > 0 exists for a vertical or invalid end point: " +
-                     describe(x, z, L0, EA, w));
-  if (!(L0 > 0) || !(EA > 0) || !(w >= 0))
-    throw ModelError("invalid cable data: " + describe(x, z, L0, EA, w));
-  const double chord = std::hypot(x, z);
-  if (!std::isfinite(EA) && chord >= L0)
-    throw ModelError("an inextensible cable cannot reach a point at or beyond its length: " +
-                     describe(x, z, L0, EA, w));
-  if (w == 0 && chord <= L0)
-    throw ModelError("a massless cable no longer than the chord is slack (Fx = 0): " +
-                     describe(x, z, L0, EA, w));
-
-  const auto guesses = startingGuesses(x, z, L0, EA, w);
-  Guess best = guesses.front();
-  for (const auto& g : guesses)
-    if (residualNorm(g, x, z, L0, EA, w) < residualNorm(best, x, z, L0, EA, w)) best = g;
-
+// Newton from `best`; nullopt when it stalls before the residual is small, *residual the last
+// one (relative to L0).
+std::optional<CableForces> newtonFrom(const Guess& best, double x, double z, double L0, double EA,
+                                      double w, double* residual) {
   // Newton in polar coordinates of the force at B: tau = log |F|, phi its angle above the
   // horizontal. Fx > 0 is |phi| < pi/2, kept by a fraction-to-the-boundary rule; and a stiff
   // cable's two behaviours separate: the end point moves little with |F| (stretch) and much with
@@ -93,7 +77,7 @@ CableForces solveCableForces(double x, double z, double L0, double EA, double w)
   constexpr int kMaxIterations = 100;
   for (int it = 0; it < kMaxIterations; ++it) {
     const Guess g = forces(tau, phi);
-    if (norm < 1e-14) return {g.Fx, g.Fz, it};
+    if (norm < 1e-14) return CableForces{g.Fx, g.Fz, it};
     const D t = D::variable(tau, 0), f = D::variable(phi, 1);
     const D magnitude = chain(t, std::exp(tau), std::exp(tau));
     const D Fx = magnitude * chain(f, std::cos(phi), -std::sin(phi));
@@ -131,12 +115,43 @@ CableForces solveCableForces(double x, double z, double L0, double EA, double w)
     if (!accepted) break;
     if (size < 1e-15) {
       const Guess r = forces(tau, phi);
-      return {r.Fx, r.Fz, it + 1};
+      return CableForces{r.Fx, r.Fz, it + 1};
     }
   }
   const Guess g = forces(tau, phi);
-  if (norm < 1e-12) return {g.Fx, g.Fz, kMaxIterations};
-  throw ModelError("no cable force with Fx > 0 found (residual " + messageNumber(norm) +
+  if (norm < 1e-12) return CableForces{g.Fx, g.Fz, kMaxIterations};
+  *residual = norm;
+  return std::nullopt;
+}
+
+}  // namespace
+
+CableForces solveCableForces(double x, double z, double L0, double EA, double w,
+                             const CableForces* start) {
+  if (!(x > 0) || !std::isfinite(x) || !std::isfinite(z))
+    throw ModelError("no cable force with Fx > 0 exists for a vertical or invalid end point: " +
+                     describe(x, z, L0, EA, w));
+  if (!(L0 > 0) || !(EA > 0) || !(w >= 0))
+    throw ModelError("invalid cable data: " + describe(x, z, L0, EA, w));
+  const double chord = std::hypot(x, z);
+  if (!std::isfinite(EA) && chord >= L0)
+    throw ModelError("an inextensible cable cannot reach a point at or beyond its length: " +
+                     describe(x, z, L0, EA, w));
+  if (w == 0 && chord <= L0)
+    throw ModelError("a massless cable no longer than the chord is slack (Fx = 0): " +
+                     describe(x, z, L0, EA, w));
+
+  // A nearby solution is the better start when there is one (the corners of neighbouring boxes).
+  double residual = 0;
+  if (start && start->Fx > 0)
+    if (const auto f = newtonFrom({start->Fx, start->Fz}, x, z, L0, EA, w, &residual)) return *f;
+  const auto guesses = startingGuesses(x, z, L0, EA, w);
+  Guess best = guesses.front();
+  for (const auto& g : guesses)
+    if (residualNorm(g, x, z, L0, EA, w) < residualNorm(best, x, z, L0, EA, w)) best = g;
+
+  if (const auto f = newtonFrom(best, x, z, L0, EA, w, &residual)) return *f;
+  throw ModelError("no cable force with Fx > 0 found (residual " + messageNumber(residual) +
                    " of the length) for the " + describe(x, z, L0, EA, w));
 }
 

@@ -12,8 +12,9 @@ struct CableForces {
 // Finds (Fx > 0, Fz) such that irvineEndPoint(Fx, Fz, L0, EA, w) = (x, z), for x > 0 [m], z [m],
 // L0 > 0 [m], EA > 0 [N] (may be infinite), w >= 0 [N/m]. Newton on (log Fx, Fz), so Fx stays
 // positive, started from the better of a taut-cable estimate (elastic stretch and parabolic
-// sag) and a catenary estimate.
+// sag) and a catenary estimate; or first from `start`, a solution for a nearby end point.
 // Throws ModelError when no solution with Fx > 0 exists or none was found.
-CableForces solveCableForces(double x, double z, double L0, double EA, double w);
+CableForces solveCableForces(double x, double z, double L0, double EA, double w,
+                             const CableForces* start = nullptr);
 
 }  // namespace cdpr

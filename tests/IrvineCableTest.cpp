@@ -146,6 +146,26 @@ TEST(IrvineCableInverse, SaggingCableLongerThanItsChord) {
   EXPECT_NEAR(f.Fz, 1.5, 1e-12);  // symmetric: each end carries half the weight
 }
 
+TEST(IrvineCableInverse, StartedFromANeighbourOrFromFarOffItFindsTheSameForces) {
+  // A stiff aramid cable, taut (~1 kN) and hanging on its weight (~1 N): started from the
+  // solution 1 um away, from a force a thousand times off, or from one pointing down, the
+  // inverse returns the forces of the cold start; the neighbour's start skips the search for a
+  // first guess and takes no more steps (2 against 4 where the cable hangs).
+  const double EA = 1e11 * M_PI * 9e-6, w = 0.2219 * 9.81;
+  for (double L0 : {1.27, 1.3095}) {
+    const CableForces cold = solveCableForces(0.7469, 1.0278, L0, EA, w);
+    const CableForces neighbour = solveCableForces(0.746901, 1.0278, L0, EA, w);
+    const CableForces far{1e-3 * cold.Fx, 1e3 * cold.Fz, 0}, down{cold.Fx, -5 * cold.Fz, 0};
+    for (const CableForces* start : {&neighbour, &far, &down}) {
+      const CableForces f = solveCableForces(0.7469, 1.0278, L0, EA, w, start);
+      EXPECT_NEAR(f.Fx, cold.Fx, 1e-9 * std::hypot(cold.Fx, cold.Fz)) << L0;
+      EXPECT_NEAR(f.Fz, cold.Fz, 1e-9 * std::hypot(cold.Fx, cold.Fz)) << L0;
+    }
+    const int warm = solveCableForces(0.7469, 1.0278, L0, EA, w, &neighbour).iterations;
+    EXPECT_LE(warm, cold.iterations) << L0;
+  }
+}
+
 TEST(IrvineCableInverse, RefusesWhenNoSolutionWithPositiveFxExists) {
   EXPECT_THROW(solveCableForces(0.0, 1.0, 2.0, 1e3, 1.0), ModelError);   // vertical
   EXPECT_THROW(solveCableForces(3.0, 0.0, 2.0, kInf, 1.0), ModelError);  // too short
