@@ -89,6 +89,8 @@ BENCHMARK_CAPTURE(VertexEnumeration, nylon16, "paper-nylon-1kg")->Unit(benchmark
 BENCHMARK_CAPTURE(VertexEnumeration, aramid16, "paper-aramid-1kg")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VertexEnumeration, aramidL0_1cm, "paper-aramid-L0-0.01-100kg")
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VertexEnumeration, aramidL0_2cm, "paper-aramid-L0-0.02-100kg")
+    ->Unit(benchmark::kMillisecond);
 // 32 vertices, each with its family member (reached by continuation, kept once reached).
 BENCHMARK_CAPTURE(VertexEnumeration, ikFamily32, "paper-nitrile-ik-family")
     ->Unit(benchmark::kMillisecond);
@@ -296,6 +298,12 @@ BENCHMARK_CAPTURE(Certification, nitrileEL0_5mm, "paper-nitrile-E-L0-5mm")
 // The paper's Table III box, aramid at 100 kg with every L0 +-1 cm: one monotone cell, its pieces
 // narrowed by the searches (against VertexEnumeration/aramidL0_1cm).
 BENCHMARK_CAPTURE(Certification, tableIII_1cm, "paper-aramid-L0-0.01-100kg")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+// The same at +-2 cm, where both lower cables hang on their weight over part of the box (against
+// VertexEnumeration/aramidL0_2cm).
+BENCHMARK_CAPTURE(Certification, tableIII_2cm, "paper-aramid-L0-0.02-100kg")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
