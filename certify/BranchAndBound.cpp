@@ -144,7 +144,7 @@ class Search {
     const auto halves = bisector_.bisect(cell.box);
     for (const std::vector<Interval>* half : {&halves.first, &halves.second}) {
       SearchCell child{*half, nullptr, cell.depth + 1};
-      child.proof = model_.refine(child, cell);
+      child.proof = model_.refine(child, cell, r_.found && holds(child.box, r_.best));
       queue_.push({std::move(child), b.hi});
     }
   }

@@ -40,8 +40,10 @@ class SearchModel {
   // Encloses q at a point cell (every side of its box a point).
   virtual Interval valueAt(const SearchCell& point) const = 0;
   // A proof for a sub-cell: a tighter one if it can, else the parent's, which still holds.
-  virtual std::shared_ptr<const CellProof> refine(const SearchCell& child,
-                                                  const SearchCell& parent) const = 0;
+  // holdsBest: the child holds the best point found so far, so that the search cuts it again
+  // unless its derivatives fix it on a face; a proof that only narrows its bound is not needed.
+  virtual std::shared_ptr<const CellProof> refine(const SearchCell& child, const SearchCell& parent,
+                                                  bool holdsBest) const = 0;
 };
 
 struct SearchOptions {

@@ -160,7 +160,7 @@ bool followsBranch(const SquareSystem& system, const BranchProof& inner, const B
 }
 
 std::shared_ptr<const BranchProof> proveWithin(const SquareSystem& system, const BranchProof& outer,
-                                               const IntervalParameters& Q) {
+                                               const IntervalParameters& Q, bool narrowing) {
   const CableParameters at = midpoint(Q);
   Eigen::VectorXd u = outer.predict(system, at);
   if (!solveDirectKinematics(system, at, u).converged) return nullptr;
@@ -177,7 +177,7 @@ std::shared_ptr<const BranchProof> proveWithin(const SquareSystem& system, const
   // A piece of a monotone cell that the others do not prove is the same cell, its pose box
   // narrowed to the piece: outer's branch by construction.
   const auto* monotone = dynamic_cast<const MonotoneProof*>(&outer);
-  if (monotone && monotoneCellApplies(system, Q))
+  if (monotone && narrowing && monotoneCellApplies(system, Q))
     return std::make_shared<MonotoneProof>(narrowedCell(system, monotone->cell, Q, u));
   return nullptr;
 }

@@ -107,7 +107,9 @@ bool followsBranch(const SquareSystem& system, const BranchProof& inner, const B
 
 // A proof over Q (a sub-box of outer's box, possibly a point) on outer's branch: around the
 // solution at mid Q that Newton finds from outer's prediction, kept only if it follows outer.
+// Where outer is a monotone cell and no tube or pose cell proves Q, outer narrowed to Q when
+// `narrowing` is set.
 std::shared_ptr<const BranchProof> proveWithin(const SquareSystem& system, const BranchProof& outer,
-                                               const IntervalParameters& Q);
+                                               const IntervalParameters& Q, bool narrowing = true);
 
 }  // namespace cdpr

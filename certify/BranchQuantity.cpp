@@ -87,16 +87,20 @@ Interval BranchQuantity::valueAt(const SearchCell& point) const {
 }
 
 std::shared_ptr<const CellProof> BranchQuantity::refine(const SearchCell& child,
-                                                        const SearchCell& parent) const {
-  if (auto proof = proveOver(parent, child.box, true)) return proof;
+                                                        const SearchCell& parent,
+                                                        bool holdsBest) const {
+  // A narrowed monotone cell bounds the branch without its slope: on the piece that holds the
+  // best point it would be proven only to be cut again (half of Table III's pieces).
+  if (auto proof = proveOver(parent, child.box, true, !holdsBest)) return proof;
   return parent.proof;
 }
 
 std::shared_ptr<const CellProof> BranchQuantity::proveOver(const SearchCell& outer,
                                                            const std::vector<Interval>& box,
-                                                           bool keepSameSlice) const {
+                                                           bool keepSameSlice,
+                                                           bool narrowing) const {
   std::shared_ptr<const CellProof> branch =
-      proveWithin(system_, branchOf(outer), parametersOf(problem_, box));
+      proveWithin(system_, branchOf(outer), parametersOf(problem_, box), narrowing);
   if (!reference_) return branch;
   const auto& given = static_cast<const RegionCellProof&>(*outer.proof);
   std::shared_ptr<const BranchProof> reference =

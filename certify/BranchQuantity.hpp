@@ -17,8 +17,8 @@ class BranchQuantity : public SearchModel {
   std::optional<std::vector<Interval>> gradient(const SearchCell& cell) const override;
   Interval bound(const SearchCell& cell, const std::vector<Interval>* g) const override;
   Interval valueAt(const SearchCell& point) const override;
-  std::shared_ptr<const CellProof> refine(const SearchCell& child,
-                                          const SearchCell& parent) const override;
+  std::shared_ptr<const CellProof> refine(const SearchCell& child, const SearchCell& parent,
+                                          bool holdsBest) const override;
 
  private:
   // Whether the quantity is measured from the cell's reference (a pose error over a region).
@@ -29,10 +29,11 @@ class BranchQuantity : public SearchModel {
   const BranchProof& branchOf(const SearchCell& cell) const;
   const BranchProof* referenceOf(const SearchCell& cell) const;
   // Proofs over `box` (a part of outer's) on outer's branches, null when none is new. The
-  // reference's is outer's own while the slice is the same and keepSameSlice is set.
+  // reference's is outer's own while the slice is the same and keepSameSlice is set; a narrowed
+  // monotone cell only with `narrowing`.
   std::shared_ptr<const CellProof> proveOver(const SearchCell& outer,
-                                             const std::vector<Interval>& box,
-                                             bool keepSameSlice) const;
+                                             const std::vector<Interval>& box, bool keepSameSlice,
+                                             bool narrowing = true) const;
   // Encloses the quantity over `box`, a part of the cell's.
   Interval value(const SearchCell& cell, const std::vector<Interval>& box) const;
 

@@ -153,7 +153,8 @@ class Paraboloid : public SearchModel {
     return value(c.box[0], c.box[1]);
   }
   Interval valueAt(const SearchCell& c) const override { return value(c.box[0], c.box[1]); }
-  std::shared_ptr<const CellProof> refine(const SearchCell&, const SearchCell& p) const override {
+  std::shared_ptr<const CellProof> refine(const SearchCell&, const SearchCell& p,
+                                          bool) const override {
     return p.proof;
   }
 };
