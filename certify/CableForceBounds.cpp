@@ -175,6 +175,7 @@ std::optional<LinkedForces> linkedForces(const CableForceBounds& b, const Interv
     if (!(z.d[0] > 0)) return std::nullopt;
     link.Fz0 -= (z.v - v.mid()) / z.d[0];
   }
+  if (!std::isfinite(link.Fz0)) return std::nullopt;
   using Box = Dual<Interval, 4>;
   const Box z = heightOfB(Box::variable(b.Fx, 0), Box::variable(hull(b.Fz, Interval(link.Fz0)), 1),
                           Box::variable(L0, 2), Box::variable(EA, 3), w);
@@ -193,8 +194,10 @@ std::optional<LinkedForces> linkedForces(const CableForceBounds& b, const Interv
 bool narrowAlong(CableForceBounds& b, const Interval& along, const Interval& L0, double w) {
   b.along = intersect(b.along, along);
   b.Fx = intersect(b.Fx, b.along * b.chordX - b.across * b.chordZ);
-  if (!(b.along.lo <= b.along.hi && b.Fx.lo <= b.Fx.hi) || !certainlyPositive(b.Fx)) return false;
-  b.across = intersect(b.across, centreOfGravityShare((w * L0 / b.Fx.lo).hi) * (w * L0 * b.chordX));
+  if (!(b.along.lo <= b.along.hi && b.Fx.lo <= b.Fx.hi)) return false;
+  if (b.Fx.lo > 0)
+    b.across =
+        intersect(b.across, centreOfGravityShare((w * L0 / b.Fx.lo).hi) * (w * L0 * b.chordX));
   b.Fz = intersect(b.Fz, b.along * b.chordZ + b.across * b.chordX);
   return b.across.lo <= b.across.hi && b.Fz.lo <= b.Fz.hi;
 }
@@ -252,6 +255,7 @@ std::optional<CableForceBounds> cableForceBounds(const Interval& h, const Interv
     const auto high = verticalBound(b.Fx, highGuess, v, L0, EA, w, true);
     if (low && high) {
       b.Fz = intersect(b.Fz, Interval(*low, *high));
+      if (!(b.Fz.lo <= b.Fz.hi)) return std::nullopt;  // rounding only: states exist
       b.across = intersect(b.across, b.Fz * b.chordX - b.Fx * b.chordZ);
       b.along = intersect(b.along, b.Fx * b.chordX + b.Fz * b.chordZ);
       b.linked = linkedForces(b, v, L0, EA, w);

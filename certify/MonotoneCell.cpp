@@ -346,10 +346,12 @@ MonotoneCell narrowedCell(const SquareSystem& system, const MonotoneCell& outer,
   while (range && zero && inside(*zero, outer.pose)) {
     const PoseBox B = inflatedRange(
         system, *range, u, {kInflations[level[0]], kInflations[level[1]], kInflations[level[2]]});
-    cell.facePieces = 0;
+    // An axis along which the zero at Q's centre lies beyond the box is widened too.
     int failed = -1;
-    if (!inside(*zero, B)) break;
-    if (!facesExcluded(robot, B, Q, cell.facePieces, &failed)) {
+    for (int k = 0; k < 3 && failed < 0; ++k)
+      if (!B[k].contains((*zero)[k])) failed = k;
+    cell.facePieces = 0;
+    if (failed >= 0 || !facesExcluded(robot, B, Q, cell.facePieces, &failed)) {
       if (++level[failed] == kLevels) break;
       continue;
     }
