@@ -67,9 +67,6 @@ namespace {
 
 // Relative width below which a box is a point's rounding rather than a range of states.
 constexpr double kThinBox = 1e-9;
-// The span of slopes w L0 / Fx above which a cable's weight moment alone bounds its force across
-// the chord too loosely, and its height bounds Fz.
-constexpr double kSagging = 1;
 
 // s / sqrt(1 + s^2) over an interval of slopes: increasing, so its value at the two ends.
 Interval sineOfSlope(const Interval& s) {
@@ -248,7 +245,8 @@ std::optional<CableForceBounds> cableForceBounds(const Interval& h, const Interv
   b.across = centreOfGravityShare(span) * (w * L0 * b.chordX);
   b.along = (b.Fx + b.across * b.chordZ) / b.chordX;
   b.Fz = b.along * b.chordZ + b.across * b.chordX;
-  if (span > kSagging) {
+  // Hanging, the weight moment bounds the force across the chord too loosely: the height does.
+  if (span > kHangingSpan) {
     const double lowGuess = std::min(least->Fz.lo, most->Fz.lo);
     const double highGuess = std::max(least->Fz.hi, most->Fz.hi);
     const auto low = verticalBound(b.Fx, lowGuess, v, L0, EA, w, false);

@@ -38,12 +38,16 @@ struct LinkedForces {
   Interval rest;    // [N]
 };
 
+// The span of slopes along the arc, w L0 / Fx, above which a cable hangs on its own weight: its
+// weight moment no longer places its force across the chord, nor do mean forms its flexibility.
+constexpr double kHangingSpan = 1;
+
 struct CableForceBounds {
   Interval Fx, Fz;  // [N]
   // Components along the chord (h, v) / c and across it, (-v, h) / c [N].
   Interval along, across;
   Interval chordX, chordZ;             // (h, v) / c over the box
-  std::optional<LinkedForces> linked;  // where the cable sags (w L0 / Fx above 1)
+  std::optional<LinkedForces> linked;  // where the cable hangs (w L0 / Fx above kHangingSpan)
 };
 
 // Bounds over every (h, v, L0, EA) of the box, w [N/m] the weight per metre. nullopt when the box

@@ -60,9 +60,6 @@ std::array<Interval, 3> flexibilityInFrame(const RotatedForceBox& F, const Cable
   return {turned[0][0], intersect(turned[0][1], turned[1][0]), turned[1][1]};
 }
 
-// The span of slopes w L0 / Fx above which a cable counts as hanging on its own weight.
-constexpr double kHanging = 1;
-
 // One term k v v^T of the stiffness' lower bound, v = J^T (a direction of the cable's frame in
 // the world) over the pose box: v = centre + delta.
 struct StiffTerm {
@@ -103,7 +100,7 @@ double stiffnessBound(const PoseState& s) {
     // A cable hanging on its own weight: its bound is the isotropic one below, so the mean
     // forms' cost is spared (measured on the +-2 cm box's cell, they were the tighter bound in
     // 3 % of such states, and the cell took 2.4 s with them against 0.44 s without).
-    const bool hanging = (c.w * c.L0 / F.Fx.lo).hi > kHanging;
+    const bool hanging = (c.w * c.L0 / F.Fx.lo).hi > kHangingSpan;
     const std::array<Interval, 3> D =
         hanging
             ? std::array<Interval, 3>{Interval::entire(), Interval::entire(), Interval::entire()}
