@@ -86,13 +86,10 @@ Interval centreOfGravityShare(double span) {
   return intersect(Interval((1.0 / (2.0 * ratio)).lo, (ratio / 2.0).hi), Interval(0.0, 1.0));
 }
 
-// B's height above A (IrvineCable.hpp's z alone, without the arc's asinh terms).
-template <typename T>
-T heightOfB(const T& Fx, const T& Fz, const T& L0, const T& EA, double w) {
-  using std::sqrt;
-  const T wL0 = w * L0;
-  const T tensions = sqrt(Fx * Fx + Fz * Fz) + sqrt(Fx * Fx + (Fz - wL0) * (Fz - wL0));
-  return (Fz - 0.5 * wL0) * L0 * (1.0 / EA + 2.0 / tensions);
+// The force across the chord of every state whose Fx is above b.Fx.lo: the weight moment
+// w L0 x_g / c, x_g placed by the slopes' span w L0 / Fx.
+Interval weightMomentAcross(const CableForceBounds& b, const Interval& L0, double w) {
+  return centreOfGravityShare((w * L0 / b.Fx.lo).hi) * (w * L0 * b.chordX);
 }
 
 // The corners' proofs, remembered: the pieces of a pose box cut in halves share many corners
@@ -147,11 +144,12 @@ std::optional<double> verticalBound(const Interval& Fx, double guess, const Inte
   double F = guess;
   for (int attempt = 0; attempt < 4; ++attempt) {
     // Tight in intervals: Fx enters the height only through the two tensions.
-    const Interval z = heightOfB(Fx, Interval(F), L0, EA, w);
+    const Interval z = irvineHeight(Fx, Interval(F), L0, EA, Interval(w));
     const double gap = upper ? v.hi - z.lo : z.hi - v.lo;
     if (gap < 0) return F;
-    const double rate =
-        heightOfB(Point(Fx.mid()), Point::variable(F, 0), Point(L0.mid()), Point(EA.mid()), w).d[0];
+    const double rate = irvineHeight(Point(Fx.mid()), Point::variable(F, 0), Point(L0.mid()),
+                                     Point(EA.mid()), Point(w))
+                            .d[0];
     if (!(rate > 0)) return std::nullopt;
     const double step = 1.25 * gap / rate + 1e-12 * std::abs(F);
     F += upper ? step : -step;
@@ -167,19 +165,20 @@ std::optional<LinkedForces> linkedForces(const CableForceBounds& b, const Interv
   LinkedForces link{b.Fx.mid(), b.Fz.mid(), Interval(), Interval()};
   const double L0c = L0.mid(), EAc = EA.mid();
   for (int step = 0; step < 3; ++step) {  // Newton on the height at the centre
-    const Point z =
-        heightOfB(Point(link.Fx0), Point::variable(link.Fz0, 0), Point(L0c), Point(EAc), w);
+    const Point z = irvineHeight(Point(link.Fx0), Point::variable(link.Fz0, 0), Point(L0c),
+                                 Point(EAc), Point(w));
     if (!(z.d[0] > 0)) return std::nullopt;
     link.Fz0 -= (z.v - v.mid()) / z.d[0];
   }
   if (!std::isfinite(link.Fz0)) return std::nullopt;
   using Box = Dual<Interval, 4>;
-  const Box z = heightOfB(Box::variable(b.Fx, 0), Box::variable(hull(b.Fz, Interval(link.Fz0)), 1),
-                          Box::variable(L0, 2), Box::variable(EA, 3), w);
+  const Box z =
+      irvineHeight(Box::variable(b.Fx, 0), Box::variable(hull(b.Fz, Interval(link.Fz0)), 1),
+                   Box::variable(L0, 2), Box::variable(EA, 3), Box(w));
   const Interval& rate = z.d[1];
   if (!certainlyPositive(rate)) return std::nullopt;
-  const Interval zc =
-      heightOfB(Interval(link.Fx0), Interval(link.Fz0), Interval(L0c), Interval(EAc), w);
+  const Interval zc = irvineHeight(Interval(link.Fx0), Interval(link.Fz0), Interval(L0c),
+                                   Interval(EAc), Interval(w));
   link.slope = -z.d[0] / rate;
   link.rest = -(zc - v + z.d[2] * (L0 - L0c) + z.d[3] * (EA - EAc)) / rate;
   if (!link.slope.isFinite() || !link.rest.isFinite()) return std::nullopt;
@@ -192,9 +191,7 @@ bool narrowAlong(CableForceBounds& b, const Interval& along, const Interval& L0,
   b.along = intersect(b.along, along);
   b.Fx = intersect(b.Fx, b.along * b.chordX - b.across * b.chordZ);
   if (!(b.along.lo <= b.along.hi && b.Fx.lo <= b.Fx.hi)) return false;
-  if (b.Fx.lo > 0)
-    b.across =
-        intersect(b.across, centreOfGravityShare((w * L0 / b.Fx.lo).hi) * (w * L0 * b.chordX));
+  if (b.Fx.lo > 0) b.across = intersect(b.across, weightMomentAcross(b, L0, w));
   b.Fz = intersect(b.Fz, b.along * b.chordZ + b.across * b.chordX);
   return b.across.lo <= b.across.hi && b.Fz.lo <= b.Fz.hi;
 }
@@ -242,7 +239,7 @@ std::optional<CableForceBounds> cableForceBounds(const Interval& h, const Interv
   if (!least || !most) return std::nullopt;
   b.Fx = Interval(least->Fx.lo, most->Fx.hi);
   const double span = (w * L0 / b.Fx.lo).hi;
-  b.across = centreOfGravityShare(span) * (w * L0 * b.chordX);
+  b.across = weightMomentAcross(b, L0, w);
   b.along = (b.Fx + b.across * b.chordZ) / b.chordX;
   b.Fz = b.along * b.chordZ + b.across * b.chordX;
   // Hanging, the weight moment bounds the force across the chord too loosely: the height does.

@@ -343,27 +343,27 @@ MonotoneCell narrowedCell(const SquareSystem& system, const MonotoneCell& outer,
   // platform hanging on two cables need the room, the others keep the guess's tightness.
   std::array<int, 3> level = {0, 0, 0};
   constexpr int kLevels = sizeof kInflations / sizeof kInflations[0];
-  while (range && zero && inside(*zero, outer.pose)) {
-    const PoseBox B = inflatedRange(
-        system, *range, u, {kInflations[level[0]], kInflations[level[1]], kInflations[level[2]]});
-    // An axis along which the zero at Q's centre lies beyond the box is widened too.
-    int failed = -1;
-    for (int k = 0; k < 3 && failed < 0; ++k)
-      if (!B[k].contains((*zero)[k])) failed = k;
-    cell.facePieces = 0;
-    if (failed >= 0 || !facesExcluded(robot, B, Q, cell.facePieces, &failed)) {
-      if (++level[failed] == kLevels) break;
-      continue;
+  if (range && zero && inside(*zero, outer.pose))
+    for (;;) {
+      const PoseBox B = inflatedRange(
+          system, *range, u, {kInflations[level[0]], kInflations[level[1]], kInflations[level[2]]});
+      // An axis along which the zero at Q's centre lies beyond the box is widened too.
+      int failed = -1;
+      for (int k = 0; k < 3 && failed < 0; ++k)
+        if (!B[k].contains((*zero)[k])) failed = k;
+      cell.facePieces = 0;
+      if (failed >= 0 || !facesExcluded(robot, B, Q, cell.facePieces, &failed)) {
+        if (++level[failed] == kLevels) break;
+        continue;
+      }
+      for (int k = 0; k < 3; ++k) cell.pose[k] = intersect(B[k], outer.pose[k]);
+      // Where the first guess's faces fail the branch bends: the box that holds it is shaved
+      // across the widened axes (measured on Table III's searches, shaving every box costs 7 to
+      // 10 s per search, these alone 0.5 to 2 s, and without them the searches take 59 to 427
+      // boxes instead of 39 to 47).
+      cell.pose = shaved(robot, cell.pose, Q, {level[0] > 0, level[1] > 0, level[2] > 0});
+      return cell;
     }
-    for (int k = 0; k < 3; ++k) cell.pose[k] = intersect(B[k], outer.pose[k]);
-    // Where the first guess's faces fail the branch bends: the box that holds it is shaved
-    // across the widened axes (measured on Table III's searches, shaving every box costs 7 to
-    // 10 s per search, these alone 0.5 to 2 s, and without them the searches take 59 to 427
-    // boxes instead of 39 to 47).
-    const std::array<bool, 3> widened = {level[0] > 0, level[1] > 0, level[2] > 0};
-    if (widened[0] || widened[1] || widened[2]) cell.pose = shaved(robot, cell.pose, Q, widened);
-    return cell;
-  }
   cell.pose = shaved(robot, outer.pose, Q);
   return cell;
 }

@@ -96,22 +96,29 @@ T asinhDifferenceQuotient(const T& a, const T& b, const T& span) {
   return q * asinhOverArgument(s);
 }
 
+// Height of B above A alone (irvineEndPoint's z, without the arc's asinh terms):
+// z_r = Fz L0/EA - w L0^2/(2 EA) + (T_B - T_A)/w, factored: it vanishes exactly at Fz = w L0/2.
+template <typename T>
+T irvineHeight(const T& Fx, const T& Fz, const T& L0, const T& EA, const T& w) {
+  using std::sqrt;
+  const T wL0 = w * L0;
+  const T tensionB = sqrt(Fx * Fx + Fz * Fz);
+  const T tensionA = sqrt(Fx * Fx + (Fz - wL0) * (Fz - wL0));
+  return (Fz - 0.5 * wL0) * L0 * (1.0 / EA + 2.0 / (tensionA + tensionB));
+}
+
 // Position of B relative to A, in the cable plane, for the force (Fx, Fz) applied at B.
 // Requires Fx > 0 (cables only pull); the caller guarantees it.
 template <typename T>
 CableEndPoint<T> irvineEndPoint(const T& Fx, const T& Fz, const T& L0, const T& EA, const T& w) {
-  using std::sqrt;
   const T wL0 = w * L0;
   const T a = Fz / Fx;
   const T b = (Fz - wL0) / Fx;
   const T span = wL0 / Fx;
   const T compliance = 1.0 / EA;  // 0 for an inextensible cable
-  const T tensionB = sqrt(Fx * Fx + Fz * Fz);
-  const T tensionA = sqrt(Fx * Fx + (Fz - wL0) * (Fz - wL0));
   CableEndPoint<T> p;
   p.x = L0 * (Fx * compliance + asinhDifferenceQuotient(a, b, span));
-  // z_r = Fz L0/EA - w L0^2/(2 EA) + (T_B - T_A)/w, factored: it vanishes exactly at Fz = w L0/2.
-  p.z = (Fz - 0.5 * wL0) * L0 * (compliance + 2.0 / (tensionA + tensionB));
+  p.z = irvineHeight(Fx, Fz, L0, EA, w);
   return p;
 }
 
