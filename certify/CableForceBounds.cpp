@@ -89,7 +89,7 @@ Interval centreOfGravityShare(double span) {
 // The force across the chord of every state whose Fx is above b.Fx.lo: the weight moment
 // w L0 x_g / c, x_g placed by the slopes' span w L0 / Fx.
 Interval weightMomentAcross(const CableForceBounds& b, const Interval& L0, double w) {
-  return centreOfGravityShare((w * L0 / b.Fx.lo).hi) * (w * L0 * b.chordX);
+  return centreOfGravityShare(slopeSpan(L0, w, b.Fx)) * (w * L0 * b.chordX);
 }
 
 // The corners' proofs, remembered: the pieces of a pose box cut in halves share many corners
@@ -124,12 +124,12 @@ std::optional<ProvenCableForces> cornerForces(const Corner& c) {
   RememberedCorner& slot = table[slotOf(c)];
   if (slot.at == c) return slot.forces;
   RememberedCorner& start = starts[slotOf({0, 0, c.L0, c.EA, c.w}) % kCableStarts];
-  CableForces guess{0, 0, 0};
+  std::optional<CableForces> guess;
   if (start.forces && start.at.L0 == c.L0 && start.at.EA == c.EA && start.at.w == c.w)
-    guess = {start.forces->Fx.mid(), start.forces->Fz.mid(), 0};
+    guess = CableForces{start.forces->Fx.mid(), start.forces->Fz.mid(), 0};
   slot.at = c;
   slot.forces = provenCableForces(Interval(c.h), Interval(c.v), Interval(c.L0), Interval(c.EA), c.w,
-                                  guess.Fx > 0 ? &guess : nullptr);
+                                  guess ? &*guess : nullptr);
   if (slot.forces) start = slot;
   return slot.forces;
 }
@@ -238,12 +238,11 @@ std::optional<CableForceBounds> cableForceBounds(const Interval& h, const Interv
   const auto most = cornerForces({h.hi, farthest, L0.lo, EA.hi, w});
   if (!least || !most) return std::nullopt;
   b.Fx = Interval(least->Fx.lo, most->Fx.hi);
-  const double span = (w * L0 / b.Fx.lo).hi;
   b.across = weightMomentAcross(b, L0, w);
   b.along = (b.Fx + b.across * b.chordZ) / b.chordX;
   b.Fz = b.along * b.chordZ + b.across * b.chordX;
   // Hanging, the weight moment bounds the force across the chord too loosely: the height does.
-  if (span > kHangingSpan) {
+  if (slopeSpan(L0, w, b.Fx) > kHangingSpan) {
     const double lowGuess = std::min(least->Fz.lo, most->Fz.lo);
     const double highGuess = std::max(least->Fz.hi, most->Fz.hi);
     const auto low = verticalBound(b.Fx, lowGuess, v, L0, EA, w, false);

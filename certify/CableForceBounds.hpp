@@ -42,6 +42,11 @@ struct LinkedForces {
 // weight moment no longer places its force across the chord, nor do mean forms its flexibility.
 constexpr double kHangingSpan = 1;
 
+// The span of slopes w L0 / Fx of every state with these lengths and horizontal forces, at most.
+inline double slopeSpan(const Interval& L0, double w, const Interval& Fx) {
+  return (w * L0 / Fx.lo).hi;
+}
+
 struct CableForceBounds {
   Interval Fx, Fz;  // [N]
   // Components along the chord (h, v) / c and across it, (-v, h) / c [N].

@@ -100,18 +100,16 @@ double stiffnessBound(const PoseState& s) {
     // A cable hanging on its own weight: its bound is the isotropic one below, so the mean
     // forms' cost is spared (measured on the +-2 cm box's cell, they were the tighter bound in
     // 3 % of such states, and the cell took 2.4 s with them against 0.44 s without).
-    const bool hanging = (c.w * c.L0 / F.Fx.lo).hi > kHangingSpan;
-    const std::array<Interval, 3> D =
-        hanging
-            ? std::array<Interval, 3>{Interval::entire(), Interval::entire(), Interval::entire()}
-            : flexibilityInFrame(F, c, Q);
-    const double d11 = D[0].hi, d22 = D[2].hi, d12 = D[1].magnitude();
-    if (d11 > 0 && d22 > 0 && std::isfinite(d11) && std::isfinite(d22) && std::isfinite(d12)) {
-      const double alpha = d12 > 0 ? d12 * std::sqrt(d11 / d22) : 0;
-      const Interval a = Interval(d11) + alpha;
-      const Interval b = alpha > 0 ? Interval(d22) + sqr(Interval(d12)) / alpha : Interval(d22);
-      k[0] = (1.0 / a).lo;
-      k[1] = (1.0 / b).lo;
+    if (slopeSpan(c.L0, c.w, F.Fx) <= kHangingSpan) {
+      const std::array<Interval, 3> D = flexibilityInFrame(F, c, Q);
+      const double d11 = D[0].hi, d22 = D[2].hi, d12 = D[1].magnitude();
+      if (d11 > 0 && d22 > 0 && std::isfinite(d11) && std::isfinite(d22) && std::isfinite(d12)) {
+        const double alpha = d12 > 0 ? d12 * std::sqrt(d11 / d22) : 0;
+        const Interval a = Interval(d11) + alpha;
+        const Interval b = alpha > 0 ? Interval(d22) + sqr(Interval(d12)) / alpha : Interval(d22);
+        k[0] = (1.0 / a).lo;
+        k[1] = (1.0 / b).lo;
+      }
     }
     // D is the integral over the cable of (I - t t^T) / T + I / EA (t its unit tangent, T its
     // tension), so D <= (integral of 1 / T + L0 / EA) I = (h / Fx) I: the horizontal span is
